@@ -1,0 +1,107 @@
+"""MF-Tyre 5.2 steady state in one vectorised pass: inputs → :class:`MFResult`.
+
+Order of work: USE_MODE mirroring (models.use_mode), validity ranges (models.limits),
+pure slip (14)–(55), combined slip (56)–(82), moments (83)–(85), radius (4)–(6) and
+relaxation lengths (88)–(89); then the low-load scale, mirroring of the outputs and the
+Table 18 output mask. Inputs broadcast like numpy arrays; work that depends on the load
+only keeps the load's shape.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from models.limits import apply_limits, broadcast_clipped
+from models.mf52 import aligning, combined, combined_moment, moments, pure_slip
+from models.mf52.parameters import MF52Parameters
+from models.mf52.radius import effective_rolling_radius
+from models.mf52.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
+from models.result import MFResult
+from models.use_mode import mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
+
+MODEL_NAME = "MF-Tyre 5.2"
+
+# Helpers of the combined modules that become outputs, not intermediates.
+_OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
+
+
+def _as_float(x) -> np.ndarray:
+    return np.asarray(x, dtype=np.float64)
+
+
+def evaluate(
+    p: MF52Parameters,
+    Fz,
+    kappa,
+    alpha,
+    gamma,
+    Vx=None,
+    *,
+    use_mode: int = 4,
+    limits: bool = True,
+) -> MFResult:
+    """Forces, moments and intermediates at (F_z, κ, α, γ, V_x), SI and radians.
+
+    ``use_mode`` is a steady-state USE_MODE (Table 18; a dynamic one is reduced to its
+    steady part, negative mirrors); ``limits`` switches the validity ranges on or off.
+    """
+    Fz, kappa, alpha, gamma = _as_float(Fz), _as_float(kappa), _as_float(alpha), _as_float(gamma)
+    Vx = _as_float(p.LONGVL if Vx is None else Vx)
+    shape = np.broadcast_shapes(Fz.shape, kappa.shape, alpha.shape, gamma.shape, Vx.shape)
+    mode = parse_use_mode(use_mode)
+
+    alpha_m, gamma_m = mirror_inputs(mode, alpha, gamma)
+    lim = apply_limits(p.valid, Fz, kappa, alpha_m, gamma_m, enabled=limits)
+    Fz_e, kappa_e, alpha_e, gamma_e = lim.Fz, lim.kappa, lim.alpha, lim.gamma
+
+    dfz = pure_slip.load_increment(p, Fz_e)                                   # (14)
+    lon = pure_slip.longitudinal(p, Fz_e, dfz, kappa_e, gamma_e)              # (16)–(27)
+    lat = pure_slip.lateral(p, Fz_e, dfz, alpha_e, gamma_e)                   # (28)–(39)
+    cos_alpha = np.cos(alpha_e)
+    coef = aligning.coefficients(p, Fz_e, dfz, alpha_e, gamma_e, lat)         # (43)–(54)
+    pure_mz = aligning.pure_aligning(coef, lat["Fy0"], cos_alpha)             # (41)
+
+    cx = combined.longitudinal(p, dfz, kappa_e, alpha_e, lon["Fx0"])          # (56)–(64)
+    cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e,            # (65)–(75)
+                          lat["muy"], lat["Fy0"])
+    if mode.combined:
+        Fx, Fy = cx["Fx_combined"], cy["Fy_combined"]
+        cm = combined_moment.aligning_torque(                                 # (76)–(82)
+            p, dfz, kappa_e, gamma_e, cos_alpha, coef,
+            lon["Kx"], lat["Ky"], Fx, Fy, cy["SVyk"],
+        )
+        Mz = cm["Mz_combined"]
+    else:  # modes 0–3: each output from its own pure-slip formula
+        Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
+        cm = {"t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
+    Mx = moments.overturning(p, Fz_e, gamma_e, Fy)                            # (83)
+    My = moments.rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"])
+
+    intermediates: dict[str, np.ndarray] = {"dfz": dfz}
+    for part in (lon, lat, coef, cx, cy, {"Mz0": pure_mz["Mz0"]}, cm):
+        intermediates.update(part)
+    for name in _OUTPUT_ALIASES:
+        intermediates.pop(name, None)
+    intermediates["Re"] = effective_rolling_radius(p, Fz_e)                  # (4)
+    intermediates["sigma_kappa"] = longitudinal_relaxation_length(p, Fz_e, dfz)  # (88)
+    intermediates["sigma_alpha"] = lateral_relaxation_length(p, Fz_e, gamma_e)  # (89)
+    intermediates["Fz_eval"] = Fz_e
+    intermediates["kappa_eval"] = kappa_e
+    intermediates["alpha_eval"] = alpha_e
+    intermediates["gamma_eval"] = gamma_e
+
+    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
+    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
+        outputs = {name: value * lim.scale for name, value in outputs.items()}
+    outputs["Fz"] = np.maximum(Fz, 0.0)
+    mirror_outputs(mode, outputs)
+    mirror_outputs(mode, intermediates)
+    mask_outputs(mode, outputs)
+    return MFResult(
+        outputs,
+        intermediates,
+        shape=shape,
+        clipped=broadcast_clipped(lim.clipped, shape),
+        use_mode=mode.value,
+        model=MODEL_NAME,
+    )

@@ -1,0 +1,130 @@
+"""The one result container of every steady-state evaluation (MF-Tyre 5.2, MF-MCTyre 1.1).
+
+An :class:`MFResult` holds the six outputs of Table 18 (Fx, Fy, Fz, Mx, My, Mz), every
+intermediate quantity by its manual name (``result["Kx"]``, ``result.Kx``) and the per-point
+validity-range flags (:class:`Clipped`).
+
+Quantities that depend on the load only may be stored with the shape of the load input
+(a curve at one load keeps ``Kx`` as a 0-d array); every access broadcasts to the full
+shape of the evaluation, so callers always see arrays of ``result.shape``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+OUTPUTS: tuple[str, ...] = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
+
+
+@dataclass(frozen=True)
+class Clipped:
+    """Per-point flags: which inputs were outside the validity range of the data set.
+
+    ``Fz_high``: evaluated at FZMAX; ``Fz_low``: 0 ≤ Fz < FZMIN, outputs at FZMIN scaled
+    by Fz/FZMIN; ``lift_off``: Fz ≤ 0, zero force (flagged even with limits off).
+    """
+
+    kappa: np.ndarray
+    alpha: np.ndarray
+    gamma: np.ndarray
+    Fz_high: np.ndarray
+    Fz_low: np.ndarray
+    lift_off: np.ndarray
+
+    FIELDS = ("kappa", "alpha", "gamma", "Fz_high", "Fz_low", "lift_off")
+
+    @property
+    def any(self) -> np.ndarray:
+        """True where at least one input was clipped (lift-off included)."""
+        out = np.zeros(np.shape(self.kappa), dtype=bool)
+        for name in self.FIELDS:
+            out |= getattr(self, name)
+        return out
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        return {name: getattr(self, name) for name in self.FIELDS}
+
+    def counts(self) -> dict[str, int]:
+        """How many points were clipped per input (for status lines and warnings)."""
+        return {name: int(np.count_nonzero(getattr(self, name))) for name in self.FIELDS}
+
+
+class MFResult(Mapping[str, np.ndarray]):
+    """Outputs and intermediates of one vectorised evaluation, all of shape ``self.shape``.
+
+    ``result.Fx`` / ``result["Fx"]`` are the outputs; ``result.names()`` lists the
+    intermediates (outputs excluded) in the order the model computed them;
+    ``result.as_dict()`` gives outputs then intermediates as full-shape arrays.
+    """
+
+    __slots__ = ("_values", "clipped", "model", "shape", "use_mode")
+
+    def __init__(
+        self,
+        outputs: Mapping[str, np.ndarray],
+        intermediates: Mapping[str, np.ndarray],
+        *,
+        shape: tuple[int, ...],
+        clipped: Clipped,
+        use_mode: int,
+        model: str,
+    ) -> None:
+        missing = [name for name in OUTPUTS if name not in outputs]
+        if missing:
+            raise ValueError(f"result lacks outputs {missing}")
+        values: dict[str, np.ndarray] = {name: outputs[name] for name in OUTPUTS}
+        for name, value in intermediates.items():
+            if name in values:
+                raise ValueError(f"intermediate {name!r} clashes with an output")
+            values[name] = value
+        object.__setattr__(self, "_values", values)
+        object.__setattr__(self, "shape", tuple(shape))
+        object.__setattr__(self, "clipped", clipped)
+        object.__setattr__(self, "use_mode", int(use_mode))
+        object.__setattr__(self, "model", model)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("MFResult is immutable")
+
+    # -- Mapping ---------------------------------------------------------------------------
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            value = self._values[name]
+        except KeyError:
+            raise KeyError(f"{name!r} is not a quantity of this result") from None
+        if np.shape(value) == self.shape:
+            return value
+        return np.broadcast_to(value, self.shape)  # read-only view, no copy
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._values)
+
+    def __len__(self) -> int:
+        return len(self._values)
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        # Only reached when normal lookup fails, i.e. for the quantities.
+        if name.startswith("__"):
+            raise AttributeError(name)
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"MFResult has no quantity {name!r}") from None
+
+    def __dir__(self) -> list[str]:
+        return [*super().__dir__(), *self._values]
+
+    def __repr__(self) -> str:
+        return f"<MFResult {self.model} use_mode={self.use_mode} shape={self.shape}>"
+
+    # -- conveniences ------------------------------------------------------------------
+    def names(self) -> list[str]:
+        """Names of the intermediates (the six outputs excluded), in computation order."""
+        return [name for name in self._values if name not in OUTPUTS]
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        """Outputs then intermediates, each a full-shape array."""
+        return {name: self[name] for name in self._values}
