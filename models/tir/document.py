@@ -1,0 +1,231 @@
+"""A parsed `.tir` file: its values in SI, and every byte needed to write it back.
+
+:class:`TirDocument` is immutable. It keeps the file's lines exactly as read (so an
+unedited document writes back byte-identical) next to the parsed view: sections in file
+order, the effective entry of every key (a repeated key or section: the last one wins),
+tables, and the warnings found while reading. Values of parameters whose dimension the
+schema knows are in SI; :attr:`Entry.conversion` says how they were converted.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+
+from models.tir.lexer import Line
+from models.tir.unit_names import IDENTITY, Conversion
+
+Value = float | str | None
+
+
+@dataclass(frozen=True, slots=True)
+class TirWarning:
+    """Something odd but readable in a file; ``str()`` is ``FILE:LINE: [SECTION] KEY: message``."""
+
+    message: str
+    line: int | None = None
+    section: str | None = None
+    key: str | None = None
+    file: str = "<input>"
+
+    def __str__(self) -> str:
+        where = f"{self.file}:{self.line}" if self.line is not None else self.file
+        if self.section and self.key:
+            return f"{where}: [{self.section}] {self.key}: {self.message}"
+        if self.key:
+            return f"{where}: {self.key}: {self.message}"
+        if self.section:
+            return f"{where}: [{self.section}]: {self.message}"
+        return f"{where}: {self.message}"
+
+
+@dataclass(frozen=True, slots=True)
+class Entry:
+    """One effective ``KEY = value`` of a file.
+
+    ``raw`` is the value text as written (quotes included, "" when empty); ``value`` is the
+    number in SI, the text of a string, or None when empty or unusable (a word where the
+    schema expects a number). ``conversion`` is how the file's number became SI.
+    """
+
+    section: str
+    key: str
+    raw: str
+    line: int
+    value: Value
+    conversion: Conversion = IDENTITY
+    known: bool = False  # the parameter schema knows this key (in this or another section)
+
+    @property
+    def factor(self) -> float:
+        """File units -> SI factor (1.0 for dimensionless numbers and strings)."""
+        return float(self.conversion.factor)
+
+    @property
+    def is_number(self) -> bool:
+        return isinstance(self.value, float)
+
+
+@dataclass(frozen=True, slots=True)
+class Table:
+    """A table of numbers in a section ([SHAPE], load curves), rows in SI."""
+
+    section: str
+    columns: tuple[str, ...]  # from the {a b} header; () when the table has none
+    rows: tuple[tuple[float, ...], ...]
+    line: int  # the header's (or first row's) line
+    conversions: tuple[Conversion, ...] = ()  # per column; () = all as written
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TirDocument:
+    """A `.tir` file as read. Build it with :func:`models.tir.read_tir`."""
+
+    name: str
+    lines: tuple[Line, ...] = field(repr=False)
+    warnings: list[TirWarning] = field(repr=False)
+    units: dict[str, str]  # [UNITS] as written (quotes removed), e.g. {"LENGTH": "mm"}
+    unit_names: dict[str, str] = field(repr=False)  # quantity -> validated unit name
+    _sections: tuple[str, ...] = field(repr=False)
+    _entries: dict[str, dict[str, Entry]] = field(repr=False)
+    _flat: dict[str, Entry] = field(repr=False)
+    _tables: dict[str, Table] = field(repr=False)
+    _encoding: str = field(default="utf-8", repr=False)
+    _bytes: bytes | None = field(default=None, repr=False)
+
+    # --- structure -----------------------------------------------------------------
+    def sections(self) -> list[str]:
+        """Section names in order of first appearance (upper case)."""
+        return list(self._sections)
+
+    def entries(self, section: str | None = None) -> list[Entry]:
+        """Every effective ``KEY = value`` (of one section, or all) in file order."""
+        if section is not None:
+            return sorted(self._entries.get(section.upper(), {}).values(), key=_by_line)
+        return sorted(
+            (e for sec in self._entries.values() for e in sec.values()), key=_by_line
+        )
+
+    def __iter__(self) -> Iterator[Entry]:
+        return iter(self.entries())
+
+    def entry(self, key: str, section: str | None = None) -> Entry | None:
+        """The effective entry of ``key`` (``KEY``, or ``SECTION.KEY``), or None.
+
+        Without a section, keys of [UNITS] are not found (MASS there is a unit name) unless
+        no other section has the key; FITTYP falls back to the manual's misspelt FITITYP.
+        """
+        section, key = split_key(key, section)
+        if section is not None:
+            return self._entries.get(section, {}).get(key)
+        found = self._flat.get(key)
+        if found is None and _is_unit_key(key):
+            found = self._entries.get("UNITS", {}).get(key)
+        if found is None and key == "FITTYP":
+            found = self._flat.get("FITITYP")
+        return found
+
+    def has(self, key: str, section: str | None = None) -> bool:
+        return self.entry(key, section) is not None
+
+    def value(self, key: str, section: str | None = None) -> Value:
+        """The SI value of ``key`` (a number, a string, or None when absent or empty)."""
+        found = self.entry(key, section)
+        return None if found is None else found.value
+
+    def numeric_params(self) -> dict[str, float]:
+        """Flat ``KEY -> SI float`` of every numeric key outside [UNITS]."""
+        return {k: e.value for k, e in self._flat.items() if isinstance(e.value, float)}
+
+    def tables(self) -> dict[str, list[list[float]]]:
+        """Section -> rows in SI, for every section holding a table ([SHAPE], load curves)."""
+        return {s: [list(r) for r in t.rows] for s, t in self._tables.items()}
+
+    def table(self, section: str) -> Table | None:
+        return self._tables.get(section.upper())
+
+    @property
+    def line_ending(self) -> str:
+        """The file's most common line ending ("\\n" when it has none)."""
+        counts: dict[str, int] = {}
+        for line in self.lines:
+            if line.ending:
+                counts[line.ending] = counts.get(line.ending, 0) + 1
+        return max(counts, key=counts.__getitem__) if counts else "\n"
+
+    # --- the schema's view -------------------------------------------------------------
+    def missing_keys(self, model: object) -> list:
+        """ParamSpecs of ``model`` (a ModelKind) that the file lacks or leaves without a
+        usable value; the Tyre layer fills them from the schema's defaults."""
+        from models.tir.reader import missing_specs
+
+        return missing_specs(self, model)
+
+    def default_warnings(self, model: object) -> list[TirWarning]:
+        """One warning per section naming the keys of ``model`` that take their defaults."""
+        from models.tir.reader import default_warnings
+
+        return default_warnings(self, model)
+
+    def conversion(self, key: str, section: str | None = None) -> Conversion:
+        """How a number of ``key`` in this file's units becomes SI (for keys not yet in the
+        file too, from the schema's dimension)."""
+        from models.tir.reader import conversion_of
+
+        return conversion_of(self, key, section)
+
+    # --- writing ---------------------------------------------------------------------
+    def with_values(self, edits: Mapping[str, float | str]) -> TirDocument:
+        """A new document with ``edits`` (SI values, keys ``KEY`` or ``SECTION.KEY``,
+        case-insensitive) applied to the file's text: only the edited values' text changes;
+        keys the file lacks are added to their section. Raises TyreFileError naming a key
+        that is neither in the file nor in the schema, or a value of the wrong kind."""
+        from models.tir.reader import parse_text
+        from models.tir.writer import apply_edits
+
+        if not edits:
+            return self
+        text = apply_edits(self, edits)
+        return parse_text(text, name=self.name, encoding=self._encoding)
+
+    def text(self) -> str:
+        return "".join(line.text + line.ending for line in self.lines)
+
+    def to_bytes(self) -> bytes:
+        """The file's bytes: identical to what was read when nothing was edited."""
+        if self._bytes is not None:
+            return self._bytes
+        return encode(self.text(), self._encoding, self.name)
+
+
+def _is_unit_key(key: str) -> bool:
+    """A bare key means [UNITS] only if the schema knows it nowhere else (MASS: the mass)."""
+    from models import schema
+
+    spec = schema.find(key)
+    return spec is None or spec.section == "UNITS"
+
+
+def _by_line(entry: Entry) -> int:
+    return entry.line
+
+
+def split_key(key: str, section: str | None = None) -> tuple[str | None, str]:
+    """``"SECTION.KEY"`` or ``"KEY"`` (+ optional section) -> (SECTION or None, KEY), upper."""
+    key = key.strip()
+    if section is None and "." in key:
+        section, key = key.split(".", 1)
+    section = section.strip().strip("[]").strip().upper() if section else None
+    return section, key.strip().upper()
+
+
+def encode(text: str, encoding: str, name: str) -> bytes:
+    from models.errors import TyreFileError
+
+    try:
+        return text.encode(encoding)
+    except UnicodeEncodeError as err:
+        raise TyreFileError(
+            f"text {text[err.start:err.end]!r} cannot be written in the file's encoding "
+            f"({encoding})", file=name,
+        ) from None

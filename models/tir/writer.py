@@ -1,0 +1,231 @@
+"""Apply value edits to a `.tir` file's text, changing nothing but the edited values.
+
+* An existing key: its value token is replaced in place. The column of whatever follows
+  (usually a ``$`` comment) is kept where the new text allows, by taking or giving blanks
+  after the value; in files whose values are right-aligned (MF-Tool exports), the value's
+  last column is kept instead.
+* A key the file lacks: a new line at the end of the section's keys (before a table, if
+  the section has one), laid out like the key line above it. A section the file lacks is
+  created at its place in the manual's section order.
+* Numbers are written in the file's own units with the shortest text that re-reads to
+  exactly the edited SI value (:func:`models.tir.numbers.number_text`); strings in quotes
+  unless the old value was an unquoted word.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from collections.abc import Mapping
+
+from models.errors import TyreFileError
+from models.tir.document import TirDocument, split_key
+from models.tir.lexer import Kind, Line
+from models.tir.numbers import is_number, number_text
+from models.tir.reader import conversion_of, expects_number, spec_for
+from models.tir.unit_names import QUANTITY_OF_UNIT_KEY
+
+# The manual's section order (Tables 5-12 and 53, the property file example): where a
+# section the file lacks is created.
+SECTION_ORDER = (
+    "MDI_HEADER", "UNITS", "MODEL", "DIMENSION", "OPERATING_CONDITIONS", "SHAPE", "INERTIA",
+    "CONTACT_PATCH", "VERTICAL", "STRUCTURAL", "LONG_SLIP_RANGE", "SLIP_ANGLE_RANGE",
+    "INCLINATION_ANGLE_RANGE", "VERTICAL_FORCE_RANGE", "SCALING_COEFFICIENTS",
+    "LONGITUDINAL_COEFFICIENTS", "OVERTURNING_COEFFICIENTS", "LATERAL_COEFFICIENTS",
+    "ROLLING_COEFFICIENTS", "ALIGNING_COEFFICIENTS",
+)
+
+
+
+def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
+    """The text of ``doc`` with ``edits`` (SI values) applied."""
+    lines = list(doc.lines)
+    texts = [line.text for line in lines]
+    right_column = _right_aligned_column(lines)
+    appended: dict[str, dict[str, str]] = {}  # section -> {key: token}, in edit order
+    for spec_key, value in edits.items():
+        section, key = split_key(spec_key)
+        entry = doc.entry(key, section)
+        if entry is not None:
+            line = lines[entry.line - 1]
+            token = _token(doc, entry.section, key, value, line)
+            texts[entry.line - 1] = _replace_value(line, token, right_column)
+            continue
+        target = section or _home_section(key)
+        known = target is not None and (
+            spec_for(target, key) is not None
+            or (target == "UNITS" and key in QUANTITY_OF_UNIT_KEY)
+        )
+        if target is None or not known:
+            raise TyreFileError("unknown parameter: neither in the file nor in the "
+                                "parameter schema", file=doc.name, section=section, key=key)
+        appended.setdefault(target, {})[key] = _token(doc, target, key, value, None)
+    edited = [_with_text(line, text) for line, text in zip(lines, texts, strict=True)]
+    insertions = [
+        _insertion(lines, section, list(new.items()), right_column)
+        for section, new in appended.items()
+    ]
+    # From the end backwards, so the positions found in the original lines stay valid.
+    for at, new_texts in sorted(insertions, key=lambda item: item[0], reverse=True):
+        edited = _insert(edited, at, new_texts, doc.line_ending)
+    return "".join(line.text + line.ending for line in edited)
+
+
+def _home_section(key: str) -> str | None:
+    spec = spec_for("", key)
+    return spec.section if spec is not None else None
+
+
+def _token(doc: TirDocument, section: str, key: str, value: float | str,
+           line: Line | None) -> str:
+    """The text to write for ``value`` (SI) as the value of ``key``."""
+    old = line.raw_value if line is not None else ""
+    spec = spec_for(section, key)
+    if isinstance(value, bool) or not isinstance(value, int | float | str):
+        raise TyreFileError(f"value {value!r} is neither a number nor text", file=doc.name,
+                            section=section, key=key)
+    if isinstance(value, str):
+        if expects_number(spec):
+            raise TyreFileError(f"expects a number, got text {value!r}", file=doc.name,
+                                section=section, key=key)
+        if line is not None and not line.quote and old and value.isidentifier():
+            return value
+        quote = line.quote if line is not None and line.quote else "'"
+        if quote in value or "\n" in value or "\r" in value:
+            raise TyreFileError(f"text {value!r} cannot be written as a quoted value",
+                                file=doc.name, section=section, key=key)
+        return f"{quote}{value}{quote}"
+    if section == "UNITS" or (spec is not None and isinstance(spec.default, str)):
+        raise TyreFileError(f"expects text, got the number {value!r}", file=doc.name,
+                            section=section, key=key)
+    if not math.isfinite(value):
+        raise TyreFileError(f"not a finite number: {value!r}", file=doc.name,
+                            section=section, key=key)
+    conversion = conversion_of(doc, key, section)
+    style = old if is_number(old) else ""
+    return number_text(float(value), conversion.factor, style=style)
+
+
+def _with_text(line: Line, text: str) -> Line:
+    if text == line.text:
+        return line
+    return Line(line.number, text, line.ending, line.kind, line.name)
+
+
+def _right_aligned_column(lines: list[Line]) -> int | None:
+    """The column where values end, for files whose values are right-aligned (MF-Tool
+    exports: ``KEY   =     0.007   $comment``): most values end there, from many starts."""
+    ends: Counter[int] = Counter()
+    for line in lines:
+        if line.kind is Kind.KEY and line.value_end > line.value_start:
+            ends[line.value_end] += 1
+    total = sum(ends.values())
+    if total < 5:
+        return None
+    column, count = ends.most_common(1)[0]
+    starts = {line.value_start for line in lines
+              if line.kind is Kind.KEY and line.value_end == column}
+    return column if count >= total / 2 and len(starts) >= 3 else None
+
+
+def _replace_value(line: Line, token: str, right_column: int | None) -> str:
+    text, start, end = line.text, line.value_start, line.value_end
+    before, after = text[:start], text[end:]
+    delta = len(token) - (end - start)
+    if right_column is not None and end == right_column:
+        # Right-aligned: keep the value's last column, taking or giving blanks before it.
+        head = before.rstrip(" \t")
+        gap = len(before) - len(head)
+        if gap:
+            before = head + " " * max(1, gap - delta)
+        return before + token + after
+    rest = after.lstrip(" \t")
+    blanks = after[: len(after) - len(rest)]
+    if delta > 0:
+        keep = 1 if rest and blanks else 0  # keep one blank between value and comment
+        blanks = blanks[min(delta, max(0, len(blanks) - keep)):]
+    elif delta < 0 and after:
+        blanks = " " * -delta + blanks  # keep the column of what follows
+    return before + token + blanks + rest
+
+
+def _new_line(key: str, token: str, template: Line | None, right_column: int | None) -> str:
+    if template is None:
+        return f"{key} = {token}"
+    text = template.text
+    indent = text[: len(text) - len(text.lstrip())]
+    eq = text.index("=", len(indent) + len(template.name))
+    gap = max(1, template.value_start - eq - 1) if template.raw_value else 1
+    field = max(eq - len(indent), len(key) + 1)
+    head = f"{indent}{key:<{field}}="
+    if right_column is not None and template.value_end == right_column:
+        gap = max(1, right_column - len(head) - len(token))
+    return f"{head}{' ' * gap}{token}"
+
+
+def _insertion(lines: list[Line], section: str, new: list[tuple[str, str]],
+               right_column: int | None) -> tuple[int, list[str]]:
+    """Where and what to insert for keys ``new`` of ``section``: at the end of the section's
+    keys (before its table), or a new section at its place in the manual's order."""
+    blocks = _blocks(lines)
+    template = _last_key(lines, *blocks[section][-1]) if section in blocks else None
+    template = template or _last_key(lines, 0, len(lines))
+    texts = [_new_line(key, token, template, right_column) for key, token in new]
+    if section in blocks:
+        start, stop = blocks[section][-1]
+        at = start + 1
+        for i in range(start + 1, stop):
+            if lines[i].kind is Kind.KEY:
+                at = i + 1
+            elif lines[i].kind in (Kind.TABLE_HEADER, Kind.TABLE_ROW):
+                break
+        return at, texts
+    return _new_section_position(lines, blocks, section), [f"[{section}]", *texts]
+
+
+def _insert(lines: list[Line], at: int, texts: list[str], ending: str) -> list[Line]:
+    """Insert lines of ``texts`` before index ``at``, keeping a missing final newline missing."""
+    lines = list(lines)
+    new = [Line(0, text, ending, Kind.COMMENT) for text in texts]
+    if at >= len(lines) and lines and not lines[-1].ending:
+        last = lines[-1]
+        lines[-1] = Line(last.number, last.text, ending, last.kind, last.name)
+        new[-1] = Line(0, new[-1].text, "", Kind.COMMENT)
+    return lines[:at] + new + lines[at:]
+
+
+def _blocks(lines: list[Line]) -> dict[str, list[tuple[int, int]]]:
+    """Section -> [(index of its header, index after its last line)] per occurrence."""
+    blocks: dict[str, list[tuple[int, int]]] = {}
+    current: tuple[str, int] | None = None
+    for i, line in enumerate(lines):
+        if line.kind is Kind.SECTION:
+            if current is not None:
+                blocks.setdefault(current[0], []).append((current[1], i))
+            current = (line.name, i)
+    if current is not None:
+        blocks.setdefault(current[0], []).append((current[1], len(lines)))
+    return blocks
+
+
+def _last_key(lines: list[Line], start: int, stop: int) -> Line | None:
+    for i in range(stop - 1, start - 1, -1):
+        if lines[i].kind is Kind.KEY and "=" in lines[i].text:
+            return lines[i]
+    return None
+
+
+def _new_section_position(lines: list[Line], blocks: dict[str, list[tuple[int, int]]],
+                          section: str) -> int:
+    """Before the first later section of the manual's order (and its ``$`` banner), or at
+    the end of the file."""
+    rank = SECTION_ORDER.index(section) if section in SECTION_ORDER else len(SECTION_ORDER)
+    later = [blocks[s][0][0] for s in blocks
+             if s in SECTION_ORDER and SECTION_ORDER.index(s) > rank]
+    if not later:
+        return len(lines)
+    at = min(later)
+    while at > 0 and (lines[at - 1].kind is Kind.BLANK or (
+            lines[at - 1].kind is Kind.COMMENT and lines[at - 1].text.lstrip().startswith("$"))):
+        at -= 1
+    return at
