@@ -5,9 +5,16 @@ pure slip (14)–(55), combined slip (56)–(82), moments (83)–(85), radius (4
 relaxation lengths (88)–(89); then the low-load scale, mirroring of the outputs and the
 Table 18 output mask. Inputs broadcast like numpy arrays; work that depends on the load
 only keeps the load's shape.
+
+Large inputs are evaluated in blocks of BLOCK points: the same vectorised pass over
+slices that stay in the processor's cache (about 1.4× faster for 10⁶ points on this
+machine), written into the full output arrays. It is a loop over blocks, never over
+points; small inputs (every GUI curve) take one pass.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -16,13 +23,16 @@ from models.mf52 import aligning, combined, combined_moment, moments, pure_slip
 from models.mf52.parameters import MF52Parameters
 from models.mf52.radius import effective_rolling_radius
 from models.mf52.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
-from models.result import MFResult
-from models.use_mode import mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
+from models.result import Clipped, MFResult
+from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
 
 MODEL_NAME = "MF-Tyre 5.2"
 
 # Helpers of the combined modules that become outputs, not intermediates.
 _OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
+
+
+BLOCK = 65536  # points per block for large inputs (see the module docstring)
 
 
 def _as_float(x) -> np.ndarray:
@@ -49,7 +59,60 @@ def evaluate(
     Vx = _as_float(p.LONGVL if Vx is None else Vx)
     shape = np.broadcast_shapes(Fz.shape, kappa.shape, alpha.shape, gamma.shape, Vx.shape)
     mode = parse_use_mode(use_mode)
+    size = math.prod(shape)
+    if size <= BLOCK:
+        outputs, intermediates, clipped = _evaluate_arrays(
+            p, Fz, kappa, alpha, gamma, Vx, mode, limits
+        )
+    else:
+        flat = [np.broadcast_to(x, shape).reshape(-1) for x in (Fz, kappa, alpha, gamma, Vx)]
+        outputs, intermediates, clipped = _evaluate_blocks(p, flat, size, shape, mode, limits)
+    return MFResult(
+        outputs,
+        intermediates,
+        shape=shape,
+        clipped=broadcast_clipped(clipped, shape),
+        use_mode=mode.value,
+        model=MODEL_NAME,
+    )
 
+
+def _evaluate_blocks(p, flat, size, shape, mode, limits):
+    """The pass of :func:`_evaluate_arrays` over blocks, assembled into full arrays."""
+    results: list[dict[str, np.ndarray]] = [{}, {}, {}]
+    for start in range(0, size, BLOCK):
+        block = slice(start, min(start + BLOCK, size))
+        parts = _evaluate_arrays(p, *(x[block] for x in flat), mode, limits)
+        parts = (parts[0], parts[1], parts[2].as_dict())
+        for target, part in zip(results, parts, strict=True):
+            for name, value in part.items():
+                if start == 0:
+                    # Every input is a full block here, so a 0-d value depends on the
+                    # parameters only and is the same in every block.
+                    if np.ndim(value) == 0:
+                        target[name] = value
+                        continue
+                    target[name] = np.empty(size, dtype=np.result_type(value))
+                if np.ndim(target[name]) == 1:
+                    target[name][block] = value
+    outputs, intermediates, clipped = (
+        {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in part.items()}
+        for part in results
+    )
+    return outputs, intermediates, Clipped(**clipped)
+
+
+def _evaluate_arrays(
+    p: MF52Parameters,
+    Fz: np.ndarray,
+    kappa: np.ndarray,
+    alpha: np.ndarray,
+    gamma: np.ndarray,
+    Vx: np.ndarray,
+    mode: UseMode,
+    limits: bool,
+) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], Clipped]:
+    """One vectorised pass: outputs, intermediates and flags, with numpy broadcasting."""
     alpha_m, gamma_m = mirror_inputs(mode, alpha, gamma)
     lim = apply_limits(p.valid, Fz, kappa, alpha_m, gamma_m, enabled=limits)
     Fz_e, kappa_e, alpha_e, gamma_e = lim.Fz, lim.kappa, lim.alpha, lim.gamma
@@ -97,11 +160,4 @@ def evaluate(
     mirror_outputs(mode, outputs)
     mirror_outputs(mode, intermediates)
     mask_outputs(mode, outputs)
-    return MFResult(
-        outputs,
-        intermediates,
-        shape=shape,
-        clipped=broadcast_clipped(lim.clipped, shape),
-        use_mode=mode.value,
-        model=MODEL_NAME,
-    )
+    return outputs, intermediates, lim.clipped

@@ -15,6 +15,11 @@ from models.mf52.parameters import MF52Parameters
 Array = np.ndarray
 
 
+def sin_2_arctan(x: Array) -> Array:
+    """sin(2·arctan x) = 2x/(1 + x²), exactly: (36) and (89) without trigonometry."""
+    return 2.0 * x / (1.0 + x * x)
+
+
 def load_increment(p: MF52Parameters, Fz: Array) -> Array:
     """(14) df_z = (F_z − F'_z0)/F'_z0 with (15) F'_z0 = F_z0·λFz0."""
     return (Fz - p.Fz0s) / p.Fz0s
@@ -47,7 +52,7 @@ def longitudinal(
 
 def cornering_stiffness(p: MF52Parameters, Fz: Array, gamma_y: Array) -> Array:
     """(36) K_y = p_Ky1·F_z0·sin[2·arctan{F_z/(p_Ky2·F_z0·λFz0)}]·(1 − p_Ky3·|γy|)·λFz0·λKy."""
-    Ky = p.PKY1 * p.Fz0 * np.sin(2.0 * np.arctan(Fz / p.Ky_load)) * p.LFZO * p.LKY
+    Ky = p.PKY1 * p.Fz0 * sin_2_arctan(Fz / p.Ky_load) * p.LFZO * p.LKY
     if p.PKY3 != 0.0:
         Ky = Ky * (1.0 - p.PKY3 * np.abs(gamma_y))
     return Ky

@@ -1,0 +1,245 @@
+"""The tyre: a `.tir` document, its model, its SI parameters and a fast ``evaluate``.
+
+A :class:`Tyre` is immutable. ``with_params`` edits the document (through the `.tir`
+writer) and rebuilds the parameters from the edited document, so the values the model
+evaluates are exactly the values ``to_tir`` exports. The parameter set of the model is
+built once per Tyre; ``evaluate`` is one vectorised pass.
+
+Dispatch on the model (one place):
+- MF-Tyre 5.2 and SWIFT-Tyre 1.0 (whose steady state is MF-Tyre 5.2) → ``models.mf52``;
+- MF-Tyre 6.x → ``models.mf52`` only when the caller asked for it (``model=`` given);
+  a detected 6.x file loads, but evaluating it says how to opt in;
+- MF-MCTyre 1.1 → ``models.mfmc`` (imported on first use).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from models.errors import TyreFileError
+from models.result import MFResult
+from models.schema import ModelKind, defaults, find
+from models.use_mode import parse_use_mode, steady_state_part
+
+_MF52_FAMILY = frozenset({ModelKind.MF52, ModelKind.SWIFT10, ModelKind.MF6X})
+
+MF6X_NOTE = (
+    "MF-Tyre 6.x file: this explorer implements the 2002 models only; load it with "
+    "model=ModelKind.MF6X (CLI: --model 'MF-Tyre 6.x') to evaluate it with the MF-Tyre 5.2 "
+    "equations, which ignore every 6.x-only parameter"
+)
+
+
+def _backend_module(model: ModelKind):
+    """The module implementing ``prepare``/``evaluate`` for ``model``."""
+    if model in _MF52_FAMILY:
+        from models import mf52
+
+        return mf52
+    if model == ModelKind.MC11:
+        try:
+            return importlib.import_module("models.mfmc")
+        except ImportError as err:  # pragma: no cover - only while mfmc is being written
+            raise TyreFileError(f"the MF-MCTyre 1.1 model is not available: {err}") from None
+    raise TyreFileError(f"no steady-state model for {model}")
+
+
+def _default_params(model: ModelKind) -> dict[str, float]:
+    return {k: float(v) for k, v in defaults(model).items() if not isinstance(v, str)}
+
+
+class Tyre:
+    """An immutable tyre: document, model, SI parameters, warnings and ``evaluate``."""
+
+    __slots__ = (
+        "_asked",
+        "_backend",
+        "_loaded",
+        "_prepared",
+        "_warnings",
+        "document",
+        "model",
+        "params",
+        "use_mode",
+    )
+
+    def __init__(
+        self,
+        document: Any,
+        model: ModelKind,
+        *,
+        asked: bool = False,
+        notes: list[str] | tuple[str, ...] = (),
+        loaded: Mapping[str, float] | None = None,
+    ) -> None:
+        model = ModelKind(model)
+        params = _default_params(model)
+        params.update(document.numeric_params())
+        warnings = [str(w) for w in document.warnings]
+        warnings += [str(w) for w in document.default_warnings(model)]
+        warnings += list(notes)
+
+        use_mode_value = params.get("USE_MODE", 4.0)
+        try:
+            parse_use_mode(use_mode_value)  # Table 18, dynamic parts allowed (24, −12)
+            use_mode = int(use_mode_value)
+        except ValueError as err:
+            warnings.append(f"{document.name}: USE_MODE: {err}; using 4 (combined slip)")
+            use_mode = 4
+        if params.get("LONGVL", 0.0) <= 0.0:
+            warnings.append(
+                f"{document.name}: LONGVL: should be positive (manual, Table 1); the speed "
+                "terms of the rolling resistance (84) are left out"
+            )
+
+        set_ = object.__setattr__
+        set_(self, "document", document)
+        set_(self, "model", model)
+        set_(self, "params", MappingProxyType(params))
+        set_(self, "use_mode", use_mode)
+        set_(self, "_asked", asked)
+        set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
+        set_(self, "_backend", None)
+        set_(self, "_prepared", None)
+        if model == ModelKind.MF6X and not asked:
+            warnings.append(f"{document.name}: {MF6X_NOTE}")
+        elif model in _MF52_FAMILY:
+            # Built once, here, so a bad parameter fails at load with file and key.
+            self._prepare()
+            if model == ModelKind.MF6X:
+                warnings.append(
+                    f"{document.name}: evaluated with the MF-Tyre 5.2 equations as asked; "
+                    "MF-Tyre 6.x-only parameters are ignored"
+                )
+        set_(self, "_warnings", tuple(warnings))
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("Tyre is immutable; use with_params()")
+
+    def __repr__(self) -> str:
+        return f"<Tyre {self.document.name!r} {self.model} USE_MODE={self.use_mode}>"
+
+    # -- the model ---------------------------------------------------------------------
+    def _prepare(self):
+        if self._prepared is None:
+            backend = _backend_module(self.model)
+            prepare = getattr(backend, "prepare", None)
+            prepared = (
+                prepare(self.params, source=self.document.name) if prepare else self.params
+            )
+            object.__setattr__(self, "_backend", backend)
+            object.__setattr__(self, "_prepared", prepared)
+        return self._backend, self._prepared
+
+    @property
+    def warnings(self) -> list[str]:
+        """Reader warnings, keys that took schema defaults, and model notes."""
+        return list(self._warnings)
+
+    @property
+    def mirrored(self) -> bool:
+        """True when the file's USE_MODE is negative (mirrored tyre characteristics)."""
+        return self.use_mode < 0
+
+    def evaluate(
+        self,
+        Fz,
+        kappa,
+        alpha,
+        gamma,
+        Vx=None,
+        use_mode: int | None = None,
+        limits: bool = True,
+    ) -> MFResult:
+        """Steady-state forces, moments and intermediates (SI, radians, broadcasting).
+
+        ``Vx=None`` is LONGVL; ``use_mode=None`` is the file's USE_MODE reduced to its
+        steady-state part (24 → 4, −12 → −2); ``limits=False`` switches the validity
+        ranges off (a lifted-off tyre still carries no force).
+        """
+        if self.model == ModelKind.MF6X and not self._asked:
+            raise TyreFileError(MF6X_NOTE, file=self.document.name)
+        mode = steady_state_part(self.use_mode if use_mode is None else use_mode)
+        backend, prepared = self._prepare()
+        return backend.evaluate(
+            prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits
+        )
+
+    # -- editing and writing ---------------------------------------------------------------
+    def with_params(self, **edits: float) -> Tyre:
+        """A copy with parameters changed (SI values, keys as in the file, any case).
+
+        The edit goes through the document, so :meth:`to_tir` exports what is evaluated.
+        """
+        if not edits:
+            return self
+        clean: dict[str, float] = {}
+        for key, value in edits.items():
+            name = key.strip().upper()
+            if name not in self.params and find(name) is None:
+                raise TyreFileError("unknown parameter", file=self.document.name, key=name)
+            try:
+                number = float(value)
+            except (TypeError, ValueError):
+                raise TyreFileError(
+                    f"value {value!r} is not a number", file=self.document.name, key=name
+                ) from None
+            if not math.isfinite(number):
+                raise TyreFileError(
+                    f"value {number} is not finite", file=self.document.name, key=name
+                )
+            clean[name] = number
+        document = self.document.with_values(clean)
+        return Tyre(document, self.model, asked=self._asked, loaded=self._loaded)
+
+    def to_tir(self) -> bytes:
+        """The `.tir` bytes: the loaded file with only the edited values changed."""
+        return self.document.to_bytes()
+
+    @property
+    def edits(self) -> dict[str, tuple[float, float]]:
+        """``KEY -> (as loaded, now)`` for every parameter whose value changed."""
+        changed: dict[str, tuple[float, float]] = {}
+        for key in sorted(set(self._loaded) | set(self.params)):
+            before, now = self._loaded.get(key, math.nan), self.params.get(key, math.nan)
+            if before != now and not (math.isnan(before) and math.isnan(now)):
+                changed[key] = (before, now)
+        return changed
+
+
+def load_tyre(
+    path_or_bytes: str | os.PathLike[str] | bytes,
+    *,
+    name: str | None = None,
+    model: ModelKind | str | None = None,
+) -> Tyre:
+    """Read a `.tir` file (path, or its bytes) and make the :class:`Tyre`.
+
+    ``model`` overrides the detected model (e.g. to evaluate an MF-Tyre 6.x file with the
+    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file.
+    """
+    from models.tir import detect_model, read_tir
+
+    if isinstance(path_or_bytes, bytes | bytearray | memoryview):
+        source: Any = bytes(path_or_bytes)
+    else:
+        source = Path(os.fspath(path_or_bytes))  # always a path, never text
+    document = read_tir(source, name=name)
+    detected, notes = detect_model(document)
+    if model is None:
+        return Tyre(document, detected, asked=False, notes=list(notes))
+    try:
+        kind = ModelKind(model)
+    except ValueError:
+        choices = ", ".join(repr(k.value) for k in ModelKind)
+        raise TyreFileError(f"unknown model {model!r}; one of {choices}") from None
+    notes = list(notes)
+    if kind != detected:
+        notes.append(f"{document.name}: detected {detected}, evaluated as {kind} as asked")
+    return Tyre(document, kind, asked=True, notes=notes)
