@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import importlib.util
 import sys
 from collections.abc import Sequence
 
@@ -24,7 +25,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
-        importlib.import_module(f"explorer.commands.{name}").register(sub)
+        module = f"explorer.commands.{name}"
+        # Subcommands land one by one (each issue adds its own); until a module exists
+        # the entry point still works with the ones that do.
+        if importlib.util.find_spec(module) is None:
+            continue
+        importlib.import_module(module).register(sub)
     return parser
 
 

@@ -21,10 +21,10 @@ from fractions import Fraction
 
 # A .tir number: optional sign, digits with an optional point, optional exponent
 # (3-digit exponents such as 1.75e+005 occur; Fortran's D exponent is accepted too).
-# Deliberately stricter than float(): no "inf", "nan" or "1_000".
-NUMBER = r"[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eEdD][-+]?\d+)?"
+# Deliberately stricter than float(): ASCII digits only, no "inf", "nan" or "1_000".
+NUMBER = r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eEdD][-+]?[0-9]+)?"
 _NUMBER_RE = re.compile(NUMBER)
-_EXPONENT_RE = re.compile(r"[eEdD]([-+]?)(\d+)$")
+_EXPONENT_RE = re.compile(r"[eEdD]([-+]?)([0-9]+)$")
 
 # Exponents beyond this are rejected before Fraction arithmetic (1e999999 would be slow).
 _MAX_EXPONENT = 400

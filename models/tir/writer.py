@@ -131,6 +131,8 @@ def _right_aligned_column(lines: list[Line]) -> int | None:
 def _replace_value(line: Line, token: str, right_column: int | None) -> str:
     text, start, end = line.text, line.value_start, line.value_end
     before, after = text[:start], text[end:]
+    if start == end and not before[-1:].isspace():
+        token = " " + token  # an empty value right after "=": "KEY =" -> "KEY = 0.2"
     delta = len(token) - (end - start)
     if right_column is not None and end == right_column:
         # Right-aligned: keep the value's last column, taking or giving blanks before it.

@@ -1,0 +1,186 @@
+"""`tyre-explorer check FILE...`: read `.tir` files and say what they hold.
+
+One line per file: the model, how many parameters the file gives and how many take
+defaults, the unit conversions applied, and the warnings. A file that cannot be read
+prints ``FILE:LINE: message`` and makes the exit status 2 (the other files are still
+checked). ``--json`` prints the parsed file instead, for scripts: every parameter in SI
+with its conversion, the tables, the model and all warnings.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from typing import Any
+
+from models.errors import TyreFileError
+from models.schema import ModelKind
+from models.tir import TirDocument, detect_model, read_tir
+from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
+
+# --model accepts these short names as well as the full ModelKind values.
+MODEL_NAMES: dict[str, ModelKind] = {
+    "mf52": ModelKind.MF52,
+    "mc11": ModelKind.MC11,
+    "swift": ModelKind.SWIFT10,
+    "swift10": ModelKind.SWIFT10,
+    "mf6x": ModelKind.MF6X,
+    **{kind.value.lower(): kind for kind in ModelKind},
+}
+
+_SHOWN_WARNINGS = 2
+
+
+def model_arg(text: str) -> ModelKind:
+    try:
+        return MODEL_NAMES[text.strip().lower()]
+    except KeyError:
+        raise argparse.ArgumentTypeError(
+            f"unknown model {text!r} (choose from mf52, mc11, swift, mf6x)"
+        ) from None
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "check",
+        help="read .tir files and report model, parameters, units and warnings",
+        description=__doc__.split("\n\n")[1] if __doc__ else None,
+    )
+    parser.add_argument("files", nargs="+", metavar="FILE", help=".tir property file(s)")
+    parser.add_argument("--json", action="store_true",
+                        help="print the parsed file(s) as JSON (SI values) instead")
+    parser.add_argument("--model", type=model_arg, default=None,
+                        help="read as this model instead of the detected one "
+                             "(mf52, mc11, swift, mf6x)")
+    parser.add_argument("-v", "--verbose", action="store_true",
+                        help="list every note and warning under each file's line")
+    parser.set_defaults(func=run)
+
+
+def unit_summary(doc: TirDocument) -> str:
+    """"SI" or the file's non-SI units, e.g. "mm -> m, degree -> rad"."""
+    converted = []
+    for unit_key, quantity in QUANTITY_OF_UNIT_KEY.items():
+        name = doc.unit_names.get(quantity)
+        if name is None:
+            continue
+        if unit_factor(quantity, name) != 1 and doc.has(unit_key, "UNITS"):
+            converted.append(f"{name} -> {SI_NAMES[quantity]}")
+    return ", ".join(converted) + " (converted to SI)" if converted else "SI"
+
+
+def all_warnings(doc: TirDocument, model: ModelKind) -> list[str]:
+    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
+    return [str(w) for w in doc.warnings] + [str(w) for w in doc.default_warnings(defaults_for)]
+
+
+def summary_line(doc: TirDocument, model: ModelKind, notes: list[str]) -> str:
+    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
+    missing = doc.missing_keys(defaults_for)
+    warnings = all_warnings(doc, model)
+    parts = [
+        f"{doc.name}: {model}",
+        f"{len(doc.numeric_params())} parameters, {len(missing)} from defaults",
+        f"units {unit_summary(doc)}",
+    ]
+    issues = f"{len(warnings)} warning{'s' if len(warnings) != 1 else ''}"
+    if notes:
+        issues = f"{len(notes)} note{'s' if len(notes) != 1 else ''}, {issues}"
+    shown = [_shorten(_strip_file(w, doc.name)) for w in warnings[:_SHOWN_WARNINGS]]
+    if shown:
+        more = " ..." if len(warnings) > _SHOWN_WARNINGS else ""
+        issues += ": " + "; ".join(shown) + more
+    parts.append(issues)
+    return " | ".join(parts)
+
+
+def _shorten(text: str, limit: int = 100) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _strip_file(warning: str, name: str) -> str:
+    """``FILE:12: msg`` -> ``line 12: msg`` (the file is named at the start of the line)."""
+    if warning.startswith(name + ":"):
+        rest = warning[len(name) + 1 :]
+        number, _, message = rest.partition(": ")
+        if number.isdigit():
+            return f"line {number}: {message}"
+        return rest.lstrip()
+    return warning
+
+
+def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, Any]:
+    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
+    sections = []
+    for name in doc.sections():
+        params = []
+        for entry in doc.entries(name):
+            item: dict[str, Any] = {
+                "key": entry.key,
+                "line": entry.line,
+                "text": entry.raw,
+                "value": entry.value,
+                "known": entry.known,
+            }
+            if entry.is_number:
+                conversion = entry.conversion
+                item["unit"] = conversion.si_unit or "1"
+                if conversion.file_unit and conversion.file_unit != conversion.si_unit:
+                    item["file_unit"] = conversion.file_unit
+                    item["factor"] = float(conversion.factor)
+            params.append(item)
+        section: dict[str, Any] = {"name": name, "parameters": params}
+        table = doc.table(name)
+        if table is not None:
+            section["table"] = {
+                "line": table.line,
+                "columns": list(table.columns),
+                "rows": [list(r) for r in table.rows],
+            }
+        sections.append(section)
+    return {
+        "file": doc.name,
+        "model": str(model),
+        "notes": notes,
+        "units": doc.units,
+        "parameters": doc.numeric_params(),
+        "defaults": {s.key: s.default for s in doc.missing_keys(defaults_for)},
+        "sections": sections,
+        "warnings": all_warnings(doc, model),
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    status = 0
+    documents = []
+    for path in args.files:
+        try:
+            doc = read_tir(path)
+        except TyreFileError as err:
+            print(err, file=sys.stderr)
+            status = 2
+            continue
+        model, notes = detect_model(doc)
+        if args.model is not None and args.model is not model:
+            notes = [*notes, f"read as {args.model} (--model); detected {model}"]
+            model = args.model
+        if args.json:
+            documents.append(as_json(doc, model, notes))
+            continue
+        print(summary_line(doc, model, notes))
+        if args.verbose:
+            for note in notes:
+                print(f"    note: {note}")
+            for warning in all_warnings(doc, model):
+                print(f"    warning: {_strip_file(warning, doc.name)}")
+    if args.json and documents:
+        payload: object = documents[0] if len(args.files) == 1 else documents
+        try:
+            json.dump(payload, sys.stdout, indent=2, ensure_ascii=False)
+            sys.stdout.write("\n")
+            sys.stdout.flush()
+        except BrokenPipeError:  # piped into `head`: stop quietly (Python docs' recipe)
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return status

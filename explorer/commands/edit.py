@@ -1,0 +1,100 @@
+"""`tyre-explorer edit FILE KEY=VALUE... --output OUT`: set parameters of a `.tir` file.
+
+Values are in the file's own units (as its [UNITS] section says); keys are
+case-insensitive and may be qualified as SECTION.KEY. Only the edited values' text
+changes; a known key the file lacks is added to its section. A key neither in the file
+nor in the parameter schema, or a word for a numeric key, is an error (exit 2). With no
+KEY=VALUE the file is written out unchanged.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from models.errors import TyreFileError
+from models.tir import TirDocument, read_tir
+from models.tir.document import split_key
+from models.tir.numbers import is_number, to_si
+from models.tir.reader import expects_number, spec_for
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "edit",
+        help="set parameters of a .tir file (values in the file's units), keeping the rest",
+        description=__doc__.split("\n\n")[1] if __doc__ else None,
+    )
+    parser.add_argument("file", metavar="FILE", help=".tir property file to read")
+    parser.add_argument("assignments", nargs="*", metavar="KEY=VALUE",
+                        help="e.g. LMUY=0.9 or VERTICAL.FNOMIN=4500 (file units)")
+    parser.add_argument("-o", "--output", required=True, metavar="OUT",
+                        help="where to write the edited file ('-' for standard output)")
+    parser.set_defaults(func=run)
+
+
+def parse_assignment(doc: TirDocument, text: str) -> tuple[str, float | str]:
+    """``KEY=VALUE`` (file units) -> (``KEY`` or ``SECTION.KEY``, SI value or text)."""
+    name, sep, raw = text.partition("=")
+    if not sep or not name.strip():
+        raise TyreFileError(f"expected KEY=VALUE, got {text!r}", file=doc.name)
+    section, key = split_key(name)
+    qualified = f"{section}.{key}" if section else key
+    raw = raw.strip()
+    entry = doc.entry(key, section)
+    spec = spec_for(section or (entry.section if entry else ""), key)
+    if entry is None and spec is None:
+        where = f" in [{section}]" if section else ""
+        raise TyreFileError(
+            f"unknown parameter{where}: neither in the file nor in the parameter schema",
+            file=doc.name, section=section, key=key,
+        )
+    text_key = (spec is not None and isinstance(spec.default, str)) or (
+        entry is not None and entry.section == "UNITS")
+    numeric = not text_key and (
+        expects_number(spec)
+        or (entry is not None and entry.is_number)
+        or is_number(raw)
+    )
+    if not numeric:
+        if len(raw) >= 2 and raw[0] == raw[-1] and raw[0] in "'\"":
+            raw = raw[1:-1]
+        return qualified, raw
+    if not is_number(raw):
+        raise TyreFileError(f"not a number: {raw!r} (this parameter is numeric)",
+                            file=doc.name, section=section or (spec.section if spec else None),
+                            key=key)
+    try:
+        value = to_si(raw, doc.conversion(key, section).factor)
+    except OverflowError:
+        raise TyreFileError(f"number {raw!r} is out of range", file=doc.name,
+                            section=section, key=key) from None
+    return qualified, value
+
+
+def run(args: argparse.Namespace) -> int:
+    doc = read_tir(args.file)
+    edits: dict[str, float | str] = {}
+    for assignment in args.assignments:
+        key, value = parse_assignment(doc, assignment)
+        edits[key] = value
+    edited = doc.with_values(edits)
+    data = edited.to_bytes()
+    report = sys.stderr if args.output == "-" else sys.stdout
+    for key in edits:
+        section, bare = split_key(key)
+        before, after = doc.entry(bare, section), edited.entry(bare, section)
+        old = before.raw if before is not None else "(absent)"
+        new = after.raw if after is not None else "?"
+        where = after.section if after is not None else section
+        print(f"[{where}] {bare}: {old or '(empty)'} -> {new}", file=report)
+    if args.output == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+    else:
+        try:
+            Path(args.output).write_bytes(data)
+        except OSError as err:
+            raise TyreFileError(f"cannot write: {err.strerror}", file=args.output) from None
+    return 0
