@@ -1,0 +1,290 @@
+"""What the SWIFT 3-D view shows at one instant, as plain numbers (no viser here).
+
+``Animation`` wraps a ``SwiftRun``: it interpolates the run at any time and integrates
+the rim spin angle. ``frame_state`` turns one such sample and the effective-road
+construction at that place into node poses (name → position, wxyz), line segments,
+arrows and label texts; ``explorer.scene.scene`` only copies them onto viser nodes.
+
+Axes are the road's: x forward, y left, z up (the manual's and ISO 8855's). A positive
+rotation about +y moves the wheel's top forward, so the rim spin angle θ = ∫Ω dt with
+Ω > 0 when rolling forward; belt wind-up ρbθ, camber ρbγ (about x) and yaw ρbψ
+(about z) are rotations of the belt relative to the rim in the same right-handed axes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from explorer.scene.geometry import TyreDimensions
+
+# Scene-node names. The wheel frame sits at the axle and does not rotate; the rim and
+# the belt (rigid ring) hang under it, so the belt's pose is relative to the rim axle.
+ROOT = "/swift"
+ROAD = f"{ROOT}/road"
+WHEEL = f"{ROOT}/wheel"
+RIM = f"{WHEEL}/rim"
+BELT = f"{WHEEL}/belt"
+CONTACT = f"{ROOT}/contact"  # frame on the effective plane under the belt centre
+PATCH = f"{CONTACT}/patch"
+SPRING = f"{ROOT}/spring"  # the residual spring, belt to contact patch
+CONSTRUCTION = f"{ROOT}/construction"
+PLANE = f"{CONSTRUCTION}/plane"
+BASIC_FUNCTIONS = f"{CONSTRUCTION}/basic_functions"
+BASIC_CURVE = f"{CONSTRUCTION}/basic_curve"
+FOLLOWER_LINE = f"{CONSTRUCTION}/follower_line"
+FOLLOWER_REAR = f"{CONSTRUCTION}/follower_rear"
+FOLLOWER_FRONT = f"{CONSTRUCTION}/follower_front"
+FORCES = f"{ROOT}/forces"
+LABEL_STATE = f"{ROOT}/label_state"
+LABEL_FZ = f"{FORCES}/label_fz"
+LABEL_FX = f"{FORCES}/label_fx"
+LABEL_FY = f"{FORCES}/label_fy"
+
+# The construction and the force arrows are drawn in a vertical plane just in front of
+# the tyre's near (−y) sidewall, where the side-view camera sees them.
+OVERLAY_GAP = 0.02  # metres outside the sidewall
+
+# Arrow length per newton: Fz0 draws as 0.6·R0.
+FORCE_ARROW_PER_FZ0 = 0.6
+
+# Displacement fields of the rigid ring (manual Table 50) that the view exaggerates.
+BELT_FIELDS = ("rho_bx", "rho_by", "rho_bz", "rho_btheta", "rho_bgamma", "rho_bpsi")
+
+
+@dataclass(frozen=True)
+class Pose:
+    position: np.ndarray  # (3,)
+    wxyz: np.ndarray  # (4,) unit quaternion, scalar first
+
+    def __iter__(self):  # `position, wxyz = pose`
+        return iter((self.position, self.wxyz))
+
+
+def quat_axis(axis: int, angle: float) -> np.ndarray:
+    """Quaternion (w, x, y, z) of a rotation by ``angle`` about axis 0, 1 or 2."""
+    q = np.zeros(4)
+    q[0] = np.cos(angle / 2)
+    q[1 + axis] = np.sin(angle / 2)
+    return q
+
+
+def quat_mul(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton product p·q (apply q first, then p)."""
+    w1, x1, y1, z1 = p
+    w2, x2, y2, z2 = q
+    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+                     w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                     w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+
+
+def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Rotate vector(s) v (…, 3) by the unit quaternion q."""
+    w, u = q[0], q[1:]
+    v = np.asarray(v, dtype=float)
+    t = 2.0 * np.cross(u, v)
+    return v + w * t + np.cross(u, t)
+
+
+@dataclass(frozen=True)
+class ConstructionView:
+    """The effective-plane construction at one place, as the view draws it (SI).
+
+    Curves are (n, 2) arrays of (x, z) in road axes.
+    """
+
+    basic_functions: tuple[np.ndarray, ...]  # one sampled curve per step near the tyre
+    basic_curve: np.ndarray  # the sum of the basic functions over the base height
+    followers: np.ndarray  # (2, 2): rear and front follower points
+    w: float  # effective height
+    beta: float  # effective plane angle, rising ahead > 0
+    a: float  # half contact length
+
+    @property
+    def centre(self) -> np.ndarray:
+        return self.followers.mean(axis=0)
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One instant of a run: every data field interpolated, plus the spin angle."""
+
+    t: float
+    values: Mapping[str, float]
+    spin: float  # rim spin angle θ = ∫Ω dt, radians
+    axle_z: float
+
+    def __getitem__(self, key: str) -> float:
+        return float(self.values.get(key, 0.0))
+
+
+class Animation:
+    """A ``SwiftRun`` prepared for playback: interpolation in time, spin angle, axle height.
+
+    ``axle_z`` gives the axle height per sample where the run does not carry it (a run
+    with prescribed axle height has it constant); a field ``z`` in the data wins.
+    """
+
+    def __init__(self, data: np.ndarray, *, axle_z: float | np.ndarray | None = None):
+        self.data = data
+        self.t = np.asarray(data["t"], dtype=float)
+        if len(self.t) < 2:
+            raise ValueError("a run needs at least two samples to animate")
+        names = data.dtype.names or ()
+        self.fields = tuple(n for n in names if n != "t")
+        omega = np.asarray(data["omega"], dtype=float)
+        # Trapezoidal integral of Ω: exact for the linear interpolation used between
+        # samples, so the drawn angle matches the plotted speed.
+        self.spin = np.concatenate([[0.0], np.cumsum(0.5 * (omega[1:] + omega[:-1])
+                                                     * np.diff(self.t))])
+        if "z" in names:
+            self.axle_z = np.asarray(data["z"], dtype=float)
+        elif axle_z is not None:
+            self.axle_z = np.broadcast_to(np.asarray(axle_z, dtype=float), self.t.shape)
+        else:
+            raise ValueError("the run has no axle height: pass axle_z")
+
+    @property
+    def duration(self) -> float:
+        return float(self.t[-1] - self.t[0])
+
+    @property
+    def x(self) -> np.ndarray:
+        return np.asarray(self.data["x"], dtype=float)
+
+    def time_at_distance(self, x: float) -> float:
+        """The time at which the wheel centre passes x (x grows with t)."""
+        return float(np.interp(x, self.x, self.t))
+
+    def sample(self, t: float) -> Sample:
+        t = float(np.clip(t, self.t[0], self.t[-1]))
+        values = {name: float(np.interp(t, self.t, self.data[name])) for name in self.fields}
+        return Sample(t=t, values=values, spin=float(np.interp(t, self.t, self.spin)),
+                      axle_z=float(np.interp(t, self.t, self.axle_z)))
+
+
+@dataclass
+class FrameState:
+    """Everything that changes from frame to frame."""
+
+    poses: dict[str, Pose] = field(default_factory=dict)
+    segments: dict[str, np.ndarray] = field(default_factory=dict)  # name → (N, 2, 3)
+    arrows: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 3)))
+    arrow_colors: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.uint8))
+    labels: dict[str, tuple[str, np.ndarray]] = field(default_factory=dict)  # text, pos
+
+
+FZ_COLOR = (40, 110, 230)
+FX_COLOR = (220, 40, 40)
+FY_COLOR = (30, 160, 60)
+
+
+def belt_pose(sample: Sample, exaggeration: float) -> Pose:
+    """The belt (rigid ring) relative to the wheel frame at the axle.
+
+    Translations ρbx, ρby, ρbz and rotations ρbθ, ρbγ, ρbψ are drawn ``exaggeration``
+    times their size; the spin angle θ itself is not exaggerated.
+    """
+    e = exaggeration
+    offset = e * np.array([sample["rho_bx"], sample["rho_by"], sample["rho_bz"]])
+    q = quat_mul(quat_axis(2, e * sample["rho_bpsi"]),
+                 quat_mul(quat_axis(0, e * sample["rho_bgamma"]),
+                          quat_axis(1, sample.spin + e * sample["rho_btheta"])))
+    return Pose(offset, q)
+
+
+def _at_overlay(xz: np.ndarray, y: float) -> np.ndarray:
+    xz = np.asarray(xz, dtype=float)
+    return np.stack([xz[..., 0], np.full(xz.shape[:-1], y), xz[..., 1]], axis=-1)
+
+
+def _polyline(points: np.ndarray) -> np.ndarray:
+    return np.stack([points[:-1], points[1:]], axis=1)
+
+
+def spring_points(bottom: np.ndarray, top: np.ndarray, tangent: np.ndarray, *,
+                  coils: int = 5, amplitude: float = 0.01) -> np.ndarray:
+    """A zigzag from ``bottom`` to ``top`` (3-vectors), swinging along ``tangent``."""
+    n = 2 * coils + 1
+    s = np.linspace(0.0, 1.0, n + 2)
+    swing = np.zeros(n + 2)
+    swing[1:-1] = amplitude * np.where(np.arange(n) % 2 == 0, 1.0, -1.0)
+    # Straight lead-ins at both ends, as a drawn spring has.
+    s[1:-1] = 0.1 + 0.8 * np.linspace(0.0, 1.0, n)
+    return bottom + s[:, None] * (top - bottom) + swing[:, None] * tangent
+
+
+def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimensions, *,
+                exaggeration: float, fz0: float) -> FrameState:
+    """Poses, curves, arrows and labels of the SWIFT view at one instant."""
+    state = FrameState()
+    y_overlay = -(dims.width / 2 + OVERLAY_GAP)
+
+    # Wheel at the axle; rim turned by the spin angle; belt offset and turned further.
+    centre = np.array([sample["x"], 0.0, sample.axle_z])
+    state.poses[WHEEL] = Pose(centre, np.array([1.0, 0.0, 0.0, 0.0]))
+    state.poses[RIM] = Pose(np.zeros(3), quat_axis(1, sample.spin))
+    belt = belt_pose(sample, exaggeration)
+    state.poses[BELT] = belt
+    belt_centre = centre + belt.position
+
+    # The effective plane: through the follower line's midpoint at height w, angle β.
+    beta = construction.beta
+    normal = np.array([-np.sin(beta), 0.0, np.cos(beta)])
+    tangent = np.array([np.cos(beta), 0.0, np.sin(beta)])
+    plane_q = quat_axis(1, -beta)  # turns +x onto the rising tangent
+    x_mid = float(construction.centre[0])
+    on_plane = np.array([x_mid, 0.0, construction.w])
+    state.poses[PLANE] = Pose(on_plane, plane_q)
+
+    # Contact patch under the belt centre (its foot on the effective plane).
+    foot = belt_centre - float(np.dot(belt_centre - on_plane, normal)) * normal
+    foot[1] = 0.0
+    state.poses[CONTACT] = Pose(foot, plane_q)
+
+    # Residual spring from the patch up to the rigid ring, drawn in front of the tyre.
+    ring_bottom = belt_centre - dims.ring_radius * normal
+    length = float(np.dot(ring_bottom - foot, normal))
+    min_length = 0.004  # fully compressed coils still read as a spring
+    top = foot + max(length, min_length) * normal
+    bottom = foot.copy()
+    top[1] = bottom[1] = y_overlay
+    state.segments[SPRING] = _polyline(spring_points(bottom, top, tangent))
+
+    # The construction: basic functions, basic curve, followers and their line.
+    bfs = [_polyline(_at_overlay(c, y_overlay)) for c in construction.basic_functions
+           if len(c) >= 2]
+    state.segments[BASIC_FUNCTIONS] = (np.concatenate(bfs) if bfs else np.zeros((0, 2, 3)))
+    state.segments[BASIC_CURVE] = _polyline(_at_overlay(construction.basic_curve, y_overlay))
+    followers = _at_overlay(construction.followers, y_overlay)
+    state.segments[FOLLOWER_LINE] = followers[None]
+    state.poses[FOLLOWER_REAR] = Pose(followers[0], np.array([1.0, 0, 0, 0]))
+    state.poses[FOLLOWER_FRONT] = Pose(followers[1], np.array([1.0, 0, 0, 0]))
+
+    # Forces on the tyre at the contact point, in road axes.
+    scale = FORCE_ARROW_PER_FZ0 * dims.unloaded_radius / fz0
+    origin = foot.copy()
+    origin[1] = y_overlay - 0.01
+    forces = [("Fz", 2, sample["Fz"], FZ_COLOR, LABEL_FZ),
+              ("Fx", 0, sample["Fx"], FX_COLOR, LABEL_FX)]
+    if abs(sample["Fy"]) > 1.0:  # lateral force only when there is one to show
+        forces.append(("Fy", 1, sample["Fy"], FY_COLOR, LABEL_FY))
+    arrows, colors = [], []
+    for name, axis, value, color, label in forces:
+        tip = origin.copy()
+        tip[axis] += scale * value
+        if abs(scale * value) > 1e-4:
+            arrows.append(np.stack([origin, tip]))
+            colors.append(color)
+        state.labels[label] = (f"{name} {value / 1000:+.2f} kN", tip)
+    state.arrows = np.array(arrows).reshape(-1, 2, 3)
+    state.arrow_colors = np.array(colors, dtype=np.uint8).reshape(-1, 3)
+
+    text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
+            f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")
+    state.labels[LABEL_STATE] = (text, centre + np.array([0.0, y_overlay,
+                                                          dims.unloaded_radius + 0.06]))
+    return state

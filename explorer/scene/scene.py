@@ -1,0 +1,187 @@
+"""The SWIFT 3-D view as viser scene nodes: built once, then updated from ``FrameState``.
+
+Works on any ``viser.SceneApi``: a browser tab's ``client.scene`` in the explorer, or a
+private server's ``server.scene`` when recording a ``.viser`` file.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+import viser
+
+from explorer.scene import geometry as g
+from explorer.scene import poses as p
+
+PLANE_COLOR = (60, 170, 235)
+PLANE_OPACITY = 0.5
+PATCH_COLOR = (255, 140, 0)
+RING_COLOR = (70, 130, 190)
+SPRING_COLOR = (0, 120, 110)
+BASIC_FUNCTION_COLOR = (175, 140, 230)
+BASIC_CURVE_COLOR = (100, 50, 200)
+FOLLOWER_COLOR = (225, 50, 40)
+PROFILE_COLOR = (60, 60, 56)
+TICK_COLOR = (235, 235, 230)
+
+
+def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float,
+                     *, look_ahead: float = 0.15) -> tuple[np.ndarray, np.ndarray]:
+    """Camera position and look-at: from the −y side, slightly above and behind.
+
+    Frames the tyre and about half a metre of road ahead of it (where the obstacle
+    comes from) with a 40° vertical field of view.
+    """
+    look_at = np.array([x + look_ahead, 0.0, z_axle - 0.35 * dims.unloaded_radius])
+    distance = 3.2 * dims.unloaded_radius + 0.3
+    elevation, azimuth = np.radians(14.0), np.radians(-12.0)
+    offset = distance * np.array([np.cos(elevation) * np.sin(azimuth),
+                                  -np.cos(elevation) * np.cos(azimuth),
+                                  np.sin(elevation)])
+    return look_at + offset, look_at
+
+
+CAMERA_FOV = np.radians(40.0)
+
+
+def _add_part(scene: viser.SceneApi, name: str, mesh: trimesh.Trimesh, *,
+              color: g.Color | None = None, **kwargs):
+    return scene.add_mesh_simple(name, np.asarray(mesh.vertices), np.asarray(mesh.faces),
+                                 color=color or g.mesh_color(mesh), **kwargs)
+
+
+class SwiftScene:
+    """Owns the nodes under ``/swift`` on one scene.
+
+    ``road_x``/``road_z`` is the profile to draw (the track the tyre runs on), already
+    cut to the stretch the run covers.
+    """
+
+    def __init__(self, scene: viser.SceneApi, dims: g.TyreDimensions,
+                 road_x: np.ndarray, road_z: np.ndarray, *, plane_length: float):
+        self.scene = scene
+        self.dims = dims
+        self.handles: dict[str, viser.SceneNodeHandle] = {}
+        self._road_handles: list[viser.SceneNodeHandle] = []
+        self._build_wheel()
+        self._build_construction(plane_length)
+        self.set_road(road_x, road_z)
+
+    # -- building ---------------------------------------------------------------
+    def _build_wheel(self) -> None:
+        s, d, h = self.scene, self.dims, self.handles
+        h[p.WHEEL] = s.add_frame(p.WHEEL, show_axes=False)
+        h[p.RIM] = s.add_frame(p.RIM, show_axes=False)
+        for part, mesh in g.rim_parts(d).items():
+            h[f"{p.RIM}/{part}"] = _add_part(s, f"{p.RIM}/{part}", mesh, side="double")
+        h[p.BELT] = s.add_frame(p.BELT, show_axes=False)
+        for part, mesh in g.tyre_parts(d).items():
+            h[f"{p.BELT}/{part}"] = _add_part(s, f"{p.BELT}/{part}", mesh,
+                                              side="double", receive_shadow=False)
+        # The rigid ring, drawn on the near sidewall as a circle under the tread.
+        h[f"{p.BELT}/ring"] = s.add_line_segments(
+            f"{p.BELT}/ring", g.circle_segments(d.ring_radius, y=-(d.width / 2 + 0.006)),
+            RING_COLOR, thickness=0.008)
+        h[p.CONTACT] = s.add_frame(p.CONTACT, show_axes=False)
+        patch = g.patch_mesh(0.5, 1.08 * d.width)  # unit length: scaled to 2a per frame
+        h[p.PATCH] = _add_part(s, p.PATCH, patch, color=PATCH_COLOR, cast_shadow=False)
+        h[p.SPRING] = s.add_line_segments(p.SPRING, np.zeros((1, 2, 3)), SPRING_COLOR,
+                                          thickness=0.003)
+
+    def _build_construction(self, plane_length: float) -> None:
+        s, d, h = self.scene, self.dims, self.handles
+        plane = g.plane_mesh(plane_length, 1.7 * d.width)
+        h[p.PLANE] = s.add_mesh_simple(p.PLANE, np.asarray(plane.vertices),
+                                       np.asarray(plane.faces), color=PLANE_COLOR,
+                                       opacity=PLANE_OPACITY, side="double",
+                                       cast_shadow=False, receive_shadow=False)
+        empty = np.zeros((1, 2, 3))
+        h[p.BASIC_FUNCTIONS] = s.add_line_segments(p.BASIC_FUNCTIONS, empty,
+                                                   BASIC_FUNCTION_COLOR, thickness=0.0025)
+        h[p.BASIC_CURVE] = s.add_line_segments(p.BASIC_CURVE, empty, BASIC_CURVE_COLOR,
+                                               thickness=0.005)
+        h[p.FOLLOWER_LINE] = s.add_line_segments(p.FOLLOWER_LINE, empty, FOLLOWER_COLOR,
+                                                 thickness=0.003)
+        for name in (p.FOLLOWER_REAR, p.FOLLOWER_FRONT):
+            h[name] = s.add_icosphere(name, radius=0.007, color=FOLLOWER_COLOR,
+                                      subdivisions=2, cast_shadow=False)
+        h[p.FORCES] = s.add_arrows(p.FORCES, np.zeros((1, 2, 3)), p.FZ_COLOR,
+                                   shaft_radius=0.005, head_radius=0.012, head_length=0.03)
+        for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
+            h[name] = s.add_label(name, "", anchor="bottom-left", font_screen_scale=0.8)
+        h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="bottom-center")
+
+    def set_road(self, road_x: np.ndarray, road_z: np.ndarray) -> None:
+        """Draw (or redraw) the road: slab, its profile edge and distance ticks."""
+        for handle in self._road_handles:
+            handle.remove()
+        s, d = self.scene, self.dims
+        width = 4.0 * d.width
+        mesh = g.road_mesh(road_x, road_z, width=width)
+        road = s.add_mesh_trimesh(p.ROAD, mesh, cast_shadow=False)
+        edge = np.stack([road_x, np.full(len(road_x), -width / 2 - 0.001), road_z], -1)
+        profile = s.add_line_segments(f"{p.ROAD}_profile", g.polyline_segments(edge),
+                                      PROFILE_COLOR, thickness=0.004)
+        # Transverse ticks every 0.1 m (every metre longer) so rolling reads as motion.
+        ticks_x = np.arange(np.ceil(road_x[0] * 10), np.floor(road_x[-1] * 10) + 1) / 10
+        tz = np.interp(ticks_x, road_x, road_z) + 0.0015
+        major = np.isclose(ticks_x, np.round(ticks_x))
+        half = np.where(major, 0.5, 0.42) * width
+        ticks = np.stack([np.stack([ticks_x, -half, tz], -1),
+                          np.stack([ticks_x, -half + np.where(major, 0.25, 0.06) * width,
+                                    tz], -1)], axis=1)
+        tick_handle = s.add_line_segments(f"{p.ROAD}_ticks", ticks, TICK_COLOR,
+                                          thickness=0.004)
+        self._road_handles = [road, profile, tick_handle]
+        self.handles[p.ROAD] = road
+
+    # -- per frame ----------------------------------------------------------------
+    def update(self, state: p.FrameState, *, half_length: float) -> None:
+        """Copy one frame onto the nodes (viser merges updates: no backlog builds up)."""
+        h = self.handles
+        for name, pose in state.poses.items():
+            handle = h.get(name)
+            if handle is not None:
+                handle.position = pose.position
+                handle.wxyz = pose.wxyz
+        h[p.PATCH].scale = (max(2.0 * half_length, 1e-3), 1.0, 1.0)
+        for name, segments in state.segments.items():
+            handle = h[name]
+            if len(segments) == 0:
+                handle.visible = False
+                continue
+            handle.points = segments.astype(np.float32)
+            handle.visible = True
+        arrows = h[p.FORCES]
+        if len(state.arrows):
+            arrows.points = state.arrows.astype(np.float32)
+            arrows.colors = state.arrow_colors
+            arrows.visible = True
+        else:
+            arrows.visible = False
+        for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY, p.LABEL_STATE):
+            label = h[name]
+            if name in state.labels:
+                text, position = state.labels[name]
+                label.text = text
+                label.position = position
+                label.visible = True
+            else:
+                label.visible = False
+
+    def set_visible(self, visible: bool) -> None:
+        for name in (p.WHEEL, p.CONTACT, p.SPRING, p.CONSTRUCTION, p.FORCES, p.LABEL_STATE):
+            handle = self.handles.get(name)
+            if handle is not None:
+                handle.visible = visible
+
+    def remove(self) -> None:
+        for handle in self._road_handles:
+            handle.remove()
+        for name in (p.WHEEL, p.CONTACT, p.SPRING, p.PLANE, p.BASIC_FUNCTIONS, p.BASIC_CURVE,
+                     p.FOLLOWER_LINE, p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES,
+                     p.LABEL_STATE):
+            handle = self.handles.get(name)
+            if handle is not None:
+                handle.remove()
+        self.handles.clear()

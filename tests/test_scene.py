@@ -1,0 +1,215 @@
+"""The SWIFT 3-D view without a browser: meshes, poses from a run, and the scene nodes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from explorer.scene import geometry as g
+from explorer.scene import poses as p
+
+# The manual's example tyre, 205/60 R15 ([DIMENSION] of the SWIFT example file).
+PARAMS = {"UNLOADED_RADIUS": 0.3135, "WIDTH": 0.205, "ASPECT_RATIO": 0.6, "RIM_RADIUS": 0.19,
+          "RIM_WIDTH": 0.0}
+DIMS = g.TyreDimensions.from_params(PARAMS)
+
+
+def radial(vertices: np.ndarray) -> np.ndarray:
+    """Distance from the spin (y) axis."""
+    return np.hypot(vertices[:, 0], vertices[:, 2])
+
+
+# --- geometry -------------------------------------------------------------------------
+def test_dimensions_fill_in_the_rim_from_width_and_aspect_ratio():
+    # R0 = RIM_RADIUS + WIDTH·ASPECT_RATIO: 0.3135 − 0.205·0.6 = 0.1905
+    dims = g.TyreDimensions.from_params({**PARAMS, "RIM_RADIUS": 0.0})
+    assert dims.rim_radius == pytest.approx(0.1905)
+    # ... and the aspect ratio from the rim: (0.3135 − 0.19) / 0.205
+    dims = g.TyreDimensions.from_params({**PARAMS, "ASPECT_RATIO": 0.0})
+    assert dims.aspect_ratio == pytest.approx(0.1235 / 0.205)
+    assert DIMS.rim_width == pytest.approx(0.75 * 0.205)  # RIM_WIDTH = 0: typical rim
+
+
+def test_tyre_is_as_big_as_the_file_says():
+    parts = g.tyre_parts(DIMS)
+    assert radial(parts["tread"].vertices).max() == pytest.approx(0.3135, abs=1e-9)
+    carcass = parts["carcass"].vertices
+    assert radial(carcass).max() < 0.3135  # the carcass sits under the tread blocks
+    assert np.abs(carcass[:, 1]).max() == pytest.approx(0.205 / 2, rel=1e-6)
+    # The beads sit on the rim flange, not below the rim.
+    assert radial(carcass).min() >= 0.19
+    assert radial(carcass).min() < 0.19 + 0.01
+
+
+def test_tyre_has_a_pattern_that_shows_rotation():
+    tread = g.tyre_parts(DIMS, n_blocks=40)["tread"]
+    # 2 staggered rows × 40 blocks × 8 corners
+    assert len(tread.vertices) == 2 * 40 * 8
+    angles = np.arctan2(tread.vertices[:, 2], tread.vertices[:, 0])
+    assert len(np.unique(np.round(angles, 6))) > 40  # spread round the circumference
+
+
+def test_carcass_normals_point_outwards():
+    carcass = g.tyre_parts(DIMS)["carcass"]
+    top = carcass.triangles_center[:, 2] > 0.3
+    assert np.all(carcass.face_normals[top, 2] > 0.5)
+
+
+def test_rim_barrel_at_rim_radius_with_spokes():
+    parts = g.rim_parts(DIMS, n_spokes=5)
+    barrel = parts["barrel"].vertices
+    assert np.isclose(radial(barrel), 0.19).any()
+    assert radial(barrel).max() == pytest.approx(0.19 + 0.012)
+    assert len(parts["spokes"].vertices) == 5 * 8
+    assert radial(parts["spokes"].vertices).max() < 0.19
+
+
+def test_road_slab_volume_of_a_cleat():
+    # 2 m of road, 0.05 m thick below its base, with a 10 × 50 mm cleat, 0.8 m wide:
+    # volume = 0.8·(2·0.05 + 0.01·0.05) = 0.0804 m³
+    x = np.array([-1.0, 0.2, 0.2, 0.25, 0.25, 1.0])
+    z = np.array([0.0, 0.0, 0.01, 0.01, 0.0, 0.0])
+    mesh = g.road_mesh(x, z, width=0.8, thickness=0.05)
+    assert mesh.volume == pytest.approx(0.0804, rel=1e-9)
+    np.testing.assert_allclose(mesh.bounds, [[-1.0, -0.4, -0.05], [1.0, 0.4, 0.01]])
+    # The cleat's top and its vertical faces are drawn in the obstacle colour.
+    colors = mesh.visual.face_colors[:, :3]
+    centres = mesh.triangles_center
+    on_cleat_top = np.isclose(centres[:, 2], 0.01) & (mesh.face_normals[:, 2] > 0.9)
+    assert on_cleat_top.any()
+    assert (colors[on_cleat_top] == g.ROAD_RAISED).all()
+    base_top = np.isclose(centres[:, 2], 0.0) & (mesh.face_normals[:, 2] > 0.9)
+    assert (colors[base_top] == g.ROAD).all()
+
+
+def test_road_window_cuts_and_interpolates_the_ends():
+    x = np.array([-10000.0, 0.0, 1.0, 2.0])
+    z = np.array([0.0, 0.0, 0.02, 0.0])
+    xw, zw = g.road_window(x, z, 0.5, 1.5)
+    assert xw.tolist() == [0.5, 1.0, 1.5]
+    assert zw.tolist() == pytest.approx([0.01, 0.02, 0.01])
+
+
+# --- poses ------------------------------------------------------------------------------
+def test_positive_rotation_about_y_rolls_forward():
+    # Rolling forward (+x) the top of the wheel moves forward, the bottom backward.
+    q = p.quat_axis(1, np.radians(10))
+    top = p.rotate(q, np.array([0.0, 0.0, 1.0]))
+    bottom = p.rotate(q, np.array([0.0, 0.0, -1.0]))
+    assert top[0] == pytest.approx(np.sin(np.radians(10)))
+    assert bottom[0] == pytest.approx(-np.sin(np.radians(10)))
+
+
+def test_quaternion_product_composes_rotations():
+    a, b = p.quat_axis(2, 0.3), p.quat_axis(2, 0.5)
+    assert p.quat_mul(a, b) == pytest.approx(p.quat_axis(2, 0.8))
+    # 90° about z then 90° about x takes +x to +y, then +y to +z.
+    q = p.quat_mul(p.quat_axis(0, np.pi / 2), p.quat_axis(2, np.pi / 2))
+    assert p.rotate(q, np.array([1.0, 0, 0])) == pytest.approx([0, 0, 1])
+
+
+FIELDS = ["t", "x", "road_z", "w", "beta", "Fz", "Fx", "Fy", "My", "Mz", "omega", "rho_bx",
+          "rho_bz", "rho_btheta", "rho_by", "rho_bgamma", "rho_bpsi", "a"]
+
+
+def synthetic_data(n: int = 201, *, speed: float = 10.0, omega: float = 32.0) -> np.ndarray:
+    """A run-shaped array with hand-chosen values (not a simulation)."""
+    data = np.zeros(n, dtype=[(f, "f8") for f in FIELDS])
+    data["t"] = np.linspace(0.0, 0.2, n)
+    data["x"] = -0.5 + speed * data["t"]
+    data["omega"] = omega
+    data["Fz"] = 4000.0 + 1000.0 * data["t"] / 0.2
+    data["Fx"] = -500.0
+    data["rho_bx"] = 0.001
+    data["rho_bz"] = 0.0025
+    data["rho_btheta"] = 0.002
+    data["a"] = 0.054
+    return data
+
+
+def flat_construction(x: float, *, w: float = 0.0, beta: float = 0.0) -> p.ConstructionView:
+    half = 0.8 * 0.054  # l_s/2 = q_limp1·a with Q_LIMP1 = 0.8 (227)
+    xs = np.linspace(x - 0.3, x + 0.3, 7)
+    followers = np.array([[x - half, w - half * np.tan(beta)],
+                          [x + half, w + half * np.tan(beta)]])
+    return p.ConstructionView(basic_functions=(np.stack([xs, 0 * xs], -1),),
+                              basic_curve=np.stack([xs, 0 * xs], -1), followers=followers,
+                              w=w, beta=beta, a=0.054)
+
+
+def test_animation_interpolates_and_integrates_spin():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    assert anim.duration == pytest.approx(0.2)
+    s = anim.sample(0.1234)
+    assert s["x"] == pytest.approx(-0.5 + 10 * 0.1234)
+    assert s.spin == pytest.approx(32.0 * 0.1234)  # θ = Ω·t at constant Ω
+    assert s.axle_z == 0.29
+    assert anim.time_at_distance(0.5) == pytest.approx(0.1)
+    assert anim.sample(5.0).t == pytest.approx(0.2)  # clamped to the run
+
+
+def test_animation_needs_an_axle_height():
+    with pytest.raises(ValueError, match="axle"):
+        p.Animation(synthetic_data())
+
+
+def test_frame_state_places_wheel_and_belt():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    s = anim.sample(0.05)
+    state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=10.0, fz0=4000.0)
+    wheel = state.poses[p.WHEEL]
+    assert wheel.position == pytest.approx([0.0, 0.0, 0.29])  # x(0.05) = −0.5 + 0.5
+    # Belt offset = exaggeration·(ρbx, ρby, ρbz); rotation = spin + exaggeration·ρbθ.
+    belt = state.poses[p.BELT]
+    assert belt.position == pytest.approx([0.01, 0.0, 0.025])
+    assert belt.wxyz == pytest.approx(p.quat_axis(1, 32.0 * 0.05 + 10 * 0.002))
+    assert state.poses[p.RIM].wxyz == pytest.approx(p.quat_axis(1, 32.0 * 0.05))
+
+
+def test_frame_state_draws_the_construction_where_it_is():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    s = anim.sample(0.05)
+    beta = np.radians(5.0)
+    c = flat_construction(s["x"], w=0.004, beta=beta)
+    state = p.frame_state(s, c, DIMS, exaggeration=1.0, fz0=4000.0)
+    y = -(0.205 / 2 + p.OVERLAY_GAP)
+    rear, front = state.poses[p.FOLLOWER_REAR].position, state.poses[p.FOLLOWER_FRONT].position
+    assert rear == pytest.approx([c.followers[0, 0], y, c.followers[0, 1]])
+    assert front == pytest.approx([c.followers[1, 0], y, c.followers[1, 1]])
+    assert state.segments[p.FOLLOWER_LINE][0] == pytest.approx(np.stack([rear, front]))
+    # The plane passes through (x, w) turned by −β about y (its +x rises at β).
+    plane = state.poses[p.PLANE]
+    assert plane.position == pytest.approx([s["x"], 0.0, 0.004])
+    assert p.rotate(plane.wxyz, np.array([1.0, 0, 0])) == pytest.approx(
+        [np.cos(beta), 0, np.sin(beta)])
+    # The contact patch lies on that plane, under the belt centre.
+    foot = state.poses[p.CONTACT].position
+    normal = np.array([-np.sin(beta), 0.0, np.cos(beta)])
+    assert np.dot(foot - plane.position, normal) == pytest.approx(0.0, abs=1e-12)
+    belt_centre = state.poses[p.WHEEL].position + state.poses[p.BELT].position
+    along = np.cross(belt_centre - foot, normal)
+    assert along == pytest.approx(np.zeros(3), abs=1e-12)
+
+
+def test_force_arrows_scale_with_the_forces():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    s = anim.sample(0.1)  # Fz = 4500 N, Fx = −500 N, Fy = 0
+    state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=1.0, fz0=4000.0)
+    per_newton = p.FORCE_ARROW_PER_FZ0 * 0.3135 / 4000.0
+    fz, fx = state.arrows[:, 1] - state.arrows[:, 0]
+    assert fz == pytest.approx([0, 0, 4500 * per_newton])
+    assert fx == pytest.approx([-500 * per_newton, 0, 0])
+    assert len(state.arrows) == 2  # no Fy arrow without lateral force
+    assert state.labels[p.LABEL_FZ][0] == "Fz +4.50 kN"
+    assert "w = 0.0 mm" in state.labels[p.LABEL_STATE][0]
+
+
+def test_spring_spans_patch_to_ring():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    s = anim.sample(0.0)
+    state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=1.0, fz0=4000.0)
+    seg = state.segments[p.SPRING]
+    z = seg[:, :, 2]
+    # From the plane (w = 0) up to the ring bottom: axle 0.29 + ρbz 0.0025 − ring radius.
+    assert z.min() == pytest.approx(0.0)
+    assert z.max() == pytest.approx(0.29 + 0.0025 - DIMS.ring_radius)
