@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 
@@ -19,7 +20,7 @@ from models.schema import (
     parameters_for,
     scaling_factors,
 )
-from tests.conftest import MANUAL_TYRE
+from tests.conftest import MANUAL_TYRE, PRESETS
 
 MF, MC, SWIFT = ModelKind.MF52, ModelKind.MC11, ModelKind.SWIFT10
 
@@ -218,17 +219,17 @@ def test_specs_are_complete_and_frozen():
     assert isinstance(spec, ParamSpec)
 
 
-def _manual_entries() -> list[tuple[str, str, int]]:
-    """(section, KEY, line) of every ``KEY = value`` line of the manual's example file."""
+def _entries(path: Path = MANUAL_TYRE) -> list[tuple[str, str, int]]:
+    """(section, KEY, line) of every ``KEY = value`` line of a property file."""
     try:
         from models.tir import read_tir  # H1a's reader, once it exists
     except ImportError:
         read_tir = None
     if read_tir is not None:
-        doc = read_tir(MANUAL_TYRE)
+        doc = read_tir(path)
         return [(e.section, e.key, e.line) for e in doc.entries()]
     entries, section = [], None
-    for number, raw in enumerate(MANUAL_TYRE.read_text().splitlines(), start=1):
+    for number, raw in enumerate(path.read_text().splitlines(), start=1):
         line = raw.strip()
         if match := re.fullmatch(r"\[\s*(\w+)\s*\]", line):
             section = match.group(1).upper()
@@ -238,7 +239,7 @@ def _manual_entries() -> list[tuple[str, str, int]]:
 
 
 def test_manual_example_uses_only_known_keys():
-    entries = _manual_entries()
+    entries = _entries()
     assert len(entries) > 200
     unknown = [
         f"line {line}: [{section}] {key}"
@@ -250,3 +251,26 @@ def test_manual_example_uses_only_known_keys():
     present = {(section, ALIASES.get(key, key)) for section, key, _ in entries}
     missing = {spec.key for spec in needed(SWIFT) if (spec.section, spec.key) not in present}
     assert missing == set()
+
+
+@pytest.mark.parametrize(
+    ("name", "model"),
+    [("mf52_205_60R15_car.tir", MF), ("mfmc_120_70R17_front.tir", MC)],
+)
+def test_tyre_presets_are_complete_for_their_model(name, model):
+    path = PRESETS / "tyres" / name
+    entries = _entries(path)
+    specs = parameters_for(model)
+    unknown = [f"line {n}: [{s}] {k}" for s, k, n in entries if (s, k) not in specs]
+    assert not unknown  # every key is one this model uses, in its own section
+    present = {(s, k) for s, k, _ in entries}
+    missing = [spec.name for spec in needed(model) if (spec.section, spec.key) not in present]
+    assert not missing  # nothing left to defaults
+
+
+def test_motorcycle_preset_keeps_the_sine_argument_below_pi():
+    values = {}
+    for raw in (PRESETS / "tyres" / "mfmc_120_70R17_front.tir").read_text().splitlines():
+        if match := re.match(r"(PCY[12])\s*=\s*(\S+)", raw):
+            values[match.group(1)] = float(match.group(2))
+    assert values["PCY1"] + values["PCY2"] < 2  # (129), with λ_Cy = λ_Cγ = 1
