@@ -1,0 +1,87 @@
+"""`tyre-explorer envelope TYRE.tir --road ROAD.rdf --fz 4000 --output env.csv`.
+
+Writes SWIFT's effective road input along the road as CSV: x, road_z (the road as given),
+basic_curve (the sum of the steps' basic functions), w (effective height) and beta
+(effective plane angle, rad), at one constant load. The road is sampled every
+ROAD_INCREMENT of the tyre file unless --increment overrides it (cleats need 0.01 m).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from models.errors import TyreFileError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "envelope",
+        help="SWIFT effective road input (basic curve, w, beta) along a road, as CSV",
+        description=__doc__.split("\n\n")[1] if __doc__ else None,
+    )
+    parser.add_argument("tyre", metavar="TYRE.tir", help="SWIFT-Tyre property file")
+    parser.add_argument("--road", required=True, metavar="ROAD.rdf", help="road property file")
+    parser.add_argument("--fz", type=float, default=None, metavar="N",
+                        help="vertical load for the contact length [N] (default: FNOMIN)")
+    parser.add_argument("--output", "-o", default="-", metavar="CSV",
+                        help="output file ('-' for standard output, the default)")
+    parser.add_argument("--increment", type=float, default=None, metavar="M",
+                        help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
+    parser.add_argument("--dx", type=float, default=0.001, metavar="M",
+                        help="spacing of the output rows [m] (default 0.001)")
+    parser.add_argument("--from", dest="x_from", type=float, default=None, metavar="X",
+                        help="first x [m] (default: a tyre diameter before the first feature)")
+    parser.add_argument("--to", dest="x_to", type=float, default=None, metavar="X",
+                        help="last x [m] (default: a tyre diameter after the last feature)")
+    parser.add_argument("--track", choices=("left", "right"), default="left",
+                        help="road track (default left)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from models import load_tyre
+    from models.rdf import read_rdf
+    from models.swift.road import EffectiveRoad
+
+    tyre = load_tyre(args.tyre)
+    road = read_rdf(args.road)
+    try:
+        effective = EffectiveRoad(road, tyre, args.increment, track=args.track)
+    except ValueError as err:
+        raise TyreFileError(str(err), file=args.road) from None
+    p = effective.params
+    fz = p.Fz0 if args.fz is None else args.fz
+    if not fz >= 0.0:
+        raise TyreFileError(f"--fz must be a load ≥ 0 N, not {fz}")
+    if not args.dx > 0.0:
+        raise TyreFileError(f"--dx must be positive, not {args.dx}")
+    feature = road.feature_range or (0.0, 0.0)
+    x_from = feature[0] - 2.0 * p.R0 if args.x_from is None else args.x_from
+    x_to = feature[1] + 2.0 * p.R0 if args.x_to is None else args.x_to
+    if not x_to > x_from:
+        raise TyreFileError(f"--to ({x_to}) must lie beyond --from ({x_from})")
+    n = int(np.floor((x_to - x_from) / args.dx + 1e-9)) + 1
+    x = x_from + args.dx * np.arange(n)
+    w, beta = effective.evaluate(x, fz)
+    table = np.column_stack([x, road.height(x, args.track), effective.basic_curve(x), w, beta])
+    header = "x,road_z,basic_curve,w,beta"
+    out = sys.stdout if args.output == "-" else open(args.output, "w", encoding="utf-8")  # noqa: SIM115
+    try:
+        np.savetxt(out, table, delimiter=",", header=header, comments="", fmt="%.9g")
+    finally:
+        if out is not sys.stdout:
+            out.close()
+    if args.output != "-":
+        note = " (raised to the manual's minimum 0.01 m)" if effective.increment_raised else ""
+        a_mm = float(p.half_contact_length(fz)) * 1e3
+        print(
+            f"{args.output}: {n} rows, Fz = {fz:g} N, a = {a_mm:.1f} mm,"
+            f" follower spacing {float(p.spacing(fz))*1e3:.1f} mm, increment "
+            f"{effective.increment:g} m{note}, {len(effective.steps)} steps; "
+            f"w from {w.min()*1e3:.2f} to {w.max()*1e3:.2f} mm",
+            file=sys.stderr,
+        )
+    return 0

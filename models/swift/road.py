@@ -1,0 +1,459 @@
+"""SWIFT's effective road input: basic functions, basic curve and the two-point follower.
+
+The manual (Effective Road Input, (225)–(227), Figs. 43–48) describes the construction in
+words; ../shared/notes/swift.md ("Effective road input", steps 1–7) fixes our reading:
+
+1. the road is sampled every ROAD_INCREMENT with a zero-order hold, and every change of the
+   sampled height Δh_i at x_i is a step;
+2. λ_RIGID(h) = √(2·R0·|h| − h²), the length of a rigid wheel's response to a step
+   (:func:`rigid_wheel_length`, inference);
+3. each step gets a quarter-sine basic function of height Δh_i and length
+   λ_bf = Q_LBF·λ_RIGID (225), ending at the step when going up and starting at it when
+   going down (:data:`BASIC_FUNCTION_PLACEMENT`, inference);
+4. shifted by the offset λ_os (226), read as Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0), toward the
+   approaching tyre (:data:`OFFSET_DIRECTION`, inference);
+5. the basic curve is the base height plus the sum of all basic functions;
+6. two points ``spacing`` = λ_imp (227) apart ride the basic curve; w is the mean of their
+   heights and β the angle of the line through them (rising ahead > 0);
+7. λ_imp follows from the half contact length a (231) at the current load.
+
+Everything is vectorised over the road positions; :meth:`EffectiveRoad.grid` tabulates the
+basic curve once per simulation so the time integration only interpolates.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.swift.contact import half_contact_length
+from models.swift.parameters import SwiftParameters, as_params, require
+
+# The manual: "values below 0.01 meter are ignored" for ROAD_INCREMENT.
+MIN_ROAD_INCREMENT = 0.01
+# Sample positions k·Δ are rounded to this many decimals (sub-nanometre), so that k·Δ
+# landing a rounding error short of a vertical edge of the road data (e.g. 105·0.01 vs 1.05)
+# does not move a step by a whole increment.
+SAMPLE_DECIMALS = 12
+# Note step 4: the offset λ_os moves every basic function toward the approaching tyre,
+# i.e. against the direction of travel (+x): −1. Flip to +1 to shift the other way.
+OFFSET_DIRECTION = -1.0
+# Note step 3: an up-step's quarter sine ends at the step (steep start, flat top, like a
+# rigid wheel climbing an edge); a down-step's is its mirror image and starts at the step.
+BASIC_FUNCTION_PLACEMENT = "up: ends at the step; down: starts at the step (mirror image)"
+
+
+# --- the formulas ----------------------------------------------------------------------
+def rigid_wheel_length(h, R0: float):
+    """λ_RIGID(h) = √(2·R0·|h| − h²) (note step 2, inference); |h| is capped at R0."""
+    h = np.minimum(np.abs(np.asarray(h, dtype=float)), R0)
+    return np.sqrt(np.maximum(2.0 * R0 * h - h * h, 0.0))
+
+
+def basic_function_length(h, R0: float, q_lbf: float):
+    """(225): λ_bf = q_lbf·λ_RIGID(h)."""
+    return q_lbf * rigid_wheel_length(h, R0)
+
+
+def basic_function_offset(h, R0: float, q_los1: float, q_los2: float):
+    """(226), as the note reads it: λ_os = q_los2·λ_RIGID(|h| − q_los1·R0) above the threshold.
+
+    The printed product of two lengths is read as λ_RIGID evaluated at the reduced height;
+    λ_os = 0 for |h| ≤ q_los1·R0.
+    """
+    excess = np.abs(np.asarray(h, dtype=float)) - q_los1 * R0
+    return np.where(excess > 0.0, q_los2 * rigid_wheel_length(np.maximum(excess, 0.0), R0),
+                    0.0)
+
+
+def follower_spacing(a, q_limp1: float, q_limp2: float):
+    """(227): λ_imp = 2·(q_limp1·a + q_limp2·a²), the distance between the follower points."""
+    a = np.asarray(a, dtype=float)
+    return 2.0 * (q_limp1 * a + q_limp2 * a * a)
+
+
+def unit_basic_function(xi, up):
+    """Quarter sine rising from 0 to 1 over ξ ∈ [0, 1] (note step 3).
+
+    Up-step: sin(π·ξ/2) (steep start, flat top at the step). Down-step: its mirror image,
+    1 − cos(π·ξ/2) (flat at the step, steep at the end). Broadcasts ``xi`` and ``up``.
+    """
+    xi = np.clip(np.asarray(xi, dtype=float), 0.0, 1.0)
+    quarter = 0.5 * np.pi * xi
+    return np.where(up, np.sin(quarter), 1.0 - np.cos(quarter))
+
+
+# --- parameters ------------------------------------------------------------------------
+@dataclass(frozen=True)
+class EnvelopingParameters:
+    """The parameters of the effective road input (SI)."""
+
+    R0: float
+    Fz0: float
+    q_a1: float
+    q_a2: float
+    q_lbf: float
+    q_los1: float
+    q_los2: float
+    q_limp1: float
+    q_limp2: float
+    road_increment: float
+
+    @classmethod
+    def from_params(cls, tyre_or_params) -> EnvelopingParameters:
+        """From a :class:`models.Tyre`, a flat SI mapping or :class:`SwiftParameters`."""
+        if isinstance(tyre_or_params, EnvelopingParameters):
+            return tyre_or_params
+        if isinstance(tyre_or_params, SwiftParameters):
+            p = tyre_or_params
+            return cls(p.R0, p.Fz0, p.q_a1, p.q_a2, p.q_lbf, p.q_los1, p.q_los2, p.q_limp1,
+                       p.q_limp2, p.road_increment)
+        params, source = as_params(tyre_or_params)
+
+        def g(key: str) -> float:
+            return require(params, key, source)
+
+        return cls(g("UNLOADED_RADIUS"), g("FNOMIN"), g("Q_A1"), g("Q_A2"), g("Q_LBF"),
+                   g("Q_LOS1"), g("Q_LOS2"), g("Q_LIMP1"), g("Q_LIMP2"), g("ROAD_INCREMENT"))
+
+    def half_contact_length(self, Fz):
+        """(231), vectorised: the half contact length a [m] at load Fz [N]."""
+        return half_contact_length(Fz, self.R0, self.Fz0, self.q_a1, self.q_a2)
+
+    def spacing(self, Fz):
+        """λ_imp (227) at load Fz, from a (231) [m]."""
+        return follower_spacing(self.half_contact_length(Fz), self.q_limp1, self.q_limp2)
+
+
+# --- results ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Steps:
+    """The steps of the sampled road and their basic functions (arrays of one length)."""
+
+    x: np.ndarray  # where the sampled height changes [m]
+    dh: np.ndarray  # the change Δh_i [m]
+    z_before: np.ndarray  # sampled height just before the step [m]
+    length: np.ndarray  # λ_bf (225) [m]
+    offset: np.ndarray  # λ_os (226) [m]
+    start: np.ndarray  # where the (shifted) basic function starts [m]
+    end: np.ndarray  # where it ends [m]
+
+    def __len__(self) -> int:
+        return int(self.x.size)
+
+    @property
+    def up(self) -> np.ndarray:
+        return self.dh > 0.0
+
+
+@dataclass(frozen=True)
+class BasicFunction:
+    """One step's basic function, for drawing: its numbers and its sampled curve."""
+
+    step_x: float  # where the sampled road steps [m]
+    height: float  # Δh [m] (negative for a down-step)
+    z_before: float  # road level before the step [m]
+    length: float  # λ_bf (225) [m]
+    offset: float  # λ_os (226) [m]
+    start: float  # start of the quarter sine [m]
+    end: float  # end of the quarter sine [m]
+    x: np.ndarray  # sampled curve, shape (n,) [m]
+    z: np.ndarray  # z_before + Δh·(quarter sine), shape (n,) [m]
+
+
+@dataclass(frozen=True)
+class Construction:
+    """Everything needed to draw the effective-road construction at one position.
+
+    All lengths in metres along the road, heights in metres; arrays are 1-D.
+    """
+
+    x: float  # where the construction is evaluated (the wheel centre) [m]
+    Fz: float  # the load used for the contact length [N]
+    a: float  # half contact length (231) [m]
+    spacing: float  # λ_imp (227), distance between the follower points [m]
+    w: float  # effective height [m]
+    beta: float  # effective plane angle [rad], rising ahead > 0
+    rear: tuple[float, float]  # (x, z) of the rear follower point on the basic curve
+    front: tuple[float, float]  # (x, z) of the front follower point
+    window: tuple[float, float]  # x-range the arrays below cover
+    road_x: np.ndarray  # the road as given (polyline) within the window
+    road_z: np.ndarray
+    sampled_x: np.ndarray  # the zero-order-hold staircase within the window
+    sampled_z: np.ndarray
+    basic_functions: tuple[BasicFunction, ...]  # of the steps whose function meets the window
+    basic_x: np.ndarray  # the basic curve within the window
+    basic_z: np.ndarray
+
+    def plane(self, half_length: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Two points (x, z) of the effective plane through (x, w) at angle β."""
+        h = self.spacing / 2.0 if half_length is None else half_length
+        xs = np.array([self.x - h, self.x + h])
+        return xs, self.w + (xs - self.x) * math.tan(self.beta)
+
+
+@dataclass(frozen=True)
+class BasicCurveGrid:
+    """The basic curve tabulated on a fine grid, with a float-only two-point follower.
+
+    For the time integration: :meth:`follower` takes and returns plain floats.
+    """
+
+    x0: float
+    dx: float
+    z: tuple[float, ...]
+
+    def height(self, x: float) -> tuple[float, float]:
+        """(B(x), dB/dx) by linear interpolation; held level beyond the grid."""
+        z = self.z
+        u = (x - self.x0) / self.dx
+        i = int(u) if u >= 0.0 else -1
+        if i < 0:
+            return z[0], 0.0
+        if i >= len(z) - 1:
+            return z[-1], 0.0
+        z0 = z[i]
+        slope = (z[i + 1] - z0) / self.dx
+        return z0 + (u - i) * (z[i + 1] - z0), slope
+
+    def follower(self, x: float, spacing: float) -> tuple[float, float, float]:
+        """(w, tan β, dw/dx) of the two-point follower at ``x`` (note step 6)."""
+        half = 0.5 * spacing
+        zr, sr = self.height(x - half)
+        zf, sf = self.height(x + half)
+        tan_beta = (zf - zr) / spacing if spacing > 0.0 else 0.5 * (sr + sf)
+        return 0.5 * (zr + zf), tan_beta, 0.5 * (sr + sf)
+
+
+class EffectiveRoad:
+    """The effective road input of SWIFT for one road, tyre and sample increment.
+
+    ``road`` is a :class:`models.rdf.Road` (or anything with ``height(s, track)`` and, for
+    drawing, ``x``); ``tyre`` a :class:`models.Tyre`, a flat SI parameter mapping or
+    :class:`SwiftParameters`. ``increment`` overrides the file's ROAD_INCREMENT (cleats
+    need 0.01 m); values below 0.01 m are raised to 0.01 m as the manual prescribes.
+    ``x_range`` limits the sampling to where a simulation runs (default: where the road
+    is not level, plus one increment either side).
+    """
+
+    def __init__(self, road, tyre, increment: float | None = None, *, track: str = "left",
+                 x_range: tuple[float, float] | None = None) -> None:
+        self.road = road
+        self.track = track
+        self.params = EnvelopingParameters.from_params(tyre)
+        p = self.params
+        requested = p.road_increment if increment is None else float(increment)
+        if not requested > 0.0 or not math.isfinite(requested):
+            raise ValueError(f"road increment must be positive, not {requested!r}")
+        self.increment = max(requested, MIN_ROAD_INCREMENT)
+        self.increment_raised = requested < MIN_ROAD_INCREMENT
+        self.name = getattr(road, "name", "road")
+        self._sample(x_range)
+
+    @classmethod
+    def from_profile(cls, x, z, tyre, increment: float | None = None, *,
+                     name: str = "profile") -> EffectiveRoad:
+        """From plain arrays: a polyline road with heights ``z`` at ``x`` (sorted)."""
+        return cls(_Profile(np.asarray(x, float), np.asarray(z, float), name), tyre, increment)
+
+    # -- step 1: zero-order-hold sampling and the steps ----------------------------------
+    def _sample(self, x_range: tuple[float, float] | None) -> None:
+        d = self.increment
+        lo, hi = _feature_range(self.road, self.track)
+        if x_range is not None:
+            lo = max(lo, x_range[0]) if lo is not None else None
+            hi = min(hi, x_range[1]) if hi is not None else None
+        if lo is None or hi is None or hi < lo:
+            level = float(self.road.height(x_range[0] if x_range else 0.0, self.track))
+            k = np.array([0.0])
+            self.sample_x = k
+            self.sample_z = np.array([level])
+        else:
+            k = np.arange(math.floor(lo / d) - 1, math.ceil(hi / d) + 2, dtype=float)
+            self.sample_x = np.round(k * d, SAMPLE_DECIMALS)
+            self.sample_z = np.asarray(self.road.height(self.sample_x, self.track), dtype=float)
+        self.base_height = float(self.sample_z[0])
+        dz = np.diff(self.sample_z)
+        where = np.flatnonzero(dz != 0.0) + 1
+        x, dh = self.sample_x[where], dz[where - 1]
+        p = self.params
+        length = np.maximum(basic_function_length(dh, p.R0, p.q_lbf), 1e-12)
+        offset = basic_function_offset(dh, p.R0, p.q_los1, p.q_los2)
+        shifted = x + OFFSET_DIRECTION * offset
+        up = dh > 0.0
+        start = np.where(up, shifted - length, shifted)
+        self.steps = Steps(x=x, dh=dh, z_before=self.sample_z[where - 1], length=length,
+                           offset=offset, start=start, end=start + length)
+        order = np.argsort(self.steps.end, kind="stable")
+        self._end_sorted = self.steps.end[order]
+        self._end_cumsum = np.cumsum(self.steps.dh[order])
+
+    def sampled_height(self, x) -> np.ndarray:
+        """The zero-order-hold road (step 1) at ``x``: height of the last sample ≤ x."""
+        x = np.asarray(x, dtype=float)
+        i = np.clip(np.searchsorted(self.sample_x, x, side="right") - 1, 0, None)
+        return self.sample_z[i]
+
+    # -- steps 3–5: the basic curve -----------------------------------------------------
+    def basic_curve(self, x) -> np.ndarray:
+        """The basic curve at ``x`` (any shape): base height + Σ basic functions."""
+        x = np.asarray(x, dtype=float)
+        flat = x.ravel()
+        out = np.full(flat.shape, self.base_height)
+        s = self.steps
+        if len(s) == 0 or flat.size == 0:
+            return out.reshape(x.shape)
+        # steps whose basic function is complete at x contribute their whole Δh
+        n_done = np.searchsorted(self._end_sorted, flat, side="right")
+        out += np.where(n_done > 0, self._end_cumsum[np.maximum(n_done - 1, 0)], 0.0)
+        # steps whose basic function is under way at x (start < x < end): pair them up
+        order = np.argsort(flat, kind="stable")
+        xs = flat[order]
+        first = np.searchsorted(xs, s.start, side="right")
+        last = np.searchsorted(xs, s.end, side="left")
+        counts = np.maximum(last - first, 0)
+        total = int(counts.sum())
+        if total:
+            which = np.repeat(np.arange(len(s)), counts)
+            begin = np.cumsum(counts) - counts
+            pos = first[which] + (np.arange(total) - begin[which])
+            xi = (xs[pos] - s.start[which]) / s.length[which]
+            part = s.dh[which] * unit_basic_function(xi, s.dh[which] > 0.0)
+            extra = np.bincount(pos, weights=part, minlength=xs.size)
+            out[order] += extra
+        return out.reshape(x.shape)
+
+    # -- steps 6–7: the two-point follower ----------------------------------------------
+    def spacing(self, Fz) -> np.ndarray:
+        """λ_imp (227) from the half contact length (231) at load ``Fz`` [m]."""
+        return self.params.spacing(Fz)
+
+    def follower(self, x, Fz):
+        """(x_rear, z_rear, x_front, z_front) of the two follower points, vectorised."""
+        x = np.asarray(x, dtype=float)
+        half = 0.5 * self.spacing(Fz)
+        xr, xf = np.broadcast_arrays(x - half, x + half)
+        return xr, self.basic_curve(xr), xf, self.basic_curve(xf)
+
+    def evaluate(self, x, Fz) -> tuple[np.ndarray, np.ndarray]:
+        """Effective height w and plane angle β [rad] at ``x`` for load ``Fz`` (broadcast)."""
+        xr, zr, xf, zf = self.follower(x, Fz)
+        spacing = xf - xr
+        w = 0.5 * (zr + zf)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            beta = np.where(spacing > 0.0, np.arctan((zf - zr) / np.where(spacing > 0.0,
+                                                                             spacing, 1.0)),
+                            0.0)
+        return w, beta
+
+    def grid(self, x_lo: float, x_hi: float, dx: float = 0.001) -> BasicCurveGrid:
+        """The basic curve tabulated on [x_lo, x_hi] every ``dx`` (for the simulation)."""
+        n = max(math.ceil((x_hi - x_lo) / dx) + 1, 2)
+        xs = x_lo + dx * np.arange(n)
+        return BasicCurveGrid(x0=float(x_lo), dx=float(dx),
+                              z=tuple(self.basic_curve(xs).tolist()))
+
+    # -- the picture --------------------------------------------------------------------
+    def construction_at(self, x: float, Fz: float, *, half_width: float | None = None,
+                        samples: int = 201, samples_per_function: int = 33) -> Construction:
+        """The construction at wheel position ``x`` and load ``Fz`` (for the 3-D view).
+
+        ``half_width`` (default R0) sets the window [x − half_width, x + half_width]; the
+        basic functions of every step whose function meets the window are included whole.
+        """
+        x, Fz = float(x), float(Fz)
+        p = self.params
+        hw = p.R0 if half_width is None else float(half_width)
+        lo, hi = x - hw, x + hw
+        a = float(p.half_contact_length(Fz))
+        spacing = float(follower_spacing(a, p.q_limp1, p.q_limp2))
+        w, beta = (float(v) for v in self.evaluate(x, Fz))
+        xr, xf = x - spacing / 2.0, x + spacing / 2.0
+        zr, zf = (float(v) for v in self.basic_curve(np.array([xr, xf])))
+
+        s = self.steps
+        near = np.flatnonzero((s.end >= lo) & (s.start <= hi))
+        functions = []
+        for i in near:  # a handful of steps near the tyre, each drawn as a sampled curve
+            fx = np.linspace(s.start[i], s.end[i], samples_per_function)
+            fz = s.z_before[i] + s.dh[i] * unit_basic_function(
+                (fx - s.start[i]) / s.length[i], s.dh[i] > 0.0)
+            functions.append(BasicFunction(
+                step_x=float(s.x[i]), height=float(s.dh[i]), z_before=float(s.z_before[i]),
+                length=float(s.length[i]), offset=float(s.offset[i]),
+                start=float(s.start[i]), end=float(s.end[i]), x=fx, z=fz))
+
+        road_x = np.asarray(getattr(self.road, "x", np.empty(0)), dtype=float)
+        inside = road_x[(road_x > lo) & (road_x < hi)]
+        road_x = np.concatenate(([lo], inside, [hi]))
+        road_z = np.asarray(self.road.height(road_x, self.track), dtype=float)
+        sampled_x, sampled_z = self._staircase(lo, hi)
+        basic_x = np.linspace(lo, hi, samples)
+        return Construction(
+            x=x, Fz=Fz, a=a, spacing=spacing, w=w, beta=beta, rear=(xr, zr), front=(xf, zf),
+            window=(lo, hi), road_x=road_x, road_z=road_z, sampled_x=sampled_x,
+            sampled_z=sampled_z, basic_functions=tuple(functions), basic_x=basic_x,
+            basic_z=self.basic_curve(basic_x))
+
+    def _staircase(self, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+        """The zero-order-hold road on [lo, hi] as a polyline with vertical risers."""
+        inside = self.steps.x[(self.steps.x > lo) & (self.steps.x < hi)]
+        edges = np.concatenate(([lo], inside, [hi]))
+        levels = self.sampled_height(edges[:-1])
+        xs = np.repeat(edges, 2)[1:-1]
+        zs = np.repeat(levels, 2)
+        return xs, zs
+
+
+class _Profile:
+    """A minimal road from arrays (x sorted, heights z), for :meth:`EffectiveRoad.from_profile`."""
+
+    def __init__(self, x: np.ndarray, z: np.ndarray, name: str) -> None:
+        if x.ndim != 1 or x.shape != z.shape or x.size == 0 or np.any(np.diff(x) < 0):
+            raise ValueError("profile x and z must be 1-D, of one length, x non-decreasing")
+        self.x, self.z, self.name = x, z, name
+
+    def height(self, s, track: str = "left") -> np.ndarray:
+        # right-continuous at vertical edges, like models.rdf.Road.height
+        s = np.asarray(s, dtype=float)
+        i = np.clip(np.searchsorted(self.x, s, side="right") - 1, 0, self.x.size - 1)
+        j = np.minimum(i + 1, self.x.size - 1)
+        dx = self.x[j] - self.x[i]
+        t = np.where(dx > 0.0, (s - self.x[i]) / np.where(dx > 0.0, dx, 1.0), 0.0)
+        t = np.clip(np.where(s < self.x[0], 0.0, t), 0.0, 1.0)
+        return self.z[i] + t * (self.z[j] - self.z[i])
+
+    @property
+    def feature_range(self) -> tuple[float, float] | None:
+        changes = np.flatnonzero(np.diff(self.z) != 0.0)
+        if changes.size == 0:
+            return None
+        return float(self.x[changes[0]]), float(self.x[changes[-1] + 1])
+
+
+def _feature_range(road, track: str) -> tuple[float | None, float | None]:
+    """(first, last) x where the road height changes, from the road or its polyline."""
+    rng = getattr(road, "feature_range", None)
+    if rng is None and hasattr(road, "x"):
+        x = np.asarray(road.x, dtype=float)
+        z = np.asarray(road.height(x, track), dtype=float)
+        changes = np.flatnonzero(np.diff(z) != 0.0)
+        rng = None if changes.size == 0 else (float(x[changes[0]]), float(x[changes[-1] + 1]))
+    if rng is None:
+        return None, None
+    return rng
+
+
+def describe_choices() -> Mapping[str, str]:
+    """The inferred choices of this module, for the UI's "how is this built" panel."""
+    return {
+        "rigid wheel length": "λ_RIGID(h) = √(2·R0·|h| − h²) (note step 2)",
+        "basic function placement": BASIC_FUNCTION_PLACEMENT,
+        "offset": f"λ_os = Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0), shifted by {OFFSET_DIRECTION:+g}·λ_os "
+                  "(toward the approaching tyre)",
+        "contact length": "a = R0·(Q_A2·Fz/Fz0 + Q_A1·√(Fz/Fz0)) (231, normalised)",
+        "sampling": f"zero-order hold every ROAD_INCREMENT (≥ {MIN_ROAD_INCREMENT} m)",
+    }
