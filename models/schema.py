@@ -34,6 +34,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from enum import StrEnum
+from typing import Literal
 
 import pydantic
 
@@ -91,6 +92,7 @@ class ParamSpec(pydantic.BaseModel):
     tables: tuple[int, ...] = ()  # the manual's tables that list it
     default_source: str | None = None  # where a non-obvious default comes from
     informational: bool = False  # describes the file; no model equation reads it
+    value_type: Literal["number", "text"] = "number"  # what the file's value must be
     variants: tuple[tuple[ModelKind, Variant], ...] = ()
 
     @property
@@ -170,8 +172,10 @@ def _add(
     tables: tuple[int, ...] = (),
     source: str | None = None,
     info: bool = False,
+    text: bool | None = None,
     variants: tuple[tuple[ModelKind, Variant], ...] = (),
 ) -> None:
+    """One spec; ``text`` defaults to "the default is a string"."""
     _SPECS.append(
         ParamSpec(
             key=key,
@@ -185,6 +189,8 @@ def _add(
             tables=tables,
             default_source=source,
             informational=info,
+            value_type="text" if (isinstance(default, str) if text is None else text)
+            else "number",
             variants=variants,
         )
     )
@@ -211,8 +217,8 @@ for _key, _unit, _what in (
 _S = "MODEL"
 _add(
     _S, "PROPERTY_FILE_FORMAT", "-",
-    "Property file format, e.g. 'MF_05', 'PAC2002', 'SWIFT-TYRE', 'MCTYRE'",
-    None, models=_ALL, info=True,
+    "Property file format, e.g. 'MF_05', 'PAC2002', 'SWIFT-TYRE', 'MF-MCTYRE'",
+    None, models=_ALL, info=True, text=True,
 )
 _add(
     _S, "FITTYP", "-",
@@ -220,7 +226,7 @@ _add(
     "MF 6.x (the manual's example spells the key FITITYP)",
     None, models=_ALL, info=True,
 )
-_add(_S, "TYPE", "-", "Kind of tyre, e.g. 'CAR'", None, models=_ALL, info=True)
+_add(_S, "TYPE", "-", "Kind of tyre, e.g. 'CAR'", None, models=_ALL, info=True, text=True)
 _add(
     _S, "USE_MODE", "-",
     "Type of calculation: 0 Fz only, 1 Fx/My, 2 Fy/Mx/Mz, 3 uncombined, 4 combined; "
@@ -250,7 +256,7 @@ _add(
 _add(
     _S, "TYRESIDE", "-",
     "Side of the vehicle the tyre was measured for ('LEFT'/'RIGHT'); informational",
-    None, models=_ALL, info=True,
+    None, models=_ALL, info=True, text=True,
 )
 _add(
     _S, "ROAD_INCREMENT", "-",

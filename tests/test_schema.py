@@ -207,6 +207,17 @@ def test_needed_and_defaults():
     assert set(parameters_for(MC)) >= {(s.section, s.key) for s in needed(MC)}
 
 
+def test_value_types():
+    text = {spec.name for spec in PARAMETERS.values() if spec.value_type == "text"}
+    assert text == {
+        "MDI_HEADER.FILE_TYPE", "MDI_HEADER.FILE_FORMAT", "UNITS.LENGTH", "UNITS.FORCE",
+        "UNITS.ANGLE", "UNITS.MASS", "UNITS.TIME", "MODEL.PROPERTY_FILE_FORMAT",
+        "MODEL.TYPE", "MODEL.TYRESIDE",
+    }
+    # numbers even without a default: the edit CLI must reject FITTYP=abc
+    assert find("FITTYP").value_type == find("MFSAFE1").value_type == "number"
+
+
 def test_specs_are_complete_and_frozen():
     for (section, key), spec in PARAMETERS.items():
         assert (spec.section, spec.key) == (section, key)
