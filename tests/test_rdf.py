@@ -310,3 +310,37 @@ def test_height_stays_within_the_polyline_and_hits_its_points(points, s):
     # at a point the height is that point's (the last one of equal x: right-continuous)
     last_of_equal = np.searchsorted(x, x, side="right") - 1
     np.testing.assert_allclose(road.height(x), z[last_of_equal], atol=1e-15)
+
+
+_MUTATION = st.tuples(
+    st.sampled_from(["replace", "delete", "insert", "duplicate_line", "drop_line"]),
+    st.integers(min_value=0, max_value=10_000),
+    st.sampled_from(list("0123456789.-+eE=[](){}'\"$! \tXZ_\n")),
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(_MUTATION, min_size=1, max_size=6))
+def test_fuzzed_road_files_raise_only_tyre_file_errors(mutations):
+    text = MANUAL_ROAD.read_text()
+    for op, pos, char in mutations:
+        i = pos % max(len(text), 1)
+        lines = text.splitlines(keepends=True)
+        j = pos % len(lines)
+        if op == "replace":
+            text = text[:i] + char + text[i + 1 :]
+        elif op == "delete":
+            text = text[:i] + text[i + 1 :]
+        elif op == "insert":
+            text = text[:i] + char + text[i:]
+        elif op == "duplicate_line":
+            text = "".join(lines[: j + 1] + lines[j:])
+        elif len(lines) > 1:
+            text = "".join(lines[:j] + lines[j + 1 :])
+    try:
+        road = read_rdf(text + "\n", name="fuzz.rdf")
+    except TyreFileError as err:
+        assert err.file == "fuzz.rdf"
+        return
+    assert road.x.ndim == 1 and np.all(np.diff(road.x) >= 0)
+    assert np.all(np.isfinite(road.height(np.linspace(-1, 5, 11))))
