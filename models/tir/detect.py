@@ -106,9 +106,12 @@ def detect_model(doc: TirDocument) -> tuple[ModelKind, list[str]]:
         else:
             votes.append((kind, f"{fit_key} = {fittyp:g}"))
             if fittyp == 5:
-                notes.append(f"{fit_key} = 5 is MF-Tyre 5.0/5.1: read as MF-Tyre 5.2, which "
-                             "reduces to it with the new parameters of Table 1 at their "
-                             "defaults")
+                says_52 = isinstance(fmt, str) and "PAC2002" in fmt.upper()
+                conflict = (f" while PROPERTY_FILE_FORMAT {fmt!r} is a 5.2-level format "
+                            "(they disagree)") if says_52 else ""
+                notes.append(f"{fit_key} = 5 is MF-Tyre 5.0/5.1{conflict}: read as MF-Tyre "
+                             "5.2, which reduces to 5.0/5.1 with the new parameters of "
+                             "Table 1 at their defaults")
 
     tyre_type = doc.value("TYPE")
     if isinstance(tyre_type, str) and "MOTORCYCLE" in tyre_type.upper():

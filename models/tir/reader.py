@@ -181,12 +181,13 @@ class _Builder:
         section: str | None = None
         header: Line | None = None  # the current table's header line
         rows: list[Line] = []
+        block_start = 0  # line number of the current section header
 
         def close_table() -> None:
             nonlocal header, rows
             if section is not None and (header is not None or rows):
                 table = self.make_table(section, header, rows)
-                if section in tables:
+                if section in tables and tables[section].line > block_start:
                     self.warn(f"a second table in this section (the first at line "
                               f"{tables[section].line}): the last one is used",
                               table.line, section)
@@ -203,6 +204,7 @@ class _Builder:
             if kind is Kind.SECTION:
                 close_table()
                 section = line.name
+                block_start = line.number
                 if section in first_line:
                     self.warn(f"section repeated (first at line {first_line[section]}): "
                               "read as a continuation; where both give a key or a table, "

@@ -1,0 +1,221 @@
+"""Writing `.tir` files: byte identity, edits that touch only their values, exact reload."""
+
+from __future__ import annotations
+
+import difflib
+import math
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from models.errors import TyreFileError
+from models.tir import read_tir
+from tests.conftest import MANUAL_TYRE, PRESETS, shared_tir_files
+
+NEGATIVE = "jcmadsen_NOT_TNO_matlab_style_235_60R16.tir"
+REAL = [p for p in shared_tir_files() if p.name != NEGATIVE]
+PRESET_TYRES = sorted((PRESETS / "tyres").glob("*.tir"))
+
+
+def changed_lines(before: bytes, after: bytes) -> list[tuple[str, str]]:
+    """(removed, added) line pairs of a line diff (keeping endings)."""
+    a = before.decode("latin-1").splitlines(keepends=True)
+    b = after.decode("latin-1").splitlines(keepends=True)
+    removed, added = [], []
+    for op in difflib.ndiff(a, b):
+        if op.startswith("- "):
+            removed.append(op[2:])
+        elif op.startswith("+ "):
+            added.append(op[2:])
+    return list(zip(removed, added, strict=False)) + [("", x) for x in added[len(removed):]]
+
+
+# --- byte identity ---------------------------------------------------------------------
+
+@pytest.mark.parametrize("path", REAL or [None], ids=lambda p: p.name if p else "absent")
+def test_real_files_round_trip_byte_identical(shared_tir_dir, path):
+    data = path.read_bytes()
+    doc = read_tir(path)
+    assert doc.to_bytes() == data
+    assert doc.with_values({}).to_bytes() == data
+    # also when the text is rebuilt from the parsed lines, not returned as read
+    assert doc.text().encode(doc._encoding) == data
+
+
+@pytest.mark.parametrize("path", PRESET_TYRES, ids=lambda p: p.name)
+def test_presets_round_trip_byte_identical(path):
+    data = path.read_bytes()
+    doc = read_tir(path)
+    assert doc.to_bytes() == data
+    assert doc.text().encode(doc._encoding) == data
+
+
+def test_preset_directory_is_not_empty():
+    assert MANUAL_TYRE in PRESET_TYRES
+
+
+def test_no_final_newline_and_latin1_bytes_kept():
+    data = b"[MODEL]\r\nTYRESIDE = 'L\xe9FT'\r\n[VERTICAL]\r\nFNOMIN = 4000"
+    doc = read_tir(data)
+    assert doc.to_bytes() == data
+    edited = doc.with_values({"FNOMIN": 4500.0}).to_bytes()
+    assert edited == data.replace(b"4000", b"4500")
+
+
+# --- edits -----------------------------------------------------------------------------
+
+def test_edit_changes_only_the_value_and_keeps_the_comment_column(shared_tir_dir):
+    path = shared_tir_dir / "chrono_pac2002_vw_microbus_185_80R14_crlf_shape.tir"
+    data = path.read_bytes()
+    doc = read_tir(path)
+    edited = doc.with_values({"LMUY": 0.85, "FNOMIN": 4100.5, "PDX3": 0.1})
+    out = edited.to_bytes()
+    changes = changed_lines(data, out)
+    assert [(a.split("=")[0], b.split("=")[0]) for a, b in changes] == [
+        ("FNOMIN                   ", "FNOMIN                   "),
+        ("LMUY                     ", "LMUY                     "),
+        ("PDX3                     ", "PDX3                     "),
+    ]
+    for old, new in changes:
+        assert old.index("$") == new.index("$")  # the comment stays in its column
+        assert old.endswith("\r\n") and new.endswith("\r\n")
+        assert len(old) == len(new)
+    assert "FNOMIN                   = 4100.5               $Nominal wheel load\r\n" in \
+        out.decode()
+    # the style of an e-notation value is kept: 9.9376e-006 -> 1.0e-001
+    assert "PDX3                     = 1.0e-001 " in out.decode()
+    again = read_tir(out, name=path.name)
+    assert (again.value("LMUY"), again.value("FNOMIN"), again.value("PDX3")) == \
+        (0.85, 4100.5, 0.1)
+
+
+def test_right_aligned_values_keep_their_last_column(shared_tir_dir):
+    path = shared_tir_dir / "chrono_mf05_truck_goodyear_335_65R22_5_40psi.tir"
+    data = path.read_bytes()
+    out = read_tir(path).with_values({"LMUY": 0.912345, "FNOMIN": 4321.5}).to_bytes()
+    text = out.decode()
+    assert "FNOMIN                =         4321.5        $Nominal wheel load\r\n" in text
+    assert "LMUY                  =       0.912345        $Scale factor" in text
+    assert len(changed_lines(data, out)) == 2
+
+
+def test_new_key_is_appended_to_its_section(shared_tir_dir):
+    path = shared_tir_dir / "chrono_mf05_truck_goodyear_335_65R22_5_40psi.tir"
+    doc = read_tir(path)
+    assert not doc.has("PDX3")
+    out = doc.with_values({"PDX3": 0.01})
+    lines = out.text().split("\r\n")
+    at = lines.index("PDX3                  =           0.01")  # right-aligned like the rest
+    assert lines[at - 1].startswith("PTX3 ")  # the last key of [LONGITUDINAL_COEFFICIENTS]
+    assert lines[at + 1].startswith("$---")  # before the next section's banner
+    entry = out.entry("PDX3")
+    assert (entry.section, entry.value) == ("LONGITUDINAL_COEFFICIENTS", 0.01)
+    assert len(changed_lines(path.read_bytes(), out.to_bytes())) == 1
+
+
+def test_missing_section_is_created_in_the_manuals_order(shared_tir_dir):
+    path = shared_tir_dir / "chrono_pac2002_sedan_noheader_missing_sections.tir"
+    doc = read_tir(path)
+    out = doc.with_values({"QSY1": 0.01, "QSY3": 0.002})
+    assert out.sections().index("ROLLING_COEFFICIENTS") == \
+        out.sections().index("LATERAL_COEFFICIENTS") + 1
+    text = out.text()
+    assert "[ROLLING_COEFFICIENTS]\r\nQSY1" in text
+    assert (out.value("QSY1"), out.value("QSY3")) == (0.01, 0.002)
+    assert out.entry("QSY1").section == "ROLLING_COEFFICIENTS"
+    # the banner of [ALIGNING_COEFFICIENTS] stays with it
+    assert text.index("[ROLLING_COEFFICIENTS]") < text.index("$-----", text.index("QSY3"))
+
+
+def test_new_key_at_end_of_file_without_final_newline():
+    data = "[MODEL]\nUSE_MODE = 4\n[SCALING_COEFFICIENTS]\nLMUY = 1"
+    out = read_tir(data).with_values({"LMUX": 0.9, "FNOMIN": 4000.0}).text()
+    assert out.endswith("LMUY = 1\nLMUX = 0.9")  # still no final newline
+    assert "[VERTICAL]\nFNOMIN = 4000\n[SCALING_COEFFICIENTS]" in out
+
+
+def test_empty_value_is_filled_in_place(shared_tir_dir):
+    path = shared_tir_dir / "teasit_mf61_fsae_obfuscated_empty_values.tir"
+    out = read_tir(path).with_values({"WIDTH": 0.2})
+    line = out.text().splitlines()[22]
+    assert line == "WIDTH                        = 0.2               "
+    assert out.value("WIDTH") == 0.2
+    assert not [w for w in out.warnings if w.key == "WIDTH"]
+
+
+def test_word_value_replaced_by_number(shared_tir_dir):
+    path = shared_tir_dir / "teasit_mf52_fittyp6_fsae_obfuscated.tir"
+    out = read_tir(path).with_values({"INERTIA.MASS": 8.25})
+    assert out.value("MASS") == 8.25
+    assert out.value("UNITS.MASS") == "kg"
+
+
+def test_strings_keep_their_quotes_and_words_stay_words():
+    doc = read_tir("[MODEL]\nTYRESIDE = LEFT\nPROPERTY_FILE_FORMAT = \"PAC2002\"\n")
+    out = doc.with_values({"TYRESIDE": "RIGHT", "PROPERTY_FILE_FORMAT": "MF_05",
+                           "TYPE": "CAR"})
+    assert out.text() == ("[MODEL]\nTYRESIDE = RIGHT\nPROPERTY_FILE_FORMAT = \"MF_05\"\n"
+                          "TYPE                 = 'CAR'\n")  # aligned like the line above
+
+
+def test_lowercase_and_repeated_keys_edit_the_effective_line():
+    doc = read_tir("[VERTICAL]\nfnomin = 4000 $ first\nFNOMIN = 4100 $ second\n")
+    out = doc.with_values({"vertical.FnoMin": 4200.0})
+    assert out.text() == "[VERTICAL]\nfnomin = 4000 $ first\nFNOMIN = 4200 $ second\n"
+
+
+def test_integers_and_points_follow_the_old_text():
+    doc = read_tir("[MODEL]\nUSE_MODE = 4\nFILE_VERSION = 3.0\nLONGVL = 16.7\n")
+    out = doc.with_values({"USE_MODE": 14.0, "FILE_VERSION": 5.0, "LONGVL": 20.0})
+    assert out.text() == "[MODEL]\nUSE_MODE = 14\nFILE_VERSION = 5.0\nLONGVL = 20.0\n"
+
+
+def test_unknown_key_and_wrong_kind_are_errors():
+    doc = read_tir("[VERTICAL]\nFNOMIN = 4000\n[MODEL]\nTYRESIDE = 'LEFT'\n")
+    with pytest.raises(TyreFileError) as info:
+        doc.with_values({"NOT_A_KEY": 1.0})
+    assert info.value.key == "NOT_A_KEY" and "neither in the file nor" in info.value.message
+    with pytest.raises(TyreFileError) as info:
+        doc.with_values({"FNOMIN": "heavy"})
+    assert info.value.key == "FNOMIN" and "expects a number" in info.value.message
+    with pytest.raises(TyreFileError) as info:
+        doc.with_values({"FNOMIN": math.nan})
+    assert info.value.key == "FNOMIN" and "finite" in info.value.message
+    with pytest.raises(TyreFileError) as info:
+        doc.with_values({"TYRESIDE": "it's"})
+    assert info.value.key == "TYRESIDE"
+
+
+# --- exact reload ----------------------------------------------------------------------
+
+MM_DEG_FILE = (
+    "[UNITS]\nLENGTH = 'mm'\nFORCE = 'kN'\nANGLE = 'degree'\nMASS = 'gram'\nTIME = 'ms'\n"
+    "[DIMENSION]\nUNLOADED_RADIUS = 313.5      $ mm\n"
+    "[VERTICAL]\nVERTICAL_STIFFNESS = 0.2   $ kN/mm = 200000 N/m\nFNOMIN = 4\n"
+    "VERTICAL_DAMPING = 0.05\n"
+    "[SLIP_ANGLE_RANGE]\nALPMIN = -12\nALPMAX = 12\n"
+    "[INERTIA]\nMASS = 9300\n"
+)
+
+EDITABLE = ["UNLOADED_RADIUS", "VERTICAL_STIFFNESS", "FNOMIN", "VERTICAL_DAMPING", "ALPMIN",
+            "MASS", "LMUY"]
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(key=st.sampled_from(EDITABLE),
+       value=st.floats(allow_nan=False, allow_infinity=False, min_value=-1e12,
+                       max_value=1e12))
+def test_edit_save_load_gives_exactly_the_edited_value(key, value):
+    doc = read_tir(MM_DEG_FILE)
+    reloaded = read_tir(doc.with_values({key: value}).to_bytes())
+    assert reloaded.value(key) == value
+
+
+@pytest.mark.parametrize("path", REAL[:4] or [None], ids=lambda p: p.name if p else "absent")
+def test_edit_reload_in_real_files(shared_tir_dir, path):
+    doc = read_tir(path)
+    edits = {"LMUY": 0.1 + 0.2, "FNOMIN": 1 / 3, "PKY1": -math.pi}
+    reloaded = read_tir(doc.with_values(edits).to_bytes())
+    for key, value in edits.items():
+        assert reloaded.value(key) == value
