@@ -107,10 +107,9 @@ class Road:
         i = np.searchsorted(self.x, s, side="right") - 1
         lo = np.clip(i, 0, self.x.size - 1)
         hi = np.clip(i + 1, 0, self.x.size - 1)
+        # Before the first and after the last point lo == hi: dx = 0 holds the end value.
         dx = self.x[hi] - self.x[lo]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            t = np.where(dx > 0, (s - self.x[lo]) / np.where(dx > 0, dx, 1.0), 0.0)
-        t = np.where(i < 0, 0.0, t)  # before the first point: hold z[0]
+        t = np.where(dx > 0, (s - self.x[lo]) / np.where(dx > 0, dx, 1.0), 0.0)
         return np.asarray(z[lo] + t * (z[hi] - z[lo]) + self.offset)
 
     def _track(self, track: str) -> np.ndarray:
