@@ -1,0 +1,99 @@
+"""Lateral force of MF-MCTyre 1.1: pure slip with the camber force inside the sine
+(127)–(141), combined slip (167)–(177).
+
+Unlike MF-Tyre 5.2, camber does not shift the curve (no S_Vy, no p_Hy3): the camber force
+has its own Magic Formula, B_γ, C_γ, E_γ, K_γ, added to the slip term *inside* the sine
+(128), so that side force from slip and from camber saturate together at D_y. With
+C_y + C_γ < 2 the sine argument stays within ±π and the force never turns back.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from models.magic import magic_argument, nonzero, sgn
+from models.weighting import cos_arctan
+from models.weighting import weighting as weighting_function
+
+
+def pure(p, Fz, dfz, alpha, gamma):
+    """(127)–(141): F_y0(α, γ, F_z) and its coefficients, as a dict of arrays."""
+    return _pure(p, Fz, dfz, alpha, gamma, camber=True)
+
+
+def pure_at_zero_camber(p, Fz, dfz, alpha):
+    """F_y0(α, γ = 0, F_z): the side force the trail acts on in (143) and (180).
+
+    Every camber dependence goes: μ_y, E_y, K_y at γ = 0 and no camber term in (128).
+    """
+    return _pure(p, Fz, dfz, alpha, 0.0, camber=False)
+
+
+def _pure(p, Fz, dfz, alpha, gamma, *, camber: bool):
+    Fz0 = p["FNOMIN"]
+    gamma_y = gamma * p["LGAY"]  # (130)
+    gamma_y2 = gamma_y * gamma_y
+    SHy = p["PHY1"] * p["LHY"]  # (137)
+    alpha_y = alpha + SHy  # (129)
+    Cy = p["PCY1"] * p["LCY"]  # (131)
+    mu_y = p["PDY1"] * np.exp(p["PDY2"] * dfz) * (1.0 - p["PDY3"] * gamma_y2) * p["LMUY"]  # (133)
+    Dy = mu_y * Fz  # (132)
+    Ey = (p["PEY1"] + p["PEY2"] * gamma_y2 + (p["PEY3"] + p["PEY4"] * gamma_y) * sgn(alpha_y))
+    Ey = np.minimum(Ey * p["LEY"], 1.0)  # (134), E ≤ 1 by clipping (note)
+    Ky = (
+        p["PKY1"] * Fz0
+        * np.sin(p["PKY2"] * np.arctan(
+            Fz / nonzero((p["PKY3"] + p["PKY4"] * gamma_y2) * Fz0 * p["LFZO"])
+        ))
+        * (1.0 - p["PKY5"] * gamma_y2) * p["LFZO"] * p["LKY"]
+    )  # (135)  # fmt: skip
+    By = Ky / nonzero(Cy * Dy)  # (136)
+    out = {
+        "gamma_y": gamma_y, "SHy": SHy, "alpha_y": alpha_y, "Cy": Cy, "muy": mu_y, "Dy": Dy,
+        "Ey": Ey, "Ky": Ky, "By": By,
+    }  # fmt: skip
+    argument = Cy * np.arctan(magic_argument(By, Ey, alpha_y))
+    if camber:
+        Cgam = p["PCY2"] * p["LCC"]  # (138)
+        Kgam = (p["PKY6"] + p["PKY7"] * dfz) * Fz * p["LKC"]  # (139)
+        Egam = np.minimum(p["PEY5"] * p["LEC"], 1.0)  # (140)
+        Bgam = Kgam / nonzero(Cgam * Dy)  # (141), D_γ = D_y (see camber_argument)
+        argument = argument + Cgam * np.arctan(camber_argument(Bgam, Egam, gamma_y))
+        out.update(Cgam=Cgam, Kgam=Kgam, Egam=Egam, Bgam=Bgam)
+    out["Fy0"] = Dy * np.sin(argument)  # (128)
+    return out
+
+
+def camber_argument(Bgam, Egam, gamma_y):
+    """The camber part of (128): B_γ·γ_y − E_γ·(B_γ·γ_y − arctan(B_γ·γ_y)).
+
+    Reading of (128): the manual prints the innermost arctan as arctan(B_γ·α_γ); there is no
+    α_γ anywhere in the model, and with γ_y the camber term is a Magic Formula in γ_y like
+    the slip term is in α_y. (141) divides K_γ by C_γ·D_γ; the camber term shares D_y, so
+    D_γ = D_y and K_γ = ∂F_y0/∂γ_y at α_y = 0, γ = 0 as (139) states.
+    """
+    return magic_argument(Bgam, Egam, gamma_y)
+
+
+def weighting(p, dfz, kappa, alpha, gamma):
+    """(169)–(174), (177): G_yκ with r_By4 (170); ``gamma`` unscaled, as printed."""
+    Byk = (
+        (p["RBY1"] + p["RBY4"] * gamma * gamma)
+        * cos_arctan(p["RBY2"] * (alpha - p["RBY3"])) * p["LYKA"]
+    )  # (170)  # fmt: skip
+    Cyk = p["RCY1"]  # (171)
+    Eyk = p["REY1"] + p["REY2"] * dfz  # (173), no limit printed
+    SHyk = p["RHY1"] + p["RHY2"] * dfz  # (174)
+    kappa_s = kappa + SHyk  # (169)
+    Gyk = weighting_function(Byk, Cyk, Eyk, kappa_s, SHyk)  # (177)
+    return {"Byk": Byk, "Cyk": Cyk, "Eyk": Eyk, "SHyk": SHyk, "kappa_s": kappa_s, "Gyk": Gyk}
+
+
+def kappa_induced(p, Fz, dfz, mu_y, kappa, alpha, gamma):
+    """(175)–(176): the κ-induced side force S_Vyκ, scaled by λ_Fyκ = LKYKA (Table 29)."""
+    DVyk = (
+        mu_y * Fz * (p["RVY1"] + p["RVY2"] * dfz + p["RVY3"] * gamma)
+        * cos_arctan(p["RVY4"] * alpha)
+    )  # (176)  # fmt: skip
+    SVyk = DVyk * np.sin(p["RVY5"] * np.arctan(p["RVY6"] * kappa)) * p["LKYKA"]  # (175)
+    return {"DVyk": DVyk, "SVyk": SVyk}

@@ -1,0 +1,305 @@
+"""MF-MCTyre 1.1 properties: slip-stiffness identities, the camber Magic Formula, combined
+reducing to pure slip, scaling semantics, mirroring, USE_MODE, limits and robustness.
+
+Run on the documented parameter set (every term on) and, when present, on the project's
+motorcycle preset.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+
+import numpy as np
+import pytest
+
+import models.mfmc as mc
+from tests.mfmc_data import DOCUMENTED, motorcycle_preset
+
+mc_evaluate = importlib.import_module("models.mfmc.evaluate")  # the module, not the function
+
+
+def _preset_params():
+    path = motorcycle_preset()
+    if path is None:
+        pytest.skip("no MF-MCTyre 1.1 preset in presets/tyres yet")
+    from models.tyre import load_tyre
+
+    return dict(load_tyre(path).params)
+
+
+@pytest.fixture(params=["documented", "preset"])
+def params(request) -> dict[str, float]:
+    return dict(DOCUMENTED) if request.param == "documented" else _preset_params()
+
+
+LIMIT_KEYS = ("FZMIN", "FZMAX", "KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX")
+
+
+def no_limits(params):
+    return {k: v for k, v in params.items() if k not in LIMIT_KEYS}
+
+
+# -- slip stiffnesses are the slopes they claim to be ---------------------------------------
+
+
+def test_Kx_is_the_slope_of_Fx0_at_zero_kappa_x(params):
+    Fz, h = 1.2 * params["FNOMIN"], 1e-6
+    r = mc.evaluate(params, Fz, 0.0, 0.0, 0.1, use_mode=3)
+    k0 = -float(r["SHx"])  # κ_x = 0 (117)
+    f = mc.evaluate(params, Fz, np.array([k0 - h, k0 + h]), 0.0, 0.1, use_mode=3).Fx
+    assert (f[1] - f[0]) / (2 * h) == pytest.approx(float(r["Kx"]), rel=1e-6)  # (123)
+
+
+def test_Ky_is_the_slope_of_Fy0_at_zero_alpha_y(params):
+    Fz, h = 0.8 * params["FNOMIN"], 1e-6
+    r = mc.evaluate(params, Fz, 0.0, 0.0, 0.0, use_mode=3)
+    a0 = -float(r["SHy"])  # α_y = 0 (129)
+    f = mc.evaluate(params, Fz, 0.0, np.array([a0 - h, a0 + h]), 0.0, use_mode=3).Fy
+    assert (f[1] - f[0]) / (2 * h) == pytest.approx(float(r["Ky"]), rel=1e-6)  # (135)
+
+
+@pytest.mark.parametrize("lgay", [1.0, 1.3])
+def test_Kgamma_is_the_slope_of_Fy0_in_camber_at_zero_slip(params, lgay):
+    """(139): K_γ = ∂F_y0/∂γ_y at α_y = 0, γ = 0; with (130) ∂F_y0/∂γ = K_γ·λ_γy."""
+    p = {**params, "LGAY": lgay}
+    Fz, h = 1.1 * p["FNOMIN"], 1e-6
+    r = mc.evaluate(p, Fz, 0.0, 0.0, 0.0, use_mode=3)
+    a0 = -float(r["SHy"])
+    f = mc.evaluate(p, Fz, 0.0, a0, np.array([-h, h]), use_mode=3).Fy
+    assert (f[1] - f[0]) / (2 * h) == pytest.approx(float(r["Kgam"]) * lgay, rel=1e-6)
+
+
+def test_camber_force_alone_follows_the_camber_magic_formula(params):
+    """At α_y = 0 the slip term of (128) vanishes: F_y0 = D_y(γ)·sin[C_γ·arctan{…γ_y…}]."""
+    p = no_limits(params)
+    Fz = 1.3 * p["FNOMIN"]
+    gammas = np.linspace(-1.0, 1.0, 41)
+    r0 = mc.evaluate(p, Fz, 0.0, 0.0, 0.0, use_mode=3)
+    a0 = -float(r0["SHy"])
+    r = mc.evaluate(p, Fz, 0.0, a0, gammas, use_mode=3)
+    q = mc.prepare(p)
+    dfz = (Fz - q.FNOMIN * q.LFZO) / (q.FNOMIN * q.LFZO)
+    for gamma, Fy in zip(gammas, r.Fy, strict=True):
+        gy = gamma * q.LGAY
+        Dy = q.PDY1 * math.exp(q.PDY2 * dfz) * (1 - q.PDY3 * gy**2) * q.LMUY * Fz  # (132)
+        Cg = q.PCY2 * q.LCC  # (138)
+        Kg = (q.PKY6 + q.PKY7 * dfz) * Fz * q.LKC  # (139)
+        Eg = min(q.PEY5 * q.LEC, 1.0)  # (140)
+        Bg = Kg / (Cg * Dy)  # (141)
+        expected = Dy * math.sin(Cg * math.atan(Bg * gy - Eg * (Bg * gy - math.atan(Bg * gy))))
+        assert Fy == pytest.approx(expected, rel=1e-8, abs=1e-9)
+
+
+def test_positive_camber_pushes_like_positive_slip_angle():
+    """W-axis (ISO): α > 0 gives F_y < 0, and camber adds to it (Table 34's figure)."""
+    r = mc.evaluate(DOCUMENTED, 1600.0, 0.0, np.array([0.0, 0.05]), np.array([0.3, 0.0]))
+    assert (r.Fy < 0).all()
+
+
+# -- combined slip reduces to pure slip ------------------------------------------------
+
+
+def test_combined_reduces_to_pure_slip(params):
+    Fz = params["FNOMIN"]
+    kappa = np.linspace(-0.3, 0.3, 13)
+    alpha = np.linspace(-0.2, 0.2, 11)
+    gamma = 0.4
+    # No slip angle: α_s = S_Hxα (160) makes G_xα = 1 (166), so F_x = F_x0.
+    r4 = mc.evaluate(params, Fz, kappa, 0.0, gamma, use_mode=4)
+    r3 = mc.evaluate(params, Fz, kappa, 0.0, gamma, use_mode=3)
+    np.testing.assert_allclose(r4.Fx, r3.Fx, rtol=1e-12)
+    # No longitudinal slip: κ_s = S_Hyκ gives G_yκ = 1 (177) and S_Vyκ(κ = 0) = 0 (175).
+    r4 = mc.evaluate(params, Fz, 0.0, alpha, gamma, use_mode=4)
+    r3 = mc.evaluate(params, Fz, 0.0, alpha, gamma, use_mode=3)
+    np.testing.assert_allclose(r4.Fy, r3.Fy, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(r4["Gyk"], 1.0, rtol=1e-12)
+    # ... and M_z (178) becomes (143) plus the moment of the rolling-resistance F_x.
+    np.testing.assert_allclose(r4.Mz, r3.Mz + r4["s"] * r4.Fx, rtol=1e-10, atol=1e-9)
+
+
+def test_free_rolling_carries_the_rolling_resistance_force(params):
+    """(125): S_Hx makes F_x0(κ = 0) ≈ K_x·S_Hx + S_Vx = −q_sy1·F_z·λ_My (drag, ISO)."""
+    for lmy in (1.0, 2.0):
+        p = {**params, "LMY": lmy}
+        Fz = p["FNOMIN"]
+        r = mc.evaluate(p, Fz, 0.0, 0.0, 0.0, use_mode=3)
+        drag = -p.get("QSY1", 0.0) * Fz * lmy
+        assert float(r.Fx) == pytest.approx(drag, rel=1e-3, abs=1e-6)
+
+
+# -- scaling factors of Tables 28–30 ---------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("key", "quantity"),
+    [
+        ("LMUY", "Dy"), ("LKY", "Ky"), ("LKC", "Kgam"), ("LCC", "Cgam"), ("LEC", "Egam"),
+        ("LCY", "Cy"), ("LMUX", "Dx"), ("LKX", "Kx"), ("LCX", "Cx"), ("LTR", "Dt"),
+        ("LKYKA", "SVyk"), ("LXAL", "Bxa"), ("LYKA", "Byk"), ("LSGKP", "sigma_kappa"),
+        ("LSGAL", "sigma_alpha"),
+    ],
+)  # fmt: skip
+def test_a_scaling_factor_multiplies_its_quantity(key, quantity):
+    base = {**DOCUMENTED, "PEY5": -0.5}  # keep E_γ·λ_Eγ below its clip at 1
+    args = (1700.0, 0.07, 0.05, 0.35)
+    r1 = mc.evaluate(base, *args)
+    r2 = mc.evaluate({**base, key: 1.37}, *args)
+    assert float(r2[quantity]) == pytest.approx(1.37 * float(r1[quantity]), rel=1e-8)
+
+
+def test_camber_scalings_act_on_gamma():
+    """(118), (130), (148): λ_γ scales the camber angle seen by its own formulas only."""
+    Fz, kappa, alpha = 1800.0, 0.05, 0.04
+    scaled = mc.evaluate({**DOCUMENTED, "LGAY": 1.5}, Fz, kappa, alpha, 0.2, use_mode=3)
+    plain = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, 0.3, use_mode=3)
+    assert float(scaled["Fy0"]) == pytest.approx(float(plain["Fy0"]), rel=1e-12)
+    assert float(scaled["Fx0"]) != pytest.approx(float(plain["Fx0"]), rel=1e-6)
+    scaled = mc.evaluate({**DOCUMENTED, "LGAX": 2.0}, Fz, kappa, alpha, 0.2, use_mode=3)
+    plain = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, 0.4, use_mode=3)
+    assert float(scaled["Fx0"]) == pytest.approx(float(plain["Fx0"]), rel=1e-12)
+    scaled = mc.evaluate({**DOCUMENTED, "LGAZ": 0.5}, Fz, kappa, alpha, 0.4, use_mode=3)
+    plain = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, 0.2, use_mode=3)
+    for name in ("Dt", "Bt", "Dr", "SHr"):
+        assert float(scaled[name]) == pytest.approx(float(plain[name]), rel=1e-12)
+
+
+def test_shift_scalings_switch_ply_steer_and_rolling_resistance_off():
+    r = mc.evaluate({**DOCUMENTED, "LHY": 0.0}, 1600.0, 0.0, 0.0, 0.0)
+    assert float(r["SHy"]) == 0.0  # (137)
+    r = mc.evaluate({**DOCUMENTED, "LVX": 0.0, "LMY": 0.0}, 1600.0, 0.0, 0.0, 0.0, use_mode=3)
+    assert float(r["SHx"]) == 0.0 and float(r.Fx) == 0.0  # (125), (126)
+
+
+def test_nominal_load_scaling_changes_the_load_increment():
+    r = mc.evaluate({**DOCUMENTED, "LFZO": 1.25}, 2000.0, 0.0, 0.0, 0.0)
+    assert float(r["dfz"]) == pytest.approx(0.0, abs=1e-15)  # (113)–(114)
+
+
+# -- USE_MODE (Table 40), mirroring, limits ---------------------------------------------------
+
+
+def test_use_mode_masks_follow_table_40():
+    args = (1600.0, 0.05, 0.05, 0.2)
+    full = mc.evaluate(DOCUMENTED, *args, use_mode=3)
+    expect = {0: {"Fz"}, 1: {"Fx", "Fz", "My"}, 2: {"Fy", "Fz", "Mx", "Mz"}}
+    for mode, present in expect.items():
+        r = mc.evaluate(DOCUMENTED, *args, use_mode=mode)
+        for name in ("Fx", "Fy", "Fz", "Mx", "My", "Mz"):
+            if name in present:
+                assert float(r[name]) == pytest.approx(float(full[name]), rel=1e-14), (mode, name)
+            else:
+                assert float(r[name]) == 0.0, (mode, name)
+    # dynamic USE_MODEs evaluate their steady-state part here (14 → 4)
+    assert float(mc.evaluate(DOCUMENTED, *args, use_mode=14).Fy) == float(
+        mc.evaluate(DOCUMENTED, *args, use_mode=4).Fy
+    )
+
+
+def test_negative_use_mode_mirrors_the_tyre():
+    Fz, kappa, alpha, gamma = 1600.0, 0.05, np.linspace(-0.2, 0.2, 9), 0.3
+    left = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, gamma, use_mode=-4)
+    right = mc.evaluate(DOCUMENTED, Fz, kappa, -alpha, -gamma, use_mode=4)
+    np.testing.assert_allclose(left.Fx, right.Fx, rtol=1e-14)
+    np.testing.assert_allclose(left.My, right.My, rtol=1e-14)
+    for name in ("Fy", "Mx", "Mz", "Fy0_gamma0", "Fy_prime", "Mzr", "Mzr0", "s"):
+        np.testing.assert_allclose(left[name], -right[name], rtol=1e-14)
+    # the mirrored result still satisfies (178)
+    np.testing.assert_allclose(
+        left.Mz, -left["t"] * left["Fy_prime"] + left["Mzr"] + left["s"] * left.Fx, rtol=1e-12
+    )
+
+
+def test_validity_ranges_clip_and_scale():
+    p = DOCUMENTED
+    r = mc.evaluate(p, 1600.0, 0.0, np.array([0.2, 0.5]), 0.0)
+    assert r.clipped.alpha.tolist() == [False, True]
+    assert r.Fy[1] == pytest.approx(float(mc.evaluate(p, 1600.0, 0.0, p["ALPMAX"], 0.0).Fy))
+    # below FZMIN: the outputs at FZMIN scaled by Fz/FZMIN
+    low = mc.evaluate(p, 50.0, 0.05, 0.05, 0.1)
+    at_min = mc.evaluate(p, p["FZMIN"], 0.05, 0.05, 0.1)
+    for name in ("Fx", "Fy", "Mx", "My", "Mz"):
+        assert float(low[name]) == pytest.approx(float(at_min[name]) * 50.0 / p["FZMIN"])
+    assert bool(low.clipped.Fz_low)
+    # lifted off: no force, even with limits off
+    for limits in (True, False):
+        r = mc.evaluate(p, -10.0, 0.1, 0.1, 0.5, limits=limits)
+        assert all(float(r[name]) == 0.0 for name in ("Fx", "Fy", "Fz", "Mx", "My", "Mz"))
+
+
+# -- large camber, robustness, vectorisation -----------------------------------------------
+
+
+@pytest.mark.parametrize("limits", [True, False])
+def test_camber_up_to_60_degrees_is_finite_and_smooth(params, limits):
+    """No jumps over γ ∈ [−60°, 60°]: the second difference stays O(h²)."""
+    gamma = np.linspace(-math.radians(60), math.radians(60), 2401)
+    Fz = params["FNOMIN"]
+    p = params if limits else no_limits(params)
+    for kappa, alpha in ((0.0, 0.0), (0.05, 0.05), (-0.1, -0.08)):
+        r = mc.evaluate(p, Fz, kappa, alpha, gamma)
+        for name in ("Fx", "Fy", "Mx", "My", "Mz"):
+            y = r[name]
+            assert np.isfinite(y).all(), name
+            scale = Fz if name[0] == "F" else Fz * params["UNLOADED_RADIUS"]
+            d2 = np.abs(np.diff(y, 2))
+            # A jump of 1 % of the scale would show as d2 ≈ 0.01·scale; a smooth curve
+            # has d2 ≈ |y''|·h² ≈ scale·h² here. A kink (clip of E at 1) gives ≈ h·Δy'.
+            assert d2.max() < 1e-3 * scale, (name, kappa, alpha, d2.max() / scale)
+
+
+def test_zero_and_extreme_inputs_give_no_nan():
+    p = no_limits(DOCUMENTED)
+    Fz = np.array([0.0, 1e-9, 1.0, 1600.0, 1e5])[:, None]
+    kappa = np.array([-1.0, -1e-12, 0.0, 1e-12, 1.0, 50.0])[None, :]
+    for alpha in (0.0, -1.5, 1.5):
+        for gamma in (0.0, -1.4, 1.4):
+            r = mc.evaluate(p, Fz, kappa, alpha, gamma, Vx=0.0)
+            for name, value in r.as_dict().items():
+                assert np.isfinite(value).all(), name
+
+
+def test_broadcasting_and_chunked_path_agree_with_pointwise_evaluation(monkeypatch):
+    rng = np.random.default_rng(7)
+    n = 3000
+    Fz = rng.uniform(200, 3500, n)
+    kappa = rng.uniform(-0.4, 0.4, n)
+    alpha = rng.uniform(-0.3, 0.3, n)
+    gamma = rng.uniform(-1.0, 1.0, n)
+    whole = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, gamma, 20.0)
+    monkeypatch.setattr(mc_evaluate, "CHUNK", 128)  # force the sliced path
+    sliced = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, gamma, 20.0)
+    assert sliced.names() == whole.names()
+    for name, value in whole.as_dict().items():
+        np.testing.assert_array_equal(sliced[name], value, err_msg=name)
+    for name, flag in whole.clipped.as_dict().items():
+        np.testing.assert_array_equal(getattr(sliced.clipped, name), flag)
+    i = 1234
+    one = mc.evaluate(DOCUMENTED, Fz[i], kappa[i], alpha[i], gamma[i], 20.0)
+    for name in ("Fx", "Fy", "Mz", "Mx", "My"):
+        assert float(one[name]) == whole[name][i]
+    grid = mc.evaluate(DOCUMENTED, 1600.0, kappa[:5, None], alpha[None, :7], 0.2)
+    assert grid.shape == (5, 7) and grid.Fy.shape == (5, 7)
+
+
+# -- the data-set checks -----------------------------------------------------------------
+
+
+def test_documented_set_has_no_warnings():
+    assert mc.check_parameters(DOCUMENTED) == []
+
+
+def test_cy_plus_cgamma_not_below_two_is_warned():
+    warnings = mc.check_parameters({**DOCUMENTED, "PCY2": 1.2})
+    assert len(warnings) == 1
+    assert "C_y + C_γ" in warnings[0] and "(129)" in warnings[0] and "2.13" in warnings[0]
+    # the scaled shape factors count: LCC can push a legal set over the edge
+    assert mc.check_parameters({**DOCUMENTED, "LCC": 1.9})
+    assert not mc.check_parameters({**DOCUMENTED, "LCY": 0.5, "PCY2": 1.2})
+
+
+def test_missing_scale_is_a_tyre_file_error():
+    from models.errors import TyreFileError
+
+    with pytest.raises(TyreFileError, match="FNOMIN"):
+        mc.evaluate({k: v for k, v in DOCUMENTED.items() if k != "FNOMIN"}, 1.0, 0, 0, 0)
