@@ -272,3 +272,12 @@ def test_negative_sample_is_rejected(shared_tir_dir):
     assert "not a line of a TNO tyre property file" in err.message
     assert "'%' does not start a comment" in err.message
     assert str(err).startswith(f"{NEGATIVE}:1: ")
+
+
+def test_escaped_comment_of_the_extracted_manual_text():
+    # The manual's extracted text prints "\$-----structural": read as a comment, warned.
+    doc = read_tir("[MODEL]\nUSE_MODE = 24\n\\$-----structural\n[STRUCTURAL]\nC_BX0 = 121.3872\n")
+    assert doc.value("C_BX0") == 121.3872
+    (warning,) = [w for w in doc.warnings if w.line is not None]
+    assert warning.line == 3 and "backslash" in warning.message
+    assert any("no [UNITS] section" in w.message for w in doc.warnings)

@@ -41,7 +41,7 @@ SI_NAMES: dict[str, str] = {
 
 _ONE = Fraction(1)
 
-# Unit names (compared case-insensitively) -> exact factor to SI.
+# Unit names (as usually spelt; matched case-insensitively) -> exact factor to SI.
 UNIT_FACTORS: dict[str, dict[str, Fraction]] = {
     "length": {
         **dict.fromkeys(("meter", "meters", "metre", "metres", "m"), _ONE),
@@ -56,8 +56,8 @@ UNIT_FACTORS: dict[str, dict[str, Fraction]] = {
         **dict.fromkeys(("degree", "degrees", "deg"), _PI / 180),
     },
     "force": {
-        **dict.fromkeys(("newton", "newtons", "n"), _ONE),
-        **dict.fromkeys(("kn", "kilonewton", "kilonewtons"), Fraction(1000)),
+        **dict.fromkeys(("newton", "newtons", "N"), _ONE),
+        **dict.fromkeys(("kN", "kilonewton", "kilonewtons"), Fraction(1000)),
         # The pound-force: 0.45359237 kg × 9.80665 m/s² (exact by definition).
         **dict.fromkeys(("lbf", "pound_force"), Fraction("0.45359237") * Fraction("9.80665")),
     },
@@ -76,13 +76,19 @@ UNIT_FACTORS: dict[str, dict[str, Fraction]] = {
 }
 
 
+_BY_LOWER_NAME = {
+    quantity: {name.lower(): factor for name, factor in names.items()}
+    for quantity, names in UNIT_FACTORS.items()
+}
+
+
 def unit_factor(quantity: str, name: str) -> Fraction:
     """Exact factor from the named unit to SI; ``KeyError`` for an unknown name."""
-    return UNIT_FACTORS[quantity][name.strip().lower()]
+    return _BY_LOWER_NAME[quantity][name.strip().lower()]
 
 
 def known_names(quantity: str) -> list[str]:
-    return sorted(UNIT_FACTORS[quantity])
+    return list(UNIT_FACTORS[quantity])
 
 
 @dataclass(frozen=True, slots=True)
