@@ -1,0 +1,110 @@
+"""The explorer's viser server: one :class:`~explorer.view.TabView` and Session per tab.
+
+``ExplorerApp(tyre_path, road_path=None, host="127.0.0.1", port=8080)`` loads the tyre
+once (a bad file fails here, before any server starts), starts viser bound to ``host``
+(viser's own default would be every interface) and builds each browser tab's GUI in
+``on_client_connect`` on ``client.gui``, so tabs never share state.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from pathlib import Path
+
+from explorer.session import Session, _check_model, _load_tyre
+from explorer.view import TabView, Timings
+
+log = logging.getLogger(__name__)
+
+ROOT = Path(__file__).resolve().parents[1]
+PRESET_TYRES = ROOT / "presets" / "tyres"
+PRESET_ROADS = ROOT / "presets" / "roads"
+DEFAULT_TYRE = PRESET_TYRES / "swift_205_60R15_manual.tir"
+DEFAULT_ROAD = PRESET_ROADS / "cleat_10x50mm.rdf"
+
+
+def _files(folder: Path, pattern: str) -> dict[str, Path]:
+    return {p.name: p for p in sorted(folder.glob(pattern))} if folder.is_dir() else {}
+
+
+class ExplorerApp:
+    """A running explorer: the viser server, the tyre and road it starts with, the tabs."""
+
+    def __init__(
+        self,
+        tyre_path: str | Path = DEFAULT_TYRE,
+        road_path: str | Path | None = None,
+        *,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        verbose: bool = True,
+    ) -> None:
+        import viser
+
+        from models.rdf import read_rdf
+
+        tyre_path = Path(tyre_path)
+        self.tyre = _load_tyre(tyre_path, tyre_path.name, None)  # TyreFileError if bad
+        _check_model(self.tyre)
+        if road_path is None and DEFAULT_ROAD.is_file():
+            road_path = DEFAULT_ROAD
+        self.road = read_rdf(Path(road_path)) if road_path is not None else None
+        self.presets = _files(PRESET_TYRES, "*.tir")
+        if tyre_path.name not in self.presets:
+            self.presets = {tyre_path.name: tyre_path, **self.presets}
+        self.roads = _files(PRESET_ROADS, "*.rdf")
+        if road_path is not None and Path(road_path).name not in self.roads:
+            self.roads = {Path(road_path).name: Path(road_path), **self.roads}
+        self.timings = Timings()
+        self.views: dict[int, TabView] = {}
+        self._lock = threading.Lock()
+        self.server = viser.ViserServer(host=host, port=port, verbose=verbose)
+        self.server.on_client_connect(self._on_connect)
+        self.server.on_client_disconnect(self._on_disconnect)
+
+    @property
+    def port(self) -> int:
+        return self.server.get_port()
+
+    @property
+    def url(self) -> str:
+        host = self.server.get_host()
+        return f"http://{'127.0.0.1' if host in ('0.0.0.0', '::') else host}:{self.port}"
+
+    def _on_connect(self, client) -> None:
+        try:
+            session = Session(self.tyre, road=self.road)
+            view = TabView(client, session, presets=self.presets, roads=self.roads,
+                           timings=self.timings)
+        except Exception as err:  # never a traceback from a connecting tab
+            log.error("building the GUI of tab %s failed: %s: %s", client.client_id,
+                      type(err).__name__, err)
+            return
+        with self._lock:
+            self.views[client.client_id] = view
+
+    def _on_disconnect(self, client) -> None:
+        with self._lock:
+            self.views.pop(client.client_id, None)
+
+    def wait_for_tab(self, timeout: float = 10.0) -> TabView:
+        """The first tab's view, once built (for tests and the benchmark)."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            with self._lock:
+                if self.views:
+                    return next(iter(self.views.values()))
+            time.sleep(0.02)
+        raise TimeoutError("no browser tab connected")
+
+    def serve_forever(self) -> None:
+        try:
+            while True:
+                time.sleep(3600)
+        finally:
+            self.stop()
+
+    def stop(self) -> None:
+        self.server.stop()

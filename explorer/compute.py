@@ -1,0 +1,478 @@
+"""Everything the explorer plots, as plain arrays, from one vectorised evaluation per tyre.
+
+:func:`compute_curves` lays every curve, marker and family of every plot end to end in one
+input array (a :class:`Batch` of named blocks), evaluates the tyre once on it and slices
+the result back into plots. The baseline (the file as loaded) is evaluated the same way,
+on the main curves only, and can be passed in again when only the edits changed (the
+session caches it), so an edit costs exactly one ``Tyre.evaluate`` call.
+
+Conventions of the plots (one place):
+- every curve is a cut through the current operating point: Fy–α runs at the current κ,
+  γ, Fz and Vx, Fx–κ at the current α, and so on, so the point's marker lies on it;
+- each plot's x grid is sorted and contains the operating point's own x, where the
+  ``marker`` series holds the value (NaN elsewhere: uPlot draws nothing there);
+- the friction-circle plot (Fy–Fx) is parametric: each constant-α curve is its own
+  block of the x array with NaN outside it, and the x array starts and ends with an
+  unplotted point just beyond the data, so uPlot's x auto-range covers every block;
+- the teaching plot is the pure-slip curve (κ = 0, where Gyκ = 1 and SVyκ = 0, so
+  Fy = Fy0 of (29)) with the construction of (12) drawn from the point's coefficients.
+Angles on the plots are degrees; the model is evaluated in radians.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from explorer.ranges import InputRange, nominal_load, slider_ranges
+
+DEG = math.pi / 180.0
+
+N_ALPHA = 241  # points of an α sweep
+N_KAPPA = 241  # points of a κ sweep (denser near κ = 0)
+N_GAMMA = 91
+N_LOAD = 91
+N_SPEED = 61
+N_ELLIPSE = 81  # κ points of each constant-α curve of the friction circle
+ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
+LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
+CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # within the γ slider range
+
+ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
+
+
+@dataclass(frozen=True, slots=True)
+class OperatingPoint:
+    """The inputs of the point being looked at: SI, angles in radians."""
+
+    Fz: float
+    kappa: float = 0.0
+    alpha: float = 0.0
+    gamma: float = 0.0
+    Vx: float = 16.7
+
+
+@dataclass(frozen=True, slots=True)
+class Settings:
+    """How the curves are evaluated and which are shown."""
+
+    use_mode: int | None = None  # None: the file's, reduced to its steady-state part
+    limits: bool = True  # clip inputs to the validity range
+    beyond: bool = False  # sliders and sweeps go beyond the validity range
+    load_family: bool = False
+    camber_family: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Series:
+    label: str
+    role: str  # one of ROLES
+    y: np.ndarray
+
+
+@dataclass(frozen=True, slots=True)
+class Plot:
+    key: str
+    title: str
+    x_label: str
+    y_label: str
+    x: np.ndarray
+    series: tuple[Series, ...]
+    parametric: bool = False  # x unsorted, blocks separated by NaN (Fy–Fx)
+
+    @property
+    def layout(self) -> tuple[tuple[str, str], ...]:
+        """(label, role) of each series: when this changes the chart must be rebuilt."""
+        return tuple((s.label, s.role) for s in self.series)
+
+    def series_named(self, label: str) -> Series:
+        for s in self.series:
+            if s.label == label:
+                return s
+        raise KeyError(label)
+
+    def y_extent(self) -> tuple[float, float]:
+        """Finite min and max over every series (NaN ignored); (0, 0) if none."""
+        values = [s.y[np.isfinite(s.y)] for s in self.series if s.role != "guide"]
+        values = [v for v in values if v.size]
+        if not values:
+            return (0.0, 0.0)
+        joined = np.concatenate(values)
+        return (float(joined.min()), float(joined.max()))
+
+
+@dataclass(frozen=True)
+class CurveSet:
+    """The result of one :func:`compute_curves`: plots plus the point's numbers."""
+
+    plots: dict[str, Plot]
+    point: dict[str, float]  # outputs and intermediates at the operating point
+    clipped: dict[str, bool]  # which inputs of the operating point the limits changed
+    evaluations: int  # Tyre.evaluate calls made for this set (1, or 2 with a new baseline)
+    baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
+
+
+class Batch:
+    """Named blocks of inputs laid end to end, for one vectorised ``evaluate`` call."""
+
+    def __init__(self) -> None:
+        self._blocks: list[tuple[str, dict[str, np.ndarray]]] = []
+        self.slices: dict[str, slice] = {}
+        self._n = 0
+
+    def add(self, name: str, **inputs) -> None:
+        """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
+        if name in self.slices:
+            raise ValueError(f"block {name!r} added twice")
+        arrays = np.broadcast_arrays(*(np.asarray(inputs[k], dtype=float) for k in _INPUTS))
+        n = int(arrays[0].size)
+        block = {k: np.ravel(a) for k, a in zip(_INPUTS, arrays, strict=True)}
+        self._blocks.append((name, block))
+        self.slices[name] = slice(self._n, self._n + n)
+        self._n += n
+
+    def __len__(self) -> int:
+        return self._n
+
+    def inputs(self) -> dict[str, np.ndarray]:
+        return {k: np.concatenate([b[k] for _, b in self._blocks]) for k in _INPUTS}
+
+    def evaluate(self, tyre, settings: Settings, quantities: Sequence[str]):
+        """One ``tyre.evaluate`` over every block; ``{block: {quantity: array}}``."""
+        x = self.inputs()
+        result = tyre.evaluate(
+            x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
+            use_mode=settings.use_mode, limits=settings.limits,
+        )
+        values = {q: np.asarray(result[q]) for q in quantities if q in result}
+        clipped = result.clipped.as_dict()
+        out: dict[str, dict[str, np.ndarray]] = {}
+        for name, sl in self.slices.items():
+            block = {q: v[sl] for q, v in values.items()}
+            block.update({f"clipped.{k}": np.asarray(v)[sl] for k, v in clipped.items()})
+            out[name] = block
+        return out
+
+
+_INPUTS = ("Fz", "kappa", "alpha", "gamma", "Vx")
+
+# Quantities read back from an evaluation (the intermediates of the teaching view too).
+POINT_QUANTITIES = (
+    "Fx", "Fy", "Fz", "Mx", "My", "Mz",
+    "Bx", "Cx", "Dx", "Ex", "Kx", "SHx", "SVx", "kappa_x",
+    "By", "Cy", "Dy", "Ey", "Ky", "SHy", "SVy", "alpha_y",
+    "Bt", "Ct", "Dt", "Et", "SHt", "alpha_t", "t", "Mzr", "Dr", "Br",
+    "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
+    "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
+)
+CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
+
+
+def _grid(r: InputRange, n: int, *, dense_near_zero: bool = False) -> np.ndarray:
+    u = np.linspace(-1.0, 1.0, n)
+    if dense_near_zero and r.lo < 0.0 < r.hi:
+        # κ: sinh spacing puts the points where the slip stiffness acts.
+        s = np.sinh(2.5 * u) / math.sinh(2.5)
+        return np.where(s < 0, -s * r.lo, s * r.hi)
+    return r.lo + (u + 1.0) * 0.5 * (r.hi - r.lo)
+
+
+def _with_point(grid: np.ndarray, x_now: float) -> tuple[np.ndarray, int]:
+    """The grid with the operating point's x inserted (sorted) and its index."""
+    i = int(np.searchsorted(grid, x_now))
+    return np.insert(grid, i, x_now), i
+
+
+def _camber_family(r: InputRange) -> tuple[float, ...]:
+    return tuple(g for g in CAMBER_FAMILY_DEG if r.lo - 1e-9 <= g <= r.hi + 1e-9)
+
+
+@dataclass(frozen=True)
+class _Sweeps:
+    """The x grids (plot units) and the index of the operating point in each."""
+
+    alpha: np.ndarray  # deg
+    i_alpha: int
+    kappa: np.ndarray
+    i_kappa: int
+    gamma: np.ndarray  # deg
+    i_gamma: int
+    speed: np.ndarray  # m/s
+    i_speed: int
+    load: np.ndarray  # N
+    i_load: int
+    ellipse_kappa: np.ndarray
+    ellipse_alphas: tuple[float, ...]  # deg, the current α last
+    teach_alpha: np.ndarray  # deg: the α grid of the teaching plot (κ = 0)
+    i_teach: int
+
+
+def _sweeps(point: OperatingPoint, ranges: dict[str, InputRange]) -> _Sweeps:
+    a_now, g_now = point.alpha / DEG, point.gamma / DEG
+    alpha, i_alpha = _with_point(_grid(ranges["alpha"], N_ALPHA), a_now)
+    kappa, i_kappa = _with_point(_grid(ranges["kappa"], N_KAPPA, dense_near_zero=True),
+                                 point.kappa)
+    gamma, i_gamma = _with_point(_grid(ranges["gamma"], N_GAMMA), g_now)
+    speed_r = ranges["Vx"]
+    speed, i_speed = _with_point(np.linspace(0.0, max(speed_r.hi, point.Vx), N_SPEED), point.Vx)
+    load_hi = max(ranges["Fz"].hi, point.Fz)
+    load, i_load = _with_point(np.linspace(0.0, load_hi, N_LOAD), point.Fz)
+    ek = _grid(ranges["kappa"], N_ELLIPSE, dense_near_zero=True)
+    return _Sweeps(
+        alpha, i_alpha, kappa, i_kappa, gamma, i_gamma, speed, i_speed, load, i_load,
+        ek, (*ELLIPSE_ALPHAS_DEG, a_now), alpha, i_alpha,
+    )
+
+
+def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Settings,
+                fz0: float, ranges: dict[str, InputRange], *, families: bool) -> None:
+    p = point
+    a, g = sw.alpha * DEG, sw.gamma * DEG
+    batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    batch.add("kappa", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    batch.add("gamma", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
+    batch.add("speed", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=sw.speed)
+    batch.add("load", Fz=sw.load, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    # Friction circle: κ sweeps at constant α (rows), the current α last.
+    ea = np.asarray(sw.ellipse_alphas if families else sw.ellipse_alphas[-1:]) * DEG
+    batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :], alpha=ea[:, None],
+              gamma=p.gamma, Vx=p.Vx)
+    if p.kappa != 0.0:  # the teaching curve is pure slip (κ = 0)
+        batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    if not families:
+        return
+    if settings.load_family:
+        for j, f in enumerate(LOAD_FAMILY):
+            fz = f * fz0
+            batch.add(f"alpha.load{j}", Fz=fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
+            batch.add(f"kappa.load{j}", Fz=fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma,
+                      Vx=p.Vx)
+            batch.add(f"gamma.load{j}", Fz=fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
+    if settings.camber_family:
+        for j, gd in enumerate(_camber_family(ranges["gamma"])):
+            gr = gd * DEG
+            batch.add(f"alpha.camber{j}", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=gr, Vx=p.Vx)
+            batch.add(f"kappa.camber{j}", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=gr,
+                      Vx=p.Vx)
+
+
+def _marker(n: int, i: int, y: np.ndarray) -> np.ndarray:
+    m = np.full(n, np.nan)
+    m[i] = y[i]
+    return m
+
+
+def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
+                   gamma_r: InputRange, *, camber: bool = True) -> list[Series]:
+    out: list[Series] = []
+    if settings.load_family:
+        for j, f in enumerate(LOAD_FAMILY):
+            out.append(Series(f"Fz = {f * fz0:.0f} N", "family", cur[f"{block}.load{j}"][q]))
+    if settings.camber_family and camber and f"{block}.camber0" in cur:
+        for j, gd in enumerate(_camber_family(gamma_r)):
+            out.append(Series(f"γ = {gd:+.0f}°", "family", cur[f"{block}.camber{j}"][q]))
+    return out
+
+
+def _simple_plot(key, title, x_label, y_label, x, i, cur, base, block, q, *,
+                 families: list[Series] = (), scale: float = 1.0) -> Plot:
+    y = cur[block][q] * scale
+    series = [Series(y_label.split(" ")[0], "current", y)]
+    series.append(Series("as loaded", "baseline", base[block][q] * scale))
+    series.extend(replace(s, y=s.y * scale) for s in families)
+    series.append(Series("operating point", "marker", _marker(len(x), i, y)))
+    return Plot(key, title, x_label, y_label, x, tuple(series))
+
+
+def _ellipse_plot(sw: _Sweeps, cur, base, families: bool) -> Plot:
+    """Fy–Fx: constant-α curves while κ sweeps, each a NaN-separated block (see module)."""
+    n = len(sw.ellipse_kappa)
+    rows_x = cur["ellipse"]["Fx"].reshape(-1, n)
+    rows_y = cur["ellipse"]["Fy"].reshape(-1, n)
+    base_x = base["ellipse"]["Fx"].reshape(-1, n)[-1]
+    base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
+    point_x = float(cur["alpha"]["Fx"][sw.i_alpha])
+    point_y = float(cur["alpha"]["Fy"][sw.i_alpha])
+    blocks_x = [*rows_x, base_x, np.array([point_x])]
+    total = sum(len(b) for b in blocks_x)
+    xs = np.concatenate(blocks_x)
+    finite = xs[np.isfinite(xs)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+    pad = 0.005 * max(hi - lo, 1.0)
+    x = np.concatenate([[lo - pad], xs, [hi + pad]])
+
+    def block_series(k: int, values: np.ndarray) -> np.ndarray:
+        y = np.full(total + 2, np.nan)
+        start = 1 + sum(len(b) for b in blocks_x[:k])
+        y[start:start + len(values)] = values
+        return y
+
+    series: list[Series] = []
+    labels = [f"α = {a:+.0f}°" for a in sw.ellipse_alphas[:-1]] if families else []
+    for k, label in enumerate(labels):
+        series.append(Series(label, "family", block_series(k, rows_y[k])))
+    k_cur = len(rows_x) - 1
+    series.append(Series("Fy at current α", "current", block_series(k_cur, rows_y[k_cur])))
+    series.append(Series("as loaded", "baseline", block_series(k_cur + 1, base_y)))
+    series.append(Series("operating point", "marker", block_series(k_cur + 2,
+                                                                   np.array([point_y]))))
+    return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
+                "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+
+
+def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, Plot]:
+    """Fy0–α at κ = 0 with the construction of (12), and the trail t–α of (42)."""
+    block = "teach" if "teach" in cur else "alpha"
+    x = sw.teach_alpha
+    fy, fy_base = cur[block]["Fy"], base[block]["Fy"]
+    D, C, K = pt["Dy"], pt["Cy"], pt["Ky"]
+    SH, SV = pt["SHy"], pt["SVy"]
+    x0 = -SH / DEG  # where α_y = 0 (30): the shifted origin
+    right = x >= x0
+    peak = np.where(right, SV + D, SV - D)  # D·sin(...) → ±D at the peaks
+    asym = D * math.sin(C * math.pi / 2.0)  # arctan → ±π/2 far out: Y∞ = D·sin(Cπ/2)
+    asymptote = np.where(right, SV + asym, SV - asym)
+    slope = SV + K * (x * DEG + SH)  # K = BCD: the slope at the origin (36)
+    slope = np.where(np.abs(slope - SV) <= 1.15 * abs(D), slope, np.nan)
+    origin = np.full(len(x), np.nan)
+    origin[int(np.argmin(np.abs(x - x0)))] = SV
+    sv_line = np.full(len(x), SV)
+    series = (
+        Series("Fy0 (κ = 0)", "current", fy),
+        Series("as loaded", "baseline", fy_base),
+        Series("peak ±D", "guide", peak),
+        Series("asymptote ±D·sin(Cπ/2)", "guide", asymptote),
+        Series("slope K = BCD", "guide", slope),
+        Series("SV level", "guide", sv_line),
+        Series("shifted origin (−SH, SV)", "origin", origin),
+    )
+    fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
+                   "α (deg)", "Fy (N)", x, series)
+    t = cur[block]["t"]
+    t_series = (
+        Series("t", "current", t),
+        Series("as loaded", "baseline", base[block]["t"]),
+        Series("operating point", "marker", _marker(len(x), sw.i_teach, t)),
+    )
+    t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
+                  "α (deg)", "t (m)", x, t_series)
+    return fy_plot, t_plot
+
+
+def baseline_key(point: OperatingPoint, settings: Settings, baseline) -> tuple:
+    """What the baseline samples depend on (the session caches them by this key)."""
+    s = settings
+    return (id(baseline), point, s.use_mode, s.limits, s.beyond, s.load_family,
+            s.camber_family)
+
+
+def compute_curves(
+    tyre,
+    baseline,
+    point: OperatingPoint,
+    settings: Settings,
+    *,
+    baseline_samples: Mapping[str, Mapping[str, np.ndarray]] | None = None,
+) -> CurveSet:
+    """Every plot of the explorer for ``tyre`` at ``point``, against ``baseline``.
+
+    One ``tyre.evaluate`` call for the tyre; a second for the baseline unless
+    ``baseline_samples`` (from an earlier set at the same point and settings) is given
+    or the tyre is the baseline itself.
+    """
+    ranges = slider_ranges(baseline.params, beyond=settings.beyond)
+    fz0 = nominal_load(tyre.params)
+    sw = _sweeps(point, ranges)
+    batch = Batch()
+    _add_blocks(batch, sw, point, settings, fz0, ranges, families=True)
+    quantities = sorted(set(CURVE_QUANTITIES) | set(POINT_QUANTITIES))
+    cur = batch.evaluate(tyre, settings, quantities)
+    evaluations = 1
+    if baseline_samples is None:
+        if tyre is baseline:
+            baseline_samples = cur
+        else:
+            base_batch = Batch()
+            _add_blocks(base_batch, sw, point, settings, fz0, ranges, families=False)
+            baseline_samples = base_batch.evaluate(baseline, settings, CURVE_QUANTITIES)
+            evaluations = 2
+    base = baseline_samples
+
+    ia = sw.i_alpha
+    pt = {q: float(cur["alpha"][q][ia]) for q in POINT_QUANTITIES if q in cur["alpha"]}
+    clipped = {k.removeprefix("clipped."): bool(v[ia]) for k, v in cur["alpha"].items()
+               if k.startswith("clipped.")}
+
+    gr = ranges["gamma"]
+    fam = lambda block, q, camber=True: _family_series(  # noqa: E731
+        cur, block, q, settings, fz0, gr, camber=camber)
+    plots = [
+        _simple_plot("Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, ia,
+                     cur, base, "alpha", "Fy", families=fam("alpha", "Fy")),
+        _simple_plot("Fx_kappa", "Longitudinal force Fx–κ", "κ (–)", "Fx (N)", sw.kappa,
+                     sw.i_kappa, cur, base, "kappa", "Fx", families=fam("kappa", "Fx")),
+        _simple_plot("Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, ia,
+                     cur, base, "alpha", "Mz", families=fam("alpha", "Mz")),
+        _simple_plot("Mx_alpha", "Overturning moment Mx–α", "α (deg)", "Mx (N·m)", sw.alpha,
+                     ia, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
+        _simple_plot("My_Vx", "Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
+                     sw.speed, sw.i_speed, cur, base, "speed", "My"),
+        _simple_plot("Fy_gamma", "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", sw.gamma,
+                     sw.i_gamma, cur, base, "gamma", "Fy",
+                     families=fam("gamma", "Fy", camber=False)),
+        _simple_plot("Re_Fz", "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)",
+                     sw.load, sw.i_load, cur, base, "load", "Re", scale=1000.0),
+        _simple_plot("Gxa_alpha", "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
+                     sw.alpha, ia, cur, base, "alpha", "Gxa"),
+        _simple_plot("Gyk_kappa", "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)",
+                     "Gyκ (–)", sw.kappa, sw.i_kappa, cur, base, "kappa", "Gyk"),
+        _ellipse_plot(sw, cur, base, families=True),
+        *_teaching_plot(sw, cur, base, pt),
+    ]
+    return CurveSet(
+        plots={p.key: p for p in plots},
+        point=pt,
+        clipped=clipped,
+        evaluations=evaluations,
+        baseline_samples=baseline_samples,
+    )
+
+
+def nice_range(lo: float, hi: float, current: tuple[float, float] | None = None,
+               *, margin: float = 0.08) -> tuple[float, float]:
+    """A y range holding [lo, hi] with a margin, rounded to 1-2-5 steps, with hysteresis.
+
+    The current range is kept while the data still fills more than half of it and lies
+    inside it, so the axes do not jump while a slider is dragged.
+    """
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        lo, hi = 0.0, 1.0
+    if hi < lo:
+        lo, hi = hi, lo
+    span = hi - lo
+    if span <= 1e-12 * max(abs(lo), abs(hi), 1e-12):
+        half = max(abs(hi) * 0.1, 1e-3)
+        lo, hi, span = lo - half, hi + half, 2 * half
+    if current is not None:
+        c_lo, c_hi = current
+        if c_lo <= lo and hi <= c_hi and span >= 0.5 * (c_hi - c_lo):
+            return current
+    lo_m, hi_m = lo - margin * span, hi + margin * span
+    step = _nice_step((hi_m - lo_m) / 8.0)
+    out_lo = math.floor(lo_m / step) * step
+    out_hi = math.ceil(hi_m / step) * step
+    if lo >= 0.0 and out_lo < 0.0 and lo < 0.25 * span:
+        out_lo = 0.0  # a quantity that is never negative keeps zero as its floor
+    return (float(out_lo), float(out_hi))
+
+
+def _nice_step(raw: float) -> float:
+    exponent = math.floor(math.log10(raw))
+    base = raw / 10.0**exponent
+    for nice in (1.0, 2.0, 2.5, 5.0, 10.0):
+        if base <= nice:
+            return nice * 10.0**exponent
+    return 10.0 ** (exponent + 1)

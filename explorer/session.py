@@ -1,0 +1,381 @@
+"""Per-tab state of the explorer, and the logic behind every control (no viser here).
+
+One :class:`Session` per browser tab holds the tyre as loaded (the *baseline*), the
+parameter edits on top of it, the operating point, the evaluation settings (USE_MODE,
+model override, validity limits, families) and the road. Controls call its methods;
+:meth:`Session.curves` turns the current state into every plot's arrays
+(:mod:`explorer.compute`: one vectorised ``Tyre.evaluate`` per change).
+
+Interface for the SWIFT 3-D view (``explorer/scene``), exactly:
+
+- ``session.tyre`` — the current :class:`models.tyre.Tyre` (edits applied);
+- ``session.road`` — the current :class:`models.rdf.Road`, or ``None``;
+- ``session.set_road(road)`` — replace the road (notifies subscribers);
+- ``session.point`` — the current :class:`explorer.compute.OperatingPoint` (SI);
+- ``session.subscribe(callback) -> unsubscribe`` — ``callback(session)`` runs after
+  every change of the tyre (load, edit, reset, model) or the road, in the thread
+  that made the change, outside the session's lock; exceptions it raises are caught
+  and logged so they cannot break the control that caused the change.
+
+Thread safety: viser runs callbacks in a thread pool, so every mutation takes the
+session's lock, and readers take a consistent :meth:`snapshot`.
+
+Coalescing: :class:`LatestOnly` runs the newest of the jobs submitted while one is
+running and drops the others, so a dragged slider never builds a backlog.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from explorer.compute import CurveSet, OperatingPoint, Settings, baseline_key, compute_curves
+from explorer.ranges import InputRange, nominal_load, slider_ranges
+from models.errors import TyreFileError
+from models.schema import ModelKind, find
+
+log = logging.getLogger(__name__)
+
+MAX_UPLOAD_BYTES = 5 * 1024 * 1024  # 5 MB: larger uploads are refused (issue 4)
+
+# Models a file may be evaluated as, by the model detected in it (the first is the file's).
+# SWIFT-Tyre's steady state is MF-Tyre 5.2; MF-Tyre 5.2 and MF-MCTyre 1.1 parameters are
+# not interchangeable, but the user may override the detection (magic-formula.md).
+MODEL_CHOICES: dict[ModelKind, tuple[ModelKind, ...]] = {
+    ModelKind.SWIFT10: (ModelKind.SWIFT10, ModelKind.MF52, ModelKind.MC11),
+    ModelKind.MF52: (ModelKind.MF52, ModelKind.MC11),
+    ModelKind.MC11: (ModelKind.MC11, ModelKind.MF52),
+}
+SUPPORTED_MODELS = tuple(MODEL_CHOICES)
+
+
+def _load_tyre(content: bytes | str | Path, name: str | None, model: ModelKind | None):
+    from models import load_tyre  # the model library, imported once it is needed
+
+    return load_tyre(content, name=name, model=model)
+
+
+def default_point(tyre) -> OperatingPoint:
+    """Straight running at the nominal load and the measurement speed."""
+    vref = tyre.params.get("LONGVL") or 16.7
+    return OperatingPoint(Fz=nominal_load(tyre.params), Vx=float(vref))
+
+
+@dataclass(frozen=True)
+class SessionState:
+    """A consistent copy of everything the curves depend on."""
+
+    tyre: object  # models.tyre.Tyre, edits applied
+    baseline: object  # the same file as loaded (and evaluated as ``model``)
+    point: OperatingPoint
+    settings: Settings
+    road: object | None
+    version: int
+
+
+class LatestOnly:
+    """Run submitted jobs so that only the newest waiting one runs ("latest wins").
+
+    The first caller runs its job in its own thread and keeps draining: a job submitted
+    meanwhile replaces any job still waiting, so however many arrive during one run,
+    exactly one more runs after it. ``runs`` counts the jobs actually run.
+    """
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._pending: Callable[[], None] | None = None
+        self._busy = False
+        self.runs = 0
+        self.dropped = 0
+
+    def submit(self, job: Callable[[], None]) -> bool:
+        """Queue ``job`` (replacing a waiting one); True if this call ran the jobs."""
+        with self._lock:
+            if self._pending is not None:
+                self.dropped += 1
+            self._pending = job
+            if self._busy:
+                return False
+            self._busy = True
+        while True:
+            with self._lock:
+                job, self._pending = self._pending, None
+                if job is None:
+                    self._busy = False
+                    return True
+                self.runs += 1
+            try:
+                job()
+            except Exception:  # a failing redraw must not stop later ones
+                log.exception("coalesced job failed")
+
+
+class Session:
+    """The state of one browser tab: tyre, edits, operating point, settings, road."""
+
+    def __init__(self, tyre, *, road=None) -> None:
+        self._lock = threading.RLock()
+        self._subscribers: list[Callable[[Session], None]] = []
+        self._detected = tyre.model
+        self._baseline = tyre
+        self._tyre = tyre
+        self._edits: dict[str, float] = {}
+        self._point = default_point(tyre)
+        self._settings = Settings()
+        self._road = road
+        self._version = 0
+        self._baseline_cache: tuple[tuple, object] | None = None
+        self.redraw = LatestOnly()
+
+    # -- construction ------------------------------------------------------------------
+    @classmethod
+    def from_file(cls, path: str | Path, *, road=None) -> Session:
+        path = Path(path)
+        tyre = _load_tyre(path, path.name, None)
+        _check_model(tyre)
+        return cls(tyre, road=road)
+
+    # -- reading -----------------------------------------------------------------------
+    @property
+    def tyre(self):
+        """The current tyre (edits applied)."""
+        return self._tyre
+
+    @property
+    def baseline(self):
+        """The tyre as loaded (evaluated as the chosen model)."""
+        return self._baseline
+
+    @property
+    def road(self):
+        return self._road
+
+    @property
+    def point(self) -> OperatingPoint:
+        return self._point
+
+    @property
+    def settings(self) -> Settings:
+        return self._settings
+
+    @property
+    def detected_model(self) -> ModelKind:
+        return self._detected
+
+    @property
+    def model(self) -> ModelKind:
+        return self._tyre.model
+
+    @property
+    def version(self) -> int:
+        """Increases with every change of anything the curves depend on."""
+        return self._version
+
+    def model_choices(self) -> tuple[ModelKind, ...]:
+        return MODEL_CHOICES.get(self._detected, (self._detected,))
+
+    def snapshot(self) -> SessionState:
+        with self._lock:
+            return SessionState(self._tyre, self._baseline, self._point, self._settings,
+                                self._road, self._version)
+
+    def ranges(self) -> dict[str, InputRange]:
+        """Slider ranges of the operating point (degrees for angles)."""
+        return slider_ranges(self._baseline.params, beyond=self._settings.beyond)
+
+    def edits(self) -> list[tuple[str, float, float]]:
+        """``(KEY, as loaded, now)`` for every edited parameter, sorted by key."""
+        return [(k, old, new) for k, (old, new) in sorted(self._tyre.edits.items())]
+
+    def value(self, key: str) -> float:
+        """A parameter's current SI value (schema default when absent from the file)."""
+        name = key.strip().upper()
+        if name not in self._tyre.params:
+            raise TyreFileError("unknown parameter", file=self._tyre.document.name, key=name)
+        return float(self._tyre.params[name])
+
+    def loaded_value(self, key: str) -> float:
+        return float(self._baseline.params[key.strip().upper()])
+
+    # -- curves ------------------------------------------------------------------------
+    def curves(self, state: SessionState | None = None) -> CurveSet:
+        """Every plot for ``state`` (default: now). The baseline part is cached."""
+        s = state or self.snapshot()
+        key = baseline_key(s.point, s.settings, s.baseline)
+        cache = self._baseline_cache
+        cached = cache[1] if cache is not None and cache[0] == key else None
+        result = compute_curves(s.tyre, s.baseline, s.point, s.settings,
+                                baseline_samples=cached)
+        self._baseline_cache = (key, result.baseline_samples)
+        return result
+
+    # -- operating point and settings --------------------------------------------------
+    def set_point(self, **values: float) -> OperatingPoint:
+        """Change inputs of the operating point (SI, radians). Unknown names raise."""
+        clean = {}
+        for name, value in values.items():
+            if name not in OperatingPoint.__dataclass_fields__:
+                raise ValueError(f"no operating-point input {name!r}")
+            number = float(value)
+            if not math.isfinite(number):
+                raise ValueError(f"{name} = {value!r} is not a finite number")
+            clean[name] = number
+        with self._lock:
+            self._point = replace(self._point, **clean)
+            self._version += 1
+            return self._point
+
+    def set_settings(self, **values) -> Settings:
+        """Change evaluation settings: use_mode, limits, beyond, load_family, camber_family."""
+        if "use_mode" in values and values["use_mode"] is not None:
+            mode = int(values["use_mode"])
+            if abs(mode) > 4:
+                raise ValueError(f"USE_MODE {mode}: the curves are steady state (0–4, ±)")
+            values["use_mode"] = mode
+        with self._lock:
+            self._settings = replace(self._settings, **values)
+            self._version += 1
+            return self._settings
+
+    # -- the tyre ----------------------------------------------------------------------
+    def edit(self, key: str, value: float) -> None:
+        """Set one parameter (SI). Raises TyreFileError for an unknown key or bad value."""
+        self.edit_many({key: value})
+
+    def edit_many(self, edits: dict[str, float]) -> None:
+        with self._lock:
+            merged = dict(self._edits)
+            for key, value in edits.items():
+                name = key.strip().upper()
+                if name not in self._baseline.params and find(name) is None:
+                    raise TyreFileError("unknown parameter", file=self._baseline.document.name,
+                                        key=name)
+                merged[name] = value
+            self._set_edits(merged)
+        self._notify()
+
+    def reset(self, keys: Iterable[str] | None = None) -> None:
+        """Undo the edits of ``keys`` (all edits when None)."""
+        with self._lock:
+            if keys is None:
+                merged: dict[str, float] = {}
+            else:
+                drop = {k.strip().upper() for k in keys}
+                merged = {k: v for k, v in self._edits.items() if k not in drop}
+            self._set_edits(merged)
+        self._notify()
+
+    def _set_edits(self, merged: dict[str, float]) -> None:
+        # Back at the loaded value is no edit at all: the export stays byte-identical.
+        loaded = self._baseline.params
+        merged = {k: float(v) for k, v in merged.items()
+                  if not (k in loaded and float(loaded[k]) == float(v))}
+        tyre = self._baseline.with_params(**merged) if merged else self._baseline
+        self._edits = merged
+        self._tyre = tyre
+        self._version += 1
+
+    def set_model(self, model: ModelKind | str) -> None:
+        """Evaluate the same file (and edits) as another model of :meth:`model_choices`."""
+        kind = ModelKind(model)
+        if kind not in self.model_choices():
+            raise TyreFileError(f"cannot be evaluated as {kind}",
+                                file=self._baseline.document.name)
+        with self._lock:
+            if kind == self._baseline.model:
+                return
+            source = self._baseline.to_tir()
+            asked = None if kind == self._detected else kind
+            baseline = _load_tyre(source, self._baseline.document.name, asked)
+            edits = {k: v for k, v in self._edits.items()}
+            tyre = baseline.with_params(**edits) if edits else baseline
+            self._baseline, self._tyre = baseline, tyre
+            self._version += 1
+        self._notify()
+
+    def load(self, content: bytes, name: str) -> list[str]:
+        """Replace the tyre by an uploaded `.tir`; returns the file's warnings.
+
+        Raises TyreFileError (``FILE:LINE: message``) for a file that is too large,
+        malformed, or of a model the explorer does not evaluate; the session is then
+        unchanged (tyre, edits and operating point kept).
+        """
+        if len(content) > MAX_UPLOAD_BYTES:
+            raise TyreFileError(
+                f"file is {len(content) / 1e6:.1f} MB; uploads are limited to "
+                f"{MAX_UPLOAD_BYTES // (1024 * 1024)} MB", file=name)
+        tyre = _load_tyre(bytes(content), name, None)
+        _check_model(tyre)
+        self._replace_tyre(tyre)
+        return tyre.warnings
+
+    def load_path(self, path: str | Path) -> list[str]:
+        """Replace the tyre by a file on the server (a preset)."""
+        path = Path(path)
+        return self.load(path.read_bytes(), path.name)
+
+    def _replace_tyre(self, tyre) -> None:
+        with self._lock:
+            self._detected = tyre.model
+            self._baseline = self._tyre = tyre
+            self._edits = {}
+            ranges = slider_ranges(tyre.params, beyond=self._settings.beyond)
+            point = default_point(tyre)
+            # Keep the slip and camber the user set where the new file's ranges allow.
+            self._point = replace(
+                point,
+                alpha=math.radians(ranges["alpha"].clamp(math.degrees(self._point.alpha))),
+                kappa=ranges["kappa"].clamp(self._point.kappa),
+                gamma=math.radians(ranges["gamma"].clamp(math.degrees(self._point.gamma))),
+            )
+            self._version += 1
+        self._notify()
+
+    def export(self) -> bytes:
+        """The `.tir` of the current tyre: the loaded file with only edited values changed."""
+        return self._tyre.to_tir()
+
+    def export_name(self) -> str:
+        stem = Path(self._baseline.document.name).stem or "tyre"
+        return f"{stem}_edited.tir" if self._edits else f"{stem}.tir"
+
+    # -- the road ----------------------------------------------------------------------
+    def set_road(self, road) -> None:
+        with self._lock:
+            self._road = road
+            self._version += 1
+        self._notify()
+
+    # -- subscribers -------------------------------------------------------------------
+    def subscribe(self, callback: Callable[[Session], None]) -> Callable[[], None]:
+        """Call ``callback(session)`` after each tyre or road change; returns unsubscribe."""
+        with self._lock:
+            self._subscribers.append(callback)
+
+        def unsubscribe() -> None:
+            with self._lock:
+                if callback in self._subscribers:
+                    self._subscribers.remove(callback)
+
+        return unsubscribe
+
+    def _notify(self) -> None:
+        with self._lock:
+            callbacks = list(self._subscribers)
+        for callback in callbacks:
+            try:
+                callback(self)
+            except Exception:
+                log.exception("session subscriber failed")
+
+
+def _check_model(tyre) -> None:
+    if tyre.model not in SUPPORTED_MODELS:
+        raise TyreFileError(
+            f"{tyre.model} files are not evaluated by this explorer (it implements the 2002 "
+            "models MF-Tyre 5.2, MF-MCTyre 1.1 and SWIFT-Tyre 1.0)",
+            file=tyre.document.name)

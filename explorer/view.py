@@ -1,0 +1,620 @@
+"""The GUI of one browser tab: controls on the left, plots on the right, one Session.
+
+Layout (1400×900 and up): the control panel is docked left (operating point, model,
+scaling factors, parameter editor); a plot panel docked right holds the tabs Curves |
+Combined | Teaching | File | SWIFT 3-D.
+
+Every callback goes through :meth:`TabView._guard`: events that Python itself caused
+(``event.client is None``: a value set from here) are ignored, and whatever a callback
+raises becomes a notification in that tab, never a traceback in the log.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib.util
+import logging
+import math
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from explorer.compute import CAMBER_FAMILY_DEG, LOAD_FAMILY
+from explorer.plots import Charts
+from explorer.session import MAX_UPLOAD_BYTES, Session
+from explorer.teaching import fmt, teaching_markdown
+from models.errors import TyreFileError
+from models.schema import ModelKind, find, scaling_factors
+
+log = logging.getLogger(__name__)
+
+CONTROL_WIDTH = 430  # px, the docked control panel
+PLOT_WIDTH = 950  # px, the docked plot panel (the rest of a 1400 px window)
+PLOT_WIDTH_WITH_SCENE = 560  # px, when the SWIFT 3-D scene needs the canvas
+
+USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
+    "4: combined slip": 4,
+    "3: all, not combined": 3,
+    "2: Fy, Mx, Mz only": 2,
+    "1: Fx, My only": 1,
+    "0: Fz only": 0,
+    "−4: combined, mirrored": -4,
+    "−3: not combined, mirrored": -3,
+    "−2: lateral only, mirrored": -2,
+}
+LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
+SLIDERS = (  # name, label, unit, hint
+    ("alpha", "α (deg)", "deg", "Slip angle α (10); ISO: α > 0 gives Fy < 0"),
+    ("kappa", "κ (–)", "", "Longitudinal slip κ (9); κ > 0 drives"),
+    ("gamma", "γ (deg)", "deg", "Camber (inclination) angle γ"),
+    ("Fz", "Fz (N)", "N", "Vertical load Fz"),
+    ("Vx", "Vx (m/s)", "m/s", "Forward speed Vx (rolling resistance (84))"),
+)
+ANGLES = ("alpha", "gamma")
+
+
+class Timings:
+    """Server-side timestamps per redraw, for the latency benchmark (perf_counter s)."""
+
+    def __init__(self, keep: int = 2000) -> None:
+        self._lock = threading.Lock()
+        self.records: list[tuple[float, float, float]] = []  # (event, start, sent)
+        self._keep = keep
+
+    def add(self, event: float, start: float, sent: float) -> None:
+        with self._lock:
+            self.records.append((event, start, sent))
+            del self.records[: max(len(self.records) - self._keep, 0)]
+
+    def snapshot(self) -> list[tuple[float, float, float]]:
+        with self._lock:
+            return list(self.records)
+
+
+class TabView:
+    """Builds and drives the GUI of one client (browser tab) around its own Session."""
+
+    def __init__(self, client, session: Session, *, presets: dict[str, Path],
+                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+        self.client = client
+        self.session = session
+        self.presets = presets
+        self.roads = roads
+        self.timings = timings
+        self._gui_lock = threading.RLock()
+        self._event_time = 0.0
+        self._last_tyre = None
+        self._last_teaching = ""
+        self._lambda_handles: dict[str, object] = {}
+        self._tyre_controls: list[object] = []  # rebuilt when the tyre changes
+        self._swift_panel = None
+        self.charts = Charts()
+        gui = client.gui
+        with client.atomic():
+            gui.configure_theme(control_width="large", show_share_button=False,
+                                brand_color=(21, 101, 192), show_logo=False)
+            gui.set_panel_label("Delft-Tyre Explorer")
+            self._build_controls(gui)
+            self._build_plots(gui)
+            gui.main_panel.dock_left()
+            gui.main_panel.set_width(CONTROL_WIDTH)
+            self.plot_panel.dock_right()
+            self.plot_panel.set_width(PLOT_WIDTH)
+        self.request_redraw()
+
+    # -- callbacks -----------------------------------------------------------------------
+    def _guard(self, fn: Callable, *, user_only: bool = True) -> Callable:
+        """Run a callback safely: notify instead of raising (see module docstring)."""
+
+        @functools.wraps(fn)
+        def wrapper(event) -> None:
+            if user_only and getattr(event, "client", None) is None:
+                return  # a value set from Python, not by the user
+            self._event_time = time.perf_counter()
+            try:
+                fn(event)
+            except TyreFileError as err:
+                self.notify("Not applied", str(err), error=True)
+            except (ValueError, TypeError, OverflowError) as err:
+                self.notify("Not applied", str(err), error=True)
+            except Exception as err:  # keep the server alive and the log clean
+                log.error("%s failed: %s: %s", fn.__name__, type(err).__name__, err)
+                self.notify("Something went wrong", f"{type(err).__name__}: {err}", error=True)
+
+        return wrapper
+
+    def notify(self, title: str, body: str, *, error: bool = False) -> None:
+        try:
+            self.client.add_notification(
+                title, body, color="red" if error else "blue",
+                auto_close_seconds=None if error else 4.0)
+        except Exception as err:  # the tab may be gone
+            log.debug("notification failed: %s", err)
+
+    def request_redraw(self) -> None:
+        """Recompute and send every plot; coalesced (see Session.redraw)."""
+        self.session.redraw.submit(self._render)
+
+    # -- layout: controls ----------------------------------------------------------------
+    def _build_controls(self, gui) -> None:
+        self.header = gui.add_markdown("")
+        self.readout = gui.add_markdown("")
+        tabs = gui.add_tab_group()
+        with tabs.add_tab("Inputs"):
+            self._build_inputs(gui)
+        self.lambda_tab = tabs.add_tab("Scaling λ")
+        self.param_tab = tabs.add_tab("Parameters")
+        self._build_tyre_controls()
+
+    def _build_inputs(self, gui) -> None:
+        s = self.session
+        ranges = s.ranges()
+        self.sliders = {}
+        with gui.add_folder("Operating point"):
+            for name, label, _unit, hint in SLIDERS:
+                r = ranges[name]
+                value = r.clamp(self._point_value(name))
+                handle = gui.add_slider(label, min=r.lo, max=r.hi, step=r.step,
+                                        initial_value=value, hint=hint)
+                handle.on_update(self._guard(functools.partial(self._on_slider, name)))
+                self.sliders[name] = handle
+            self.beyond = gui.add_checkbox(
+                "Beyond validity", initial_value=False,
+                hint="Let the sliders go beyond the file's validity range (×1.5)")
+            self.beyond.on_update(self._guard(self._on_beyond))
+            self.limits = gui.add_checkbox(
+                "Clip to validity", initial_value=True,
+                hint="Clip κ, α, γ, Fz to the file's validity range before the formulas "
+                     "(the manual's 'extreme input values'); off: extrapolate")
+            self.limits.on_update(self._guard(self._on_limits))
+            reset = gui.add_button("Straight running at Fz0", icon=None,
+                                   hint="α = κ = γ = 0, Fz = FNOMIN, Vx = LONGVL")
+            reset.on_click(self._guard(self._on_point_reset))
+        with gui.add_folder("Model"):
+            self.model_dropdown = gui.add_dropdown(
+                "Model", options=[m.value for m in s.model_choices()],
+                initial_value=s.model.value,
+                hint="The file's model is detected; MF-Tyre 5.2 and MF-MCTyre 1.1 "
+                     "parameters are not interchangeable")
+            self.model_dropdown.on_update(self._guard(self._on_model))
+            self.use_mode = gui.add_dropdown(
+                "USE_MODE", options=[self._file_mode_label(), *USE_MODES],
+                initial_value=self._file_mode_label(),
+                hint="Table 18: which outputs, combined or not; negative mirrors the tyre")
+            self.use_mode.on_update(self._guard(self._on_use_mode))
+        with gui.add_folder("Families"):
+            self.load_family = gui.add_checkbox(
+                "Load family", initial_value=False,
+                hint="Curves at " + ", ".join(f"{f:g}" for f in LOAD_FAMILY) + " × FNOMIN")
+            self.load_family.on_update(self._guard(self._on_family))
+            self.camber_family = gui.add_checkbox(
+                "Camber family", initial_value=False,
+                hint="Curves at γ = " + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_DEG))
+            self.camber_family.on_update(self._guard(self._on_family))
+
+    def _file_mode_label(self) -> str:
+        mode = self.session.tyre.use_mode
+        steady = abs(mode) % 10 * (-1 if mode < 0 else 1)
+        return f"file: {mode} → {steady}"
+
+    def _build_tyre_controls(self) -> None:
+        """Scaling factors and the parameter editor of the current tyre's model."""
+        gui = self.client.gui
+        for handle in self._tyre_controls:
+            handle.remove()
+        self._tyre_controls = []
+        self._lambda_handles = {}
+        s = self.session
+        tyre = s.tyre
+        specs = scaling_factors(s.model)
+        with self.lambda_tab:
+            top = gui.add_markdown(
+                f"Scaling factors of **{s.model}** (manual Tables "
+                f"{'28–30' if s.model == ModelKind.MC11 else '6–8'}); hover a key for its "
+                "meaning. Default 1.")
+            self._tyre_controls.append(top)
+            reset_all = gui.add_button("Reset all λ")
+            reset_all.on_click(self._guard(lambda _e: self._reset_lambdas(None)))
+            self._tyre_controls.append(reset_all)
+            for group in LAMBDA_GROUPS:
+                members = [spec for spec in specs if spec.group == group]
+                if not members:
+                    continue
+                folder = gui.add_folder(f"{group.capitalize()} ({len(members)})",
+                                        expand_by_default=group == "pure slip")
+                self._tyre_controls.append(folder)
+                with folder:
+                    for spec in members:
+                        value = float(tyre.params.get(spec.key, 1.0))
+                        hi = max(2.0, math.ceil(abs(value) * 1.5 * 10) / 10)
+                        lo = min(0.0, math.floor(value * 1.5 * 10) / 10)
+                        handle = gui.add_slider(
+                            spec.key, min=lo, max=hi, step=0.01, initial_value=value,
+                            hint=f"{spec.symbol}: {spec.explanation}")
+                        handle.on_update(self._guard(
+                            functools.partial(self._on_lambda, spec.key)))
+                        self._lambda_handles[spec.key] = handle
+                    button = gui.add_button(f"Reset {group} λ")
+                    button.on_click(self._guard(functools.partial(
+                        self._on_reset_group, [m.key for m in members])))
+        with self.param_tab:
+            self._build_param_editor(gui)
+
+    def _build_param_editor(self, gui) -> None:
+        tyre = self.session.tyre
+        keys = sorted(k for k, v in tyre.params.items() if isinstance(v, float | int))
+        self._param_keys = keys
+        intro = gui.add_markdown(
+            "Any parameter of the file (SI units; the export writes the file's own "
+            "[UNITS]). Type part of a key or of its meaning to filter.")
+        search = gui.add_text("Search", "")
+        options = self._param_options("")
+        dropdown = gui.add_dropdown("Parameter", options=options, initial_value=options[0])
+        info = gui.add_markdown("")
+        value = gui.add_text("Value (SI)", "")
+        apply = gui.add_button("Apply value")
+        reset = gui.add_button("Reset to file value")
+        self._tyre_controls += [intro, search, dropdown, info, value, apply, reset]
+        self._param = {"search": search, "dropdown": dropdown, "info": info, "value": value}
+        search.on_update(self._guard(self._on_param_search))
+        dropdown.on_update(self._guard(self._on_param_select))
+        apply.on_click(self._guard(self._on_param_apply))
+        reset.on_click(self._guard(self._on_param_reset))
+        self._show_param(self._selected_key())
+
+    def _param_options(self, text: str) -> list[str]:
+        needle = text.strip().lower()
+        out = []
+        for key in self._param_keys:
+            spec = find(key)
+            explanation = spec.explanation if spec else ""
+            if needle and needle not in key.lower() and needle not in explanation.lower():
+                continue
+            out.append(f"{key} — {explanation[:48]}" if explanation else key)
+        return out[:200] or ["(no match)"]
+
+    def _selected_key(self) -> str | None:
+        choice = self._param["dropdown"].value
+        key = choice.split(" — ")[0].strip()
+        return key if key in self.session.tyre.params else None
+
+    def _show_param(self, key: str | None) -> None:
+        if key is None:
+            self._param["info"].content = "No parameter matches."
+            return
+        spec = find(key)
+        s = self.session
+        now = s.value(key)
+        loaded = s.baseline.params.get(key)
+        lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
+        if spec:
+            lines.append(spec.explanation)
+        lines.append(f"as loaded: `{fmt(loaded, 8) if loaded is not None else '—'}`, "
+                     f"now: `{fmt(now, 8)}`")
+        self._param["info"].content = "  \n".join(lines)
+        self._param["value"].value = repr(now)
+
+    # -- layout: plots -------------------------------------------------------------------
+    def _build_plots(self, gui) -> None:
+        curves = self.session.curves()
+        plots = curves.plots
+        panel = gui.add_panel()
+        self.plot_panel = panel
+        with panel.add_tab("Curves"):
+            for key in ("Fy_alpha", "Fx_kappa", "Mz_alpha", "Mx_alpha", "My_Vx", "Fy_gamma",
+                        "Re_Fz"):
+                self.charts.add(gui, plots[key], aspect=2.45)
+        with panel.add_tab("Combined"):
+            self.charts.add(gui, plots["Fy_Fx"], aspect=1.25)
+            self.charts.add(gui, plots["Gxa_alpha"], aspect=2.45)
+            self.charts.add(gui, plots["Gyk_kappa"], aspect=2.45)
+        with panel.add_tab("Teaching"):
+            self.teaching = gui.add_markdown("")
+            self.charts.add(gui, plots["teach_Fy"], aspect=2.0)
+            self.charts.add(gui, plots["teach_t"], aspect=2.6)
+        with panel.add_tab("File"):
+            self._build_file_tab(gui)
+        self.swift_tab = panel.add_tab("SWIFT 3-D")
+        with self.swift_tab:
+            self._build_swift_tab(gui)
+
+    def _build_file_tab(self, gui) -> None:
+        self.file_info = gui.add_markdown("")
+        names = list(self.presets) or ["(no presets)"]
+        current = Path(self.session.baseline.document.name).name
+        self.preset = gui.add_dropdown("Preset tyre", options=names,
+                                       initial_value=current if current in names else names[0])
+        load = gui.add_button("Load preset")
+        load.on_click(self._guard(self._on_load_preset))
+        self.upload = gui.add_upload_button(
+            "Upload .tir", mime_type="*/*",
+            hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // (1024 * 1024)} MB")
+        self.upload.on_upload(self._guard(self._on_upload))
+        download = gui.add_button("Download edited .tir",
+                                  hint="The loaded file with only the edited values changed")
+        download.on_click(self._guard(self._on_download))
+        if self.roads:
+            road_names = list(self.roads)
+            road = self.session.road
+            current_road = next((n for n, p in self.roads.items()
+                                 if road is not None and Path(road.name).name == p.name),
+                                road_names[0])
+            self.road_dropdown = gui.add_dropdown("Road (SWIFT)", options=road_names,
+                                                  initial_value=current_road)
+            self.road_dropdown.on_update(self._guard(self._on_road))
+        self.edits_md = gui.add_markdown("")
+
+    def _build_swift_tab(self, gui) -> None:
+        available = importlib.util.find_spec("explorer.scene.panel") is not None
+        self.swift_note = gui.add_markdown("")
+        self.swift_open = gui.add_button("Open the 3-D view", visible=False,
+                                         hint="Builds the SWIFT scene and narrows the plots")
+        self.swift_open.on_click(self._guard(self._on_swift_open))
+        self._swift_available = available
+        self._update_swift_tab()
+
+    def _update_swift_tab(self) -> None:
+        is_swift = self.session.detected_model == ModelKind.SWIFT10
+        if not self._swift_available:
+            self.swift_note.content = "The SWIFT 3-D view is not installed."
+        elif not is_swift:
+            self.swift_note.content = (
+                "SWIFT needs a SWIFT-Tyre file (PROPERTY_FILE_FORMAT = 'SWIFT-TYRE'); "
+                f"**{self.session.baseline.document.name}** is {self.session.detected_model}.")
+        elif self._swift_panel is None:
+            self.swift_note.content = (
+                "SWIFT-Tyre 1.0 rigid ring over the road of the File tab. The 3-D scene "
+                "is built when opened (it slows the plots while on screen).")
+        else:
+            self.swift_note.content = ""
+        self.swift_open.visible = (self._swift_available and is_swift
+                                   and self._swift_panel is None)
+
+    # -- operating point -----------------------------------------------------------------
+    def _point_value(self, name: str) -> float:
+        value = getattr(self.session.point, name)
+        return math.degrees(value) if name in ANGLES else value
+
+    def _on_slider(self, name: str, event) -> None:
+        r = self.session.ranges()[name]
+        value = float(event.target.value)
+        if not math.isfinite(value):
+            raise ValueError(f"{name}: {value} is not a number")
+        value = r.clamp(value)
+        self.session.set_point(**{name: math.radians(value) if name in ANGLES else value})
+        self.request_redraw()
+
+    def _sync_sliders(self) -> None:
+        """Slider ranges and values from the session (after beyond/limits/new tyre)."""
+        ranges = self.session.ranges()
+        point = {}
+        for name, handle in self.sliders.items():
+            r = ranges[name]
+            value = r.clamp(self._point_value(name))
+            handle.min, handle.max, handle.step = r.lo, r.hi, r.step
+            handle.value = value
+            point[name] = math.radians(value) if name in ANGLES else value
+        self.session.set_point(**point)
+
+    def _on_beyond(self, event) -> None:
+        self.session.set_settings(beyond=bool(event.target.value))
+        with self._gui_lock:
+            self._sync_sliders()
+        self.request_redraw()
+
+    def _on_limits(self, event) -> None:
+        self.session.set_settings(limits=bool(event.target.value))
+        self.request_redraw()
+
+    def _on_point_reset(self, _event) -> None:
+        from explorer.session import default_point
+
+        p = default_point(self.session.tyre)
+        self.session.set_point(Fz=p.Fz, Vx=p.Vx, alpha=0.0, kappa=0.0, gamma=0.0)
+        with self._gui_lock:
+            self._sync_sliders()
+        self.request_redraw()
+
+    def _on_model(self, event) -> None:
+        self.session.set_model(event.target.value)
+        self._tyre_changed(rebuild=True)
+
+    def _on_use_mode(self, event) -> None:
+        self.session.set_settings(use_mode=USE_MODES.get(event.target.value))
+        self.request_redraw()
+
+    def _on_family(self, _event) -> None:
+        self.session.set_settings(load_family=bool(self.load_family.value),
+                                  camber_family=bool(self.camber_family.value))
+        self.request_redraw()
+
+    # -- scaling factors and parameters --------------------------------------------------
+    def _on_lambda(self, key: str, event) -> None:
+        value = float(event.target.value)
+        if not math.isfinite(value):
+            raise ValueError(f"{key}: {value} is not a number")
+        self.session.edit(key, value)
+        self.request_redraw()
+
+    def _reset_lambdas(self, keys: list[str] | None) -> None:
+        keys = list(self._lambda_handles) if keys is None else keys
+        self.session.reset(keys)
+        with self._gui_lock:
+            for key in keys:
+                handle = self._lambda_handles.get(key)
+                if handle is not None:
+                    handle.value = self.session.value(key)
+        self.request_redraw()
+
+    def _on_reset_group(self, keys: list[str], _event) -> None:
+        self._reset_lambdas(keys)
+
+    def _on_param_search(self, event) -> None:
+        options = self._param_options(str(event.target.value))
+        dropdown = self._param["dropdown"]
+        dropdown.options = options
+        dropdown.value = options[0]
+        self._show_param(self._selected_key())
+
+    def _on_param_select(self, _event) -> None:
+        self._show_param(self._selected_key())
+
+    def _on_param_apply(self, _event) -> None:
+        key = self._selected_key()
+        if key is None:
+            raise ValueError("choose a parameter first")
+        text = str(self._param["value"].value).strip()
+        try:
+            value = float(text)
+        except ValueError:
+            raise ValueError(f"{key}: {text!r} is not a number") from None
+        self.session.edit(key, value)
+        self._after_param_edit(key)
+
+    def _on_param_reset(self, _event) -> None:
+        key = self._selected_key()
+        if key is not None:
+            self.session.reset([key])
+            self._after_param_edit(key)
+
+    def _after_param_edit(self, key: str) -> None:
+        with self._gui_lock:
+            self._show_param(key)
+            handle = self._lambda_handles.get(key)
+            if handle is not None:
+                handle.value = self.session.value(key)
+        self.request_redraw()
+
+    # -- file ----------------------------------------------------------------------------
+    def _on_load_preset(self, _event) -> None:
+        path = self.presets.get(self.preset.value)
+        if path is None:
+            raise ValueError("no preset chosen")
+        warnings = self.session.load_path(path)
+        self._tyre_changed(rebuild=True)
+        self.notify("Loaded", f"{path.name}: {self.session.model}"
+                    + (f", {len(warnings)} warning(s) (File tab)" if warnings else ""))
+
+    def _on_upload(self, event) -> None:
+        uploaded = event.target.value
+        name = Path(str(uploaded.name or "upload.tir")).name
+        warnings = self.session.load(bytes(uploaded.content), name)
+        self._tyre_changed(rebuild=True)
+        self.notify("Loaded", f"{name}: {self.session.model}"
+                    + (f", {len(warnings)} warning(s) (File tab)" if warnings else ""))
+
+    def _on_download(self, _event) -> None:
+        self.client.send_file_download(self.session.export_name(), self.session.export(),
+                                       save_immediately=True)
+
+    def _on_road(self, event) -> None:
+        from models.rdf import read_rdf
+
+        path = self.roads.get(event.target.value)
+        if path is None:
+            raise ValueError("no road chosen")
+        self.session.set_road(read_rdf(path))
+
+    def _on_swift_open(self, _event) -> None:
+        from explorer.scene.panel import SwiftPanel
+
+        with self._gui_lock:
+            if self._swift_panel is None:
+                with self.swift_tab:
+                    self._swift_panel = SwiftPanel(self.client, self.session)
+                self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE)
+            self._update_swift_tab()
+
+    def _tyre_changed(self, *, rebuild: bool) -> None:
+        """A new tyre or model: controls that depend on it are rebuilt."""
+        with self._gui_lock, self.client.atomic():
+            if rebuild:
+                self._build_tyre_controls()
+            self.model_dropdown.options = [m.value for m in self.session.model_choices()]
+            self.model_dropdown.value = self.session.model.value
+            self.use_mode.options = [self._file_mode_label(), *USE_MODES]
+            if self.session.settings.use_mode is None:
+                self.use_mode.value = self._file_mode_label()
+            self._sync_sliders()
+            self._update_swift_tab()
+        self.request_redraw()
+
+    # -- drawing -------------------------------------------------------------------------
+    def _render(self) -> None:
+        start = time.perf_counter()
+        event_time = self._event_time or start
+        state = self.session.snapshot()
+        curves = self.session.curves(state)
+        with self._gui_lock, self.client.atomic():
+            self.charts.update(curves.plots)
+            self.readout.content = self._readout(state, curves)
+            text = teaching_markdown(curves.point, self._point_text(state))
+            if text != self._last_teaching:
+                self.teaching.content = text
+                self._last_teaching = text
+            if state.tyre is not self._last_tyre:
+                self._last_tyre = state.tyre
+                self.header.content = self._header(state)
+                self.file_info.content = self._file_info(state)
+                self.edits_md.content = self._edits_table()
+        self.client.flush()
+        if self.timings is not None:
+            self.timings.add(event_time, start, time.perf_counter())
+
+    def _point_text(self, state) -> str:
+        p = state.point
+        return (f"α = {math.degrees(p.alpha):.2f}°, κ = {p.kappa:.3f}, "
+                f"γ = {math.degrees(p.gamma):.2f}°, Fz = {p.Fz:.0f} N, Vx = {p.Vx:.1f} m/s")
+
+    def _header(self, state) -> str:
+        tyre = state.tyre
+        n = len(tyre.edits)
+        edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
+        return (f"**{tyre.document.name}** · {tyre.model} · FNOMIN "
+                f"{fmt(tyre.params.get('FNOMIN', math.nan))} N{edits}")
+
+    def _readout(self, state, curves) -> str:
+        p = curves.point
+        cells = " | ".join(f"{fmt(p.get(k, math.nan), 4)}" for k in ("Fx", "Fy", "Mz", "Mx",
+                                                                     "My"))
+        table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
+                 "|---|---|---|---|---|\n| " + cells + " |")
+        clipped = [name for name, on in curves.clipped.items() if on]
+        if clipped:
+            what = {"kappa": "κ", "alpha": "α", "gamma": "γ", "Fz_high": "Fz > FZMAX",
+                    "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
+            note = ("\n\n⚠ **Clipped to the validity range:** "
+                    + ", ".join(what.get(c, c) for c in clipped))
+        elif not state.settings.limits:
+            note = "\n\nValidity limits off: extrapolating."
+        else:
+            note = ""
+        return table + note
+
+    def _file_info(self, state) -> str:
+        tyre = state.tyre
+        lines = [f"### {tyre.document.name}",
+                 f"Detected model **{self.session.detected_model}**, evaluated as "
+                 f"**{tyre.model}** · USE_MODE {tyre.use_mode} · FNOMIN "
+                 f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
+                 f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan))} m"]
+        warnings = tyre.warnings
+        if warnings:
+            lines.append(f"\n**{len(warnings)} note(s) on reading the file:**\n")
+            lines += [f"- `{w}`" for w in warnings[:30]]
+            if len(warnings) > 30:
+                lines.append(f"- … and {len(warnings) - 30} more")
+        return "\n".join(lines)
+
+    def _edits_table(self) -> str:
+        edits = self.session.edits()
+        if not edits:
+            return "**Edits:** none — the download is the file as loaded, byte for byte."
+        rows = ["**Edits** (SI; the download changes only these values):", "",
+                "| key | symbol | as loaded | now |", "|---|---|---|---|"]
+        for key, old, new in edits:
+            spec = find(key)
+            rows.append(f"| `{key}` | {spec.symbol if spec else ''} | {fmt(old, 6)} | "
+                        f"**{fmt(new, 6)}** |")
+        return "\n".join(rows)
