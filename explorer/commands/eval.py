@@ -1,0 +1,199 @@
+"""`tyre-explorer eval TYRE --input IN.csv --output OUT.csv`: the steady-state model on a table.
+
+The input is a CSV file with a header row naming at least the columns ``Fz``, ``kappa``,
+``alpha`` and ``gamma`` (SI: N, -, rad, rad) and optionally ``Vx`` (m/s, default the file's
+LONGVL). Names match case-insensitively; other columns are passed through; blank lines
+and lines starting with ``#`` are skipped. The output repeats the input columns as written
+and adds ``Fx, Fy, Fz, Mx, My, Mz`` (with ``--all`` also every intermediate by name and
+the validity-range flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad
+cell or a missing column is reported as ``FILE:LINE: message`` (exit status 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import math
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TextIO
+
+import numpy as np
+
+from explorer.commands.check import model_arg
+from models.errors import TyreFileError
+from models.result import OUTPUTS, MFResult
+from models.use_mode import parse_use_mode
+
+REQUIRED = ("Fz", "kappa", "alpha", "gamma")
+OPTIONAL = ("Vx",)
+
+
+def use_mode_arg(text: str) -> int:
+    try:
+        value = int(text)
+        parse_use_mode(value)  # Table 18, or a clear message
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+    return value
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "eval",
+        help="evaluate the steady-state model on a CSV table of operating points",
+        description=__doc__.split("\n\n")[1] if __doc__ else None,
+    )
+    parser.add_argument("tyre", metavar="TYRE.tir", help="tyre property file")
+    parser.add_argument("--input", "-i", required=True, metavar="IN.csv",
+                        help="CSV with columns Fz,kappa,alpha,gamma[,Vx] (SI, radians); "
+                             "- for stdin")
+    parser.add_argument("--output", "-o", default="-", metavar="OUT.csv",
+                        help="CSV to write (default: - for stdout)")
+    parser.add_argument("--use-mode", type=use_mode_arg, default=None, metavar="N",
+                        help="USE_MODE (Table 18: 0-4, negative mirrors; +10/+20 are "
+                             "reduced to the steady part); default: the file's")
+    parser.add_argument("--no-limits", action="store_true",
+                        help="do not clip inputs to the file's validity ranges")
+    parser.add_argument("--all", action="store_true",
+                        help="also write every intermediate quantity and the clipped flags")
+    parser.add_argument("--model", type=model_arg, default=None,
+                        help="evaluate as this model instead of the detected one "
+                             "(mf52, mc11, swift, mf6x)")
+    parser.set_defaults(func=run)
+
+
+@contextmanager
+def _open_in(path: str) -> Iterator[tuple[TextIO, str]]:
+    if path == "-":
+        yield sys.stdin, "<stdin>"
+        return
+    try:
+        handle = open(path, newline="", encoding="utf-8-sig")  # noqa: SIM115
+    except OSError as err:
+        raise TyreFileError(f"cannot read the file: {err.strerror}", file=path) from None
+    with handle:
+        yield handle, path
+
+
+Table = tuple[list[str], list[list[str]], dict[str, np.ndarray]]
+
+
+def read_table(handle: TextIO, name: str) -> Table:
+    """Header, rows as written, and the numeric input columns (SI) of a CSV table."""
+    try:
+        lines = [(number, text) for number, text in enumerate(handle.read().splitlines(), 1)]
+    except UnicodeDecodeError as err:
+        raise TyreFileError(f"not UTF-8 text ({err.reason})", file=name) from None
+    lines = [(n, t) for n, t in lines if t.strip() and not t.lstrip().startswith("#")]
+    if not lines:
+        raise TyreFileError("no header row: expected columns " + ",".join(REQUIRED), file=name)
+    numbers = [n for n, _ in lines]
+    rows = list(csv.reader(t for _, t in lines))
+    header_line, header = numbers[0], [cell.strip() for cell in rows[0]]
+    lower = [cell.lower() for cell in header]
+    columns: dict[str, int] = {}
+    for wanted in REQUIRED + OPTIONAL:
+        hits = [i for i, cell in enumerate(lower) if cell == wanted.lower()]
+        if len(hits) > 1:
+            raise TyreFileError(f"column {wanted!r} appears {len(hits)} times",
+                                file=name, line=header_line)
+        if hits:
+            columns[wanted] = hits[0]
+        elif wanted in REQUIRED:
+            raise TyreFileError(
+                f"missing column {wanted!r} (header has: {', '.join(header) or 'nothing'}; "
+                f"needed: {', '.join(REQUIRED)}, optional: {', '.join(OPTIONAL)})",
+                file=name, line=header_line,
+            )
+    body, body_lines = rows[1:], numbers[1:]
+    values = {key: np.empty(len(body)) for key in columns}
+    for row_index, (row, line) in enumerate(zip(body, body_lines, strict=True)):
+        if len(row) != len(header):
+            raise TyreFileError(
+                f"{len(row)} cells, the header has {len(header)}", file=name, line=line
+            )
+        for key, column in columns.items():
+            cell = row[column].strip()
+            try:
+                number = float(cell)
+            except ValueError:
+                raise TyreFileError(f"{cell!r} is not a number", file=name, line=line,
+                                    key=header[column]) from None
+            if not math.isfinite(number):
+                raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
+                                    key=header[column])
+            values[key][row_index] = number
+    return header, body, values
+
+
+def _format(values: np.ndarray) -> list[str]:
+    """Shortest text that reads back as the same float (``repr``), ints for flags."""
+    if values.dtype == bool:
+        return ["1" if v else "0" for v in values.tolist()]
+    return [repr(v) for v in (values.astype(float) + 0.0).tolist()]  # + 0.0: no "-0.0"
+
+
+def write_table(
+    out: TextIO, header: list[str], rows: list[list[str]], result: MFResult, everything: bool
+) -> None:
+    names = list(OUTPUTS)
+    columns = [result[name] for name in names]
+    if everything:
+        for name in result.names():
+            names.append(name)
+            columns.append(result[name])
+        for flag, values in result.clipped.as_dict().items():
+            names.append(f"clipped_{flag}")
+            columns.append(values)
+    texts = [_format(np.asarray(c).reshape(-1)) for c in columns]
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow([*header, *names])
+    for i, row in enumerate(rows):
+        writer.writerow([*row, *(t[i] for t in texts)])
+
+
+def run(args: argparse.Namespace) -> int:
+    from models import load_tyre
+
+    tyre = load_tyre(args.tyre, model=args.model)
+    with _open_in(args.input) as (handle, name):
+        header, rows, values = read_table(handle, name)
+    result = tyre.evaluate(
+        values["Fz"], values["kappa"], values["alpha"], values["gamma"], values.get("Vx"),
+        use_mode=args.use_mode, limits=not args.no_limits,
+    )
+    if args.output == "-":
+        write_table(sys.stdout, header, rows, result, args.all)
+        sys.stdout.flush()
+    else:
+        buffer = io.StringIO()
+        write_table(buffer, header, rows, result, args.all)
+        try:
+            with open(args.output, "w", newline="", encoding="utf-8") as out:
+                out.write(buffer.getvalue())
+        except OSError as err:
+            raise TyreFileError(f"cannot write the file: {err.strerror}",
+                                file=args.output) from None
+    if tyre.warnings:
+        print(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
+              f"(tyre-explorer check -v {args.tyre} lists them)", file=sys.stderr)
+    _report_clipping(args.tyre, result)
+    return 0
+
+
+def _report_clipping(tyre_name: str, result: MFResult) -> None:
+    """One line on stderr when points were clipped or lifted off (stdout stays data)."""
+    counts = result.clipped.counts()
+    lifted = counts.pop("lift_off")
+    clipped = {k: v for k, v in counts.items() if v}
+    notes = []
+    if clipped:
+        detail = ", ".join(f"{k}: {v}" for k, v in clipped.items())
+        notes.append(f"inputs outside the validity range were clipped ({detail})")
+    if lifted:
+        notes.append(f"{lifted} point(s) with Fz <= 0 give zero force")
+    if notes:
+        print(f"{tyre_name}: " + "; ".join(notes), file=sys.stderr)
