@@ -31,7 +31,8 @@ class Kind(Enum):
 COMMENT_CHARS = "$!"
 
 _SECTION_RE = re.compile(r"\s*\[\s*([A-Za-z0-9_][A-Za-z0-9_ \-]*?)\s*\]\s*(?:[$!].*)?")
-_KEY_RE = re.compile(r"(\s*)([A-Za-z_][A-Za-z0-9_]*)\s*=")
+# KEY = value: groups key, "=" position, blanks, then a quote or an unquoted token.
+_KEY_RE = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*(=)[ \t]*(?:(['\"])|([^ \t$!]*))")
 _TABLE_HEADER_RE = re.compile(r"\s*\{([^{}]*)\}\s*(?:[$!].*)?")
 _ROW_RE = re.compile(rf"\s*({NUMBER}(?:[\s,;]+{NUMBER})*)[\s,;]*(?:[$!].*)?")
 _ROW_SPLIT_RE = re.compile(r"[\s,;]+")
@@ -72,16 +73,11 @@ def split_lines(text: str) -> list[tuple[str, str]]:
 
 
 def _key_line(number: int, text: str, ending: str, m: re.Match[str], file: str) -> Line:
-    key = m.group(2).upper()
-    pos = m.end()
-    n = len(text)
-    while pos < n and text[pos] in " \t":
-        pos += 1
-    start = pos
-    quote = ""
-    if pos < n and text[pos] in "'\"":
-        quote = text[pos]
-        close = text.find(quote, pos + 1)
+    key = m.group(1).upper()
+    quote = m.group(3) or ""
+    if quote:
+        start = m.start(3)
+        close = text.find(quote, start + 1)
         if close < 0:
             raise TyreFileError(
                 f"string value opened with {quote} is not closed on this line",
@@ -89,12 +85,10 @@ def _key_line(number: int, text: str, ending: str, m: re.Match[str], file: str) 
             )
         end = close + 1
     else:
-        end = pos
-        while end < n and text[end] not in " \t" and text[end] not in COMMENT_CHARS:
-            end += 1
+        start, end = m.span(4)
         if start == end:
             # An empty value: the writer puts a new value one blank after "=".
-            start = end = min(m.end() + 1, pos)
+            start = end = min(m.end(2) + 1, start)
     rest = text[end:].strip()
     trailing = "" if not rest or rest[0] in COMMENT_CHARS else rest
     return Line(number, text, ending, Kind.KEY, key, start, end, quote, trailing)

@@ -35,7 +35,11 @@ def is_number(text: str) -> bool:
 
 
 def _normalise(text: str) -> str:
-    return text.replace("d", "e").replace("D", "e")
+    return text.replace("d", "e").replace("D", "e") if "d" in text or "D" in text else text
+
+
+# Digits beyond these cannot change the double a text rounds to (17 are enough).
+_EXACT_DIGITS = Context(prec=40)
 
 
 def to_si(text: str, factor: Fraction) -> float:
@@ -44,19 +48,19 @@ def to_si(text: str, factor: Fraction) -> float:
     Raises ``OverflowError`` when the value is out of double range.
     """
     text = _normalise(text)
-    m = _EXPONENT_RE.search(text)
-    if m and int(m.group(2)) > _MAX_EXPONENT:
-        if all(c in "0.+-" for c in text[: m.start()]):
-            return 0.0
-        if m.group(1) == "-":
-            return 0.0
-        raise OverflowError(text)
     if factor == 1:
-        value = float(text)
+        value = float(text)  # correctly rounded, any length or exponent
         if math.isinf(value):
             raise OverflowError(text)
         return value
-    return float(Fraction(text) * factor)  # float(Fraction) raises OverflowError if too big
+    m = _EXPONENT_RE.search(text)
+    if m and (len(m.group(2)) > 4 or int(m.group(2)) > _MAX_EXPONENT):
+        # Far outside double range: zero, or an overflow (without building 10**huge).
+        if m.group(1) == "-" or all(c in "0.+-" for c in text[: m.start()]):
+            return 0.0
+        raise OverflowError(text)
+    exact = Fraction(text) if len(text) < 60 else Fraction(_EXACT_DIGITS.create_decimal(text))
+    return float(exact * factor)  # float(Fraction) raises OverflowError if too big
 
 
 def _decimal(value: Fraction, digits: int) -> Decimal:

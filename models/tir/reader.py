@@ -16,6 +16,7 @@ Reading rules, for real files of many origins (see tests/test_tir_read.py):
 
 from __future__ import annotations
 
+import functools
 import os
 from collections.abc import Iterable
 from pathlib import Path
@@ -48,6 +49,9 @@ TABLE_COLUMN_DIMENSIONS: dict[str, Dimension] = {
 }
 
 MISSPELT_KEYS = {"FITITYP": "FITTYP"}  # the manual's own example writes FITITYP
+
+# Numbers the schema gives no default (they describe the file): a word there is warned about.
+NUMERIC_WITHOUT_DEFAULT = frozenset({"FITTYP", "FITITYP", "MFSAFE1", "MFSAFE2", "MFSAFE3"})
 
 
 def read_tir(path_or_text: str | bytes | os.PathLike[str], *, name: str | None = None
@@ -98,8 +102,10 @@ def parse_text(text: str, *, name: str, encoding: str = "utf-8",
 
 # --- the schema's view of a key ----------------------------------------------------------
 
+@functools.lru_cache(maxsize=4096)
 def spec_for(section: str, key: str) -> schema.ParamSpec | None:
-    """The schema's entry for ``key`` in ``section`` (or elsewhere, but never [UNITS])."""
+    """The schema's entry for ``key`` in ``section`` (or elsewhere, but never [UNITS]).
+    Upper-case arguments; cached, the schema being fixed."""
     if section == "UNITS":
         return None
     spec = schema.find(key, section) if section else None
@@ -111,11 +117,12 @@ def spec_for(section: str, key: str) -> schema.ParamSpec | None:
 
 
 def expects_number(spec: schema.ParamSpec | None) -> bool:
-    if spec is None:
+    """Whether the schema's key holds a number (its default is one, it has a dimension, or
+    it is one of the numbers without a default)."""
+    if spec is None or isinstance(spec.default, str):
         return False
-    if isinstance(spec.default, str):
-        return False
-    return isinstance(spec.default, int | float) or not spec.dimension.is_dimensionless
+    return (isinstance(spec.default, int | float) or not spec.dimension.is_dimensionless
+            or spec.key in NUMERIC_WITHOUT_DEFAULT)
 
 
 class _Builder:
@@ -341,7 +348,7 @@ def flatten(entries: dict[str, dict[str, Entry]]) -> dict[str, Entry]:
         if section == "UNITS":
             continue
         for key, entry in section_entries.items():
-            home = schema.find(key, section) is not None
+            home = (section, key) in schema.PARAMETERS
             if key in at_home and not home:
                 continue
             if home:
