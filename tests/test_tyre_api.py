@@ -1,0 +1,190 @@
+"""The `Tyre` API of ARCHITECTURE.md: loading, parameters, immutability, editing that the
+writer shares, model dispatch, and the shape of results."""
+
+from __future__ import annotations
+
+import sys
+import types
+
+import numpy as np
+import pytest
+
+import models
+from models import MFResult, Tyre, load_tyre
+from models.errors import TyreFileError
+from models.schema import ModelKind
+from tests.conftest import MANUAL_TYRE
+
+
+@pytest.fixture(scope="module")
+def tyre() -> Tyre:
+    return load_tyre(MANUAL_TYRE)
+
+
+def test_load_from_path_and_bytes(tyre) -> None:
+    assert isinstance(tyre, Tyre)
+    assert tyre.model == ModelKind.SWIFT10  # PROPERTY_FILE_FORMAT = 'SWIFT-TYRE'
+    assert tyre.use_mode == 24
+    assert tyre.document.name == MANUAL_TYRE.name
+    same = load_tyre(MANUAL_TYRE.read_bytes(), name="copy.tir")
+    assert same.document.name == "copy.tir"
+    assert dict(same.params) == dict(tyre.params)
+    assert models.load_tyre is load_tyre
+
+
+def test_params_are_si_with_defaults_and_read_only(tyre) -> None:
+    p = tyre.params
+    assert p["UNLOADED_RADIUS"] == 0.3135 and p["FNOMIN"] == 4000.0 and p["LONGVL"] == 16.667
+    assert all(isinstance(v, float) for v in p.values())
+    with pytest.raises(TypeError):
+        p["LMUY"] = 2.0  # type: ignore[index]
+    with pytest.raises(AttributeError):
+        tyre.model = ModelKind.MF52  # type: ignore[misc]
+    # A file lacking keys gets the schema's defaults, and says so.
+    text = MANUAL_TYRE.read_text(encoding="utf-8").replace("PDX3          = 0\n", "")
+    text = text.replace("LGAX                      = 1\n", "")
+    lean = load_tyre(text.encode(), name="lean.tir")
+    assert lean.params["PDX3"] == 0.0 and lean.params["LGAX"] == 1.0
+    assert any("LGAX" in w for w in lean.warnings) and any("PDX3" in w for w in lean.warnings)
+    assert all(isinstance(w, str) for w in lean.warnings)
+
+
+def test_unedited_tyre_writes_the_file_back_byte_for_byte(tyre) -> None:
+    assert tyre.to_tir() == MANUAL_TYRE.read_bytes()
+    assert tyre.edits == {}
+    assert tyre.with_params() is tyre
+
+
+@pytest.mark.parametrize(
+    "edits",
+    [{"LMUY": 0.8}, {"lmux": 1.0 / 3.0}, {"PKY1": -14.946000000000002, "QSY1": 1e-17},
+     {"FNOMIN": 4321.123456789}, {"PDX3": 0.1 + 0.2}],
+)
+def test_with_params_round_trips_through_the_file_exactly(tyre, edits) -> None:
+    edited = tyre.with_params(**edits)
+    again = load_tyre(edited.to_tir(), name="edited.tir")
+    for key, value in edits.items():
+        assert edited.params[key.upper()] == value
+        assert again.params[key.upper()] == value  # exactly: what is tuned is exported
+    assert dict(again.params) == dict(edited.params)
+    # The original is untouched and the edits say what changed.
+    assert dict(tyre.params) == dict(load_tyre(MANUAL_TYRE).params)
+    assert set(edited.edits) == {k.upper() for k in edits}
+    for key, value in edits.items():
+        assert edited.edits[key.upper()] == (tyre.params[key.upper()], value)
+
+
+def test_edits_accumulate_and_can_be_undone(tyre) -> None:
+    a = tyre.with_params(LMUY=0.8).with_params(LKY=1.2)
+    assert a.edits == {"LMUY": (1.0, 0.8), "LKY": (1.0, 1.2)}
+    back = a.with_params(LMUY=1.0, LKY=1.0)
+    assert back.edits == {}
+    assert load_tyre(back.to_tir()).params["LMUY"] == 1.0
+
+
+def test_an_edit_changes_the_evaluation(tyre) -> None:
+    base = float(tyre.evaluate(4000, 0, 0.3, 0).Fy)
+    scaled = float(tyre.with_params(LMUY=0.8).evaluate(4000, 0, 0.3, 0).Fy)
+    assert scaled == pytest.approx(0.8 * base, rel=0.02) and scaled != base
+    # A key absent from the file is added to its section by the writer.
+    text = MANUAL_TYRE.read_text(encoding="utf-8").replace("PDX3          = 0\n", "")
+    lean = load_tyre(text.encode(), name="lean.tir").with_params(PDX3=2.0)
+    assert load_tyre(lean.to_tir()).params["PDX3"] == 2.0
+    assert float(lean.evaluate(4000, 0.1, 0, 0.1).mux) < float(tyre.evaluate(4000, 0.1, 0, 0.1).mux)
+
+
+@pytest.mark.parametrize(
+    ("edits", "message"),
+    [({"NOT_A_KEY": 1.0}, "unknown parameter"), ({"LMUY": "high"}, "not a number"),
+     ({"LMUY": float("nan")}, "not finite"), ({"FNOMIN": -5.0}, "must be positive")],
+)
+def test_bad_edits_raise_tyre_file_error(tyre, edits, message) -> None:
+    with pytest.raises(TyreFileError) as err:
+        tyre.with_params(**edits)
+    assert message in str(err.value)
+    assert str(err.value).startswith(MANUAL_TYRE.name)
+
+
+def test_evaluate_broadcasts_and_returns_an_mfresult(tyre) -> None:
+    scalar = tyre.evaluate(4000.0, 0.1, 0.05, 0.0)
+    assert isinstance(scalar, MFResult) and scalar.shape == ()
+    assert scalar.Fx.shape == () and scalar["Kx"].shape == ()
+    grid = tyre.evaluate(np.array([[2000.0], [4000.0], [6000.0]]), np.linspace(-0.2, 0.2, 5),
+                         0.05, 0.0)
+    assert grid.shape == (3, 5)
+    for name in (*("Fx", "Fy", "Fz", "Mx", "My", "Mz"), *grid.names()):
+        assert grid[name].shape == (3, 5), name
+    # load-only quantities: constant along a row, different between rows
+    assert np.all(grid.Kx == grid.Kx[:, :1]) and len(set(grid.Kx[:, 0])) == 3
+    assert set(grid.as_dict()) == set(grid)
+    for name in ("Bx", "Cx", "Dx", "Ex", "SHx", "SVx", "Kx", "By", "Cy", "Dy", "Ey", "SHy",
+                 "SVy", "Ky", "Bt", "Ct", "Dt", "Et", "SHt", "t", "Br", "Dr", "Mzr", "Gxa",
+                 "Gyk", "SVyk", "s", "alpha_t_eq", "mux", "muy", "Re", "sigma_kappa",
+                 "sigma_alpha", "Fx0", "Fy0", "Mz0"):
+        assert name in grid.names(), name
+    with pytest.raises(KeyError):
+        grid["nothing"]
+    with pytest.raises(AttributeError):
+        grid.Fx = 0  # type: ignore[misc]
+    assert grid.clipped.kappa.shape == (3, 5)
+
+
+def test_vx_defaults_to_longvl(tyre) -> None:
+    t = tyre.with_params(QSY3=0.01, QSY4=0.001)
+    assert float(t.evaluate(4000, 0, 0, 0).My) == float(t.evaluate(4000, 0, 0, 0, Vx=16.667).My)
+    assert float(t.evaluate(4000, 0, 0, 0).My) != float(t.evaluate(4000, 0, 0, 0, Vx=30.0).My)
+
+
+def test_parameters_are_prepared_once(tyre) -> None:
+    _backend, prepared = tyre._prepare()
+    tyre.evaluate(4000, 0, 0, 0)
+    assert tyre._prepare()[1] is prepared
+
+
+def test_model_override_and_errors(tyre) -> None:
+    as_mf52 = load_tyre(MANUAL_TYRE, model="MF-Tyre 5.2")
+    assert as_mf52.model == ModelKind.MF52
+    assert any("evaluated as MF-Tyre 5.2" in w for w in as_mf52.warnings)
+    a, b = as_mf52.evaluate(4000, 0.1, 0.1, 0.01), tyre.evaluate(4000, 0.1, 0.1, 0.01)
+    assert float(a.Mz) == float(b.Mz)  # SWIFT's steady state is MF-Tyre 5.2
+    with pytest.raises(TyreFileError, match="unknown model"):
+        load_tyre(MANUAL_TYRE, model="MF-Tyre 9")
+
+
+def test_mf6x_files_are_evaluated_only_on_request(shared_tir_dir) -> None:
+    path = shared_tir_dir / "dannyhsu_mf61_template_ws_after_sections.tir"
+    if not path.exists():
+        pytest.skip(f"{path.name} is not in the shared files")
+    detected = load_tyre(path)
+    assert detected.model == ModelKind.MF6X
+    with pytest.raises(TyreFileError, match=r"MF-Tyre 6\.x file"):
+        detected.evaluate(4000, 0, 0, 0)
+    asked = load_tyre(path, model=ModelKind.MF6X)
+    assert np.isfinite(float(asked.evaluate(4000, 0.1, 0.1, 0).Fx))
+    assert any("MF-Tyre 5.2 equations as asked" in w for w in asked.warnings)
+
+
+def test_mc11_is_dispatched_to_models_mfmc(monkeypatch, tyre) -> None:
+    """MF-MCTyre 1.1 goes to models.mfmc: prepare once, evaluate with the same arguments."""
+    calls: list[tuple] = []
+    fake = types.ModuleType("models.mfmc")
+    fake.prepare = lambda params, source: ("prepared", source, params["FNOMIN"])  # type: ignore[attr-defined]
+
+    def evaluate(prepared, Fz, kappa, alpha, gamma, Vx, *, use_mode, limits):
+        calls.append((prepared, Fz, kappa, alpha, gamma, Vx, use_mode, limits))
+        return "result"
+
+    fake.evaluate = evaluate  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "models.mfmc", fake)
+    mc = load_tyre(MANUAL_TYRE, model=ModelKind.MC11)
+    assert mc.evaluate(3000.0, 0.1, 0.2, 0.03, use_mode=-13, limits=False) == "result"
+    assert mc.evaluate(3000.0, 0.1, 0.2, 0.03) == "result"
+    assert calls[0] == (("prepared", MANUAL_TYRE.name, 4000.0), 3000.0, 0.1, 0.2, 0.03, None,
+                        -3, False)
+    assert calls[1][6] == 4  # the file's 24, reduced
+    assert calls[1][0] is calls[0][0] or calls[1][0] == calls[0][0]
+
+
+def test_repr_and_mirrored_flag(tyre) -> None:
+    assert "SWIFT-Tyre 1.0" in repr(tyre) and not tyre.mirrored
+    assert tyre.with_params(USE_MODE=-12).mirrored
