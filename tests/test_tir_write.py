@@ -177,6 +177,10 @@ def test_unknown_key_and_wrong_kind_are_errors():
         doc.with_values({"NOT_A_KEY": 1.0})
     assert info.value.key == "NOT_A_KEY" and "neither in the file nor" in info.value.message
     with pytest.raises(TyreFileError) as info:
+        doc.with_values({"VERTICAL.LMUY": 0.9})  # would be ignored: LMUY lives elsewhere
+    assert (info.value.section, info.value.key) == ("VERTICAL", "LMUY")
+    assert "[SCALING_COEFFICIENTS]" in info.value.message
+    with pytest.raises(TyreFileError) as info:
         doc.with_values({"FNOMIN": "heavy"})
     assert info.value.key == "FNOMIN" and "expects a number" in info.value.message
     with pytest.raises(TyreFileError) as info:
@@ -219,3 +223,35 @@ def test_edit_reload_in_real_files(shared_tir_dir, path):
     reloaded = read_tir(doc.with_values(edits).to_bytes())
     for key, value in edits.items():
         assert reloaded.value(key) == value
+
+
+EDIT_SOURCES = [MANUAL_TYRE.read_bytes(), MM_DEG_FILE.encode()] + [p.read_bytes() for p in REAL]
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(source=st.sampled_from(EDIT_SOURCES), data=st.data())
+def test_random_edits_touch_only_their_lines(source, data):
+    doc = read_tir(source)
+    keys = sorted(doc.numeric_params())
+    chosen = data.draw(st.lists(st.sampled_from(keys), min_size=1, max_size=5, unique=True))
+    values = data.draw(st.lists(
+        st.floats(allow_nan=False, allow_infinity=False, min_value=-1e9, max_value=1e9),
+        min_size=len(chosen), max_size=len(chosen)))
+    edits = dict(zip(chosen, values, strict=True))
+    try:
+        out = doc.with_values(edits)
+    except TyreFileError as err:  # text-typed keys (a number in TYRESIDE) refuse numbers
+        assert err.key in chosen
+        return
+    before, after = doc.lines, out.lines
+    assert len(before) == len(after)
+    edited_lines = {doc.entry(k).line for k in chosen}
+    for old, new in zip(before, after, strict=True):
+        if old.number not in edited_lines:
+            assert (old.text, old.ending) == (new.text, new.ending)
+        else:
+            assert old.ending == new.ending
+            assert old.text[:old.value_start].rstrip() == new.text[:new.value_start].rstrip()
+    again = read_tir(out.to_bytes())
+    for key, value in edits.items():
+        assert again.value(key) == value

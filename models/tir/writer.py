@@ -18,6 +18,7 @@ import math
 from collections import Counter
 from collections.abc import Mapping
 
+from models import schema
 from models.errors import TyreFileError
 from models.tir.document import TirDocument, split_key
 from models.tir.lexer import Kind, Line
@@ -51,14 +52,7 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
             token = _token(doc, entry.section, key, value, line)
             texts[entry.line - 1] = _replace_value(line, token, right_column)
             continue
-        target = section or _home_section(key)
-        known = target is not None and (
-            spec_for(target, key) is not None
-            or (target == "UNITS" and key in QUANTITY_OF_UNIT_KEY)
-        )
-        if target is None or not known:
-            raise TyreFileError("unknown parameter: neither in the file nor in the "
-                                "parameter schema", file=doc.name, section=section, key=key)
+        target = _new_key_section(doc, section, key)
         appended.setdefault(target, {})[key] = _token(doc, target, key, value, None)
     edited = [_with_text(line, text) for line, text in zip(lines, texts, strict=True)]
     insertions = [
@@ -71,9 +65,23 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
     return "".join(line.text + line.ending for line in edited)
 
 
-def _home_section(key: str) -> str | None:
-    spec = spec_for("", key)
-    return spec.section if spec is not None else None
+def _new_key_section(doc: TirDocument, section: str | None, key: str) -> str:
+    """The section a key the file lacks goes to: the schema's. An explicit section must be
+    the schema's too, or the new line would be read as a different (or no) parameter."""
+    home = spec_for("", key)
+    if section is None:
+        if home is None:
+            raise TyreFileError("unknown parameter: neither in the file nor in the "
+                                "parameter schema", file=doc.name, key=key)
+        return home.section
+    if (section, key) in schema.PARAMETERS or (
+            section == "UNITS" and key in QUANTITY_OF_UNIT_KEY):
+        return section
+    if home is not None:
+        raise TyreFileError(f"not a parameter of [{section}]: the schema has {key} in "
+                            f"[{home.section}]", file=doc.name, section=section, key=key)
+    raise TyreFileError("unknown parameter: neither in the file nor in the parameter schema",
+                        file=doc.name, section=section, key=key)
 
 
 def _token(doc: TirDocument, section: str, key: str, value: float | str,
