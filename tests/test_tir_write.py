@@ -98,6 +98,9 @@ def test_right_aligned_values_keep_their_last_column(shared_tir_dir):
     assert "FNOMIN                =         4321.5        $Nominal wheel load\r\n" in text
     assert "LMUY                  =       0.912345        $Scale factor" in text
     assert len(changed_lines(data, out)) == 2
+    # the vendor section's values end in another column, right-aligned there too
+    vendor = read_tir(path).with_values({"GOODYEAR.TEST_NUMBER": "X12"}).text()
+    assert "TEST_NUMBER           =             'X12'\r\n" in vendor
 
 
 def test_new_key_is_appended_to_its_section(shared_tir_dir):

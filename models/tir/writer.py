@@ -42,7 +42,7 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
     """The text of ``doc`` with ``edits`` (SI values) applied."""
     lines = list(doc.lines)
     texts = [line.text for line in lines]
-    right_column = _right_aligned_column(lines)
+    right_columns = _right_aligned_columns(lines)
     appended: dict[str, dict[str, str]] = {}  # section -> {key: token}, in edit order
     for spec_key, value in edits.items():
         section, key = split_key(spec_key)
@@ -50,13 +50,13 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
         if entry is not None:
             line = lines[entry.line - 1]
             token = _token(doc, entry.section, key, value, line)
-            texts[entry.line - 1] = _replace_value(line, token, right_column)
+            texts[entry.line - 1] = _replace_value(line, token, right_columns)
             continue
         target = _new_key_section(doc, section, key)
         appended.setdefault(target, {})[key] = _token(doc, target, key, value, None)
     edited = [_with_text(line, text) for line, text in zip(lines, texts, strict=True)]
     insertions = [
-        _insertion(lines, section, list(new.items()), right_column)
+        _insertion(lines, section, list(new.items()), right_columns)
         for section, new in appended.items()
     ]
     # From the end backwards, so the positions found in the original lines stay valid.
@@ -120,29 +120,26 @@ def _with_text(line: Line, text: str) -> Line:
     return Line(line.number, text, line.ending, line.kind, line.name)
 
 
-def _right_aligned_column(lines: list[Line]) -> int | None:
-    """The column where values end, for files whose values are right-aligned (MF-Tool
-    exports: ``KEY   =     0.007   $comment``): most values end there, from many starts."""
-    ends: Counter[int] = Counter()
+def _right_aligned_columns(lines: list[Line]) -> frozenset[int]:
+    """Columns where values are right-aligned (MF-Tool exports: ``KEY  =   0.007  $…``):
+    at least five values end there, starting in at least three different columns. (In a
+    left-aligned file values ending together also start together.)"""
+    starts: dict[int, set[int]] = {}
+    counts: Counter[int] = Counter()
     for line in lines:
         if line.kind is Kind.KEY and line.value_end > line.value_start:
-            ends[line.value_end] += 1
-    total = sum(ends.values())
-    if total < 5:
-        return None
-    column, count = ends.most_common(1)[0]
-    starts = {line.value_start for line in lines
-              if line.kind is Kind.KEY and line.value_end == column}
-    return column if count >= total / 2 and len(starts) >= 3 else None
+            counts[line.value_end] += 1
+            starts.setdefault(line.value_end, set()).add(line.value_start)
+    return frozenset(c for c, n in counts.items() if n >= 5 and len(starts[c]) >= 3)
 
 
-def _replace_value(line: Line, token: str, right_column: int | None) -> str:
+def _replace_value(line: Line, token: str, right_columns: frozenset[int]) -> str:
     text, start, end = line.text, line.value_start, line.value_end
     before, after = text[:start], text[end:]
     if start == end and not before[-1:].isspace():
         token = " " + token  # an empty value right after "=": "KEY =" -> "KEY = 0.2"
     delta = len(token) - (end - start)
-    if right_column is not None and end == right_column:
+    if end in right_columns:
         # Right-aligned: keep the value's last column, taking or giving blanks before it.
         head = before.rstrip(" \t")
         gap = len(before) - len(head)
@@ -159,7 +156,8 @@ def _replace_value(line: Line, token: str, right_column: int | None) -> str:
     return before + token + blanks + rest
 
 
-def _new_line(key: str, token: str, template: Line | None, right_column: int | None) -> str:
+def _new_line(key: str, token: str, template: Line | None, right_columns: frozenset[int]
+              ) -> str:
     if template is None:
         return f"{key} = {token}"
     text = template.text
@@ -168,19 +166,19 @@ def _new_line(key: str, token: str, template: Line | None, right_column: int | N
     gap = max(1, template.value_start - eq - 1) if template.raw_value else 1
     field = max(eq - len(indent), len(key) + 1)
     head = f"{indent}{key:<{field}}="
-    if right_column is not None and template.value_end == right_column:
-        gap = max(1, right_column - len(head) - len(token))
+    if template.value_end in right_columns:
+        gap = max(1, template.value_end - len(head) - len(token))
     return f"{head}{' ' * gap}{token}"
 
 
 def _insertion(lines: list[Line], section: str, new: list[tuple[str, str]],
-               right_column: int | None) -> tuple[int, list[str]]:
+               right_columns: frozenset[int]) -> tuple[int, list[str]]:
     """Where and what to insert for keys ``new`` of ``section``: at the end of the section's
     keys (before its table), or a new section at its place in the manual's order."""
     blocks = _blocks(lines)
     template = _last_key(lines, *blocks[section][-1]) if section in blocks else None
     template = template or _last_key(lines, 0, len(lines))
-    texts = [_new_line(key, token, template, right_column) for key, token in new]
+    texts = [_new_line(key, token, template, right_columns) for key, token in new]
     if section in blocks:
         start, stop = blocks[section][-1]
         at = start + 1
