@@ -166,6 +166,7 @@ POINT_QUANTITIES = (
     "By", "Cy", "Dy", "Ey", "Ky", "SHy", "SVy", "alpha_y",
     "Bt", "Ct", "Dt", "Et", "SHt", "alpha_t", "t", "Mzr", "Dr", "Br",
     "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
+    "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
 )
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
@@ -329,25 +330,36 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     x = sw.teach_alpha
     fy, fy_base = cur[block]["Fy"], base[block]["Fy"]
     D, C, K = pt["Dy"], pt["Cy"], pt["Ky"]
-    SH, SV = pt["SHy"], pt["SVy"]
+    SH, SV = pt["SHy"], pt.get("SVy", 0.0)  # MF-MCTyre (128) has no S_Vy
+    phi = camber_phase(pt)  # MF-MCTyre: camber inside the sine of (128); 0 in MF-Tyre 5.2
     x0 = -SH / DEG  # where α_y = 0 (30): the shifted origin
     right = x >= x0
-    peak = np.where(right, SV + D, SV - D)  # D·sin(...) → ±D at the peaks
-    asym = D * math.sin(C * math.pi / 2.0)  # arctan → ±π/2 far out: Y∞ = D·sin(Cπ/2)
-    asymptote = np.where(right, SV + asym, SV - asym)
-    slope = SV + K * (x * DEG + SH)  # K = BCD: the slope at the origin (36)
-    slope = np.where(np.abs(slope - SV) <= 1.15 * abs(D), slope, np.nan)
+    # Each guide is drawn on one side of the shifted origin only (two series per level).
+    # With Y = D·sin(C·arctan(...) + φγ) + S_V: far out arctan → ±π/2, so the asymptotes
+    # are S_V + D·sin(±Cπ/2 + φγ); the value at α_y = 0 is S_V + D·sin φγ and the slope
+    # there K·cos φγ (K = BCD).
+    asym_right = D * math.sin(C * math.pi / 2.0 + phi)
+    asym_left = D * math.sin(-C * math.pi / 2.0 + phi)
+    V0 = SV + D * math.sin(phi)
+
+    def side(values: np.ndarray, keep: np.ndarray) -> np.ndarray:
+        return np.where(keep, values, np.nan)
+
+    slope = V0 + K * math.cos(phi) * (x * DEG + SH)  # K = BCD, the slope at the origin (36)
+    slope = np.where(np.abs(slope - V0) <= 1.15 * abs(D), slope, np.nan)
     origin = np.full(len(x), np.nan)
-    origin[int(np.argmin(np.abs(x - x0)))] = SV
-    sv_line = np.full(len(x), SV)
+    origin[int(np.argmin(np.abs(x - x0)))] = V0
+    level = np.ones(len(x))
     series = (
         Series("Fy0 (κ = 0)", "current", fy),
         Series("as loaded", "baseline", fy_base),
-        Series("peak ±D", "guide", peak),
-        Series("asymptote ±D·sin(Cπ/2)", "guide", asymptote),
+        Series("peak D", "guide", side((SV + D) * level, right)),
+        Series("peak −D", "guide", side((SV - D) * level, ~right)),
+        Series("asymptote D·sin(Cπ/2)", "guide", side((SV + asym_right) * level, right)),
+        Series("asymptote −D·sin(Cπ/2)", "guide", side((SV + asym_left) * level, ~right)),
         Series("slope K = BCD", "guide", slope),
-        Series("SV level", "guide", sv_line),
-        Series("shifted origin (−SH, SV)", "origin", origin),
+        Series("SV level", "guide", SV * level),
+        Series("shifted origin (α_y = 0)", "origin", origin),
     )
     fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
                    "α (deg)", "Fy (N)", x, series)
@@ -360,6 +372,14 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
                   "α (deg)", "t (m)", x, t_series)
     return fy_plot, t_plot
+
+
+def camber_phase(pt: Mapping[str, float]) -> float:
+    """φγ = Cγ·arctan{Bγ·γy − Eγ·(Bγ·γy − arctan(Bγ·γy))} of MF-MCTyre (128); else 0."""
+    if "Cgam" not in pt:
+        return 0.0
+    bg = pt["Bgam"] * pt["gamma_y"]
+    return pt["Cgam"] * math.atan(bg - pt["Egam"] * (bg - math.atan(bg)))
 
 
 def baseline_key(point: OperatingPoint, settings: Settings, baseline) -> tuple:

@@ -30,8 +30,10 @@ MARKER = "#d32f2f"
 FAMILY = ("#ef6c00", "#2e7d32", "#6a1b9a", "#00838f", "#ad1457", "#827717", "#4e342e",
           "#283593")
 GUIDES = {  # teaching construction: (colour, dash, width)
-    "peak ±D": ("#2e7d32", [3, 3], 1.5),
-    "asymptote ±D·sin(Cπ/2)": ("#8e24aa", [10, 4, 2, 4], 1.5),
+    "peak D": ("#2e7d32", [3, 3], 1.5),
+    "peak −D": ("#2e7d32", [3, 3], 1.5),
+    "asymptote D·sin(Cπ/2)": ("#8e24aa", [10, 4, 2, 4], 1.5),
+    "asymptote −D·sin(Cπ/2)": ("#8e24aa", [10, 4, 2, 4], 1.5),
     "slope K = BCD": ("#ef6c00", None, 1.75),
     "SV level": ("#9e9e9e", [2, 4], 1.0),
 }

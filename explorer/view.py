@@ -99,7 +99,9 @@ class TabView:
             self._build_plots(gui)
             gui.main_panel.dock_left()
             gui.main_panel.set_width(CONTROL_WIDTH)
-            self.plot_panel.dock_right()
+            # Both docked left, plots inside: viser keeps ≥ 120 px of 3-D canvas, which
+            # then sits at the right edge (where the SWIFT view opens when asked).
+            self.plot_panel.dock_left()
             self.plot_panel.set_width(PLOT_WIDTH)
         self.request_redraw()
 

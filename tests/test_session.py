@@ -1,0 +1,373 @@
+"""The explorer's session logic without a browser: edits → curves, export, uploads, tabs.
+
+Expected values are written out from the manual's equations and the example file's
+coefficients (presets/tyres/swift_205_60R15_manual.tir), not computed the way the
+explorer computes them.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from explorer.compute import (
+    CAMBER_FAMILY_DEG,
+    LOAD_FAMILY,
+    OperatingPoint,
+    Settings,
+    compute_curves,
+    nice_range,
+)
+from explorer.session import MAX_UPLOAD_BYTES, LatestOnly, Session
+from models import load_tyre
+from models.errors import TyreFileError
+from models.schema import ModelKind
+from tests.conftest import MANUAL_TYRE, PRESETS
+
+# The example file: FNOMIN = 4000 N, LFZO = 1, PDY1 = -0.99006, LVY = 0, PKY1 = -14.946.
+FNOMIN = 4000.0
+PDY1 = -0.99006
+
+
+@pytest.fixture(scope="module")
+def manual_tyre():
+    return load_tyre(MANUAL_TYRE)
+
+
+@pytest.fixture
+def session(manual_tyre) -> Session:
+    return Session(manual_tyre)
+
+
+def _peak(plot, label="Fy") -> float:
+    return float(np.max(np.abs(plot.series_named(label).y)))
+
+
+# -- edits → curves ----------------------------------------------------------------------
+def test_default_point_is_straight_running_at_nominal_load(session):
+    p = session.point
+    assert (p.Fz, p.alpha, p.kappa, p.gamma) == (FNOMIN, 0.0, 0.0, 0.0)
+    assert p.Vx == pytest.approx(16.667)  # LONGVL
+
+
+def test_lmuy_scales_the_peak_and_keeps_the_cornering_stiffness(session):
+    before = session.curves()
+    session.edit("LMUY", 0.8)
+    after = session.curves()
+    # (33)-(34) at Fz = Fz0 (df_z = 0, (14)) and γ = 0: D_y = PDY1·Fz·λμy.
+    assert before.point["Dy"] == pytest.approx(PDY1 * FNOMIN, rel=1e-12)
+    assert after.point["Dy"] == pytest.approx(PDY1 * FNOMIN * 0.8, rel=1e-12)
+    # LVY = 0, so S_Vy = 0 at γ = 0 (39) and the curve's peak is |D_y|: scaled by 0.8
+    # (to the sampling of the α grid, where the curve is flat).
+    ratio = _peak(after.plots["Fy_alpha"]) / _peak(before.plots["Fy_alpha"])
+    assert ratio == pytest.approx(0.8, rel=2e-4)
+    # K_y (36) does not contain λμy: the slope at the origin is unchanged, B_y grows 1/0.8.
+    assert after.point["Ky"] == pytest.approx(before.point["Ky"], rel=1e-12)
+    # (to the signed 1e-6 guard on C·D in (37))
+    assert after.point["By"] == pytest.approx(before.point["By"] / 0.8, rel=1e-9)
+    # The baseline (the file as loaded) still has the old peak.
+    base = after.plots["Fy_alpha"].series_named("as loaded").y
+    assert np.max(np.abs(base)) == pytest.approx(_peak(before.plots["Fy_alpha"]), rel=1e-12)
+
+
+def test_an_edit_costs_one_evaluation_and_a_point_change_two(session):
+    session.curves()
+    session.edit("LKY", 1.2)
+    assert session.curves().evaluations == 1  # baseline samples come from the cache
+    session.set_point(alpha=math.radians(2.0))
+    assert session.curves().evaluations == 2  # tyre and baseline at the new point
+    session.reset()
+    assert session.curves().evaluations == 1  # unedited: the tyre is its own baseline
+
+
+def test_one_vectorised_call_per_tyre():
+    calls = []
+
+    class Counting:
+        def __init__(self, tyre):
+            self._tyre, self.params = tyre, tyre.params
+
+        def evaluate(self, *args, **kwargs):
+            calls.append(np.shape(args[0]))
+            return self._tyre.evaluate(*args, **kwargs)
+
+    tyre = Counting(load_tyre(MANUAL_TYRE))
+    settings = Settings(load_family=True, camber_family=True)
+    point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
+    curves = compute_curves(tyre, tyre, point, settings)
+    assert len(calls) == 1 and curves.evaluations == 1
+    assert calls[0][0] > 5000  # every curve, family and marker in that one call
+
+
+def test_every_marker_is_the_operating_point_on_its_curve(session, manual_tyre):
+    session.set_point(Fz=5200.0, alpha=math.radians(4.3), kappa=-0.04, gamma=math.radians(1.5))
+    curves = session.curves()
+    p = session.point
+    direct = manual_tyre.evaluate(p.Fz, p.kappa, p.alpha, p.gamma, p.Vx)
+    x_now = {"Fy_alpha": 4.3, "Mz_alpha": 4.3, "Mx_alpha": 4.3, "Fx_kappa": -0.04,
+             "Fy_gamma": 1.5, "My_Vx": p.Vx, "Re_Fz": 5200.0}
+    value = {"Fy_alpha": direct.Fy, "Mz_alpha": direct.Mz, "Mx_alpha": direct.Mx,
+             "Fx_kappa": direct.Fx, "Fy_gamma": direct.Fy, "My_Vx": direct.My,
+             "Re_Fz": direct["Re"] * 1000.0}
+    for key, x in x_now.items():
+        plot = curves.plots[key]
+        marker = plot.series_named("operating point").y
+        (index,) = np.flatnonzero(np.isfinite(marker))
+        assert plot.x[index] == pytest.approx(x, abs=1e-12)
+        assert marker[index] == pytest.approx(float(value[key]), rel=1e-12, abs=1e-12)
+        assert np.all(np.diff(plot.x) >= 0)  # uPlot needs a sorted x
+
+
+def test_families_are_the_curves_at_their_own_load_and_camber(session, manual_tyre):
+    session.set_settings(load_family=True, camber_family=True)
+    session.set_point(alpha=math.radians(2.0))
+    curves = session.curves()
+    plot = curves.plots["Fy_alpha"]
+    alpha = np.radians(plot.x)
+    for f in LOAD_FAMILY:
+        family = plot.series_named(f"Fz = {f * FNOMIN:.0f} N").y
+        expected = manual_tyre.evaluate(f * FNOMIN, 0.0, alpha, 0.0).Fy
+        np.testing.assert_allclose(family, expected, rtol=1e-12, atol=1e-9)
+    for g in CAMBER_FAMILY_DEG:
+        family = plot.series_named(f"γ = {g:+.0f}°").y
+        expected = manual_tyre.evaluate(FNOMIN, 0.0, alpha, math.radians(g)).Fy
+        np.testing.assert_allclose(family, expected, rtol=1e-12, atol=1e-9)
+    session.set_settings(load_family=False, camber_family=False)
+    roles = {s.role for s in session.curves().plots["Fy_alpha"].series}
+    assert "family" not in roles
+
+
+def test_use_mode_masks_outputs_as_table_18(session):
+    session.set_point(alpha=math.radians(3.0), kappa=0.05)
+    session.set_settings(use_mode=2)  # Fy, Mx, Mz only
+    curves = session.curves()
+    assert np.all(curves.plots["Fx_kappa"].series_named("Fx").y == 0.0)
+    assert np.any(curves.plots["Fy_alpha"].series_named("Fy").y != 0.0)
+    session.set_settings(use_mode=1)  # Fx, My only
+    curves = session.curves()
+    assert np.all(curves.plots["Fy_alpha"].series_named("Fy").y == 0.0)
+    with pytest.raises(ValueError):
+        session.set_settings(use_mode=14)  # transient: not a steady-state curve
+
+
+def test_clipping_is_reported_and_can_be_switched_off(session):
+    session.set_point(Fz=12000.0)  # FZMAX = 9000 N in the file
+    assert session.curves().clipped["Fz_high"]
+    session.set_settings(limits=False)
+    assert not session.curves().clipped["Fz_high"]
+
+
+def test_teaching_slope_is_bcd_at_the_shifted_origin(session):
+    curves = session.curves()
+    p = curves.point
+    # (37), to the signed 1e-6 guard on C·D
+    assert p["Ky"] == pytest.approx(p["By"] * p["Cy"] * p["Dy"], rel=1e-9)
+    plot = curves.plots["teach_Fy"]
+    # Central difference of the plotted Fy0 at the shifted origin α = −S_Hy (30), (36).
+    x0 = -math.degrees(p["SHy"])
+    h = 1e-3
+    fy = np.interp([x0 - h, x0 + h], plot.x, plot.series_named("Fy0 (κ = 0)").y)
+    slope_per_deg = p["Ky"] * math.pi / 180.0
+    # The grid is 0.17° wide, so compare with the secant through the two grid points.
+    i = int(np.searchsorted(plot.x, x0))
+    secant = (plot.series_named("Fy0 (κ = 0)").y[i] - plot.series_named("Fy0 (κ = 0)").y[i - 1]) / (
+        plot.x[i] - plot.x[i - 1])
+    assert secant == pytest.approx(slope_per_deg, rel=2e-3)
+    assert (fy[1] - fy[0]) / (2 * h) == pytest.approx(slope_per_deg, rel=2e-3)
+    # Peak and asymptote guides: S_V ± D and S_V ± D·sin(Cπ/2) (12).
+    right = plot.x > x0 + 1.0
+    peak = plot.series_named("peak D").y[right]
+    np.testing.assert_allclose(peak, p["SVy"] + p["Dy"], rtol=1e-12)
+    asym = plot.series_named("asymptote D·sin(Cπ/2)").y[right]
+    np.testing.assert_allclose(asym, p["SVy"] + p["Dy"] * math.sin(p["Cy"] * math.pi / 2))
+
+
+def test_friction_circle_blocks_are_separate_and_inside_the_x_range(session):
+    session.set_point(alpha=math.radians(5.0))
+    plot = session.curves().plots["Fy_Fx"]
+    assert plot.parametric
+    finite_x = plot.x[1:-1]
+    assert plot.x[0] < finite_x.min() and plot.x[-1] > finite_x.max()
+    blocks = []
+    for s in plot.series:
+        idx = np.flatnonzero(np.isfinite(s.y))
+        assert idx.size and np.all(np.diff(idx) == 1)  # one contiguous block each
+        blocks.append((idx[0], idx[-1]))
+    blocks.sort()
+    assert all(a[1] < b[0] for a, b in itertools.pairwise(blocks))  # no overlap
+    # The current-α curve at κ = 0 passes through the point's own Fy.
+    marker = plot.series_named("operating point").y
+    assert np.nanmax(marker) == pytest.approx(session.curves().point["Fy"], rel=1e-12)
+
+
+# -- export and upload -------------------------------------------------------------------
+def test_exported_file_reloads_to_the_edit(session):
+    original = MANUAL_TYRE.read_bytes()
+    assert session.export() == original  # unedited: byte for byte
+    session.edit("LMUY", 0.8)
+    session.edit("pky1", -16.5)  # keys in any case
+    data = session.export()
+    reloaded = load_tyre(data, name="edited.tir")
+    assert reloaded.params["LMUY"] == 0.8
+    assert reloaded.params["PKY1"] == -16.5
+    changed = {k for k in reloaded.params if reloaded.params[k] != session.baseline.params[k]}
+    assert changed == {"LMUY", "PKY1"}
+    assert [(k, old, new) for k, old, new in session.edits()] == [
+        ("LMUY", 1.0, 0.8), ("PKY1", -14.946, -16.5)]
+    assert session.export_name() == "swift_205_60R15_manual_edited.tir"
+    session.reset()
+    assert session.export() == original
+
+
+def test_editing_back_to_the_loaded_value_is_no_edit(session):
+    session.edit("LMUY", 0.5)
+    session.edit("LMUY", 1.0)
+    assert session.edits() == []
+    assert session.tyre is session.baseline
+
+
+def test_unknown_parameter_is_refused_and_nothing_changes(session):
+    tyre = session.tyre
+    with pytest.raises(TyreFileError, match="NOT_A_KEY"):
+        session.edit("NOT_A_KEY", 1.0)
+    with pytest.raises(TyreFileError, match="LMUY"):
+        session.edit("LMUY", float("nan"))
+    assert session.tyre is tyre
+
+
+def test_bad_upload_keeps_tyre_edits_and_point(session):
+    session.edit("LMUX", 0.9)
+    session.set_point(alpha=math.radians(3.0))
+    tyre, point = session.tyre, session.point
+    broken = MANUAL_TYRE.read_bytes().replace(b"[LATERAL_COEFFICIENTS]",
+                                               b"[LATERAL_COEFFICIENTS")
+    with pytest.raises(TyreFileError) as err:
+        session.load(broken, "broken.tir")
+    assert str(err.value).startswith("broken.tir:")  # FILE:LINE: message
+    assert str(err.value).split(":")[1].isdigit()
+    with pytest.raises(TyreFileError, match="5 MB"):
+        session.load(b"$" * (MAX_UPLOAD_BYTES + 1), "huge.tir")
+    assert session.tyre is tyre and session.point == point
+    assert session.edits() == [("LMUX", 1.0, 0.9)]
+
+
+def test_upload_of_an_mf6x_file_is_refused(session, shared_tir_dir):
+    data = (shared_tir_dir / "dannyhsu_mf61_template_ws_after_sections.tir").read_bytes()
+    tyre = session.tyre
+    with pytest.raises(TyreFileError, match=r"MF-Tyre 6\.x"):
+        session.load(data, "mf61.tir")
+    assert session.tyre is tyre
+
+
+def test_upload_replaces_tyre_and_clears_edits(session):
+    session.edit("LMUY", 0.7)
+    warnings = session.load(MANUAL_TYRE.read_bytes(), "again.tir")
+    assert isinstance(warnings, list)
+    assert session.edits() == [] and session.tyre.document.name == "again.tir"
+    assert session.point.Fz == FNOMIN
+
+
+# -- tabs, model, subscribers ------------------------------------------------------------
+def test_two_sessions_are_independent(manual_tyre):
+    a, b = Session(manual_tyre), Session(manual_tyre)
+    a.edit("LMUY", 0.5)
+    a.set_point(Fz=2000.0)
+    assert b.tyre.params["LMUY"] == 1.0 and b.point.Fz == FNOMIN
+    assert b.curves().point["Dy"] == pytest.approx(PDY1 * FNOMIN, rel=1e-12)
+    assert a.curves().point["Dy"] != b.curves().point["Dy"]
+
+
+def test_swift_file_evaluated_as_mf52_gives_the_same_curves(session):
+    before = session.curves().plots["Fy_alpha"].series_named("Fy").y
+    assert session.model_choices()[0] == ModelKind.SWIFT10
+    session.edit("LMUY", 0.9)
+    session.set_model(ModelKind.MF52)
+    assert session.model == ModelKind.MF52 and session.edits() == [("LMUY", 1.0, 0.9)]
+    after = session.curves().plots["Fy_alpha"].series_named("as loaded").y
+    np.testing.assert_array_equal(after, before)  # SWIFT's steady state is MF-Tyre 5.2
+
+
+def test_subscribers_hear_tyre_and_road_changes_only(session):
+    heard = []
+    unsubscribe = session.subscribe(lambda s: heard.append((s.tyre, s.road)))
+    session.set_point(alpha=0.1)
+    session.set_settings(load_family=True)
+    assert heard == []
+    session.edit("LMUY", 0.9)
+    session.set_road("a road")
+    assert len(heard) == 2 and heard[1][1] == "a road"
+    session.subscribe(lambda s: 1 / 0)  # a failing subscriber does not break the edit
+    session.reset()
+    assert len(heard) == 3
+    unsubscribe()
+    session.edit("LMUY", 0.8)
+    assert len(heard) == 3
+
+
+# -- coalescing --------------------------------------------------------------------------
+def test_latest_only_runs_the_newest_job_and_drops_the_backlog():
+    runner = LatestOnly()
+    started, release = threading.Event(), threading.Event()
+    ran: list[int] = []
+
+    def job(i: int):
+        def run():
+            if i == 0:
+                started.set()
+                release.wait(5)
+            ran.append(i)
+        return run
+
+    first = threading.Thread(target=runner.submit, args=(job(0),))
+    first.start()
+    assert started.wait(5)
+    threads = [threading.Thread(target=runner.submit, args=(job(i),)) for i in range(1, 21)]
+    for t in threads:  # submitted one after another while job 0 runs
+        t.start()
+        t.join()
+    release.set()
+    first.join(5)
+    assert ran == [0, 20]
+    assert runner.runs == 2 and runner.dropped == 19
+
+
+def test_a_redraw_during_a_drag_computes_only_the_newest_state(session):
+    seen: list[float] = []
+    gate = threading.Event()
+
+    def render():
+        state = session.snapshot()
+        if not seen:
+            gate.wait(5)  # the first redraw is slow; the slider keeps moving
+            state = session.snapshot() if seen else state
+        seen.append(state.point.Fz)
+
+    worker = threading.Thread(target=session.redraw.submit, args=(render,))
+    worker.start()
+    time.sleep(0.05)
+    for fz in range(3000, 3500, 10):  # 50 slider events while the first redraw runs
+        session.set_point(Fz=float(fz))
+        session.redraw.submit(render)
+    gate.set()
+    worker.join(5)
+    assert len(seen) == 2 and seen[-1] == 3490.0
+
+
+def test_nice_range_holds_data_with_hysteresis():
+    lo, hi = nice_range(-3960.0, 3960.0)
+    assert lo < -3960.0 and hi > 3960.0 and lo == -hi
+    assert nice_range(-3500.0, 3500.0, current=(lo, hi)) == (lo, hi)  # still fits: kept
+    assert nice_range(-1000.0, 1000.0, current=(lo, hi)) != (lo, hi)  # too small: new
+    assert nice_range(0.3, 10.0)[0] == 0.0  # a positive quantity keeps zero as its floor
+    assert nice_range(5.0, 5.0)[0] < 5.0 < nice_range(5.0, 5.0)[1]
+
+
+def test_presets_load(session):
+    for path in sorted((PRESETS / "tyres").glob("*.tir")):
+        session.load_path(path)
+        assert np.isfinite(session.curves().plots["Fy_alpha"].series[0].y).all()
