@@ -11,7 +11,8 @@ notes, so the user sees the conflict and can override the model):
 3. TYPE = 'MOTORCYCLE' -> MF-MCTyre.
 4. SWIFT's rigid ring: [STRUCTURAL]/[CONTACT_PATCH] keys of Table 53 with values (not
    Q_BVX/Q_BVT, which MF 6.1's [STRUCTURAL] has too), or USE_MODE's +20 rigid-ring digit.
-5. A TIRE_VERSION, as a key or in the header comments (``! : TIRE_VERSION : SWIFT-Tyre``).
+5. A TIRE_VERSION (a key, FILE_VERSION written as text, or the header comment
+   ``! : TIRE_VERSION : SWIFT-Tyre 1.0``).
 6. MF-MCTyre-only keys. PCY2, LCC, LKC, LEC, LKYKA exist only there; PKY4..PKY7, PEY5,
    QDZ10, QDZ11, RBX3, RBY4, PTY3 also occur in MF 6.x and Adams PAC2002 files, so they
    count only in a file that says nothing else, and only three or more of them.
@@ -69,9 +70,13 @@ def _kind_of_fittyp(fittyp: float) -> ModelKind | None:
 
 
 def _tire_version(doc: TirDocument) -> str | None:
-    value = doc.value("TIRE_VERSION")
-    if isinstance(value, str) and value.strip():
-        return value.strip()
+    """A TIRE_VERSION key, a FILE_VERSION given as text ('MF-MCTyre 1.1'), or the
+    ``TIRE_VERSION :`` line of the header comments."""
+    for key in ("TIRE_VERSION", "FILE_VERSION"):
+        entry = doc.entry(key)
+        text = entry.raw.strip("'\" ") if entry is not None else ""
+        if text and not isinstance(entry.value, float):  # type: ignore[union-attr]
+            return text
     for line in doc.lines[:80]:
         if line.kind is Kind.COMMENT and (m := _TIRE_VERSION_RE.search(line.text)):
             return m.group(1).strip()
@@ -127,7 +132,7 @@ def detect_model(doc: TirDocument) -> tuple[ModelKind, list[str]]:
 
     version = _tire_version(doc)
     if version is not None and (kind := _kind_of_format(version)) is not None:
-        votes.append((kind, f"TIRE_VERSION {version!r}"))
+        votes.append((kind, f"version {version!r}"))
 
     mc_only = _numeric_keys(doc, MC_ONLY_KEYS)
     if mc_only:
