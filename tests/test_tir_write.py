@@ -258,3 +258,23 @@ def test_random_edits_touch_only_their_lines(source, data):
     again = read_tir(out.to_bytes())
     for key, value in edits.items():
         assert again.value(key) == value
+
+
+@pytest.mark.parametrize(("value", "style", "text"), [
+    (175000.0, "1.75e+005", "1.75e+005"),  # MF-Tool's 3-digit exponents stay 3-digit
+    (0.1, "9.9376e-006", "1.0e-001"),
+    (2.5e-3, "1.0D-02", "2.5D-03"),  # Fortran exponent letter kept
+    (2.5e-3, "1E-2", "2.5E-3"),  # exponent width as written
+    (4.0, "3", "4"),
+    (4.0, "3.0", "4.0"),
+    (-0.0625, "", "-0.0625"),
+    (1.5e-7, "", "1.5e-07"),  # plain would be too long: like repr
+    (1e16, "", "1e+16"),
+    (0.0, "0.000", "0.0"),
+])
+def test_number_styles(value, style, text):
+    from fractions import Fraction
+
+    from models.tir.numbers import number_text
+
+    assert number_text(value, Fraction(1), style=style) == text

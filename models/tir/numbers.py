@@ -109,7 +109,7 @@ def format_decimal(d: Decimal, *, style: str = "") -> str:
         letter, width = "e", 2
         if old_exp:
             raw = style[old_exp.start()]
-            letter = "E" if raw in "ED" else "e"
+            letter = raw  # e, E, or Fortran's d/D as the file wrote it
             width = len(old_exp.group(2))
             if "." in style.split(raw)[0] and "." not in mantissa:
                 mantissa += ".0"
