@@ -1,0 +1,211 @@
+"""Time integration of the rigid-ring model: a second-order exponential scheme (ETD2RK).
+
+Why a fixed-step exponential scheme rather than ``solve_ivp``: the model couples lightly
+damped belt modes (40–75 Hz, which the results are about) with very stiff, heavily damped
+ones (contact patch 200–400 Hz, contact slip with time constants σc/V down to fractions of
+a millisecond at speed). With A ≈ ∂f/∂y and the rest N(y, t) = f(y, t) − A·y, the step of
+Cox & Matthews (2002, "ETD2RK")
+
+    a      = y(n) + h·φ1(hA)·f(y(n), t)
+    y(n+1) = a + h·φ2(hA)·(N(a, t + h) − N(y(n), t)),   φ1(z) = (eᶻ−1)/z, φ2(z) = (eᶻ−1−z)/z²,
+
+is exact for the linear part — the belt modes ring at their true frequency and damping
+whatever the step, the stiff modes are integrated stably — and second order for the rest
+(road input, load-dependent springs, slip forces). Each step costs two evaluations of the
+float-only right-hand side and two small matrix-vector products; A (a numerical Jacobian)
+and the φ matrices are rebuilt only when the operating point has moved — the load, slip
+or contact state — which keeps 1 s of rolling over a cleat far below real time. The slip
+forces are refreshed on their own criterion (:mod:`models.swift.slip`). The step follows
+from the speed so that the road input is resolved (:func:`step_size`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from models.swift.model import INDEX, OUTPUTS, STATES, SwiftModel
+
+# Typical magnitudes of the states, for the finite-difference steps of the Jacobian.
+SCALES = {name: 1e-3 for name in STATES} | {
+    "theta": 1.0, "omega": 10.0, "v_bx": 0.1, "v_bz": 0.1, "v_btheta": 1.0, "v_rx": 0.1,
+    "v_axle": 0.1, "a": 0.05, "v_by": 0.1, "v_bgamma": 1.0, "v_bpsi": 1.0, "v_ry": 0.1,
+    "v_rpsi": 1.0,
+}  # fmt: skip
+_SCALE = np.array([SCALES[name] for name in STATES])
+# Largest step [s], and the road length a step may cover [m] (resolves the basic curve).
+MAX_STEP = 1.0e-3
+ROAD_PER_STEP = 5.0e-3
+# Rebuild A when the load left [0.7, 1.3]·(load at A) ± 100 N, contact was lost or made,
+# or the adhesion level moved by more than 0.1: beyond that the stiff contact modes of A
+# could be off by a factor the scheme no longer tolerates (it needs 0 < λ/λ_A < 2).
+A_LOAD_BAND = (0.3, 100.0)
+A_ADHESION_BAND = 0.1
+
+
+def step_size(speed: float, output_interval: float) -> float:
+    """The fixed step: ≤ MAX_STEP, ≤ ROAD_PER_STEP/V, and an integer fraction of the output."""
+    h = min(MAX_STEP, ROAD_PER_STEP / max(abs(speed), 1e-9), output_interval)
+    return output_interval / math.ceil(output_interval / h - 1e-9)
+
+
+def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float], *,
+                       frozen: Sequence[int] = (), central: bool = False) -> np.ndarray:
+    """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero."""
+    y = np.asarray(y, dtype=float)
+    n = y.size
+    steps = 1e-6 * (_SCALE[:n] + np.abs(y))
+    A = np.zeros((n, n))
+    f0 = None if central else np.asarray(rhs(t, y.tolist()))
+    skip = set(frozen)
+    for i in range(n):
+        if i in skip:
+            continue
+        up = y.copy()
+        up[i] += steps[i]
+        if central:
+            down = y.copy()
+            down[i] -= steps[i]
+            A[:, i] = (np.asarray(rhs(t, up.tolist())) - np.asarray(rhs(t, down.tolist()))) / (
+                2.0 * steps[i])
+        else:
+            A[:, i] = (np.asarray(rhs(t, up.tolist())) - f0) / steps[i]
+    for i in skip:
+        A[i, :] = 0.0
+    return A
+
+
+def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(e^{hA}, h·φ1(hA), h·φ2(hA)) by scaling and squaring.
+
+    Taylor series at h/2^s with ‖(h/2^s)·A‖ ≤ 1/2, then s doublings with
+    e^{2Z} = (e^Z)², φ1(2Z) = φ1(Z)·(e^Z + I)/2 and φ2(2Z) = (2·φ2(Z) + φ1(Z)²)/4.
+    """
+    n = A.shape[0]
+    norm = float(np.max(np.sum(np.abs(A), axis=1))) * h if n else 0.0
+    s = max(0, math.ceil(math.log2(norm / 0.5))) if norm > 0.5 else 0
+    hs = h / 2.0**s
+    Z = hs * A
+    eye = np.eye(n)
+    # φ1(Z) = Σ Z^k/(k+1)!, φ2(Z) = Σ Z^k/(k+2)!  (‖Z‖ ≤ 1/2: 14 terms reach 1e-17)
+    term = eye.copy()
+    phi1 = eye.copy()
+    phi2 = eye / 2.0
+    for k in range(1, 15):
+        term = term @ Z
+        phi1 = phi1 + term / math.factorial(k + 1)
+        phi2 = phi2 + term / math.factorial(k + 2)
+    E = eye + Z @ phi1
+    P1, P2 = hs * phi1, hs * phi2  # h·φ(hA) at the small step
+    for _ in range(s):
+        P2 = P2 + (P1 @ P1) / (2.0 * hs)
+        P1 = P1 @ (E + eye)
+        E = E @ E
+        hs *= 2.0
+    return E, P1, P2
+
+
+class Integrator:
+    """ETD2RK on a :class:`SwiftModel`, recording at a fixed output interval."""
+
+    def __init__(self, model: SwiftModel, h: float) -> None:
+        self.model = model
+        self.h = h
+        self.jacobian_updates = 0
+        self._P1: np.ndarray | None = None
+        self._QP2: np.ndarray | None = None
+        self._at = (math.nan, math.nan)  # (load, adhesion) where A was built
+
+    def update_matrix(self, t: float, y: Sequence[float]) -> None:
+        """Rebuild A at (t, y) and the step matrices P1 = hφ1(hA), [Q | P2] of ETD2RK."""
+        model = self.model
+        A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
+        _, P1, P2 = phi_matrices(A, self.h)
+        Q = P1 - P2 - P2 @ A @ P1  # y(n+1) = y(n) + Q·f(y(n)) + P2·f(a)
+        self._P1 = P1
+        self._QP2 = np.hstack([Q, P2])
+        self._at = (model.probe[0], model.slip.m)
+        self.jacobian_updates += 1
+
+    def run(self, y0: Sequence[float], t0: float, n_out: int, every: int) -> tuple[
+            np.ndarray, np.ndarray, np.ndarray]:
+        """Integrate from (t0, y0); record ``n_out`` samples, one every ``every`` steps.
+
+        Returns (t, states, outputs) arrays of shapes (n_out,), (n_out, states),
+        (n_out, outputs).
+        """
+        model, h = self.model, self.h
+        rhs, slip, probe = model.rhs, model.slip, model.probe
+        refresh = slip.refresh
+        asarray, concatenate, isfinite = np.asarray, np.concatenate, math.isfinite
+        rel, absolute = A_LOAD_BAND
+        y = np.asarray(y0, dtype=float).copy()
+        ys = y.tolist()
+        times = np.empty(n_out)
+        states = np.empty((n_out, len(STATES)))
+        outputs = np.empty((n_out, len(OUTPUTS)))
+        out = [0.0] * len(OUTPUTS)
+        total = (n_out - 1) * every
+        k = 0
+        for n in range(total + 1):
+            t = t0 + n * h
+            record = out if n % every == 0 else None
+            f = rhs(t, ys, record)
+            Fn, kappa, alpha = probe
+            pt, tol = slip.point, slip.tol  # SlipForces.stale, inline
+            if (abs(Fn - pt[0]) > tol[0] or abs(kappa - pt[1]) > tol[1]
+                    or abs(alpha - pt[2]) > tol[2] or pt[0] != pt[0]):
+                refresh(Fn, kappa, alpha)
+                f = rhs(t, ys, record)
+            Fa = self._at[0]  # _matrix_stale, inline
+            if (Fa != Fa or (Fn > 0.0) != (Fa > 0.0) or abs(Fn - Fa) > rel * Fa + absolute
+                    or abs(slip.m - self._at[1]) > A_ADHESION_BAND):
+                self.update_matrix(t, ys)
+            if record is not None:
+                times[k] = t
+                states[k] = ys
+                outputs[k] = out
+                k += 1
+            if n == total:
+                break
+            fn = asarray(f)
+            a = y + self._P1 @ fn
+            fa = rhs(t + h, a.tolist())
+            y += self._QP2 @ concatenate((fn, fa))
+            ys = y.tolist()
+            if not isfinite(sum(ys)):
+                raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")
+        return times, states, outputs
+
+
+def steady_state(model: SwiftModel, y0: Sequence[float], t: float = 0.0, *,
+                 unknown_height: float | None = None, tol: float = 1e-9,
+                 max_iter: int = 40) -> np.ndarray:
+    """Newton on f(y) = 0 (rim angle excluded, held states kept) with MF refreshes.
+
+    Every iteration rebuilds the slip-force expansion at the current state, so the
+    converged state is a steady state of the exact Magic Formula.
+    """
+    rhs, slip, probe = model.rhs, model.slip, model.probe
+    y = np.asarray(y0, dtype=float).copy()
+    held = set(model.frozen()) | {INDEX["theta"]}
+    free = np.array([i for i in range(len(STATES)) if i not in held])
+    scale = _SCALE[free]
+    for _ in range(max_iter):
+        rhs(t, y.tolist())
+        slip.refresh(probe[0], probe[1], probe[2])
+        f = np.asarray(rhs(t, y.tolist()))[free]
+        A = numerical_jacobian(rhs, t, y, frozen=sorted(held))[np.ix_(free, free)]
+        step = np.linalg.lstsq(A * scale, -f, rcond=1e-12)[0] * scale
+        # damp steps that would move a deflection by more than 5 mm at once
+        limit = np.max(np.abs(step) / (5.0 * scale))
+        if limit > 1.0:
+            step /= limit
+        y[free] += step
+        if np.all(np.abs(step) <= tol * (scale + np.abs(y[free]))):
+            break
+    rhs(t, y.tolist())
+    slip.refresh(probe[0], probe[1], probe[2])
+    return y

@@ -1,0 +1,329 @@
+"""The SWIFT-Tyre 1.0 rigid-ring model on a test rig: states and equations of motion.
+
+Equations of motion after ../shared/notes/swift.md ("In-plane equations of motion"), in rim
+axes moving with the axle (x forward along the road, y left, z up; ISO W-axis signs):
+
+belt (relative to the rim)    m_b·ρ̈bx = Fcx − F_bx
+                              m_b·ρ̈bz = Fcz − F_bz + F_grv − m_b·z̈_axle
+                              I_by·(Ω̇ + ρ̈bθ) = −M_by − R_lb·F_rx + M_y
+rim spin                      I_rim·Ω̇ = M_by + T_drive          (or Ω held)
+contact patch (along the plane, relative to the belt)
+                              m_r·(a_belt,t + ρ̈rx) = F_x − F_rx
+out of plane                  m_b·ρ̈by = F_ry − F_by
+                              I_bx·ρ̈bγ = −M_bx + R_lb·F_ry + M_x + I_by·Ω_b·ρ̇bψ
+                              I_bz·ρ̈bψ = −M_bz + M_rz − I_by·Ω_b·ρ̇bγ     (gyroscopic)
+                              m_r·(ρ̈by + R_lb·ρ̈bγ + ρ̈ry) = F_y − F_ry
+                              I_r·(ρ̈bψ + ρ̈rψ) = M_z − M_rz
+
+with (Fcx, Fcz) the normal force F_n and the residual force F_rx of the contact patch
+rotated from the effective plane (height w, angle β) into rim axes, F_n the residual
+vertical spring (series pair reproducing (220)) plus VERTICAL_DAMPING, and R_lb the distance
+of the belt centre from the effective plane. The slip forces F_x, F_y, M_z, M_y, M_x come
+from MF-Tyre 5.2 at the contact patch's transient slips (234)–(235) and the lateral
+counterpart of (87) with σc = m·a (232); see :mod:`models.swift.slip`.
+
+Modelling choices that the manual leaves open (each one named here, once):
+- :data:`SLIP_FROM_DEFLECTION_RATES`: the contact slip velocities contain the *rates* of
+  the belt and residual deflections, not the yaw/camber angles themselves, as (236)–(237)
+  imply (their compliances are translation, residual and wind-up/camber only); so steady
+  rolling gives exactly the MF steady state at the rig's slip angle and camber;
+- the contact patch point moves with the belt's translation only; wind-up acts through the
+  belt's surface speed R_e·(Ω + ρ̇bθ) and the lever R_lb of F_rx;
+- the effective plane is evaluated under the belt centre; the road profile is taken along
+  the direction of travel even with a slip angle (a 2-D road);
+- the extra rolling-radius variation over obstacles the manual mentions has no formula and
+  is left out (note, step 8).
+
+The right-hand side works on plain floats (it is the inner loop of the integration).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from models.swift.contact import contact_damping_time
+from models.swift.parameters import SwiftParameters
+from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
+from models.swift.road import BasicCurveGrid
+from models.swift.slip import SlipForces
+from models.swift.vertical import with_bottoming
+
+SLIP_FROM_DEFLECTION_RATES = True  # see the module docstring
+
+STATES = (
+    "theta", "omega", "rho_bx", "rho_bz", "rho_btheta", "v_bx", "v_bz", "v_btheta",
+    "rho_rx", "v_rx", "q_x", "z_axle", "v_axle", "a",
+    "rho_by", "rho_bgamma", "rho_bpsi", "v_by", "v_bgamma", "v_bpsi",
+    "rho_ry", "rho_rpsi", "v_ry", "v_rpsi", "zeta_y",
+)  # fmt: skip
+INDEX = {name: i for i, name in enumerate(STATES)}
+IN_PLANE = tuple(INDEX[n] for n in STATES[:14])
+OUT_OF_PLANE = tuple(INDEX[n] for n in STATES[14:])
+
+# Quantities the right-hand side reports besides the derivatives, in this order.
+OUTPUTS = (
+    "w", "beta", "Fz", "Fx", "Fy", "My", "Mz", "Mx", "Fn", "Fx_contact", "Fx_axle",
+    "Fy_axle", "Fz_axle", "My_axle", "Re", "Rl", "kappa", "alpha", "rho_rz", "omega_belt",
+)  # fmt: skip
+
+# The contact length filter FLT_A ≤ 0 means "no filter": a fast lag of this bandwidth
+# [rad/s] stands in for the algebraic loop a → λ_imp → w → Fz → a.
+UNFILTERED_BANDWIDTH = 1.0e4
+# Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0).
+SIGMA_MIN = 1.0e-3
+
+
+@dataclass(frozen=True)
+class Rig:
+    """The test rig: how the axle moves and how the rim spins.
+
+    ``axle="height"``: the axle runs at constant height ``height`` [m] (absolute, road
+    frame). ``axle="load"``: it is pressed down with ``load`` [N] (the static contact
+    load) through a soft suspension spring ``suspension_stiffness`` [N/m] and damper
+    ``suspension_damping`` [N·s/m], carrying ``axle_mass`` [kg] plus the rim share M_A·m0;
+    ``height`` is then the spring's reference height (its static position).
+    ``spin="free"``: the rim spins with inertia I_AY·I0 + ``wheel_inertia`` under
+    ``drive_torque`` [N·m] (> 0 drives, < 0 brakes); ``spin="driven"``: Ω is held.
+    """
+
+    speed: float  # forward speed of the axle along the road [m/s]
+    x0: float = 0.0  # axle position at t = 0 [m]
+    slip_angle: float = 0.0  # [rad], ISO: α > 0 gives Fy < 0
+    camber: float = 0.0  # [rad]
+    axle: str = "height"
+    height: float = 0.3
+    load: float = 4000.0
+    axle_mass: float = 30.0
+    suspension_stiffness: float = 20000.0
+    suspension_damping: float = 1500.0
+    spin: str = "free"
+    wheel_inertia: float = 0.8
+    drive_torque: float = 0.0
+    in_plane: bool = True  # slip forces Fx, My (USE_MODE 21, 23, 24)
+    out_of_plane: bool = True  # Fy, Mx, Mz and the lateral ring (22, 23, 24)
+
+    @property
+    def Vx(self) -> float:
+        return self.speed * math.cos(self.slip_angle)
+
+    @property
+    def Vy(self) -> float:
+        return self.speed * math.sin(self.slip_angle)
+
+
+class SwiftModel:
+    """States, right-hand side and outputs of one tyre on one rig over one road grid."""
+
+    def __init__(self, p: SwiftParameters, rig: Rig, grid: BasicCurveGrid,
+                 slip: SlipForces) -> None:
+        self.p, self.rig, self.grid, self.slip = p, rig, grid, slip
+        self.rim_inertia = p.I_ay + rig.wheel_inertia
+        self.axle_mass = p.m_a + rig.axle_mass
+        # preload that makes the static contact load equal rig.load at the reference height
+        self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
+        self.probe = [0.0, 0.0, 0.0]  # last (Fn, κ, α) seen by the right-hand side
+        self.rhs = _make_rhs(self)
+
+    @property
+    def size(self) -> int:
+        return len(STATES)
+
+    def frozen(self) -> tuple[int, ...]:
+        """Indices whose derivative is identically zero on this rig (held states)."""
+        held = []
+        if self.rig.spin != "free":
+            held.append(INDEX["omega"])
+        if self.rig.axle != "load":
+            held += [INDEX["z_axle"], INDEX["v_axle"]]
+        if not self.rig.out_of_plane:
+            held += list(OUT_OF_PLANE)
+        return tuple(held)
+
+
+def _make_rhs(model: SwiftModel):
+    """Build the float-only right-hand side ``rhs(t, y, out=None) -> list`` of ``model``.
+
+    The hot formulas of :mod:`ring`, :mod:`vertical`, :mod:`contact` and the basic-curve
+    lookup of :class:`BasicCurveGrid` are written out inline here (same equations, cited);
+    tests check the inline forms against those functions.
+    """
+    p, rig, grid, slip = model.p, model.rig, model.grid, model.slip
+    sqrt, atan = math.sqrt, math.atan
+    z_grid, gx0 = grid.z, grid.x0
+    inv_gdx, g_last = 1.0 / grid.dx, len(grid.z) - 1
+    R0, Fz0, Omega0 = p.R0, p.Fz0, p.Omega0
+    m_b, I_by, I_bx, m_r, I_r = p.m_b, p.I_by, p.I_bx, p.m_r, p.I_r
+    c_bx0, c_bt0, q_bvx, q_bvt = p.c_bx0, p.c_bt0, p.q_bvx, p.q_bvt
+    k_bx, k_bt, c_by, k_by, c_bg, k_bg = p.k_bx, p.k_bt, p.c_by, p.k_by, p.c_bg, p.k_bg
+    c_rx, k_rx, c_ry, k_ry, c_rp, k_rp = p.c_rx, p.k_rx, p.c_ry, p.k_ry, p.c_rp, p.k_rp
+    q_a1, q_a2, q_limp1, q_limp2 = p.q_a1, p.q_a2, p.q_limp1, p.q_limp2
+    q_re0, q_v1, q_v2, q_fcx, q_fcy = p.q_re0, p.q_v1, p.q_v2, p.q_fcx, p.q_fcy
+    q_fz1, q_fz2 = p.q_fz1, p.q_fz2
+    Kz = p.Kz
+    bottoming = p.bottom_stiff > 0.0
+    flt_a = p.flt_a if p.flt_a > 0.0 else UNFILTERED_BANDWIDTH
+    F_grv = gravity_force(p)
+    rho_fz0 = Fz0 / p.Cz  # (223)
+    breff, dreff, freff = p.breff, p.dreff, p.freff
+    floor = BELT_STIFFNESS_FLOOR
+    V, x0 = rig.speed, rig.x0
+    Vx, Vy = rig.Vx, rig.Vy
+    absVx = abs(Vx)
+    tau = contact_damping_time(Vx, p.q_kc1, p.q_kc2)  # (235)
+    z_ref = rig.height
+    load_mode = rig.axle == "load"
+    free_spin = rig.spin == "free"
+    lateral = rig.out_of_plane
+    m_ax, ks, cs = model.axle_mass, rig.suspension_stiffness, rig.suspension_damping
+    preload, c_grv = model.preload, p.c_grv
+    I_rim, T_drive = model.rim_inertia, rig.drive_torque
+    F0, J, H, K = slip.F0, slip.J, slip.H, slip.K
+    probe = model.probe
+    zeros11 = [0.0] * 11
+
+    def basic(x: float) -> tuple[float, float]:
+        # BasicCurveGrid.height: linear interpolation, level beyond the grid
+        u = (x - gx0) * inv_gdx
+        if u <= 0.0:
+            return z_grid[0], 0.0
+        i = int(u)
+        if i >= g_last:
+            return z_grid[g_last], 0.0
+        z0 = z_grid[i]
+        dz = z_grid[i + 1] - z0
+        return z0 + (u - i) * dz, dz * inv_gdx
+
+    def rhs(t: float, y, out: list | None = None) -> list:
+        (_, Om, rbx, rbz, rbt, vbx, vbz, vbt, rrx, vrx, qx, za, vza, af,
+         rby, rbg, rbp, vby, vbg, vbp, rry, rrp, vry, vrp, zy) = y
+        # -- effective road under the belt centre: two-point follower (notes 6–7, (227)) ---
+        xb = x0 + V * t + rbx
+        spacing = 2.0 * (q_limp1 * af + q_limp2 * af * af)
+        zr, sr = basic(xb - 0.5 * spacing)
+        zf, sf = basic(xb + 0.5 * spacing)
+        w = 0.5 * (zr + zf)
+        tb = (zf - zr) / spacing if spacing > 0.0 else 0.5 * (sr + sf)
+        dwdx = 0.5 * (sr + sf)
+        cb = 1.0 / sqrt(1.0 + tb * tb)
+        sb = tb * cb
+        z_axle = z_ref + za
+        Rl = (z_axle - w) * cb  # rim centre to the effective plane
+        om = Om / Omega0  # Ω̄
+        R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218)
+        rho_z = R_om - Rl  # (219)
+        # -- belt springs (208)–(213), ring.belt_stiffness ------------------------------
+        root = sqrt(abs(om) * sqrt(rbx * rbx + rbz * rbz) / R0)  # √Qv (208)
+        fx = 1.0 - q_bvx * root
+        ft = 1.0 - q_bvt * root
+        c_bx = c_bx0 * (fx if fx > floor else floor)  # (209)
+        c_bt = c_bt0 * (ft if ft > floor else floor)  # (210)
+        Fbx = c_bx * rbx + k_bx * vbx  # (211)
+        Fbz = c_bx * rbz + k_bx * vbz  # (212)
+        Mby = c_bt * rbt + k_bt * vbt  # (213)
+        # -- residual springs (228)–(230) ------------------------------------------------
+        Frx = c_rx * rrx + k_rx * vrx
+        Fry = c_ry * rry + k_ry * vry
+        Mrz = c_rp * rrp + k_rp * vrp
+        # -- normal force: residual spring in series with the belt, vertical.py (220) ----
+        rbn = rbz * cb - rbx * sb  # belt displacement along the plane normal
+        rho_r = rho_z - rbn
+        gx, gy = q_fcx * Frx / Fz0, q_fcy * Fry / Fz0
+        s = 1.0 + q_v2 * abs(om) - gx * gx - gy * gy  # vertical.load_factor
+        if rho_r > 0.0 and s > 0.0:  # vertical.residual_vertical_force
+            r = rho_r / R0
+            eps = Fz0 / (c_bx * R0)
+            qa = s * q_fz2 * eps * eps
+            qb = s * eps * (2.0 * q_fz2 * r + q_fz1) - 1.0
+            qc = s * (q_fz2 * r * r + q_fz1 * r)
+            disc = qb * qb - 4.0 * qa * qc
+            denom = -qb + (sqrt(disc) if disc > 0.0 else 0.0)
+            Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
+            if Kz:
+                rate = (vza - dwdx * (V + vbx)) * cb + vbz * cb - vbx * sb
+                Fn -= Kz * rate
+                if Fn < 0.0:
+                    Fn = 0.0
+        else:
+            Fn = 0.0
+        Fn_total = with_bottoming(Fn, Rl, p) if bottoming else Fn  # acts on the rim
+        F_bot = Fn_total - Fn
+        # -- contact length (231) and its filter (FLT_A) ---------------------------------
+        fz = Fn / Fz0
+        da = flt_a * (R0 * (q_a2 * fz + q_a1 * sqrt(fz)) - af)
+        # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
+        rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
+        Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
+        Om_b = Om + vbt
+        Vsx = (Vx + vbx) * cb + (vza + vbz) * sb + vrx - Re * Om_b
+        sigma = slip.m * af
+        if sigma < SIGMA_MIN:
+            sigma = SIGMA_MIN
+        D = sigma + tau * absVx
+        kappa = qx - tau / D * Vsx
+        dqx = (-Vsx * sigma / D - absVx * qx) / D
+        Rlb = Rl + rbn
+        if lateral:
+            Vsy = Vy + vby + Rlb * vbg + vry  # deflection rates (SLIP_FROM_DEFLECTION_RATES)
+            dzy = (Vsy - absVx * zy) / sigma
+        alpha = atan(zy)
+        probe[0], probe[1], probe[2] = Fn, kappa, alpha
+        # -- slip forces: MF-Tyre 5.2 expansion, SlipForces.forces ------------------------
+        if Fn > 0.0:
+            pt = slip.point
+            d0, d1, d2 = Fn - pt[0], kappa - pt[1], alpha - pt[2]
+            j, h, c = J[0], H[0], K[0]
+            Fx = F0[0] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
+                j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+            j, h, c = J[3], H[3], K[3]
+            My = F0[3] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
+                j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+            if lateral:
+                j, h, c = J[1], H[1], K[1]
+                Fy = F0[1] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
+                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+                j, h, c = J[2], H[2], K[2]
+                Mz = F0[2] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
+                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+                j, h, c = J[4], H[4], K[4]
+                Mx = F0[4] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
+                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+            else:
+                Fy = Mz = Mx = 0.0
+        else:
+            Fx = Fy = Mz = My = Mx = 0.0
+        # -- accelerations ---------------------------------------------------------------
+        Fcx = Frx * cb - Fn * sb  # contact patch on the belt, in rim axes
+        Fcz = Frx * sb + Fn * cb
+        if load_mode:
+            aza = (Fbz + F_bot * cb + m_ax * c_grv - preload - ks * za - cs * vza) / m_ax
+        else:
+            aza = 0.0
+        abx = (Fcx - Fbx) / m_b
+        abz = (Fcz - Fbz + F_grv) / m_b - aza
+        spin_acc = (-Mby - Rlb * Frx + My) / I_by  # belt, absolute
+        dOm = (Mby + T_drive) / I_rim if free_spin else 0.0
+        arx = (Fx - Frx) / m_r - (abx * cb + (abz + aza) * sb)
+        if lateral:
+            Fby = c_by * rby + k_by * vby  # (214)
+            Mbx = c_bg * rbg + k_bg * vbg  # (215)
+            Mbz = c_bg * rbp + k_bg * vbp  # (216)
+            gyro = I_by * Om_b
+            aby = (Fry - Fby) / m_b
+            abg = (-Mbx + Rlb * Fry + Mx + gyro * vbp) / I_bx
+            abp = (-Mbz + Mrz - gyro * vbg) / I_bx
+            ary = (Fy - Fry) / m_r - (aby + Rlb * abg)
+            arp = (Mz - Mrz) / I_r - abp
+            lat = [vby, vbg, vbp, aby, abg, abp, vry, vrp, ary, arp, dzy]
+        else:
+            Fby = 0.0
+            lat = zeros11
+        if out is not None:
+            Fz_road = Fx * sb + Fn_total * cb
+            Fx_road = Fx * cb - Fn_total * sb
+            out[:] = (w, atan(tb), Fz_road, Fx_road, Fy, My, Mz, Mx, Fn_total, Fx, Fbx,
+                      Fby, Fbz + F_bot * cb, Mby, Re, Rl, kappa, alpha, rho_r, Om_b)
+        return [Om, dOm, vbx, vbz, vbt, abx, abz, spin_acc - dOm, vrx, arx, dqx,
+                vza if load_mode else 0.0, aza, da, *lat]
+
+    return rhs

@@ -1,0 +1,60 @@
+"""The rigid ring: belt stiffness corrections (208)–(210), the forces and torques the belt
+transmits to the rim (211)–(216), and gravity (207).
+
+Plain-float functions: they run inside the time integration. Stiffnesses and dampings are
+the physical ones of :class:`~models.swift.parameters.SwiftParameters` (c̄·ρ̄·Fz0 = c·ρ;
+the damping terms use k = 2κ√(m·c) as ../shared/notes/swift.md, "Damping", reads them).
+"""
+
+from __future__ import annotations
+
+import math
+
+from models.swift.parameters import SwiftParameters
+
+# (209)–(210) can drive the stiffness to zero or below at high speed with a large belt
+# deflection (Q_BVX ≈ 4 in the example file). The factor 1 − q·√Qv is held at least at this
+# fraction of the nominal stiffness so the ring never loses its spring (our safeguard).
+BELT_STIFFNESS_FLOOR = 0.1
+
+
+def speed_deflection_measure(Omega: float, rho_bx: float, rho_bz: float,
+                             p: SwiftParameters) -> float:
+    """(208): Qv = |Ω̄|·√(ρ̄bx² + ρ̄bz²), Ω̄ = Ω/Ω0, ρ̄ = ρ/R0."""
+    return abs(Omega / p.Omega0) * math.hypot(rho_bx, rho_bz) / p.R0
+
+
+def belt_stiffness(Omega: float, rho_bx: float, rho_bz: float,
+                   p: SwiftParameters) -> tuple[float, float]:
+    """(209)–(210): the in-plane translation and wind-up stiffnesses (c_bx, c_bθ) now."""
+    root = math.sqrt(speed_deflection_measure(Omega, rho_bx, rho_bz, p))
+    fx = max(1.0 - p.q_bvx * root, BELT_STIFFNESS_FLOOR)  # (209)
+    ft = max(1.0 - p.q_bvt * root, BELT_STIFFNESS_FLOOR)  # (210)
+    return p.c_bx0 * fx, p.c_bt0 * ft
+
+
+def in_plane_belt_forces(c_bx: float, c_bt: float, rho_bx: float, rho_bz: float,
+                         rho_bt: float, v_bx: float, v_bz: float, v_bt: float,
+                         p: SwiftParameters) -> tuple[float, float, float]:
+    """(211)–(213): (F_bx, F_bz, M_by) on the rim; the vertical spring is c_bx as printed."""
+    return (
+        c_bx * rho_bx + p.k_bx * v_bx,  # (211)
+        c_bx * rho_bz + p.k_bx * v_bz,  # (212)
+        c_bt * rho_bt + p.k_bt * v_bt,  # (213)
+    )
+
+
+def out_of_plane_belt_forces(rho_by: float, rho_bg: float, rho_bp: float, v_by: float,
+                             v_bg: float, v_bp: float,
+                             p: SwiftParameters) -> tuple[float, float, float]:
+    """(214)–(216): (F_by, M_bx, M_bz) on the rim; yaw uses the camber stiffness as printed."""
+    return (
+        p.c_by * rho_by + p.k_by * v_by,  # (214)
+        p.c_bg * rho_bg + p.k_bg * v_bg,  # (215)
+        p.c_bg * rho_bp + p.k_bg * v_bp,  # (216)
+    )
+
+
+def gravity_force(p: SwiftParameters) -> float:
+    """(207): F_grv = c_grv·m̄_b·m0 along global Z (C_GRV = −9.81: downward)."""
+    return p.c_grv * p.m_b
