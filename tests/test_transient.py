@@ -263,3 +263,52 @@ def test_step_is_exact_for_a_ramp_input(a):
     y = np.exp(-a * (h - s)) * (f0 + (f1 - f0) * s / h)
     integral = (h / 60000) * (y[0] + y[-1] + 4 * y[1:-1:2].sum() + 2 * y[2:-1:2].sum())
     assert x1 == pytest.approx(x0 * math.exp(-a * h) + integral, rel=1e-10, abs=1e-15)
+
+
+# -- the command line ---------------------------------------------------------------------
+
+
+def _cli(*argv: str) -> int:
+    from explorer.cli import main
+
+    return main(list(argv))
+
+
+def test_cli_step_alpha_writes_the_csv(tmp_path, capsys):
+    out = tmp_path / "tr.csv"
+    tyre = str(TYRES["mfmc"])
+    assert _cli("transient", tyre, "--manoeuvre", "step-alpha", "--alpha", "2deg",
+                "--speed", "20", "--output", str(out)) == 0  # fmt: skip
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert data["Vx"][0] == 20.0 and data["Fz"][0] == load_tyre(TYRES["mfmc"]).params["FNOMIN"]
+    assert data["alpha"][-1] == pytest.approx(math.radians(2.0), rel=1e-9)
+    assert data["t"][-1] == pytest.approx(2.0)
+    run = tr.step_alpha(load_tyre(TYRES["mfmc"]), math.radians(2.0), speed=20.0)
+    np.testing.assert_allclose(data["Fy"], run.Fy, rtol=1e-9, atol=1e-6)
+    assert "σ = " in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("argv", "column"),
+    [
+        (("-m", "step-kappa", "--kappa", "5%", "--speed", "72km/h"), "Fx"),
+        (("-m", "sine-alpha", "--alpha", "1°", "--frequency", "4", "--gamma", "0.3rad"), "Fy"),
+        (("-m", "sweep", "--f-max", "8", "--points", "5", "--speed", "20"), "phase"),
+    ],
+)
+def test_cli_other_manoeuvres(tmp_path, argv, column):
+    out = tmp_path / "out.csv"
+    assert _cli("transient", str(TYRES["mf52"]), *argv, "-o", str(out)) == 0
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert np.isfinite(data[column]).all() and data.size > 4
+    if column == "Fx":
+        assert data["Vx"][0] == pytest.approx(20.0) and data["kappa"][-1] == pytest.approx(0.05)
+    if column == "phase":
+        assert data["frequency"][-1] == pytest.approx(8.0) and data["phase"][-1] < -10.0
+
+
+def test_cli_refuses_bad_values(capsys):
+    with pytest.raises(SystemExit) as err:
+        _cli("transient", str(TYRES["mf52"]), "--alpha", "2x")
+    assert err.value.code == 2 and "not an angle" in capsys.readouterr().err
+    assert _cli("transient", "no_such.tir") == 2

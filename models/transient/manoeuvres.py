@@ -11,6 +11,7 @@ travel, and the sine response has gain 1/√(1 + (ωσ_α/V)²) and phase −arc
 from __future__ import annotations
 
 import csv
+import io
 import math
 import os
 from dataclasses import dataclass
@@ -107,13 +108,21 @@ class FrequencyResponse:
     amplitude: float
     sigma_alpha: float
 
-    def to_csv(self, path: str | os.PathLike[str]) -> None:
-        names = ("frequency", "gain", "phase", "normalised_gain", "theory_gain", "theory_phase")
-        with open(path, "w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle, lineterminator="\n")
-            writer.writerow(names)
-            for row in zip(*(getattr(self, name) for name in names), strict=True):
-                writer.writerow(f"{x:.10g}" for x in row)
+    COLUMNS = ("frequency", "gain", "phase", "normalised_gain", "theory_gain", "theory_phase")
+
+    def to_csv(self, target: str | os.PathLike[str] | io.TextIOBase) -> None:
+        """Write :attr:`COLUMNS` (Hz, N/rad, deg, -, -, deg) as CSV with a header row."""
+        if isinstance(target, io.TextIOBase):
+            self._write(target)
+        else:
+            with open(target, "w", newline="", encoding="utf-8") as handle:
+                self._write(handle)
+
+    def _write(self, handle) -> None:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(self.COLUMNS)
+        for row in zip(*(getattr(self, name) for name in self.COLUMNS), strict=True):
+            writer.writerow(f"{x + 0.0:.10g}" for x in row)
 
 
 def _first_harmonic(y: Array, phase: Array) -> Array:

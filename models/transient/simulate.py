@@ -101,7 +101,7 @@ class TransientRun:
 def _write(handle, rows: Array) -> None:
     writer = csv.writer(handle, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
-    writer.writerows([f"{x:.10g}" for x in row] for row in rows)
+    writer.writerows([f"{x:.10g}" for x in row] for row in rows + 0.0)  # + 0.0: no "-0"
 
 
 def transient_use_mode(use_mode: int) -> int:
