@@ -11,7 +11,7 @@ shape of the evaluation, so callers always see arrays of ``result.shape``.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -58,9 +58,14 @@ class MFResult(Mapping[str, np.ndarray]):
     ``result.Fx`` / ``result["Fx"]`` are the outputs; ``result.names()`` lists the
     intermediates (outputs excluded) in the order the model computed them;
     ``result.as_dict()`` gives outputs then intermediates as full-shape arrays.
+
+    A model may deliver the intermediates later: with ``compute_rest`` (a callable giving
+    every intermediate) and their ``names``, the first access to one of them calls it
+    once. Large evaluations use this so that 10⁶ points do not allocate sixty arrays
+    nobody asked for; the values are the same as if they had been computed at once.
     """
 
-    __slots__ = ("_values", "clipped", "model", "shape", "use_mode")
+    __slots__ = ("_names", "_rest", "_values", "clipped", "model", "shape", "use_mode")
 
     def __init__(
         self,
@@ -71,43 +76,64 @@ class MFResult(Mapping[str, np.ndarray]):
         clipped: Clipped,
         use_mode: int,
         model: str,
+        names: list[str] | None = None,
+        compute_rest: Callable[[], Mapping[str, np.ndarray]] | None = None,
     ) -> None:
         missing = [name for name in OUTPUTS if name not in outputs]
         if missing:
             raise ValueError(f"result lacks outputs {missing}")
+        if compute_rest is not None and names is None:
+            raise ValueError("compute_rest needs the names of the intermediates")
         values: dict[str, np.ndarray] = {name: outputs[name] for name in OUTPUTS}
+        self_set = object.__setattr__
+        self_set(self, "_values", values)
+        self._merge(intermediates)
+        all_names = list(names) if names is not None else [n for n in values if n not in OUTPUTS]
+        clash = set(all_names) & set(OUTPUTS)
+        if clash:
+            raise ValueError(f"intermediates {sorted(clash)} clash with outputs")
+        self_set(self, "_names", all_names)
+        self_set(self, "_rest", compute_rest)
+        self_set(self, "shape", tuple(shape))
+        self_set(self, "clipped", clipped)
+        self_set(self, "use_mode", int(use_mode))
+        self_set(self, "model", model)
+
+    def _merge(self, intermediates: Mapping[str, np.ndarray]) -> None:
         for name, value in intermediates.items():
-            if name in values:
+            if name in OUTPUTS:
                 raise ValueError(f"intermediate {name!r} clashes with an output")
-            values[name] = value
-        object.__setattr__(self, "_values", values)
-        object.__setattr__(self, "shape", tuple(shape))
-        object.__setattr__(self, "clipped", clipped)
-        object.__setattr__(self, "use_mode", int(use_mode))
-        object.__setattr__(self, "model", model)
+            self._values.setdefault(name, value)
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("MFResult is immutable")
 
     # -- Mapping ---------------------------------------------------------------------------
     def __getitem__(self, name: str) -> np.ndarray:
-        try:
-            value = self._values[name]
-        except KeyError:
-            raise KeyError(f"{name!r} is not a quantity of this result") from None
+        value = self._values.get(name)
+        if value is None:
+            if self._rest is not None and name in self._names:
+                self._merge(self._rest())
+                object.__setattr__(self, "_rest", None)
+                value = self._values.get(name)
+            if value is None:
+                raise KeyError(f"{name!r} is not a quantity of this result")
         if np.shape(value) == self.shape:
             return value
         return np.broadcast_to(value, self.shape)  # read-only view, no copy
 
     def __iter__(self) -> Iterator[str]:
-        return iter(self._values)
+        return iter((*OUTPUTS, *self._names))
 
     def __len__(self) -> int:
-        return len(self._values)
+        return len(OUTPUTS) + len(self._names)
+
+    def __contains__(self, name: object) -> bool:
+        return name in OUTPUTS or name in self._names
 
     def __getattr__(self, name: str) -> np.ndarray:
         # Only reached when normal lookup fails, i.e. for the quantities.
-        if name.startswith("__"):
+        if name.startswith("_"):
             raise AttributeError(name)
         try:
             return self[name]
@@ -115,7 +141,7 @@ class MFResult(Mapping[str, np.ndarray]):
             raise AttributeError(f"MFResult has no quantity {name!r}") from None
 
     def __dir__(self) -> list[str]:
-        return [*super().__dir__(), *self._values]
+        return [*super().__dir__(), *OUTPUTS, *self._names]
 
     def __repr__(self) -> str:
         return f"<MFResult {self.model} use_mode={self.use_mode} shape={self.shape}>"
@@ -123,8 +149,8 @@ class MFResult(Mapping[str, np.ndarray]):
     # -- conveniences ------------------------------------------------------------------
     def names(self) -> list[str]:
         """Names of the intermediates (the six outputs excluded), in computation order."""
-        return [name for name in self._values if name not in OUTPUTS]
+        return list(self._names)
 
     def as_dict(self) -> dict[str, np.ndarray]:
         """Outputs then intermediates, each a full-shape array."""
-        return {name: self[name] for name in self._values}
+        return {name: self[name] for name in self}

@@ -14,13 +14,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.fast_trig import cos_c_arctan
 from models.magic import EPS, magic_argument
 
 
 def weighting(B, C, E, x, SH) -> np.ndarray:
     """G(x) of (64)/(75): the cosine Magic Formula at x normalised by its value at S_H."""
-    numerator = np.cos(C * np.arctan(magic_argument(B, E, x)))
-    denominator = np.cos(C * np.arctan(magic_argument(B, E, SH)))
+    numerator = cos_c_arctan(C, magic_argument(B, E, x))
+    denominator = cos_c_arctan(C, magic_argument(B, E, SH))
     small = np.abs(denominator) < EPS
     if np.any(small):
         denominator = np.where(small, np.where(denominator < 0.0, -EPS, EPS), denominator)

@@ -188,3 +188,26 @@ def test_mc11_is_dispatched_to_models_mfmc(monkeypatch, tyre) -> None:
 def test_repr_and_mirrored_flag(tyre) -> None:
     assert "SWIFT-Tyre 1.0" in repr(tyre) and not tyre.mirrored
     assert tyre.with_params(USE_MODE=-12).mirrored
+
+
+def test_large_inputs_give_the_same_numbers_as_small_ones(tyre) -> None:
+    """Above BLOCK points the pass runs in blocks and the intermediates come on first
+    access; the numbers are those of separate small evaluations, bit for bit."""
+    from models.mf52.evaluate import BLOCK
+
+    rng = np.random.default_rng(5)
+    n = BLOCK + 1000
+    Fz, kappa = rng.uniform(-500, 10000, n), rng.uniform(-2, 2, n)
+    alpha, gamma = rng.uniform(-1, 1, n), rng.uniform(-0.3, 0.3, n)
+    big = tyre.evaluate(Fz, kappa, alpha, gamma)
+    Fz_copy = Fz.copy()
+    Fz[:] = 1.0  # the caller reuses its array: the lazy intermediates must not see it
+    halves = [tyre.evaluate(Fz_copy[s], kappa[s], alpha[s], gamma[s])
+              for s in (np.s_[: n // 2], np.s_[n // 2 :])]
+    assert big.names() == halves[0].names()
+    for name in big:
+        np.testing.assert_array_equal(big[name], np.concatenate([h[name] for h in halves]),
+                                      err_msg=name)
+    for flag in big.clipped.FIELDS:
+        np.testing.assert_array_equal(getattr(big.clipped, flag),
+                                      np.concatenate([getattr(h.clipped, flag) for h in halves]))

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.magic import magic_cosine, nonzero
+from models.fast_trig import magic_cosine
+from models.magic import nonzero
 from models.mf52.parameters import MF52Parameters
 
 Array = np.ndarray

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.fast_trig import sin_c_arctan
 from models.mf52.parameters import MF52Parameters
 from models.weighting import cos_arctan, weighting
 
@@ -45,7 +46,7 @@ def lateral(
     Gyk = weighting(Byk, Cyk, Eyk, kappa_s, SHyk)                      # (75)
     DVyk = (muy * Fz * (p.RVY1 + p.RVY2 * dfz + p.RVY3 * gamma)        # (74)
             * cos_arctan(p.RVY4 * alpha))
-    SVyk = DVyk * np.sin(p.RVY5 * np.arctan(p.RVY6 * kappa)) * p.LVYKA  # (73)
+    SVyk = DVyk * sin_c_arctan(p.RVY5, p.RVY6 * kappa) * p.LVYKA      # (73)
     return {
         "Byk": Byk, "Cyk": np.asarray(Cyk), "Eyk": np.asarray(Eyk), "SHyk": np.asarray(SHyk),
         "Gyk": Gyk, "DVyk": DVyk, "SVyk": SVyk, "Fy_combined": Fy0 * Gyk + SVyk,  # (65)

@@ -6,18 +6,22 @@ relaxation lengths (88)–(89); then the low-load scale, mirroring of the output
 Table 18 output mask. Inputs broadcast like numpy arrays; work that depends on the load
 only keeps the load's shape.
 
-Large inputs are evaluated in blocks of BLOCK points: the same vectorised pass over
-slices that stay in the processor's cache (about 1.4× faster for 10⁶ points on this
-machine), written into the full output arrays. It is a loop over blocks, never over
-points; small inputs (every GUI curve) take one pass.
+Large inputs (more than BLOCK points) are evaluated in blocks of BLOCK points: the same
+vectorised pass over slices that stay in the processor's cache, written into the full
+output arrays. It is a loop over blocks, never over points. For them the intermediates
+are computed when first asked for (a second pass over the same, copied, inputs), so
+10⁶ points do not allocate sixty arrays nobody reads; small inputs (every GUI curve)
+get everything from the one pass.
 """
 
 from __future__ import annotations
 
 import math
+from functools import cache
 
 import numpy as np
 
+from models.fast_trig import cos_half_tan
 from models.limits import apply_limits, broadcast_clipped
 from models.mf52 import aligning, combined, combined_moment, moments, pure_slip
 from models.mf52.parameters import MF52Parameters
@@ -28,11 +32,12 @@ from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
 
 MODEL_NAME = "MF-Tyre 5.2"
 
+BLOCK = 65536  # points per block for large inputs (see the module docstring)
+
 # Helpers of the combined modules that become outputs, not intermediates.
 _OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
 
-
-BLOCK = 65536  # points per block for large inputs (see the module docstring)
+Arrays = dict[str, np.ndarray]
 
 
 def _as_float(x) -> np.ndarray:
@@ -60,31 +65,53 @@ def evaluate(
     shape = np.broadcast_shapes(Fz.shape, kappa.shape, alpha.shape, gamma.shape, Vx.shape)
     mode = parse_use_mode(use_mode)
     size = math.prod(shape)
+    common = {"shape": shape, "use_mode": mode.value, "model": MODEL_NAME}
     if size <= BLOCK:
         outputs, intermediates, clipped = _evaluate_arrays(
-            p, Fz, kappa, alpha, gamma, Vx, mode, limits
+            p, Fz, kappa, alpha, gamma, Vx, mode, limits, full=True
         )
-    else:
-        flat = [np.broadcast_to(x, shape).reshape(-1) for x in (Fz, kappa, alpha, gamma, Vx)]
-        outputs, intermediates, clipped = _evaluate_blocks(p, flat, size, shape, mode, limits)
-    return MFResult(
-        outputs,
-        intermediates,
-        shape=shape,
-        clipped=broadcast_clipped(clipped, shape),
-        use_mode=mode.value,
-        model=MODEL_NAME,
-    )
+        return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
+                        **common)
+    # A private copy of the inputs: the intermediates are computed from it later, so a
+    # caller reusing its arrays cannot change them.
+    flat = [np.array(np.broadcast_to(x, shape).reshape(-1))
+            for x in (Fz, kappa, alpha, gamma, Vx)]
+    outputs, _, clipped = _evaluate_blocks(p, flat, shape, mode, limits, full=False)
+
+    def compute_rest() -> Arrays:
+        return _evaluate_blocks(p, flat, shape, mode, limits, full=True)[1]
+
+    return MFResult(outputs, {}, clipped=clipped, names=intermediate_names(mode),
+                    compute_rest=compute_rest, **common)
 
 
-def _evaluate_blocks(p, flat, size, shape, mode, limits):
+@cache
+def intermediate_names(mode: UseMode) -> list[str]:
+    """The intermediates a full pass gives in ``mode`` (from one evaluation at one point)."""
+    p = MF52Parameters({"FNOMIN": 1.0, "UNLOADED_RADIUS": 1.0}, source="<names>")
+    one = np.ones(1)
+    return list(_evaluate_arrays(p, one, one, one, one, one, mode, True, full=True)[1])
+
+
+def _evaluate_blocks(
+    p: MF52Parameters,
+    flat: list[np.ndarray],
+    shape: tuple[int, ...],
+    mode: UseMode,
+    limits: bool,
+    *,
+    full: bool,
+) -> tuple[Arrays, Arrays, Clipped]:
     """The pass of :func:`_evaluate_arrays` over blocks, assembled into full arrays."""
-    results: list[dict[str, np.ndarray]] = [{}, {}, {}]
+    size = flat[0].size
+    results: list[Arrays] = [{}, {}, {}]
     for start in range(0, size, BLOCK):
         block = slice(start, min(start + BLOCK, size))
-        parts = _evaluate_arrays(p, *(x[block] for x in flat), mode, limits)
-        parts = (parts[0], parts[1], parts[2].as_dict())
-        for target, part in zip(results, parts, strict=True):
+        outputs, intermediates, clipped = _evaluate_arrays(
+            p, *(x[block] for x in flat), mode, limits, full=full
+        )
+        for target, part in zip(results, (outputs, intermediates, clipped.as_dict()),
+                                strict=True):
             for name, value in part.items():
                 if start == 0:
                     # Every input is a full block here, so a 0-d value depends on the
@@ -95,11 +122,11 @@ def _evaluate_blocks(p, flat, size, shape, mode, limits):
                     target[name] = np.empty(size, dtype=np.result_type(value))
                 if np.ndim(target[name]) == 1:
                     target[name][block] = value
-    outputs, intermediates, clipped = (
+    outputs, intermediates, flags = (
         {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in part.items()}
         for part in results
     )
-    return outputs, intermediates, Clipped(**clipped)
+    return outputs, intermediates, Clipped(**flags)
 
 
 def _evaluate_arrays(
@@ -111,8 +138,13 @@ def _evaluate_arrays(
     Vx: np.ndarray,
     mode: UseMode,
     limits: bool,
-) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], Clipped]:
-    """One vectorised pass: outputs, intermediates and flags, with numpy broadcasting."""
+    *,
+    full: bool,
+) -> tuple[Arrays, Arrays, Clipped]:
+    """One vectorised pass: outputs, intermediates and flags, with numpy broadcasting.
+
+    ``full=False`` skips what only the intermediates need (and returns none of them).
+    """
     alpha_m, gamma_m = mirror_inputs(mode, alpha, gamma)
     lim = apply_limits(p.valid, Fz, kappa, alpha_m, gamma_m, enabled=limits)
     Fz_e, kappa_e, alpha_e, gamma_e = lim.Fz, lim.kappa, lim.alpha, lim.gamma
@@ -120,27 +152,39 @@ def _evaluate_arrays(
     dfz = pure_slip.load_increment(p, Fz_e)                                   # (14)
     lon = pure_slip.longitudinal(p, Fz_e, dfz, kappa_e, gamma_e)              # (16)–(27)
     lat = pure_slip.lateral(p, Fz_e, dfz, alpha_e, gamma_e)                   # (28)–(39)
-    cos_alpha = np.cos(alpha_e)
+    cos_alpha = cos_half_tan(alpha_e)
     coef = aligning.coefficients(p, Fz_e, dfz, alpha_e, gamma_e, lat)         # (43)–(54)
-    pure_mz = aligning.pure_aligning(coef, lat["Fy0"], cos_alpha)             # (41)
-
-    cx = combined.longitudinal(p, dfz, kappa_e, alpha_e, lon["Fx0"])          # (56)–(64)
-    cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e,            # (65)–(75)
-                          lat["muy"], lat["Fy0"])
-    if mode.combined:
-        Fx, Fy = cx["Fx_combined"], cy["Fy_combined"]
+    pure_mz = (aligning.pure_aligning(coef, lat["Fy0"], cos_alpha)            # (41)
+               if full or not mode.combined else {})
+    if full or mode.combined:
+        cx = combined.longitudinal(p, dfz, kappa_e, alpha_e, lon["Fx0"])      # (56)–(64)
+        cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e,        # (65)–(75)
+                              lat["muy"], lat["Fy0"])
         cm = combined_moment.aligning_torque(                                 # (76)–(82)
-            p, dfz, kappa_e, gamma_e, cos_alpha, coef,
-            lon["Kx"], lat["Ky"], Fx, Fy, cy["SVyk"],
+            p, dfz, kappa_e, gamma_e, cos_alpha, coef, lon["Kx"], lat["Ky"],
+            cx["Fx_combined"], cy["Fy_combined"], cy["SVyk"],
         )
-        Mz = cm["Mz_combined"]
-    else:  # modes 0–3: each output from its own pure-slip formula
+    else:
+        cx = cy = cm = {}
+    if mode.combined:
+        Fx, Fy, Mz = cx["Fx_combined"], cy["Fy_combined"], cm["Mz_combined"]
+    else:  # modes 0–3: each output from its own pure-slip formula (t, M_zr of (42), (44))
         Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
-        cm = {"t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
+        if cm:
+            cm = {**cm, "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
     Mx = moments.overturning(p, Fz_e, gamma_e, Fy)                            # (83)
     My = moments.rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"])
 
-    intermediates: dict[str, np.ndarray] = {"dfz": dfz}
+    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
+    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
+        outputs = {name: value * lim.scale for name, value in outputs.items()}
+    outputs["Fz"] = np.maximum(Fz, 0.0)
+    mirror_outputs(mode, outputs)
+    mask_outputs(mode, outputs)
+    if not full:
+        return outputs, {}, lim.clipped
+
+    intermediates: Arrays = {"dfz": dfz}
     for part in (lon, lat, coef, cx, cy, {"Mz0": pure_mz["Mz0"]}, cm):
         intermediates.update(part)
     for name in _OUTPUT_ALIASES:
@@ -152,12 +196,5 @@ def _evaluate_arrays(
     intermediates["kappa_eval"] = kappa_e
     intermediates["alpha_eval"] = alpha_e
     intermediates["gamma_eval"] = gamma_e
-
-    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
-    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
-        outputs = {name: value * lim.scale for name, value in outputs.items()}
-    outputs["Fz"] = np.maximum(Fz, 0.0)
-    mirror_outputs(mode, outputs)
     mirror_outputs(mode, intermediates)
-    mask_outputs(mode, outputs)
     return outputs, intermediates, lim.clipped

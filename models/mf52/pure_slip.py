@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.magic import magic_sine, nonzero, sgn
+from models.fast_trig import magic_sine
+from models.magic import nonzero, sgn
 from models.mf52.parameters import MF52Parameters
 
 Array = np.ndarray
