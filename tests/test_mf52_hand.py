@@ -271,3 +271,29 @@ def test_vectorised_equals_pointwise(tyre) -> None:
             h = hand(float(Fz[i, 0]), float(kappa[j]), 0.08, 0.02)
             assert r.Fy[i, j] == pytest.approx(h["Fy"], rel=REL)
             assert r.Mz[i, j] == pytest.approx(h["Mz"], rel=REL)
+
+
+def test_terms_the_example_file_switches_off(tyre) -> None:
+    """p_Ex4 (23), p_Tx2/p_Tx3 (88), p_Dx3 (22): zero in the example file, set here."""
+    t = tyre.with_params(PEX4=0.2, PTX2=0.3, PTX3=0.5, PDX3=4.0)
+    Fz, gamma = 5000.0, 0.06
+    dfz = (Fz - FZ0) / FZ0                                                  # (14)
+    for kappa in (0.08, -0.08):
+        r = t.evaluate(Fz, kappa, 0.0, gamma)
+        Ex = (PEX1 + PEX2 * dfz + PEX3 * dfz**2) * (1 - 0.2 * sgn(kappa))    # (23), S_Hx = 0
+        assert float(r.Ex) == pytest.approx(Ex, rel=1e-14)
+        mux = (PDX1 + PDX2 * dfz) * (1 - 4.0 * gamma**2)                    # (22)
+        assert float(r.mux) == pytest.approx(mux, rel=1e-14)
+        sk = Fz * (PTX1 + 0.3 * dfz) * math.exp(-0.5 * dfz) * R0 / FZ0      # (88)
+        assert float(r.sigma_kappa) == pytest.approx(sk, rel=1e-14)
+
+
+def test_normal_load_and_deflection() -> None:
+    """(1) F_z = C_z·ρ + K_z·ρ̇ and (3) ρ = F_z/C_z."""
+    from models.mf52 import prepare
+    from models.mf52.radius import deflection, normal_load
+
+    p = prepare(load_tyre(MANUAL_TYRE).params)
+    assert float(normal_load(p, 0.02, 0.1)) == pytest.approx(CZ * 0.02 + 50.0 * 0.1)
+    assert float(deflection(p, 4000.0)) == pytest.approx(4000.0 / CZ)
+    np.testing.assert_allclose(normal_load(p, deflection(p, np.array([1e3, 5e3]))), [1e3, 5e3])
