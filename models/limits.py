@@ -64,13 +64,12 @@ class LimitedInputs:
 
 
 def _clip(x: np.ndarray, bounds: tuple[float, float], enabled: bool):
+    """x clipped to its bounds and the per-point flag (np.clip is slow on small inputs)."""
     lo, hi = bounds
     if not enabled or (lo == -math.inf and hi == math.inf):
         return x, np.zeros(np.shape(x), dtype=bool)
-    flag = (x < lo) | (x > hi)
-    if not flag.any():
-        return x, flag
-    return np.clip(x, lo, hi), flag
+    clipped = np.minimum(np.maximum(x, lo), hi)
+    return clipped, clipped != x
 
 
 def apply_limits(
@@ -96,7 +95,7 @@ def apply_limits(
     if enabled:
         high = Fz > fz_max
         low = (Fz < fz_min) & ~lift_off
-        Fz_eval = np.clip(Fz, fz_min, fz_max)
+        Fz_eval = np.minimum(np.maximum(Fz, fz_min), fz_max)
     else:
         high = np.zeros(np.shape(Fz), dtype=bool)
         low = high
@@ -116,5 +115,9 @@ def apply_limits(
 
 
 def broadcast_clipped(clipped: Clipped, shape: tuple[int, ...]) -> Clipped:
-    """The flags broadcast to the full evaluation shape (read-only views)."""
-    return Clipped(**{k: np.broadcast_to(v, shape) for k, v in clipped.as_dict().items()})
+    """The flags broadcast to the full evaluation shape (read-only views where needed)."""
+    flags = clipped.as_dict()
+    if all(np.shape(v) == shape for v in flags.values()):
+        return clipped
+    return Clipped(**{k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
+                      for k, v in flags.items()})

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 OUTPUTS: tuple[str, ...] = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
+_OUTPUT_SET = frozenset(OUTPUTS)
 
 
 @dataclass(frozen=True)
@@ -100,10 +101,10 @@ class MFResult(Mapping[str, np.ndarray]):
         self_set(self, "model", model)
 
     def _merge(self, intermediates: Mapping[str, np.ndarray]) -> None:
-        for name, value in intermediates.items():
-            if name in OUTPUTS:
-                raise ValueError(f"intermediate {name!r} clashes with an output")
-            self._values.setdefault(name, value)
+        if not _OUTPUT_SET.isdisjoint(intermediates):
+            clash = sorted(_OUTPUT_SET.intersection(intermediates))
+            raise ValueError(f"intermediates {clash} clash with outputs")
+        self._values.update(intermediates)
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("MFResult is immutable")
