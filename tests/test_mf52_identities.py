@@ -68,6 +68,8 @@ def test_aligning_stiffness_is_minus_t_times_Ky(Fz, mode) -> None:
     slope = central(lambda a: float(tyre.evaluate(Fz, 0.0, a, 0.0, use_mode=mode).Mz), 0.0)
     assert Kz > 0
     assert slope == pytest.approx(Kz, rel=1e-6)
+    # The result's K_z is (55) at α = 0 whatever α the point has.
+    assert float(tyre.evaluate(Fz, 0.0, 0.2, 0.0, use_mode=mode).Kz) == pytest.approx(Kz)
 
 
 KAPPAS = np.linspace(-0.8, 0.8, 33)

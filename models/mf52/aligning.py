@@ -72,6 +72,15 @@ def pure_aligning(
     return {"t0": t0, "Mzr0": Mzr0, "Mz0": -t0 * Fy0 + Mzr0}
 
 
-def aligning_stiffness(t: Array, Ky: Array) -> Array:
-    """(55) K_z = −t·K_y (≈ −∂M_z/∂α at α = 0) with t the trail at α = 0."""
-    return -t * Ky
+def aligning_stiffness(p: MF52Parameters, dfz: Array, c: dict[str, Array], Ky: Array) -> Array:
+    """(55) K_z = −t·K_y with the trail t (42) at α = 0 (α_t = S_Ht, cos α = 1).
+
+    K_z ≈ ∂M_z/∂α at α = 0 in ISO axes (K_y < 0, t > 0); the printed "≈ −∂M_z/∂α"
+    belongs to the other sign convention. E_t (51) is taken at α_t = S_Ht too.
+    """
+    Bt, Ct, SHt = c["Bt"], c["Ct"], c["SHt"]
+    Et0 = (p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz**2) * (
+        1.0 + (p.QEZ4 + p.QEZ5 * c["gamma_z"]) * TWO_OVER_PI * np.arctan(Bt * Ct * SHt)
+    )
+    t_at_zero = magic_cosine(Bt, Ct, c["Dt"], np.minimum(Et0, 1.0), SHt)
+    return -t_at_zero * Ky

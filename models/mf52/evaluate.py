@@ -189,6 +189,7 @@ def _evaluate_arrays(
         intermediates.update(part)
     for name in _OUTPUT_ALIASES:
         intermediates.pop(name, None)
+    intermediates["Kz"] = aligning.aligning_stiffness(p, dfz, coef, lat["Ky"])  # (55)
     intermediates["Re"] = effective_rolling_radius(p, Fz_e)                  # (4)
     intermediates["sigma_kappa"] = longitudinal_relaxation_length(p, Fz_e, dfz)  # (88)
     intermediates["sigma_alpha"] = lateral_relaxation_length(p, Fz_e, gamma_e)  # (89)
