@@ -303,3 +303,20 @@ def test_missing_scale_is_a_tyre_file_error():
 
     with pytest.raises(TyreFileError, match="FNOMIN"):
         mc.evaluate({k: v for k, v in DOCUMENTED.items() if k != "FNOMIN"}, 1.0, 0, 0, 0)
+
+
+def test_tyre_layer_dispatches_to_mfmc():
+    path = motorcycle_preset()
+    if path is None:
+        pytest.skip("no MF-MCTyre 1.1 preset in presets/tyres yet")
+    from models.schema import ModelKind
+    from models.tyre import load_tyre
+
+    tyre = load_tyre(path)
+    assert tyre.model == ModelKind.MC11
+    args = (1500.0, 0.04, np.linspace(-0.1, 0.1, 5), 0.6)
+    r = tyre.evaluate(*args, Vx=12.0)
+    direct = mc.evaluate(dict(tyre.params), *args, 12.0, use_mode=abs(tyre.use_mode) % 10)
+    assert r.model == mc.MODEL_NAME
+    for name in ("Fx", "Fy", "Mz", "Mx", "My", "Kgam", "Bgam", "Cgam", "Egam"):
+        np.testing.assert_array_equal(r[name], direct[name])

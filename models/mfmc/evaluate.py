@@ -11,9 +11,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from functools import cache
 
 import numpy as np
 
+from models.fast_trig import cos_half_tan
 from models.limits import apply_limits, broadcast_clipped
 from models.magic import nonzero
 from models.mf52.aligning import residual_torque, trail  # (144)/(179), (146)/(181)
@@ -25,7 +27,13 @@ from models.mfmc.params import Prepared, load_increment, prepare
 from models.mfmc.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
 from models.result import Clipped, MFResult
 from models.use_mode import MIRRORED as USE_MODE_MIRRORED
-from models.use_mode import mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
+from models.use_mode import (
+    UseMode,
+    mask_outputs,
+    mirror_inputs,
+    mirror_outputs,
+    parse_use_mode,
+)
 
 MODEL_NAME = "MF-MCTyre 1.1"
 
@@ -63,78 +71,92 @@ def evaluate(
     Vx = _as_float(p.LONGVL if Vx is None else Vx)
     shape = np.broadcast_shapes(Fz.shape, kappa.shape, alpha.shape, gamma.shape, Vx.shape)
     mode = parse_use_mode(use_mode)
-    inputs = (Fz, kappa, alpha, gamma, Vx)
-    if math.prod(shape) < 4 * CHUNK:
-        outputs, intermediates, clipped = _evaluate_block(p, *inputs, mode, limits)
-        clipped = broadcast_clipped(clipped, shape)
-    else:
-        outputs, intermediates, clipped = _evaluate_chunked(p, inputs, shape, mode, limits)
-    return MFResult(
-        outputs, intermediates, shape=shape, clipped=clipped, use_mode=mode.value,
-        model=MODEL_NAME,
-    )  # fmt: skip
+    common = {"shape": shape, "use_mode": mode.value, "model": MODEL_NAME}
+    if math.prod(shape) <= CHUNK:
+        outputs, intermediates, clipped = _evaluate_block(
+            p, Fz, kappa, alpha, gamma, Vx, mode, limits, full=True
+        )
+        return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
+                        **common)  # fmt: skip
+    # Large inputs: the outputs now, the intermediates on first access (from a private
+    # copy of the inputs, so a caller reusing its arrays cannot change them).
+    flat = [np.array(np.broadcast_to(x, shape).reshape(-1)) for x in (Fz, kappa, alpha, gamma, Vx)]
+    outputs, _, clipped = _evaluate_chunked(p, flat, shape, mode, limits, full=False)
+
+    def compute_rest() -> dict[str, np.ndarray]:
+        return _evaluate_chunked(p, flat, shape, mode, limits, full=True)[1]
+
+    return MFResult(outputs, {}, clipped=clipped, names=intermediate_names(mode),
+                    compute_rest=compute_rest, **common)  # fmt: skip
 
 
 # Large evaluations run in slices of this many points: the formulas' temporaries then stay
 # in cache and in the allocator's pool instead of each being a fresh, page-faulted block
-# of memory, which costs more than the arithmetic on it (about 4x on 10⁶ points).
-CHUNK = 8192
+# of memory, which costs more than the arithmetic on it.
+CHUNK = 65536
 
 
-def _evaluate_chunked(p, inputs, shape, mode, limits):
+@cache
+def intermediate_names(mode: UseMode) -> list[str]:
+    """The intermediates a full evaluation gives in ``mode`` (from one point)."""
+    p = prepare({"FNOMIN": 1.0, "UNLOADED_RADIUS": 1.0})
+    one = np.ones(1)
+    return list(_evaluate_block(p, one, one, one, one, one, mode, True, full=True)[1])
+
+
+def _evaluate_chunked(p, flat, shape, mode, limits, *, full):
     """:func:`_evaluate_block` slice by slice over the flattened broadcast inputs.
 
-    A quantity that is 0-d in a slice depends on no array input and is kept once; every
-    other one is written into one block allocated after the first slice.
+    Every input is a full slice here, so a quantity that is 0-d in a slice depends on the
+    parameters only and is kept once; every other one is written into a full array.
     """
     n = math.prod(shape)
-    flat = [np.broadcast_to(x, shape).reshape(-1) if x.ndim else x for x in inputs]
-    store: dict[str, np.ndarray] | None = None
-    names_out: tuple[str, ...] = ()
-    flags: dict[str, np.ndarray] = {}
+    results: list[dict[str, np.ndarray]] = [{}, {}, {}]
     for start in range(0, n, CHUNK):
         part = slice(start, min(start + CHUNK, n))
-        args = [x[part] if x.ndim else x for x in flat]
-        outputs, intermediates, clipped = _evaluate_block(p, *args, mode, limits)
-        values = {**outputs, **intermediates}
-        if store is None:
-            names_out = tuple(outputs)
-            rows = iter(np.empty((sum(1 for v in values.values() if np.ndim(v)), n)))
-            store = {name: next(rows) if np.ndim(v) else v for name, v in values.items()}
-            flags = {name: np.empty(n, dtype=bool) for name in Clipped.FIELDS}
-        for name, value in values.items():
-            if np.ndim(value):
-                store[name][part] = value
-        for name, flag in clipped.as_dict().items():
-            flags[name][part] = flag
-    assert store is not None  # n ≥ 1
-    full = {name: v.reshape(shape) if np.ndim(v) else v for name, v in store.items()}
-    outputs = {name: full.pop(name) for name in names_out}
-    clipped = Clipped(**{name: flag.reshape(shape) for name, flag in flags.items()})
-    return outputs, full, clipped
+        pieces = _evaluate_block(p, *(x[part] for x in flat), mode, limits, full=full)
+        pieces = (pieces[0], pieces[1], pieces[2].as_dict())
+        for target, piece in zip(results, pieces, strict=True):
+            for name, value in piece.items():
+                if start == 0:
+                    if np.ndim(value) == 0:
+                        target[name] = value
+                        continue
+                    target[name] = np.empty(n, dtype=np.result_type(value))
+                if np.ndim(target[name]):
+                    target[name][part] = value
+    outputs, intermediates, flags = (
+        {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in result.items()}
+        for result in results
+    )
+    return outputs, intermediates, Clipped(**flags)
 
 
-def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits):
-    """The model on inputs that broadcast together: (outputs, intermediates, flags)."""
+def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
+    """One vectorised pass: (outputs, intermediates, flags), numpy broadcasting.
+
+    ``full=False`` skips what only the intermediates need (and returns none of them).
+    """
     alpha_m, gamma_m = mirror_inputs(mode, alpha, gamma)
     lim = apply_limits(p.valid, Fz, kappa, alpha_m, gamma_m, enabled=limits)
     Fz_e, kappa_e, alpha_e, gamma_e = lim.Fz, lim.kappa, lim.alpha, lim.gamma
+    combined = mode.combined
 
     dfz = load_increment(p, Fz_e)  # (113)
     lon = longitudinal.pure(p, Fz_e, dfz, kappa_e, gamma_e)  # (115)–(126)
     lat = lateral.pure(p, Fz_e, dfz, alpha_e, gamma_e)  # (127)–(141)
     lat0 = lateral.pure_at_zero_camber(p, Fz_e, dfz, alpha_e)  # F_y0,γ=0 of (143), (180)
-    cos_alpha = np.cos(alpha_e)
+    cos_alpha = cos_half_tan(alpha_e)
     coef = aligning.coefficients(p, Fz_e, dfz, alpha_e, gamma_e)  # (145)–(156)
-    t0 = trail(coef, coef["alpha_t"], cos_alpha)  # (144)
-    Mzr0 = residual_torque(coef, coef["alpha_r"], cos_alpha)  # (146)
-    Mz0 = -t0 * lat0["Fy0"] + Mzr0  # (143)
-    Kz = -coef["Dt"] * lat0["Ky"]  # (157), t at α = 0 is D_t; K_y of the trail's force
-
-    cx = longitudinal.weighting(p, dfz, kappa_e, alpha_e, gamma_e)  # (159)–(166)
-    cy = lateral.weighting(p, dfz, kappa_e, alpha_e, gamma_e)  # (169)–(177)
-    ky = lateral.kappa_induced(p, Fz_e, dfz, lat["muy"], kappa_e, alpha_e, gamma_e)
-    if mode.combined:
+    if full or not combined:
+        t0 = trail(coef, coef["alpha_t"], cos_alpha)  # (144)
+        Mzr0 = residual_torque(coef, coef["alpha_r"], cos_alpha)  # (146)
+        Mz0 = -t0 * lat0["Fy0"] + Mzr0  # (143)
+    if full or combined:
+        cx = longitudinal.weighting(p, dfz, kappa_e, alpha_e, gamma_e)  # (159)–(166)
+        cy = lateral.weighting(p, dfz, kappa_e, alpha_e, gamma_e)  # (169)–(177)
+        ky = lateral.kappa_induced(p, Fz_e, dfz, lat["muy"], kappa_e, alpha_e, gamma_e)
+    if combined:
         Fx = lon["Fx0"] * cx["Gxa"]  # (158)
         Fy = lat["Fy0"] * cy["Gyk"] + ky["SVyk"]  # (167)
         # (180): F'_y = F_y − S_Vyκ at γ = 0, i.e. F_y0,γ=0·G_yκ,γ=0 (r_By4 term gone).
@@ -160,12 +182,22 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits):
     Mx = overturning(p, Fz_e, gamma_e, Fy)  # (185)
     My = rolling_resistance(p, Fz_e, Fx, Vx)  # (186)
 
+    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
+    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
+        outputs = {name: value * lim.scale for name, value in outputs.items()}
+    outputs["Fz"] = np.maximum(Fz, 0.0)
+    mirror_outputs(mode, outputs)
+    mask_outputs(mode, outputs)
+    if not full:
+        return outputs, {}, lim.clipped
+
     intermediates: dict[str, np.ndarray] = {"dfz": dfz}
-    for part in (lon, lat, coef, cx, cy, ky):
-        intermediates.update(part)
+    for piece in (lon, lat, coef, cx, cy, ky):
+        intermediates.update(piece)
     intermediates.update(
-        Fy0_gamma0=lat0["Fy0"], Ky_gamma0=lat0["Ky"], t0=t0, Mzr0=Mzr0, Mz0=Mz0, Kz=Kz
-    )
+        Fy0_gamma0=lat0["Fy0"], Ky_gamma0=lat0["Ky"], t0=t0, Mzr0=Mzr0, Mz0=Mz0,
+        Kz=-coef["Dt"] * lat0["Ky"],  # (157): t at α = 0 is D_t; K_y of the trail's force
+    )  # fmt: skip
     intermediates.update(cm)
     intermediates["Re"] = effective_rolling_radius(p, Fz_e)  # (103)
     intermediates["sigma_kappa"] = longitudinal_relaxation_length(p, Fz_e, dfz)  # (189)
@@ -174,16 +206,8 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits):
     intermediates["kappa_eval"] = kappa_e
     intermediates["alpha_eval"] = alpha_e
     intermediates["gamma_eval"] = gamma_e
-
-    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
-    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
-        outputs = {name: value * lim.scale for name, value in outputs.items()}
-    outputs["Fz"] = np.maximum(Fz, 0.0)
-    mirror_outputs(mode, outputs)
     mirror_outputs(mode, intermediates)
     if mode.mirrored:
         for name in MC_MIRRORED:
-            if name in intermediates:
-                intermediates[name] = -intermediates[name]
-    mask_outputs(mode, outputs)
+            intermediates[name] = -intermediates[name]
     return outputs, {name: np.asarray(v) for name, v in intermediates.items()}, lim.clipped

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.fast_trig import sin_c_arctan, sin_half_tan
 from models.magic import magic_argument, nonzero, sgn
 from models.weighting import cos_arctan
 from models.weighting import weighting as weighting_function
@@ -38,13 +39,13 @@ def _pure(p, Fz, dfz, alpha, gamma, *, camber: bool):
     Cy = p["PCY1"] * p["LCY"]  # (131)
     mu_y = p["PDY1"] * np.exp(p["PDY2"] * dfz) * (1.0 - p["PDY3"] * gamma_y2) * p["LMUY"]  # (133)
     Dy = mu_y * Fz  # (132)
-    Ey = (p["PEY1"] + p["PEY2"] * gamma_y2 + (p["PEY3"] + p["PEY4"] * gamma_y) * sgn(alpha_y))
-    Ey = np.minimum(Ey * p["LEY"], 1.0)  # (134), E ≤ 1 by clipping (note)
+    Ey = p["PEY1"] + p["PEY2"] * gamma_y2  # (134) ...
+    if p["PEY3"] != 0.0 or p["PEY4"] != 0.0:  # ... + (p_Ey3 + p_Ey4·γ_y)·sgn(α_y) ...
+        Ey = Ey + (p["PEY3"] + p["PEY4"] * gamma_y) * sgn(alpha_y)
+    Ey = np.minimum(Ey * p["LEY"], 1.0)  # ... (≤ 1), by clipping (note)
+    Ky_load = nonzero((p["PKY3"] + p["PKY4"] * gamma_y2) * Fz0 * p["LFZO"])
     Ky = (
-        p["PKY1"] * Fz0
-        * np.sin(p["PKY2"] * np.arctan(
-            Fz / nonzero((p["PKY3"] + p["PKY4"] * gamma_y2) * Fz0 * p["LFZO"])
-        ))
+        p["PKY1"] * Fz0 * sin_c_arctan(p["PKY2"], Fz / Ky_load)
         * (1.0 - p["PKY5"] * gamma_y2) * p["LFZO"] * p["LKY"]
     )  # (135)  # fmt: skip
     By = Ky / nonzero(Cy * Dy)  # (136)
@@ -60,7 +61,7 @@ def _pure(p, Fz, dfz, alpha, gamma, *, camber: bool):
         Bgam = Kgam / nonzero(Cgam * Dy)  # (141), D_γ = D_y (see camber_argument)
         argument = argument + Cgam * np.arctan(camber_argument(Bgam, Egam, gamma_y))
         out.update(Cgam=Cgam, Kgam=Kgam, Egam=Egam, Bgam=Bgam)
-    out["Fy0"] = Dy * np.sin(argument)  # (128)
+    out["Fy0"] = Dy * sin_half_tan(argument)  # (128)
     return out
 
 
@@ -95,5 +96,5 @@ def kappa_induced(p, Fz, dfz, mu_y, kappa, alpha, gamma):
         mu_y * Fz * (p["RVY1"] + p["RVY2"] * dfz + p["RVY3"] * gamma)
         * cos_arctan(p["RVY4"] * alpha)
     )  # (176)  # fmt: skip
-    SVyk = DVyk * np.sin(p["RVY5"] * np.arctan(p["RVY6"] * kappa)) * p["LKYKA"]  # (175)
+    SVyk = DVyk * sin_c_arctan(p["RVY5"], p["RVY6"] * kappa) * p["LKYKA"]  # (175)
     return {"DVyk": DVyk, "SVyk": SVyk}

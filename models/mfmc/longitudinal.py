@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.magic import magic_argument, nonzero, sgn
+from models.fast_trig import magic_sine
+from models.magic import nonzero, sgn
 from models.weighting import cos_arctan
 from models.weighting import weighting as weighting_function
 
@@ -25,9 +26,11 @@ def pure(p, Fz, dfz, kappa, gamma):
     SVx = Fz * (p["PVX1"] + p["PVX2"] * dfz) * p["LVX"] * p["LMUX"]  # (126)
     SHx = -(p["QSY1"] * Fz * p["LMY"] + SVx) / nonzero(Kx)  # (125)
     kappa_x = kappa + SHx  # (117)
-    Ex = (p["PEX1"] + p["PEX2"] * dfz + p["PEX3"] * dfz**2) * (1.0 - p["PEX4"] * sgn(kappa_x))
-    Ex = np.minimum(Ex * p["LEX"], 1.0)  # (122), E ≤ 1 by clipping (note)
-    Fx0 = Dx * np.sin(Cx * np.arctan(magic_argument(Bx, Ex, kappa_x))) + SVx  # (116)
+    Ex = (p["PEX1"] + p["PEX2"] * dfz + p["PEX3"] * dfz**2) * p["LEX"]  # (122) ...
+    if p["PEX4"] != 0.0:
+        Ex = Ex * (1.0 - p["PEX4"] * sgn(kappa_x))  # ... {1 − p_Ex4·sgn(κ_x)} ...
+    Ex = np.minimum(Ex, 1.0)  # ... (≤ 1), by clipping (note)
+    Fx0 = magic_sine(Bx, Cx, Dx, Ex, kappa_x) + SVx  # (116)
     return {
         "gamma_x": gamma_x, "Cx": Cx, "mux": mu_x, "Dx": Dx, "Kx": Kx, "Bx": Bx,
         "Ex": Ex, "SHx": SHx, "SVx": SVx, "kappa_x": kappa_x, "Fx0": Fx0,

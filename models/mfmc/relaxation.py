@@ -6,8 +6,7 @@ reports them and the transient layer (models.transient) integrates with them.
 
 from __future__ import annotations
 
-import numpy as np
-
+from models.fast_trig import sin_c_arctan
 from models.magic import nonzero
 from models.mf52.relaxation import longitudinal_relaxation_length  # (189) ≡ (88)
 
@@ -20,6 +19,6 @@ def lateral_relaxation_length(p, Fz, gamma):
     gamma2 = gamma * gamma
     load = nonzero((p.PTY3 + p.PKY4 * gamma2) * p.Fz0 * p.LFZO)
     return (
-        p.PTY1 * np.sin(p.PTY2 * np.arctan(Fz / load))
+        p.PTY1 * sin_c_arctan(p.PTY2, Fz / load)
         * (1.0 - p.PKY5 * gamma2) * p.R0 * p.LFZO * p.LSGAL
     )  # fmt: skip
