@@ -194,6 +194,11 @@ class Tyre:
                 raise TyreFileError(
                     f"value {number} is not finite", file=self.document.name, key=name
                 )
+            if name == "USE_MODE":
+                try:
+                    parse_use_mode(number)
+                except ValueError as err:
+                    raise TyreFileError(str(err), file=self.document.name, key=name) from None
             clean[name] = number
         document = self.document.with_values(clean)
         return Tyre(document, self.model, asked=self._asked, loaded=self._loaded)

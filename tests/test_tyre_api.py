@@ -96,7 +96,8 @@ def test_an_edit_changes_the_evaluation(tyre) -> None:
 @pytest.mark.parametrize(
     ("edits", "message"),
     [({"NOT_A_KEY": 1.0}, "unknown parameter"), ({"LMUY": "high"}, "not a number"),
-     ({"LMUY": float("nan")}, "not finite"), ({"FNOMIN": -5.0}, "must be positive")],
+     ({"LMUY": float("nan")}, "not finite"), ({"FNOMIN": -5.0}, "must be positive"),
+     ({"USE_MODE": 7}, "not in 0–4")],
 )
 def test_bad_edits_raise_tyre_file_error(tyre, edits, message) -> None:
     with pytest.raises(TyreFileError) as err:
