@@ -36,6 +36,10 @@ MF6X_NOTE = (
 )
 
 
+class _BackendUnavailableError(TyreFileError):
+    """The model's module cannot be imported (the tyre still loads, for viewing)."""
+
+
 def _backend_module(model: ModelKind):
     """The module implementing ``prepare``/``evaluate`` for ``model``."""
     if model in _MF52_FAMILY:
@@ -46,7 +50,9 @@ def _backend_module(model: ModelKind):
         try:
             return importlib.import_module("models.mfmc")
         except ImportError as err:  # pragma: no cover - only while mfmc is being written
-            raise TyreFileError(f"the MF-MCTyre 1.1 model is not available: {err}") from None
+            raise _BackendUnavailableError(
+                f"the MF-MCTyre 1.1 model is not available: {err}"
+            ) from None
     raise TyreFileError(f"no steady-state model for {model}")
 
 
@@ -61,6 +67,7 @@ class Tyre:
         "_asked",
         "_backend",
         "_loaded",
+        "_notes",
         "_prepared",
         "_warnings",
         "document",
@@ -104,14 +111,18 @@ class Tyre:
         set_(self, "params", MappingProxyType(params))
         set_(self, "use_mode", use_mode)
         set_(self, "_asked", asked)
+        set_(self, "_notes", tuple(notes))
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
         set_(self, "_backend", None)
         set_(self, "_prepared", None)
         if model == ModelKind.MF6X and not asked:
             warnings.append(f"{document.name}: {MF6X_NOTE}")
-        elif model in _MF52_FAMILY:
+        else:
             # Built once, here, so a bad parameter fails at load with file and key.
-            self._prepare()
+            try:
+                self._prepare()
+            except _BackendUnavailableError as err:  # evaluate() will say so again
+                warnings.append(f"{document.name}: {err.message}")
             if model == ModelKind.MF6X:
                 warnings.append(
                     f"{document.name}: evaluated with the MF-Tyre 5.2 equations as asked; "
@@ -201,7 +212,8 @@ class Tyre:
                     raise TyreFileError(str(err), file=self.document.name, key=name) from None
             clean[name] = number
         document = self.document.with_values(clean)
-        return Tyre(document, self.model, asked=self._asked, loaded=self._loaded)
+        return Tyre(document, self.model, asked=self._asked, notes=self._notes,
+                    loaded=self._loaded)
 
     def to_tir(self) -> bytes:
         """The `.tir` bytes: the loaded file with only the edited values changed."""
