@@ -59,6 +59,18 @@ def test_Ky_is_the_slope_of_Fy0_at_zero_alpha_y(params):
     assert (f[1] - f[0]) / (2 * h) == pytest.approx(float(r["Ky"]), rel=1e-6)  # (135)
 
 
+def test_Kz_is_the_slope_of_Mz_at_zero_slip_angle(params):
+    """(157) K_z = −t·K_y ≈ ∂M_z/∂α at α = 0; exact once the shifts are off (S_Hy = 0,
+    S_Hr = 0: then F_y0(0) = 0 and M_zr has zero slope), with t(0) = D_t since S_Ht = 0."""
+    p = {**params, "LHY": 0.0, "QHZ1": 0.0, "QHZ2": 0.0, "QHZ3": 0.0, "QHZ4": 0.0}
+    Fz, h = 1.2 * p["FNOMIN"], 1e-6
+    r = mc.evaluate(p, Fz, 0.0, 0.0, 0.0, use_mode=3)
+    f = mc.evaluate(p, Fz, 0.0, np.array([-h, h]), 0.0, use_mode=3).Mz
+    assert float(r["Kz"]) > 0  # ISO: K_y < 0, t > 0
+    assert (f[1] - f[0]) / (2 * h) == pytest.approx(float(r["Kz"]), rel=1e-6)
+    assert float(r["Kz"]) == pytest.approx(-float(r["Dt"]) * float(r["Ky"]), rel=1e-14)
+
+
 @pytest.mark.parametrize("lgay", [1.0, 1.3])
 def test_Kgamma_is_the_slope_of_Fy0_in_camber_at_zero_slip(params, lgay):
     """(139): K_γ = ∂F_y0/∂γ_y at α_y = 0, γ = 0; with (130) ∂F_y0/∂γ = K_γ·λ_γy."""
@@ -296,6 +308,14 @@ def test_cy_plus_cgamma_not_below_two_is_warned():
     # the scaled shape factors count: LCC can push a legal set over the edge
     assert mc.check_parameters({**DOCUMENTED, "LCC": 1.9})
     assert not mc.check_parameters({**DOCUMENTED, "LCY": 0.5, "PCY2": 1.2})
+    named = mc.check_parameters({**DOCUMENTED, "PCY2": 1.2}, source="bike.tir")
+    assert named[0].startswith("bike.tir: PCY1, PCY2: ")
+
+
+def test_other_data_set_checks():
+    assert "(138)" in mc.check_parameters({**DOCUMENTED, "PCY2": 0.0})[0]
+    assert "(140)" in mc.check_parameters({**DOCUMENTED, "PEY5": 1.5})[0]
+    assert "(99)" in mc.check_parameters({**DOCUMENTED, "WIDTH": 0.0})[0]
 
 
 def test_missing_scale_is_a_tyre_file_error():
