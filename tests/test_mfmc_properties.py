@@ -17,6 +17,7 @@ import models.mfmc as mc
 from tests.mfmc_data import DOCUMENTED, motorcycle_preset
 
 mc_evaluate = importlib.import_module("models.mfmc.evaluate")  # the module, not the function
+mc_params = importlib.import_module("models.mfmc.params")
 
 
 def _preset_params():
@@ -269,6 +270,16 @@ def test_zero_and_extreme_inputs_give_no_nan():
             r = mc.evaluate(p, Fz, kappa, alpha, gamma, Vx=0.0)
             for name, value in r.as_dict().items():
                 assert np.isfinite(value).all(), name
+
+
+@pytest.mark.parametrize("key", [k for k in mc_params.SCALING_FACTORS if k != "LFZO"])
+def test_any_scaling_factor_at_zero_gives_finite_output(key):
+    """A GUI slider pulled to 0 must not divide by zero anywhere. (λ_Fz0 = 0 is no tyre:
+    df_z (113) becomes F_z/ε and exp(p_Kx3·df_z) overflows; it is left out.)"""
+    r = mc.evaluate({**DOCUMENTED, key: 0.0}, np.array([0.0, 800.0, 1600.0, 3000.0]),
+                    0.05, 0.05, np.array([0.0, 0.3, -0.8, 1.0]))  # fmt: skip
+    for name, value in r.as_dict().items():
+        assert np.isfinite(value).all(), (key, name)
 
 
 def test_broadcasting_and_chunked_path_agree_with_pointwise_evaluation(monkeypatch):

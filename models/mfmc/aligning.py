@@ -1,10 +1,9 @@
 """Aligning torque of MF-MCTyre 1.1: pure slip (142)–(157), combined slip (178)–(184).
 
-The pneumatic trail acts on the side force *from slip only*: (143) and (180) use F_y at
-γ = 0, because the camber force of a rounded motorcycle tyre acts at the contact centre and
-its moment is carried by the residual torque M_zr, whose peak D_r has the extra camber
-terms q_Dz10, q_Dz11 (155). The trail has no horizontal shift (153); the shift moved to the
-residual torque (156).
+The pneumatic trail multiplies the side force from slip only: (143) and (180) use F_y at
+γ = 0, as printed (note); the camber moment is in the residual torque M_zr, whose peak D_r
+has the extra camber terms q_Dz10, q_Dz11 (155). The trail has no horizontal shift (153);
+the shift moved to the residual torque (156).
 
 The trail (144)/(179), the residual torque (146)/(181) and the equivalent slip angles
 (183)–(184) have exactly the MF-Tyre 5.2 form; the evaluation uses the 5.2 functions
@@ -26,7 +25,7 @@ def coefficients(p, Fz, dfz, alpha, gamma):
     alpha_t = alpha + SHt  # (145)
     Bt = (
         (p["QBZ1"] + p["QBZ2"] * dfz + p["QBZ3"] * dfz**2)
-        * (1.0 + p["QBZ4"] * gamma_z + p["QBZ5"] * abs_gamma_z) * p["LKY"] / p["LMUY"]
+        * (1.0 + p["QBZ4"] * gamma_z + p["QBZ5"] * abs_gamma_z) * p.Ky_over_muy
     )  # (149)  # fmt: skip
     Ct = p["QCZ1"]  # (150)
     Dt = (
@@ -37,7 +36,7 @@ def coefficients(p, Fz, dfz, alpha, gamma):
         1.0 + (p["QEZ4"] + p["QEZ5"] * gamma_z) * (2.0 / np.pi) * np.arctan(Bt * Ct * alpha_t)
     )
     Et = np.minimum(Et, 1.0)  # (152), E ≤ 1 by clipping (note)
-    Br = p["QBZ9"] * p["LKY"] / p["LMUY"]  # (154): no q_Bz10 term in MF-MCTyre
+    Br = p["QBZ9"] * p.Ky_over_muy  # (154): no q_Bz10 term in MF-MCTyre
     Dr = (
         Fz * (
             (p["QDZ6"] + p["QDZ7"] * dfz) * p["LRES"]

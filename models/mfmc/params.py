@@ -14,6 +14,7 @@ from types import MappingProxyType
 
 from models.errors import TyreFileError
 from models.limits import ValidityRange
+from models.magic import EPS
 
 # Tables 28–30 (LVMX also in Table 24). LGYR is spelled "LGyr" in Table 30; keys are upper case.
 SCALING_FACTORS = (
@@ -65,16 +66,19 @@ class Prepared(Mapping[str, float]):
     of the data set (models.limits), ``source`` the file name for messages.
     """
 
-    __slots__ = ("Fz0", "R0", "_values", "inv_Vref", "source", "valid")
+    __slots__ = ("Fz0", "Fz0s", "Ky_over_muy", "R0", "_values", "inv_Vref", "source", "valid")
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         init = object.__setattr__
         init(self, "_values", MappingProxyType(dict(values)))
         init(self, "source", source)
         init(self, "valid", ValidityRange.from_params(self._values))
-        init(self, "Fz0", self._values["FNOMIN"])  # unscaled F_z0 (note: (80), (83), (84))
-        init(self, "R0", self._values["UNLOADED_RADIUS"])
-        init(self, "inv_Vref", 1.0 / self._values["LONGVL"])
+        v = self._values
+        init(self, "Fz0", v["FNOMIN"])  # unscaled F_z0 (note: (80), (83), (84))
+        init(self, "Fz0s", _guard(v["FNOMIN"] * v.get("LFZO", 1.0)))  # F'_z0 (114)
+        init(self, "Ky_over_muy", v.get("LKY", 1.0) / _guard(v.get("LMUY", 1.0)))  # (149), (154)
+        init(self, "R0", v["UNLOADED_RADIUS"])
+        init(self, "inv_Vref", 1.0 / v["LONGVL"])
 
     def __getitem__(self, key: str) -> float:
         return self._values[key]
@@ -140,7 +144,12 @@ def _number(values: Mapping[str, object], key: str, source: str) -> float | None
     return value
 
 
-def load_increment(p: Mapping[str, float], Fz):
+def load_increment(p: Prepared, Fz):
     """(113)–(114): df_z = (F_z − F'_z0)/F'_z0 with F'_z0 = F_z0·λ_Fz0."""
-    Fz0_scaled = p["FNOMIN"] * p["LFZO"]
-    return (Fz - Fz0_scaled) / Fz0_scaled
+    return (Fz - p.Fz0s) / p.Fz0s
+
+
+def _guard(value: float) -> float:
+    """A constant denominator pushed to the note's signed epsilon when it is that small
+    (λ_Fz0 or λ_μy set to 0 from a slider must not divide by zero)."""
+    return value if abs(value) >= EPS else (EPS if value >= 0.0 else -EPS)
