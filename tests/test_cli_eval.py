@@ -129,3 +129,15 @@ def test_bad_use_mode_is_a_usage_error(tmp_path, capsys) -> None:
         main(["eval", TYRE, "-i", str(src), "--use-mode", "7"])
     assert exc.value.code == 2
     assert "not in 0–4" in capsys.readouterr().err
+
+
+def test_text_columns_pass_through_with_csv_quoting(tmp_path) -> None:
+    src = write(tmp_path,
+                'note,Fz,kappa,alpha,gamma\n"left, front",4000,0.1,0,0\nplain,3000,0,0,0\n')
+    out = tmp_path / "out.csv"
+    assert main(["eval", TYRE, "-i", str(src), "-o", str(out)]) == 0
+    header, rows = read_csv(out)
+    assert header[:5] == ["note", "Fz", "kappa", "alpha", "gamma"]
+    assert [r[0] for r in rows] == ["left, front", "plain"]
+    Fx = float(load_tyre(MANUAL_TYRE).evaluate(4000, 0.1, 0, 0).Fx)
+    assert float(rows[0][5]) == Fx

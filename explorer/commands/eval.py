@@ -130,10 +130,19 @@ def read_table(handle: TextIO, name: str) -> Table:
 
 
 def _format(values: np.ndarray) -> list[str]:
-    """Shortest text that reads back as the same float (``repr``), ints for flags."""
+    """Shortest text that reads back as the same float (``repr``), 0/1 for flags."""
     if values.dtype == bool:
-        return ["1" if v else "0" for v in values.tolist()]
-    return [repr(v) for v in (values.astype(float) + 0.0).tolist()]  # + 0.0: no "-0.0"
+        return np.where(values, "1", "0").tolist()
+    return list(map(repr, (values.astype(float) + 0.0).tolist()))  # + 0.0: no "-0.0"
+
+
+def _csv_line(cells: list[str]) -> str:
+    """One CSV line; quoting only where a cell needs it (pass-through text columns)."""
+    if any(any(c in cell for c in ',"\r\n') for cell in cells):
+        buffer = io.StringIO()
+        csv.writer(buffer, lineterminator="").writerow(cells)
+        return buffer.getvalue()
+    return ",".join(cells)
 
 
 def write_table(
@@ -149,10 +158,11 @@ def write_table(
             names.append(f"clipped_{flag}")
             columns.append(values)
     texts = [_format(np.asarray(c).reshape(-1)) for c in columns]
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow([*header, *names])
-    for i, row in enumerate(rows):
-        writer.writerow([*row, *(t[i] for t in texts)])
+    out.write(_csv_line([*header, *names]) + "\n")
+    plain = not any(c in cell for row in rows for cell in row for c in ',"\r\n')
+    line = ",".join if plain else _csv_line
+    out.writelines(line(row) + "," + ",".join(cells) + "\n"
+                   for row, cells in zip(rows, zip(*texts, strict=True), strict=True))
 
 
 def run(args: argparse.Namespace) -> int:
