@@ -25,7 +25,7 @@ from typing import Any
 from models.errors import TyreFileError
 from models.result import MFResult
 from models.schema import ModelKind, defaults, find
-from models.use_mode import parse_use_mode, steady_state_part
+from models.use_mode import parse_use_mode
 
 _MF52_FAMILY = frozenset({ModelKind.MF52, ModelKind.SWIFT10, ModelKind.MF6X})
 
@@ -176,7 +176,8 @@ class Tyre:
         """
         if self.model == ModelKind.MF6X and not self._asked:
             raise TyreFileError(MF6X_NOTE, file=self.document.name)
-        mode = steady_state_part(self.use_mode if use_mode is None else use_mode)
+        # Table 18 checked, then reduced to the steady-state part (24 → 4, −12 → −2).
+        mode = parse_use_mode(self.use_mode if use_mode is None else use_mode).value
         backend, prepared = self._prepare()
         return backend.evaluate(
             prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits

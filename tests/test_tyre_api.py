@@ -130,6 +130,13 @@ def test_evaluate_broadcasts_and_returns_an_mfresult(tyre) -> None:
     assert grid.clipped.kappa.shape == (3, 5)
 
 
+def test_use_mode_argument_is_checked(tyre) -> None:
+    for bad in (2.5, 7, 35):
+        with pytest.raises(ValueError):
+            tyre.evaluate(4000, 0, 0, 0, use_mode=bad)
+    assert tyre.evaluate(4000, 0, 0, 0, use_mode=-12).use_mode == -2
+
+
 def test_vx_defaults_to_longvl(tyre) -> None:
     t = tyre.with_params(QSY3=0.01, QSY4=0.001)
     assert float(t.evaluate(4000, 0, 0, 0).My) == float(t.evaluate(4000, 0, 0, 0, Vx=16.667).My)
