@@ -50,6 +50,8 @@ def run(args: argparse.Namespace) -> int:
     road = read_rdf(args.road)
     try:
         effective = EffectiveRoad(road, tyre, args.increment, track=args.track)
+    except TyreFileError:
+        raise
     except ValueError as err:
         raise TyreFileError(str(err), file=args.road) from None
     p = effective.params

@@ -7,8 +7,8 @@ belt (relative to the rim)    m_b·ρ̈bx = Fcx − F_bx
                               m_b·ρ̈bz = Fcz − F_bz + F_grv − m_b·z̈_axle
                               I_by·(Ω̇ + ρ̈bθ) = −M_by − R_lb·F_rx + M_y
 rim spin                      I_rim·Ω̇ = M_by + T_drive          (or Ω held)
-contact patch (along the plane, relative to the belt)
-                              m_r·(a_belt,t + ρ̈rx) = F_x − F_rx
+contact patch (along the plane, relative to the belt point at the bottom)
+                              m_r·(a_belt,t − R_lb·ρ̈bθ + ρ̈rx) = F_x − F_rx
 out of plane                  m_b·ρ̈by = F_ry − F_by
                               I_bx·ρ̈bγ = −M_bx + R_lb·F_ry + M_x + I_by·Ω_b·ρ̇bψ
                               I_bz·ρ̈bψ = −M_bz + M_rz − I_by·Ω_b·ρ̇bγ     (gyroscopic)
@@ -27,8 +27,11 @@ Modelling choices that the manual leaves open (each one named here, once):
   the belt and residual deflections, not the yaw/camber angles themselves, as (236)–(237)
   imply (their compliances are translation, residual and wind-up/camber only); so steady
   rolling gives exactly the MF steady state at the rig's slip angle and camber;
-- the contact patch point moves with the belt's translation only; wind-up acts through the
-  belt's surface speed R_e·(Ω + ρ̇bθ) and the lever R_lb of F_rx;
+- the contact patch hangs (through the residual springs) on the belt point at the bottom,
+  which moves with the belt's translation and with its wind-up (−R_lb·ρbθ along the
+  plane), so F_rx and its torque −R_lb·F_rx on the belt are work-conjugate; the rim's own
+  rotation is the rolling, V_c,sx = v_patch − R_e·Ω. In steady state this is the MF slip
+  (9), and the compliances in series are those of (236);
 - the effective plane is evaluated under the belt centre; the road profile is taken along
   the direction of travel even with a slip angle (a 2-D road);
 - the extra rolling-radius variation over obstacles the manual mentions has no formula and
@@ -47,19 +50,19 @@ from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
 from models.swift.road import BasicCurveGrid
 from models.swift.slip import SlipForces
-from models.swift.vertical import with_bottoming
+from models.swift.vertical import MAX_SERIES_STIFFNESS_RATIO, with_bottoming
 
 SLIP_FROM_DEFLECTION_RATES = True  # see the module docstring
 
 STATES = (
     "theta", "omega", "rho_bx", "rho_bz", "rho_btheta", "v_bx", "v_bz", "v_btheta",
-    "rho_rx", "v_rx", "q_x", "z_axle", "v_axle", "a",
+    "rho_rx", "v_rx", "q_x", "z_axle", "v_axle", "a", "rho_bq",
     "rho_by", "rho_bgamma", "rho_bpsi", "v_by", "v_bgamma", "v_bpsi",
     "rho_ry", "rho_rpsi", "v_ry", "v_rpsi", "zeta_y",
 )  # fmt: skip
 INDEX = {name: i for i, name in enumerate(STATES)}
-IN_PLANE = tuple(INDEX[n] for n in STATES[:14])
-OUT_OF_PLANE = tuple(INDEX[n] for n in STATES[14:])
+IN_PLANE = tuple(INDEX[n] for n in STATES[:15])
+OUT_OF_PLANE = tuple(INDEX[n] for n in STATES[15:])
 
 # Quantities the right-hand side reports besides the derivatives, in this order.
 OUTPUTS = (
@@ -72,6 +75,16 @@ OUTPUTS = (
 UNFILTERED_BANDWIDTH = 1.0e4
 # Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0).
 SIGMA_MIN = 1.0e-3
+# (208)–(210) correct the in-plane belt stiffness "for deflection and speed" (Table 53:
+# "change of in-plane belt translation frequency with speed"). Taken with the belt's own
+# deflection, 1 − q_bVx·√Qv makes the belt force c·ρ fall with deflection beyond
+# √Qv = 1/(1.5·q_bVx): with the example file (Q_BVX ≈ 4) the belt cannot carry FNOMIN at
+# 20 m/s at all. We read the deflection in (208) as a measure of the belt's load — the
+# deflection at the *nominal* stiffness, |F_b|/c_bx0 (|F_b| the belt spring force) — taken
+# at the operating point: low-passed with this time constant [s] (state rho_bq), so the
+# belt modes keep their frequency through a cleat. In a steady state rho_bq = |F_b|/c_bx0.
+# The stiffness then falls monotonically with speed and load. Inference, ours.
+BELT_STIFFNESS_LAG = 0.1
 
 
 @dataclass(frozen=True)
@@ -181,6 +194,8 @@ def _make_rhs(model: SwiftModel):
     F0, J, H, K = slip.F0, slip.J, slip.H, slip.K
     probe = model.probe
     zeros11 = [0.0] * 11
+    inv_lag = 1.0 / BELT_STIFFNESS_LAG
+    max_ratio = MAX_SERIES_STIFFNESS_RATIO
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -195,7 +210,7 @@ def _make_rhs(model: SwiftModel):
         return z0 + (u - i) * dz, dz * inv_gdx
 
     def rhs(t: float, y, out: list | None = None) -> list:
-        (_, Om, rbx, rbz, rbt, vbx, vbz, vbt, rrx, vrx, qx, za, vza, af,
+        (_, Om, rbx, rbz, rbt, vbx, vbz, vbt, rrx, vrx, qx, za, vza, af, rbq,
          rby, rbg, rbp, vby, vbg, vbp, rry, rrp, vry, vrp, zy) = y
         # -- effective road under the belt centre: two-point follower (notes 6–7, (227)) ---
         xb = x0 + V * t + rbx
@@ -212,8 +227,9 @@ def _make_rhs(model: SwiftModel):
         om = Om / Omega0  # Ω̄
         R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218)
         rho_z = R_om - Rl  # (219)
-        # -- belt springs (208)–(213), ring.belt_stiffness ------------------------------
-        root = sqrt(abs(om) * sqrt(rbx * rbx + rbz * rbz) / R0)  # √Qv (208)
+        # -- belt springs (208)–(213), ring.belt_stiffness at the belt-load deflection ----
+        rho_b = sqrt(rbx * rbx + rbz * rbz)
+        root = sqrt(abs(om) * (rbq if rbq > 0.0 else 0.0) / R0)  # √Qv (208)
         fx = 1.0 - q_bvx * root
         ft = 1.0 - q_bvt * root
         c_bx = c_bx0 * (fx if fx > floor else floor)  # (209)
@@ -233,8 +249,11 @@ def _make_rhs(model: SwiftModel):
         if rho_r > 0.0 and s > 0.0:  # vertical.residual_vertical_force
             r = rho_r / R0
             eps = Fz0 / (c_bx * R0)
+            slope = eps * (2.0 * q_fz2 * r + q_fz1)
+            if s * slope > max_ratio:  # vertical.MAX_SERIES_STIFFNESS_RATIO
+                s = max_ratio / slope
             qa = s * q_fz2 * eps * eps
-            qb = s * eps * (2.0 * q_fz2 * r + q_fz1) - 1.0
+            qb = s * slope - 1.0
             qc = s * (q_fz2 * r * r + q_fz1 * r)
             disc = qb * qb - 4.0 * qa * qc
             denom = -qb + (sqrt(disc) if disc > 0.0 else 0.0)
@@ -255,14 +274,18 @@ def _make_rhs(model: SwiftModel):
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
         Om_b = Om + vbt
-        Vsx = (Vx + vbx) * cb + (vza + vbz) * sb + vrx - Re * Om_b
+        Rlb = Rl + rbn  # belt centre to the plane: the lever of the contact forces,
+        if Rlb > R_om:  # at most the free radius (a lifted tyre's patch stays on the belt)
+            Rlb = R_om
+        # the patch hangs on the belt point at the bottom (belt translation and wind-up);
+        # the rim's rotation is the rolling: V_c,sx = v_patch − Re·Ω
+        Vsx = (Vx + vbx) * cb + (vza + vbz) * sb - Rlb * vbt + vrx - Re * Om
         sigma = slip.m * af
         if sigma < SIGMA_MIN:
             sigma = SIGMA_MIN
         D = sigma + tau * absVx
         kappa = qx - tau / D * Vsx
         dqx = (-Vsx * sigma / D - absVx * qx) / D
-        Rlb = Rl + rbn
         if lateral:
             Vsy = Vy + vby + Rlb * vbg + vry  # deflection rates (SLIP_FROM_DEFLECTION_RATES)
             dzy = (Vsy - absVx * zy) / sigma
@@ -303,7 +326,7 @@ def _make_rhs(model: SwiftModel):
         abz = (Fcz - Fbz + F_grv) / m_b - aza
         spin_acc = (-Mby - Rlb * Frx + My) / I_by  # belt, absolute
         dOm = (Mby + T_drive) / I_rim if free_spin else 0.0
-        arx = (Fx - Frx) / m_r - (abx * cb + (abz + aza) * sb)
+        arx = (Fx - Frx) / m_r - (abx * cb + (abz + aza) * sb - Rlb * (spin_acc - dOm))
         if lateral:
             Fby = c_by * rby + k_by * vby  # (214)
             Mbx = c_bg * rbg + k_bg * vbg  # (215)
@@ -324,6 +347,7 @@ def _make_rhs(model: SwiftModel):
             out[:] = (w, atan(tb), Fz_road, Fx_road, Fy, My, Mz, Mx, Fn_total, Fx, Fbx,
                       Fby, Fbz + F_bot * cb, Mby, Re, Rl, kappa, alpha, rho_r, Om_b)
         return [Om, dOm, vbx, vbz, vbt, abx, abz, spin_acc - dOm, vrx, arx, dqx,
-                vza if load_mode else 0.0, aza, da, *lat]
+                vza if load_mode else 0.0, aza, da, (c_bx * rho_b / c_bx0 - rbq) * inv_lag,
+                *lat]
 
     return rhs

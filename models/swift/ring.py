@@ -12,25 +12,35 @@ import math
 
 from models.swift.parameters import SwiftParameters
 
-# (209)–(210) can drive the stiffness to zero or below at high speed with a large belt
-# deflection (Q_BVX ≈ 4 in the example file). The factor 1 − q·√Qv is held at least at this
-# fraction of the nominal stiffness so the ring never loses its spring (our safeguard).
+# (209)–(210) can drive the stiffness to zero or below at high speed and load (Q_BVX ≈ 4 in
+# the example file). The factor 1 − q·√Qv is held at least at this fraction of the nominal
+# stiffness so the ring never loses its spring (our safeguard).
 BELT_STIFFNESS_FLOOR = 0.1
 
 
-def speed_deflection_measure(Omega: float, rho_bx: float, rho_bz: float,
-                             p: SwiftParameters) -> float:
-    """(208): Qv = |Ω̄|·√(ρ̄bx² + ρ̄bz²), Ω̄ = Ω/Ω0, ρ̄ = ρ/R0."""
-    return abs(Omega / p.Omega0) * math.hypot(rho_bx, rho_bz) / p.R0
+def speed_deflection_measure(Omega: float, rho_q: float, p: SwiftParameters) -> float:
+    """(208): Qv = |Ω̄|·ρ̄, Ω̄ = Ω/Ω0, ρ̄ = ρq/R0.
+
+    ``rho_q`` stands for √(ρbx² + ρbz²) of (208), read as the deflection the belt's load
+    would give at the nominal stiffness, |F_b|/c_bx0, at the operating point
+    (:data:`models.swift.model.BELT_STIFFNESS_LAG` explains why).
+    """
+    return abs(Omega / p.Omega0) * max(rho_q, 0.0) / p.R0
 
 
-def belt_stiffness(Omega: float, rho_bx: float, rho_bz: float,
-                   p: SwiftParameters) -> tuple[float, float]:
+def belt_stiffness(Omega: float, rho_q: float, p: SwiftParameters) -> tuple[float, float]:
     """(209)–(210): the in-plane translation and wind-up stiffnesses (c_bx, c_bθ) now."""
-    root = math.sqrt(speed_deflection_measure(Omega, rho_bx, rho_bz, p))
+    root = math.sqrt(speed_deflection_measure(Omega, rho_q, p))
     fx = max(1.0 - p.q_bvx * root, BELT_STIFFNESS_FLOOR)  # (209)
     ft = max(1.0 - p.q_bvt * root, BELT_STIFFNESS_FLOOR)  # (210)
     return p.c_bx0 * fx, p.c_bt0 * ft
+
+
+def static_belt_load_deflection(F_belt: float, Omega: float,
+                                p: SwiftParameters) -> tuple[float, float]:
+    """(ρq, c_bx) in a steady state with belt spring force ``F_belt``: ρq = |F_belt|/c_bx0."""
+    rho_q = abs(F_belt) / p.c_bx0
+    return rho_q, belt_stiffness(Omega, rho_q, p)[0]
 
 
 def in_plane_belt_forces(c_bx: float, c_bt: float, rho_bx: float, rho_bz: float,

@@ -85,7 +85,11 @@ DEFAULT_WHEEL_INERTIA = 0.8  # rim, hub and brake of a car wheel [kg·m²] (ours
 
 @dataclass(frozen=True)
 class SwiftRun:
-    """One simulated run: ``data`` is a structured array with the fields :data:`FIELDS`."""
+    """One simulated run: ``data`` is a structured array with the fields :data:`FIELDS`.
+
+    ``initial_state`` is the model state at t = 0 (order :data:`models.swift.model.STATES`),
+    ``stats`` the step, step count, slip-force refreshes, Jacobian updates and wall time.
+    """
 
     data: np.ndarray
     tyre_name: str
@@ -94,6 +98,7 @@ class SwiftRun:
     use_mode: int
     rig: Rig
     increment: float
+    initial_state: np.ndarray = field(default_factory=lambda: np.zeros(len(STATES)))
     stats: dict = field(default_factory=dict)
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -236,6 +241,7 @@ def simulate(
     interval = 1.0 / output_rate
     h = step_size(speed, interval)
     integrator = Integrator(model, h)
+    y0 = y.copy()
     t, states, outputs = integrator.run(y, 0.0, n_out, round(interval / h))
     data = _pack(t, states, outputs, rig, road, track)
     stats = {
@@ -246,7 +252,27 @@ def simulate(
     }
     return SwiftRun(data=data, tyre_name=p.source or "tyre",
                     road_name=getattr(road, "name", "road"), speed=float(speed),
-                    use_mode=mode, rig=rig, increment=road_in.increment, stats=stats)
+                    use_mode=mode, rig=rig, increment=road_in.increment,
+                    initial_state=y0, stats=stats)
+
+
+def make_model(tyre, road, rig: Rig, *, params: SwiftParameters | None = None,
+               increment: float | None = None, duration: float = 1.0,
+               use_mode: int | None = None, track: str = "left") -> SwiftModel:
+    """The bare model of ``tyre`` on ``rig`` over ``road`` (for linearisation and tests).
+
+    Its ``rhs(t, y)`` is the right-hand side over :data:`models.swift.model.STATES`.
+    """
+    p = params or SwiftParameters.from_params(tyre)
+    mode = tyre.use_mode if use_mode is None else int(use_mode)
+    mf_mode, in_plane, out_of_plane = rigid_ring_mode(mode)
+    rig = replace(rig, in_plane=in_plane, out_of_plane=out_of_plane)
+    margin = 2.0 * p.R0 + 0.5
+    x_end = rig.x0 + rig.speed * duration
+    road_in = EffectiveRoad(road, p, increment, track=track,
+                            x_range=(rig.x0 - margin, x_end + margin))
+    grid = road_in.grid(rig.x0 - margin, x_end + margin, GRID_DX)
+    return SwiftModel(p, rig, grid, SlipForces(tyre, mf_mode, rig.camber, rig.Vx, p.q_amin))
 
 
 def _height_guess(p: SwiftParameters, w0: float, speed: float, load: float) -> float:
@@ -265,7 +291,7 @@ def _initial_guess(model: SwiftModel, w0: float) -> np.ndarray:
     load = rig.load if rig.axle == "load" else max(
         load_factor(Om, 0.0, 0.0, p) * p.Fz0 * deflection / p.R0 * p.q_fz1, 0.0)
     y[INDEX["omega"]] = rig.Vx / max(R_om - 0.3 * max(deflection, 0.0), 0.5 * p.R0)
-    y[INDEX["rho_bz"]] = (load + p.F_grv) / p.c_bx0
+    y[INDEX["rho_bz"]] = y[INDEX["rho_bq"]] = (load + p.F_grv) / p.c_bx0
     y[INDEX["a"]] = half_contact_length_scalar(load, p.R0, p.Fz0, p.q_a1, p.q_a2)
     return y
 

@@ -9,7 +9,13 @@ Readings (../shared/notes/swift.md, "Vertical force"):
   and is chosen so that the pair reproduces (220) statically: for a residual deflection
   ρr the force u·Fz0 solves u = s·P(ρ̄r + ε·u), P(ρ̄) = q_Fz2·ρ̄² + q_Fz1·ρ̄,
   ε = Fz0/(c_bz·R0) — a quadratic in u, solved in closed form
-  (:func:`residual_vertical_force`), with the belt stiffness of the moment;
+  (:func:`residual_vertical_force`), with the belt stiffness of the moment. A series
+  pair is softer than either spring, so this works only while the stiffness of (220)
+  stays below c_bz; with the example file's Q_V2 (≈ 2.5: (220) is 2.5× stiffer at 10 m/s
+  and 4× at 20 m/s) and the speed-softened belt (209) it would not above ≈ 18 m/s. The
+  factor s is therefore capped so that the stiffness of (220) at the residual deflection
+  stays at most :data:`MAX_SERIES_STIFFNESS_RATIO`·c_bz (ours): statically (220) holds
+  wherever a belt in series can reproduce it;
 - bottoming: the linear BOTTOM_STIFF spring acts once the loaded radius falls below
   RIM_RADIUS + BOTTOM_OFFST, and the larger of the two curves is taken, blended over a
   band BOTTOM_TRNSF wide in force (Fig. 42) (:func:`with_bottoming`).
@@ -20,6 +26,11 @@ from __future__ import annotations
 import math
 
 from models.swift.parameters import SwiftParameters
+
+# Largest stiffness of the overall characteristic (220) the series pair is asked to give,
+# as a fraction of the belt's vertical stiffness (module docstring; the residual spring is
+# then at most 1/(1/0.8 − 1) = 4 times stiffer than the belt).
+MAX_SERIES_STIFFNESS_RATIO = 0.8
 
 
 def normalised_spin(Omega: float, p: SwiftParameters) -> float:
@@ -63,12 +74,14 @@ def residual_vertical_force(rho_r: float, factor: float, c_bz: float,
 
     Solves A·u² + B·u + C = 0 for u = Fz/Fz0 with A = s·q2·ε², B = s·ε·(2·q2·ρ̄r + q1) − 1,
     C = s·P(ρ̄r) (module docstring); the root that vanishes with ρr, in the form that stays
-    accurate for small C.
+    accurate for small C. B + 1 is the stiffness of (220) at ρr over c_bz: s is capped so
+    that B + 1 ≤ MAX_SERIES_STIFFNESS_RATIO.
     """
     if rho_r <= 0.0 or factor <= 0.0:
         return 0.0
     r = rho_r / p.R0
     eps = p.Fz0 / (c_bz * p.R0)
+    factor = min(factor, MAX_SERIES_STIFFNESS_RATIO / (eps * (2.0 * p.q_fz2 * r + p.q_fz1)))
     a = factor * p.q_fz2 * eps * eps
     b = factor * eps * (2.0 * p.q_fz2 * r + p.q_fz1) - 1.0
     c = factor * (p.q_fz2 * r * r + p.q_fz1 * r)

@@ -1,0 +1,100 @@
+"""`tyre-explorer swift TYRE.tir --road ROAD.rdf --speed 10 --output sim.csv`.
+
+Rolls a SWIFT-Tyre (rigid ring, USE_MODE 21–24) over a road on a cleat-test rig: the axle
+moves forward at constant speed at a constant height (--height; default: the height that
+carries FNOMIN in steady free rolling) or pressed down with a constant load through a soft
+suspension (--load), the rim spinning freely. The run starts in steady state and is
+written at 1 kHz as CSV (t, x, road_z, w, beta, Fz, Fx, Fy, My, Mz, omega, belt
+displacements and rotations, contact half length, and more).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+
+from models.errors import TyreFileError
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "swift",
+        help="simulate a SWIFT-Tyre rolling over a road (cleat test) and write CSV",
+        description=__doc__.split("\n\n")[1] if __doc__ else None,
+    )
+    parser.add_argument("tyre", metavar="TYRE.tir", help="SWIFT-Tyre property file")
+    parser.add_argument("--road", required=True, metavar="ROAD.rdf", help="road property file")
+    parser.add_argument("--speed", type=float, required=True, metavar="M/S",
+                        help="forward speed of the axle [m/s]")
+    parser.add_argument("--output", "-o", required=True, metavar="CSV", help="output file")
+    axle = parser.add_mutually_exclusive_group()
+    axle.add_argument("--height", type=float, default=None, metavar="M",
+                      help="constant axle height [m] (default: the height carrying FNOMIN)")
+    axle.add_argument("--load", type=float, default=None, metavar="N",
+                      help="constant vertical load through a soft suspension [N]")
+    parser.add_argument("--duration", type=float, default=1.0, metavar="S",
+                        help="simulated time [s] (default 1)")
+    parser.add_argument("--x0", type=float, default=None, metavar="M",
+                        help="start position [m] (default: 0.5 m before the first feature)")
+    parser.add_argument("--increment", type=float, default=None, metavar="M",
+                        help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
+    parser.add_argument("--use-mode", type=int, default=None, metavar="N",
+                        help="USE_MODE 21–24 (default: the file's)")
+    parser.add_argument("--slip-angle", type=float, default=0.0, metavar="DEG",
+                        help="slip angle [deg]")
+    parser.add_argument("--camber", type=float, default=0.0, metavar="DEG",
+                        help="camber angle [deg]")
+    parser.add_argument("--drive-torque", type=float, default=0.0, metavar="NM",
+                        help="drive (> 0) or brake (< 0) torque on the rim [N·m]")
+    parser.add_argument("--spin", choices=("free", "driven"), default="free",
+                        help="rim free to spin (default) or driven at constant spin")
+    parser.add_argument("--omega", type=float, default=None, metavar="RAD/S",
+                        help="spin for --spin driven (default: the free-rolling spin)")
+    parser.add_argument("--wheel-inertia", type=float, default=None, metavar="KGM2",
+                        help="rim/hub inertia added to the tyre's I_AY share [kg·m²]")
+    parser.add_argument("--rate", type=float, default=1000.0, metavar="HZ",
+                        help="output rate [Hz] (default 1000)")
+    parser.add_argument("--track", choices=("left", "right"), default="left",
+                        help="road track (default left)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from models import load_tyre
+    from models.rdf import read_rdf
+    from models.swift.simulate import DEFAULT_WHEEL_INERTIA, simulate
+
+    tyre = load_tyre(args.tyre)
+    road = read_rdf(args.road)
+    if args.x0 is None:
+        feature = road.feature_range
+        x0 = feature[0] - 0.5 if feature else 0.0
+    else:
+        x0 = args.x0
+    try:
+        result = simulate(
+            tyre, road, speed=args.speed, duration=args.duration, height=args.height,
+            load=args.load, x0=x0, increment=args.increment, use_mode=args.use_mode,
+            slip_angle=math.radians(args.slip_angle), camber=math.radians(args.camber),
+            spin=args.spin, omega=args.omega, drive_torque=args.drive_torque,
+            wheel_inertia=(DEFAULT_WHEEL_INERTIA if args.wheel_inertia is None
+                           else args.wheel_inertia),
+            output_rate=args.rate, track=args.track,
+        )
+    except TyreFileError:
+        raise
+    except (ValueError, FloatingPointError) as err:
+        raise TyreFileError(str(err), file=args.tyre) from None
+    result.to_csv(args.output)
+    d = result.data
+    stats = result.stats
+    print(
+        f"{args.output}: {len(result)} rows, {args.duration:g} s at {args.speed:g} m/s over "
+        f"{result.road_name} (USE_MODE {result.use_mode}, axle {result.rig.axle} "
+        f"{result.rig.height:.4f} m); Fz {d['Fz'].min():.0f}…{d['Fz'].max():.0f} N, "
+        f"Fx {d['Fx'].min():.0f}…{d['Fx'].max():.0f} N; computed in "
+        f"{stats['wall_time']:.3f} s ({args.duration / stats['wall_time']:.1f}× real time)",
+        file=sys.stderr,
+    )
+    return 0
