@@ -8,7 +8,9 @@ while ``tan`` and ``arctan`` are vectorised (≈ 1.5 ns). With h = tan(x/2),
 exact identities whose float64 error is at most a few 1e-16 absolute, for every finite x
 (h stays finite: tan of a float never reaches its pole). The Magic Formula evaluates
 sin/cos of C·arctan(·) a dozen times per point, so this is most of the speed of a
-combined-slip evaluation. Shared by MF-Tyre 5.2 and MF-MCTyre 1.1.
+combined-slip evaluation. The helpers work in place on the arrays they create
+themselves (never on their inputs): each temporary of a large block is memory the
+allocator may have to fetch from the kernel again. Shared by MF-Tyre 5.2 and MF-MCTyre 1.1.
 """
 
 from __future__ import annotations
@@ -18,30 +20,60 @@ import numpy as np
 from models.magic import magic_argument
 
 
+def _owned(x) -> bool:
+    """True for a fresh array this module may overwrite (not a scalar, not an input)."""
+    return isinstance(x, np.ndarray) and x.ndim > 0
+
+
+def _sin_from(h):
+    """2h/(1 + h²), in place on a fresh ``h`` (fewer temporaries: see the module docstring)."""
+    if not _owned(h):
+        return 2.0 * h / (1.0 + h * h)
+    d = h * h
+    d += 1.0
+    h *= 2.0
+    h /= d
+    return h
+
+
+def _cos_from(h):
+    """(1 − h²)/(1 + h²), in place on a fresh ``h``."""
+    if not _owned(h):
+        h2 = h * h
+        return (1.0 - h2) / (1.0 + h2)
+    np.multiply(h, h, out=h)
+    d = h + 1.0
+    np.subtract(1.0, h, out=h)
+    h /= d
+    return h
+
+
+def _half_tan(x, factor):
+    """tan(factor·x), in place on a fresh ``x`` when ``factor`` does not enlarge it."""
+    if _owned(x) and (np.ndim(factor) == 0 or np.shape(factor) == x.shape):
+        x *= factor
+        return np.tan(x, out=x)
+    return np.tan(factor * x)
+
+
 def sin_half_tan(x) -> np.ndarray:
     """sin x as 2h/(1 + h²), h = tan(x/2)."""
-    h = np.tan(0.5 * x)
-    return 2.0 * h / (1.0 + h * h)
+    return _sin_from(np.tan(0.5 * x))
 
 
 def cos_half_tan(x) -> np.ndarray:
     """cos x as (1 − h²)/(1 + h²), h = tan(x/2)."""
-    h = np.tan(0.5 * x)
-    h2 = h * h
-    return (1.0 - h2) / (1.0 + h2)
+    return _cos_from(np.tan(0.5 * x))
 
 
 def sin_c_arctan(C, y) -> np.ndarray:
     """sin(C·arctan y), the outer part of (12), with the half angle folded into C."""
-    h = np.tan((0.5 * C) * np.arctan(y))
-    return 2.0 * h / (1.0 + h * h)
+    return _sin_from(_half_tan(np.arctan(y), 0.5 * C))
 
 
 def cos_c_arctan(C, y) -> np.ndarray:
     """cos(C·arctan y), the outer part of (13), with the half angle folded into C."""
-    h = np.tan((0.5 * C) * np.arctan(y))
-    h2 = h * h
-    return (1.0 - h2) / (1.0 + h2)
+    return _cos_from(_half_tan(np.arctan(y), 0.5 * C))
 
 
 def magic_sine(B, C, D, E, x) -> np.ndarray:
