@@ -9,6 +9,7 @@ once (a bad file fails here, before any server starts), starts viser bound to ``
 from __future__ import annotations
 
 import logging
+import sys
 import threading
 import time
 from pathlib import Path
@@ -23,6 +24,11 @@ PRESET_TYRES = ROOT / "presets" / "tyres"
 PRESET_ROADS = ROOT / "presets" / "roads"
 DEFAULT_TYRE = PRESET_TYRES / "swift_205_60R15_manual.tir"
 DEFAULT_ROAD = PRESET_ROADS / "cleat_10x50mm.rdf"
+
+# A redraw hands its messages to viser's event-loop thread and then waits for the GIL;
+# with CPython's default 5 ms switch interval that wait alone would exceed the 5 ms
+# budget of a redraw, so the explorer's process switches threads every 0.5 ms.
+GIL_SWITCH_INTERVAL = 5e-4
 
 
 def _files(folder: Path, pattern: str) -> dict[str, Path]:
@@ -57,6 +63,7 @@ class ExplorerApp:
         self.roads = _files(PRESET_ROADS, "*.rdf")
         if road_path is not None and Path(road_path).name not in self.roads:
             self.roads = {Path(road_path).name: Path(road_path), **self.roads}
+        sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         self.timings = Timings()
         self.views: dict[int, TabView] = {}
         self._lock = threading.Lock()

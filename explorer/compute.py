@@ -31,12 +31,12 @@ from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
 
-N_ALPHA = 241  # points of an α sweep
-N_KAPPA = 241  # points of a κ sweep (denser near κ = 0)
+N_ALPHA = 181  # points of an α sweep
+N_KAPPA = 181  # points of a κ sweep (denser near κ = 0)
 N_GAMMA = 91
 N_LOAD = 91
 N_SPEED = 61
-N_ELLIPSE = 81  # κ points of each constant-α curve of the friction circle
+N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
 CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # within the γ slider range
@@ -88,6 +88,11 @@ class Plot:
         """(label, role) of each series: when this changes the chart must be rebuilt."""
         return tuple((s.label, s.role) for s in self.series)
 
+    @property
+    def current(self) -> Series:
+        """The current tyre's curve (the one series of role "current")."""
+        return next(s for s in self.series if s.role == "current")
+
     def series_named(self, label: str) -> Series:
         for s in self.series:
             if s.label == label:
@@ -119,7 +124,7 @@ class Batch:
     """Named blocks of inputs laid end to end, for one vectorised ``evaluate`` call."""
 
     def __init__(self) -> None:
-        self._blocks: list[tuple[str, dict[str, np.ndarray]]] = []
+        self._blocks: list[tuple[slice, tuple[int, ...], dict[str, object]]] = []
         self.slices: dict[str, slice] = {}
         self._n = 0
 
@@ -127,34 +132,45 @@ class Batch:
         """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
         if name in self.slices:
             raise ValueError(f"block {name!r} added twice")
-        arrays = np.broadcast_arrays(*(np.asarray(inputs[k], dtype=float) for k in _INPUTS))
-        n = int(arrays[0].size)
-        block = {k: np.ravel(a) for k, a in zip(_INPUTS, arrays, strict=True)}
-        self._blocks.append((name, block))
-        self.slices[name] = slice(self._n, self._n + n)
+        shape = np.broadcast_shapes(*(np.shape(inputs[k]) for k in _INPUTS))
+        n = math.prod(shape)
+        sl = slice(self._n, self._n + n)
+        self._blocks.append((sl, shape, {k: inputs[k] for k in _INPUTS}))
+        self.slices[name] = sl
         self._n += n
 
     def __len__(self) -> int:
         return self._n
 
     def inputs(self) -> dict[str, np.ndarray]:
-        return {k: np.concatenate([b[k] for _, b in self._blocks]) for k in _INPUTS}
+        """The concatenated inputs, each block filled in place by broadcasting."""
+        out = {k: np.empty(self._n) for k in _INPUTS}
+        for sl, shape, values in self._blocks:
+            for k, v in values.items():
+                out[k][sl].reshape(shape)[...] = v
+        return out
 
-    def evaluate(self, tyre, settings: Settings, quantities: Sequence[str]):
-        """One ``tyre.evaluate`` over every block; ``{block: {quantity: array}}``."""
+    def evaluate(self, tyre, settings: Settings, quantities: Sequence[str],
+                 point: tuple[str, int] | None = None):
+        """One ``tyre.evaluate`` over every block.
+
+        Returns ``{block: {quantity: array}}`` for ``quantities`` and, when ``point`` =
+        (block, index) is given, every output and intermediate there as floats plus
+        the point's clipping flags.
+        """
         x = self.inputs()
         result = tyre.evaluate(
             x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
             use_mode=settings.use_mode, limits=settings.limits,
         )
-        values = {q: np.asarray(result[q]) for q in quantities if q in result}
-        clipped = result.clipped.as_dict()
-        out: dict[str, dict[str, np.ndarray]] = {}
-        for name, sl in self.slices.items():
-            block = {q: v[sl] for q, v in values.items()}
-            block.update({f"clipped.{k}": np.asarray(v)[sl] for k, v in clipped.items()})
-            out[name] = block
-        return out
+        values = {q: result[q] for q in quantities if q in result}
+        out = {name: {q: v[sl] for q, v in values.items()} for name, sl in self.slices.items()}
+        if point is None:
+            return out, {}, {}
+        i = self.slices[point[0]].start + point[1]
+        at = {q: float(result[q][i]) for q in POINT_QUANTITIES if q in result}
+        flags = {k: bool(np.asarray(v)[i]) for k, v in result.clipped.as_dict().items()}
+        return out, at, flags
 
 
 _INPUTS = ("Fz", "kappa", "alpha", "gamma", "Vx")
@@ -281,9 +297,10 @@ def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
 def _simple_plot(key, title, x_label, y_label, x, i, cur, base, block, q, *,
                  families: list[Series] = (), scale: float = 1.0) -> Plot:
     y = cur[block][q] * scale
-    series = [Series(y_label.split(" ")[0], "current", y)]
-    series.append(Series("as loaded", "baseline", base[block][q] * scale))
+    # Drawing order: baseline and families under the current curve, the marker on top.
+    series = [Series("as loaded", "baseline", base[block][q] * scale)]
     series.extend(replace(s, y=s.y * scale) for s in families)
+    series.append(Series(y_label.split(" ")[0], "current", y))
     series.append(Series("operating point", "marker", _marker(len(x), i, y)))
     return Plot(key, title, x_label, y_label, x, tuple(series))
 
@@ -316,8 +333,8 @@ def _ellipse_plot(sw: _Sweeps, cur, base, families: bool) -> Plot:
     for k, label in enumerate(labels):
         series.append(Series(label, "family", block_series(k, rows_y[k])))
     k_cur = len(rows_x) - 1
-    series.append(Series("Fy at current α", "current", block_series(k_cur, rows_y[k_cur])))
     series.append(Series("as loaded", "baseline", block_series(k_cur + 1, base_y)))
+    series.append(Series("Fy at current α", "current", block_series(k_cur, rows_y[k_cur])))
     series.append(Series("operating point", "marker", block_series(k_cur + 2,
                                                                    np.array([point_y]))))
     return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
@@ -351,8 +368,8 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     origin[int(np.argmin(np.abs(x - x0)))] = V0
     level = np.ones(len(x))
     series = (
-        Series("Fy0 (κ = 0)", "current", fy),
         Series("as loaded", "baseline", fy_base),
+        Series("Fy0 (κ = 0)", "current", fy),
         Series("peak D", "guide", side((SV + D) * level, right)),
         Series("peak −D", "guide", side((SV - D) * level, ~right)),
         Series("asymptote D·sin(Cπ/2)", "guide", side((SV + asym_right) * level, right)),
@@ -365,8 +382,8 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
                    "α (deg)", "Fy (N)", x, series)
     t = cur[block]["t"]
     t_series = (
-        Series("t", "current", t),
         Series("as loaded", "baseline", base[block]["t"]),
+        Series("t", "current", t),
         Series("operating point", "marker", _marker(len(x), sw.i_teach, t)),
     )
     t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
@@ -408,8 +425,8 @@ def compute_curves(
     sw = _sweeps(point, ranges)
     batch = Batch()
     _add_blocks(batch, sw, point, settings, fz0, ranges, families=True)
-    quantities = sorted(set(CURVE_QUANTITIES) | set(POINT_QUANTITIES))
-    cur = batch.evaluate(tyre, settings, quantities)
+    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES,
+                                      point=("alpha", sw.i_alpha))
     evaluations = 1
     if baseline_samples is None:
         if tyre is baseline:
@@ -417,15 +434,11 @@ def compute_curves(
         else:
             base_batch = Batch()
             _add_blocks(base_batch, sw, point, settings, fz0, ranges, families=False)
-            baseline_samples = base_batch.evaluate(baseline, settings, CURVE_QUANTITIES)
+            baseline_samples = base_batch.evaluate(baseline, settings, CURVE_QUANTITIES)[0]
             evaluations = 2
     base = baseline_samples
 
     ia = sw.i_alpha
-    pt = {q: float(cur["alpha"][q][ia]) for q in POINT_QUANTITIES if q in cur["alpha"]}
-    clipped = {k.removeprefix("clipped."): bool(v[ia]) for k, v in cur["alpha"].items()
-               if k.startswith("clipped.")}
-
     gr = ranges["gamma"]
     fam = lambda block, q, camber=True: _family_series(  # noqa: E731
         cur, block, q, settings, fz0, gr, camber=camber)

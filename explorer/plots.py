@@ -11,6 +11,10 @@ Readings of viser 1.1.1 / uPlot 1.6 that the charts rely on (one place):
 - an x scale with a fixed range keeps the user's drag-zoom across data updates (viser
   rewrites it), and double-click resets it;
 - the y axis needs ``size`` ≥ 60 px, or "-5,000" loses its minus sign;
+- ``handle.data = ...`` casts each array through typing-generic comparisons (~0.1 ms an
+  array, 3 ms a redraw here); the arrays are fresh float64 already, so
+  :func:`send_data` stores and queues them as that setter does for a tuple, minus the
+  cast (viser is pinned to 1.1.1; it falls back to the setter if the internals differ);
 - the friction-circle chart has an unsorted x (constant-α blocks, see compute): its
   x range must be explicit and contain every point, and its legend cannot show live
   values at the cursor (they would be read at the wrong index).
@@ -99,6 +103,7 @@ class Chart:
         self._layout = plot.layout
         self._y_range: tuple[float, float] | None = None
         self._y_range, self._x_range = self._ranges(plot)
+        self._sent = (plot.x, *(s.y for s in plot.series))
         self.handle = gui.add_uplot(
             data=(plot.x, *(s.y for s in plot.series)),
             series=series_config(plot),
@@ -136,11 +141,36 @@ class Chart:
             self.handle.series = series_config(plot)
         if scales_changed or rebuild:
             self.handle.scales = _scales(y_range, x_range)
-        self.handle.data = (plot.x, *(s.y for s in plot.series))
+        data = (plot.x, *(s.y for s in plot.series))
+        if rebuild or scales_changed or not _same(data, self._sent):
+            send_data(self.handle, data)  # unchanged curves are not sent again
+            self._sent = data
 
     @property
     def y_range(self) -> tuple[float, float]:
         return self._y_range
+
+    @property
+    def uuid(self) -> str:
+        """The chart's id in the page (``window.__viserTestpoints.uplots[uuid]``)."""
+        return self.handle._impl.uuid
+
+
+def _same(a: tuple[np.ndarray, ...], b: tuple[np.ndarray, ...]) -> bool:
+    return len(a) == len(b) and all(
+        x.shape == y.shape and np.array_equal(x, y, equal_nan=True)
+        for x, y in zip(a, b, strict=True))
+
+
+def send_data(handle, data: tuple[np.ndarray, ...]) -> None:
+    """``handle.data = data`` without viser's per-array cast (see module docstring)."""
+    data = tuple(np.ascontiguousarray(a, dtype=np.float64) for a in data)  # no copy if so
+    impl = getattr(handle, "_impl", None)
+    if impl is None or not hasattr(handle, "_queue_update") or impl.removed:
+        handle.data = data
+        return
+    impl.props.data = data  # what `handle.data = ...` stores for a tuple of arrays
+    handle._queue_update("data", data)
 
 
 def _inside(x: np.ndarray, rng: tuple[float, float]) -> bool:

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from explorer.compute import camber_phase
+
 
 def fmt(value: float, digits: int = 4) -> str:
     """A number with ``digits`` significant digits, no exponent for everyday sizes."""
@@ -47,8 +49,14 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         _row("trail t", "(42)–(52)", "α + S<sub>Ht</sub>", p, "t",
              {"Bt": "/rad", "Dt": "m", "SHt": "rad"}),
     ]
+    if "Cgam" in p:  # MF-MCTyre 1.1: the camber force inside the sine of (128)
+        rows.append(
+            f"| **camber part** (128), (138)–(141) | x = γ<sub>y</sub> | {fmt(p['Bgam'])} | "
+            f"{fmt(p['Cgam'])} | (D<sub>y</sub>) | {fmt(p['Egam'])} | – | – | "
+            f"K<sub>γ</sub> = {fmt(p['Kgam'])} N/rad |")
     peak = p.get("Dy", math.nan)
-    asym = peak * math.sin(p.get("Cy", math.nan) * math.pi / 2.0)
+    phase = camber_phase(p)
+    asym = peak * math.sin(p.get("Cy", math.nan) * math.pi / 2.0 + phase)
     lines = [
         f"**At the operating point** {point_text}",
         "",
@@ -65,11 +73,14 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         "",
         f"On the F<sub>y</sub>–α plot below: peak **D<sub>y</sub> = {fmt(peak)} N** "
         f"(μ<sub>y</sub> = {fmt(p.get('muy', math.nan))}); "
-        f"asymptote **D·sin(Cπ/2) = {fmt(asym)} N**; "
+        f"asymptote **D·sin(Cπ/2{' + φγ' if 'Cgam' in p else ''}) = {fmt(asym)} N**; "
         f"slope at the shifted origin **K<sub>y</sub> = {fmt(p.get('Ky', math.nan))} N/rad** "
         f"= {fmt(p.get('Ky', math.nan) * math.pi / 180.0)} N/deg; "
         f"origin shifted to α = −S<sub>Hy</sub> = {fmt(-math.degrees(p.get('SHy', 0.0)))}°, "
-        f"F<sub>y</sub> = S<sub>Vy</sub> = {fmt(p.get('SVy', math.nan))} N.",
+        f"F<sub>y</sub> = S<sub>Vy</sub> = {fmt(p.get('SVy', 0.0))} N"
+        + (" (MF-MCTyre: no S<sub>Vy</sub>; the camber phase φγ = "
+           f"{fmt(phase)} rad lifts the origin to D<sub>y</sub>·sin φγ)." if "Cgam" in p
+           else "."),
         "",
         "D sets the peak; C how far the force falls after it (C > 1: a peak, then the "
         "asymptote D·sin(Cπ/2)); B = K/(C·D) stretches the slip axis, so K = B·C·D is the "

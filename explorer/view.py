@@ -32,6 +32,8 @@ log = logging.getLogger(__name__)
 CONTROL_WIDTH = 430  # px, the docked control panel
 PLOT_WIDTH = 950  # px, the docked plot panel (the rest of a 1400 px window)
 PLOT_WIDTH_WITH_SCENE = 560  # px, when the SWIFT 3-D scene needs the canvas
+PAIR_ASPECT = 2.65  # two charts of this aspect fill the plot panel at 900 px height
+TRIPLE_ASPECT = 3.6
 
 USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
     "4: combined slip": 4,
@@ -59,15 +61,17 @@ class Timings:
 
     def __init__(self, keep: int = 2000) -> None:
         self._lock = threading.Lock()
-        self.records: list[tuple[float, float, float]] = []  # (event, start, sent)
+        # (event, redraw start, curves computed, data sent, CPU seconds of the redraw)
+        self.records: list[tuple[float, float, float, float, float]] = []
         self._keep = keep
 
-    def add(self, event: float, start: float, sent: float) -> None:
+    def add(self, event: float, start: float, computed: float, sent: float,
+            cpu: float) -> None:
         with self._lock:
-            self.records.append((event, start, sent))
+            self.records.append((event, start, computed, sent, cpu))
             del self.records[: max(len(self.records) - self._keep, 0)]
 
-    def snapshot(self) -> list[tuple[float, float, float]]:
+    def snapshot(self) -> list[tuple[float, float, float, float, float]]:
         with self._lock:
             return list(self.records)
 
@@ -97,11 +101,12 @@ class TabView:
             gui.set_panel_label("Delft-Tyre Explorer")
             self._build_controls(gui)
             self._build_plots(gui)
+            # Controls left, plots right: set_width sets a docked *region's* width, so the
+            # two panels need regions of their own; viser keeps ≥ 120 px of 3-D canvas
+            # between them (the SWIFT view widens it when opened).
             gui.main_panel.dock_left()
             gui.main_panel.set_width(CONTROL_WIDTH)
-            # Both docked left, plots inside: viser keeps ≥ 120 px of 3-D canvas, which
-            # then sits at the right edge (where the SWIFT view opens when asked).
-            self.plot_panel.dock_left()
+            self.plot_panel.dock_right()
             self.plot_panel.set_width(PLOT_WIDTH)
         self.request_redraw()
 
@@ -303,18 +308,25 @@ class TabView:
         plots = curves.plots
         panel = gui.add_panel()
         self.plot_panel = panel
-        with panel.add_tab("Curves"):
-            for key in ("Fy_alpha", "Fx_kappa", "Mz_alpha", "Mx_alpha", "My_Vx", "Fy_gamma",
-                        "Re_Fz"):
-                self.charts.add(gui, plots[key], aspect=2.45)
+        # Tabs of two or three plots each, so a tab's curves are seen at once at 1400×900.
+        with panel.add_tab("Forces"):
+            self.charts.add(gui, plots["Fy_alpha"], aspect=PAIR_ASPECT)
+            self.charts.add(gui, plots["Fx_kappa"], aspect=PAIR_ASPECT)
+        with panel.add_tab("Moments"):
+            self.charts.add(gui, plots["Mz_alpha"], aspect=PAIR_ASPECT)
+            self.charts.add(gui, plots["Mx_alpha"], aspect=TRIPLE_ASPECT)
+            self.charts.add(gui, plots["My_Vx"], aspect=TRIPLE_ASPECT)
         with panel.add_tab("Combined"):
-            self.charts.add(gui, plots["Fy_Fx"], aspect=1.25)
-            self.charts.add(gui, plots["Gxa_alpha"], aspect=2.45)
-            self.charts.add(gui, plots["Gyk_kappa"], aspect=2.45)
+            self.charts.add(gui, plots["Fy_Fx"], aspect=1.3)
+            self.charts.add(gui, plots["Gxa_alpha"], aspect=TRIPLE_ASPECT)
+            self.charts.add(gui, plots["Gyk_kappa"], aspect=TRIPLE_ASPECT)
+        with panel.add_tab("Camber & load"):
+            self.charts.add(gui, plots["Fy_gamma"], aspect=PAIR_ASPECT)
+            self.charts.add(gui, plots["Re_Fz"], aspect=PAIR_ASPECT)
         with panel.add_tab("Teaching"):
             self.teaching = gui.add_markdown("")
-            self.charts.add(gui, plots["teach_Fy"], aspect=2.0)
-            self.charts.add(gui, plots["teach_t"], aspect=2.6)
+            self.charts.add(gui, plots["teach_Fy"], aspect=2.1)
+            self.charts.add(gui, plots["teach_t"], aspect=TRIPLE_ASPECT)
         with panel.add_tab("File"):
             self._build_file_tab(gui)
         self.swift_tab = panel.add_tab("SWIFT 3-D")
@@ -544,10 +556,11 @@ class TabView:
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.thread_time()
         event_time = self._event_time or start
         state = self.session.snapshot()
         curves = self.session.curves(state)
+        computed = time.perf_counter()
         with self._gui_lock, self.client.atomic():
             self.charts.update(curves.plots)
             self.readout.content = self._readout(state, curves)
@@ -562,7 +575,8 @@ class TabView:
                 self.edits_md.content = self._edits_table()
         self.client.flush()
         if self.timings is not None:
-            self.timings.add(event_time, start, time.perf_counter())
+            self.timings.add(event_time, start, computed, time.perf_counter(),
+                             time.thread_time() - cpu_start)
 
     def _point_text(self, state) -> str:
         p = state.point

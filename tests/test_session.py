@@ -18,6 +18,12 @@ import pytest
 from explorer.compute import (
     CAMBER_FAMILY_DEG,
     LOAD_FAMILY,
+    N_ALPHA,
+    N_ELLIPSE,
+    N_GAMMA,
+    N_KAPPA,
+    N_LOAD,
+    N_SPEED,
     OperatingPoint,
     Settings,
     compute_curves,
@@ -101,7 +107,13 @@ def test_one_vectorised_call_per_tyre():
     point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
     curves = compute_curves(tyre, tyre, point, settings)
     assert len(calls) == 1 and curves.evaluations == 1
-    assert calls[0][0] > 5000  # every curve, family and marker in that one call
+    # Every curve, family and marker in that one call: each sweep has the point's own x
+    # inserted (+1); the friction circle is 7 constant-α rows; κ ≠ 0 adds the κ = 0
+    # teaching sweep; 3 loads × (α, κ, γ sweeps) and 5 cambers × (α, κ sweeps).
+    na, nk, ng = N_ALPHA + 1, N_KAPPA + 1, N_GAMMA + 1
+    main = na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na
+    families = 3 * (na + nk + ng) + 5 * (na + nk)
+    assert calls[0] == (main + families,)
 
 
 def test_every_marker_is_the_operating_point_on_its_curve(session, manual_tyre):
@@ -370,4 +382,4 @@ def test_nice_range_holds_data_with_hysteresis():
 def test_presets_load(session):
     for path in sorted((PRESETS / "tyres").glob("*.tir")):
         session.load_path(path)
-        assert np.isfinite(session.curves().plots["Fy_alpha"].series[0].y).all()
+        assert np.isfinite(session.curves().plots["Fy_alpha"].current.y).all()

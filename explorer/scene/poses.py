@@ -38,6 +38,9 @@ FOLLOWER_LINE = f"{CONSTRUCTION}/follower_line"
 FOLLOWER_REAR = f"{CONSTRUCTION}/follower_rear"
 FOLLOWER_FRONT = f"{CONSTRUCTION}/follower_front"
 FORCES = f"{ROOT}/forces"
+FORCE_FZ = f"{FORCES}/fz"  # one arrow node per force, so each can hide on its own
+FORCE_FX = f"{FORCES}/fx"
+FORCE_FY = f"{FORCES}/fy"
 LABEL_STATE = f"{ROOT}/label_state"
 LABEL_FZ = f"{FORCES}/label_fz"
 LABEL_FX = f"{FORCES}/label_fx"
@@ -47,8 +50,10 @@ LABEL_FY = f"{FORCES}/label_fy"
 # the tyre's near (−y) sidewall, where the side-view camera sees them.
 OVERLAY_GAP = 0.02  # metres outside the sidewall
 
-# Arrow length per newton: Fz0 draws as 0.6·R0.
-FORCE_ARROW_PER_FZ0 = 0.6
+PLANE_LIFT = 0.0015  # metres: the effective plane's drawing above its true height
+
+# Arrow length per newton: Fz0 draws as 0.45·R0.
+FORCE_ARROW_PER_FZ0 = 0.45
 
 # Displacement fields of the rigid ring (manual Table 50) that the view exaggerates.
 BELT_FIELDS = ("rho_bx", "rho_by", "rho_bz", "rho_btheta", "rho_bgamma", "rho_bpsi")
@@ -103,9 +108,24 @@ class ConstructionView:
     beta: float  # effective plane angle, rising ahead > 0
     a: float  # half contact length
 
+    # Not part of the drawing in 3-D, but of the 2-D side view.
+    sampled: np.ndarray | None = None  # (n, 2): the zero-order-hold road SWIFT sees
+    road: np.ndarray | None = None  # (n, 2): the road as given
+
     @property
     def centre(self) -> np.ndarray:
         return self.followers.mean(axis=0)
+
+    @classmethod
+    def from_construction(cls, c) -> ConstructionView:
+        """From ``models.swift.road.Construction`` (``EffectiveRoad.construction_at``)."""
+        return cls(
+            basic_functions=tuple(np.stack([f.x, f.z], -1) for f in c.basic_functions),
+            basic_curve=np.stack([c.basic_x, c.basic_z], -1),
+            followers=np.array([c.rear, c.front], dtype=float),
+            w=float(c.w), beta=float(c.beta), a=float(c.a),
+            sampled=np.stack([c.sampled_x, c.sampled_z], -1),
+            road=np.stack([c.road_x, c.road_z], -1))
 
 
 @dataclass(frozen=True)
@@ -124,8 +144,8 @@ class Sample:
 class Animation:
     """A ``SwiftRun`` prepared for playback: interpolation in time, spin angle, axle height.
 
-    ``axle_z`` gives the axle height per sample where the run does not carry it (a run
-    with prescribed axle height has it constant); a field ``z`` in the data wins.
+    The axle height is the data's ``z_axle`` field; ``axle_z`` gives it where the data
+    lack it. The rim angle is the ``theta`` field, else the integral of ``omega``.
     """
 
     def __init__(self, data: np.ndarray, *, axle_z: float | np.ndarray | None = None):
@@ -135,13 +155,15 @@ class Animation:
             raise ValueError("a run needs at least two samples to animate")
         names = data.dtype.names or ()
         self.fields = tuple(n for n in names if n != "t")
-        omega = np.asarray(data["omega"], dtype=float)
-        # Trapezoidal integral of Ω: exact for the linear interpolation used between
-        # samples, so the drawn angle matches the plotted speed.
-        self.spin = np.concatenate([[0.0], np.cumsum(0.5 * (omega[1:] + omega[:-1])
-                                                     * np.diff(self.t))])
-        if "z" in names:
-            self.axle_z = np.asarray(data["z"], dtype=float)
+        if "theta" in names:  # the simulation's own rim angle
+            self.spin = np.asarray(data["theta"], dtype=float)
+        else:  # trapezoidal integral of Ω, consistent with linear interpolation of Ω
+            omega = np.asarray(data["omega"], dtype=float)
+            self.spin = np.concatenate([[0.0], np.cumsum(0.5 * (omega[1:] + omega[:-1])
+                                                         * np.diff(self.t))])
+        axle_field = next((n for n in ("z_axle", "z") if n in names), None)
+        if axle_field is not None:
+            self.axle_z = np.asarray(data[axle_field], dtype=float)
         elif axle_z is not None:
             self.axle_z = np.broadcast_to(np.asarray(axle_z, dtype=float), self.t.shape)
         else:
@@ -172,8 +194,7 @@ class FrameState:
 
     poses: dict[str, Pose] = field(default_factory=dict)
     segments: dict[str, np.ndarray] = field(default_factory=dict)  # name → (N, 2, 3)
-    arrows: np.ndarray = field(default_factory=lambda: np.zeros((0, 2, 3)))
-    arrow_colors: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), np.uint8))
+    arrows: dict[str, np.ndarray] = field(default_factory=dict)  # name → (2, 3) tail, tip
     labels: dict[str, tuple[str, np.ndarray]] = field(default_factory=dict)  # text, pos
 
 
@@ -238,7 +259,8 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     plane_q = quat_axis(1, -beta)  # turns +x onto the rising tangent
     x_mid = float(construction.centre[0])
     on_plane = np.array([x_mid, 0.0, construction.w])
-    state.poses[PLANE] = Pose(on_plane, plane_q)
+    # Drawn a hair above the road, so that on level road it is not hidden in it.
+    state.poses[PLANE] = Pose(on_plane + PLANE_LIFT * normal, plane_q)
 
     # Contact patch under the belt centre (its foot on the effective plane).
     foot = belt_centre - float(np.dot(belt_centre - on_plane, normal)) * normal
@@ -268,23 +290,20 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     scale = FORCE_ARROW_PER_FZ0 * dims.unloaded_radius / fz0
     origin = foot.copy()
     origin[1] = y_overlay - 0.01
-    forces = [("Fz", 2, sample["Fz"], FZ_COLOR, LABEL_FZ),
-              ("Fx", 0, sample["Fx"], FX_COLOR, LABEL_FX)]
+    forces = [("Fz", 2, sample["Fz"], FORCE_FZ, LABEL_FZ),
+              ("Fx", 0, sample["Fx"], FORCE_FX, LABEL_FX)]
     if abs(sample["Fy"]) > 1.0:  # lateral force only when there is one to show
-        forces.append(("Fy", 1, sample["Fy"], FY_COLOR, LABEL_FY))
-    arrows, colors = [], []
-    for name, axis, value, color, label in forces:
+        forces.append(("Fy", 1, sample["Fy"], FORCE_FY, LABEL_FY))
+    for name, axis, value, node, label in forces:
         tip = origin.copy()
         tip[axis] += scale * value
-        if abs(scale * value) > 1e-4:
-            arrows.append(np.stack([origin, tip]))
-            colors.append(color)
+        if abs(scale * value) > 1e-3:  # shorter than its own head: label only
+            state.arrows[node] = np.stack([origin, tip])
         state.labels[label] = (f"{name} {value / 1000:+.2f} kN", tip)
-    state.arrows = np.array(arrows).reshape(-1, 2, 3)
-    state.arrow_colors = np.array(colors, dtype=np.uint8).reshape(-1, 3)
 
     text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
             f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")
-    state.labels[LABEL_STATE] = (text, centre + np.array([0.0, y_overlay,
-                                                          dims.unloaded_radius + 0.06]))
+    # Behind the tyre at hub height: in the side view's frame, clear of the arrows.
+    state.labels[LABEL_STATE] = (text, centre + np.array([-dims.unloaded_radius - 0.04,
+                                                          y_overlay, 0.25 * dims.unloaded_radius]))
     return state

@@ -33,7 +33,7 @@ def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float,
     comes from) with a 40° vertical field of view.
     """
     look_at = np.array([x + look_ahead, 0.0, z_axle - 0.35 * dims.unloaded_radius])
-    distance = 3.2 * dims.unloaded_radius + 0.3
+    distance = 3.8 * dims.unloaded_radius + 0.35
     elevation, azimuth = np.radians(14.0), np.radians(-12.0)
     offset = distance * np.array([np.cos(elevation) * np.sin(azimuth),
                                   -np.cos(elevation) * np.cos(azimuth),
@@ -90,11 +90,12 @@ class SwiftScene:
 
     def _build_construction(self, plane_length: float) -> None:
         s, d, h = self.scene, self.dims, self.handles
-        plane = g.plane_mesh(plane_length, 1.7 * d.width)
+        plane = g.plane_mesh(1.0, 1.7 * d.width)  # unit length: scaled per run
         h[p.PLANE] = s.add_mesh_simple(p.PLANE, np.asarray(plane.vertices),
                                        np.asarray(plane.faces), color=PLANE_COLOR,
                                        opacity=PLANE_OPACITY, side="double",
                                        cast_shadow=False, receive_shadow=False)
+        self.set_plane_length(plane_length)
         empty = np.zeros((1, 2, 3))
         h[p.BASIC_FUNCTIONS] = s.add_line_segments(p.BASIC_FUNCTIONS, empty,
                                                    BASIC_FUNCTION_COLOR, thickness=0.0025)
@@ -105,11 +106,17 @@ class SwiftScene:
         for name in (p.FOLLOWER_REAR, p.FOLLOWER_FRONT):
             h[name] = s.add_icosphere(name, radius=0.007, color=FOLLOWER_COLOR,
                                       subdivisions=2, cast_shadow=False)
-        h[p.FORCES] = s.add_arrows(p.FORCES, np.zeros((1, 2, 3)), p.FZ_COLOR,
+        h[p.FORCES] = s.add_frame(p.FORCES, show_axes=False)
+        for name, color in ((p.FORCE_FZ, p.FZ_COLOR), (p.FORCE_FX, p.FX_COLOR),
+                            (p.FORCE_FY, p.FY_COLOR)):
+            h[name] = s.add_arrows(name, np.array([[[0, 0, 0], [0, 0, 0.01]]]), color,
                                    shaft_radius=0.005, head_radius=0.012, head_length=0.03)
         for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
             h[name] = s.add_label(name, "", anchor="bottom-left", font_screen_scale=0.8)
-        h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="bottom-center")
+        h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="center-right")
+
+    def set_plane_length(self, length: float) -> None:
+        self.handles[p.PLANE].scale = (float(length), 1.0, 1.0)
 
     def set_road(self, road_x: np.ndarray, road_z: np.ndarray) -> None:
         """Draw (or redraw) the road: slab, its profile edge and distance ticks."""
@@ -152,13 +159,14 @@ class SwiftScene:
                 continue
             handle.points = segments.astype(np.float32)
             handle.visible = True
-        arrows = h[p.FORCES]
-        if len(state.arrows):
-            arrows.points = state.arrows.astype(np.float32)
-            arrows.colors = state.arrow_colors
-            arrows.visible = True
-        else:
-            arrows.visible = False
+        for name in (p.FORCE_FZ, p.FORCE_FX, p.FORCE_FY):
+            arrow = h[name]
+            points = state.arrows.get(name)
+            if points is None:
+                arrow.visible = False
+            else:
+                arrow.points = points[None].astype(np.float32)
+                arrow.visible = True
         for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY, p.LABEL_STATE):
             label = h[name]
             if name in state.labels:

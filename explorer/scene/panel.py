@@ -1,0 +1,584 @@
+"""The "SWIFT 3-D" tab: inputs, playback, plots and export for one browser tab.
+
+Threads, and why:
+- viser runs GUI callbacks in a thread pool; a changed input only *requests* a run.
+  Runs go through ``explorer.session.LatestOnly`` in a background thread, so a dragged
+  slider starts at most one more run after the current one and the GUI never waits.
+- One playback thread per tab sends frames at ``FPS``. viser merges node updates
+  (newest value wins), so a slow browser shows the newest pose, never a backlog.
+- ``self._lock`` guards the current run, scene and playback position.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+from viser import uplot
+
+from explorer.scene import plots
+from explorer.scene import poses as p
+from explorer.scene import recording as rec
+from explorer.scene import scene as sc
+from explorer.scene.runs import Prepared, RunInputs, make_road, prepare, slow_motion_factors
+
+log = logging.getLogger(__name__)
+
+FPS = 40.0  # frames per second sent while playing (target ≥ 30)
+PLOT_HZ = 8.0  # plot cursors and the side view: enough to follow, light on the link
+SLIDER_HZ = 8.0  # the position slider while playing
+CAMERA_ECHO_GRACE = 1.5  # s after setting the camera in which browser reports are stale
+ROAD_CHOICES = {"Cleat": "cleat", "Plank": "plank", "Step": "step"}
+SESSION_ROAD = "Loaded road file"
+
+
+def _repo_static() -> Path:
+    """``static/`` of the source tree when run from it, else of the working directory."""
+    root = Path(__file__).resolve().parents[2]
+    if (root / "pyproject.toml").is_file():
+        return root / "static"
+    return Path.cwd() / "static"
+
+
+RECORDINGS_DIR = _repo_static() / "recordings"
+
+
+def _axis(label: str, *, side: int = 3, scale: str | None = None, size: int = 52):
+    axis: dict = {"label": label, "side": side, "size": size}
+    if scale is not None:
+        axis["scale"] = scale
+    if side == 1:
+        axis["grid"] = {"show": False}
+    return axis
+
+
+def _line(label: str, color: str, *, scale: str = "y", width: float = 1.6,
+          dash: tuple[float, ...] | None = None, points: bool = False) -> uplot.Series:
+    series: dict = {"label": label, "stroke": color, "width": width, "scale": scale,
+                    "spanGaps": True}
+    if dash:
+        series["dash"] = dash
+    if points:
+        series.update(width=0, points={"show": True, "size": 9, "fill": color,
+                                       "stroke": color})
+    else:
+        series["points"] = {"show": False}
+    return series  # type: ignore[return-value]
+
+
+CURSOR = _line("now", "rgba(0,0,0,0.55)", width=1.2, dash=(4, 3))
+X_SERIES: uplot.Series = {"label": "x [m]"}
+
+
+class SwiftPanel:
+    """Everything SWIFT in one tab. Build it inside the tab's GUI container."""
+
+    def __init__(self, client, session, *, recordings_dir: Path | None = None,
+                 autoplay: bool = True) -> None:
+        self.client = client
+        self.session = session
+        self.recordings_dir = Path(recordings_dir or RECORDINGS_DIR)
+        self._lock = threading.RLock()
+        self._prepared: Prepared | None = None
+        self._scene: sc.SwiftScene | None = None
+        self._t = 0.0
+        self._playing = autoplay
+        self._stop = threading.Event()
+        self._wake = threading.Event()
+        self._runs = _LatestOnly()
+        self._camera_set = False
+        self._last_plot = 0.0
+        self._last_slider = 0.0
+        self._last_wheel_x: float | None = None
+        self._look_ahead = 0.0  # look-at point ahead of the wheel centre [m]
+        self._camera_pose = (np.zeros(3), np.zeros(3))  # (position, look_at) we last set
+        self._camera_set_at = -math.inf
+        self.frames_sent = 0  # for the benchmark
+        self.last_run_seconds = math.nan
+        self._build_gui()
+        self._unsubscribe = session.subscribe(lambda _s: self._on_session_change())
+        self._thread = threading.Thread(target=self._playback_loop, daemon=True,
+                                        name=f"swift-playback-{client.client_id}")
+        self._thread.start()
+        self.request_run()
+
+    # -- GUI ----------------------------------------------------------------------------
+    def _build_gui(self) -> None:
+        gui = self.client.gui
+        self.status = gui.add_markdown("Simulating …")
+        self.progress = gui.add_progress_bar(0.0, animated=True, visible=False)
+
+        with gui.add_folder("Playback"):
+            self.play_button = gui.add_button("Pause" if self._playing else "Play",
+                                              hint="Play or pause the animation")
+            self.play_button.on_click(lambda _e: self.set_playing(not self._playing))
+            rates = slow_motion_factors()
+            self.rate = gui.add_dropdown("Slow motion", tuple(rates), initial_value="1/20",
+                                         hint="Playback speed as a fraction of real time")
+            self.position = gui.add_slider("Position [m]", min=0.0, max=2.0, step=0.001,
+                                           initial_value=0.0,
+                                           hint="Wheel-centre position along the road")
+            self.position.on_update(self._on_scrub)
+            self.exaggeration = gui.add_slider(
+                "Exaggeration ×", min=1.0, max=50.0, step=1.0, initial_value=10.0,
+                hint="Belt displacements ρbx, ρbz, wind-up (and out-of-plane) drawn this "
+                     "many times their size")
+            self.exaggeration.on_update(lambda _e: self._redraw())
+            self.follow = gui.add_checkbox("Camera follows wheel", initial_value=True)
+            self.view_button = gui.add_button("Side view", hint="Reset the camera")
+            self.view_button.on_click(lambda _e: self._set_camera())
+
+        with gui.add_folder("Road"):
+            options = list(ROAD_CHOICES)
+            if self.session.road is not None:
+                options.insert(0, SESSION_ROAD)
+            self.road_kind = gui.add_dropdown("Road", tuple(options),
+                                              initial_value=options[0])
+            self.height = gui.add_slider("Height [mm]", min=-50.0, max=50.0, step=1.0,
+                                         initial_value=20.0,
+                                         hint="Obstacle height (a step may go down)")
+            self.length = gui.add_slider("Length [mm]", min=5.0, max=300.0, step=5.0,
+                                         initial_value=50.0,
+                                         hint="Cleat/plank length along the road")
+            self.start = gui.add_slider("Position of obstacle [m]", min=0.3, max=1.7,
+                                        step=0.05, initial_value=0.7)
+            for handle in (self.road_kind, self.height, self.length, self.start):
+                handle.on_update(self._on_input)
+            self._sync_road_controls()
+
+        with gui.add_folder("Run"):
+            params = self.session.tyre.params
+            fz0 = float(params.get("FNOMIN") or 4000.0)
+            self.speed = gui.add_slider("Speed [m/s]", min=1.0, max=40.0, step=0.5,
+                                        initial_value=10.0)
+            self.axle_mode = gui.add_dropdown(
+                "Axle", ("Fixed height", "Constant load"), initial_value="Fixed height",
+                hint="Fixed height: the usual cleat test; constant load: the axle is "
+                     "pressed down with the load through a soft suspension")
+            r0 = float(params.get("UNLOADED_RADIUS") or 0.3)
+            cz = float(params.get("VERTICAL_STIFFNESS") or 2e5)
+            self.axle_height = gui.add_slider(
+                "Axle height [mm]", min=round(1000 * (r0 - 3 * fz0 / cz)),
+                max=round(1000 * r0), step=0.5, initial_value=round(1000 * (r0 - fz0 / cz), 1),
+                hint="Until you move it: the height that carries FNOMIN in free rolling")
+            self._height_touched = False
+            self.load = gui.add_slider("Load [N]", min=round(0.2 * fz0), max=round(2.5 * fz0),
+                                       step=50.0, initial_value=round(fz0), visible=False)
+            self.inertia = gui.add_slider("Wheel inertia [kg m²]", min=0.1, max=5.0,
+                                          step=0.05, initial_value=0.8,
+                                          hint="Rim, hub and brake about the spin axis "
+                                               "(the tyre's own I_AY part is added)")
+            self.distance = gui.add_slider("Distance [m]", min=1.0, max=4.0, step=0.5,
+                                           initial_value=2.0)
+            for handle in (self.speed, self.axle_mode, self.axle_height, self.load,
+                           self.inertia, self.distance):
+                handle.on_update(self._on_input)
+
+        with gui.add_folder("Plots"):
+            self._build_plots()
+
+        with gui.add_folder("Export", expand_by_default=False):
+            self.csv_button = gui.add_button("Download CSV", hint="The run, every field, SI")
+            self.csv_button.on_click(lambda e: self._download_csv())
+            self.viser_button = gui.add_button(
+                "Download .viser recording", hint="The passage over the obstacle, replayable "
+                                                  "by viser's client")
+            self.viser_button.on_click(lambda e: self._download_recording())
+            self.save_button = gui.add_button(
+                "Save replay page", hint=f"Recording + static page under {self.recordings_dir}")
+            self.save_button.on_click(lambda e: self._save_replay())
+            self.export_note = gui.add_markdown("")
+
+    def _build_plots(self) -> None:
+        gui = self.client.gui
+        x = np.array([0.0, 1.0])
+        z = np.zeros(2)
+        x_scale = {"x": {"time": False, "auto": True}}
+        self.plot_road = gui.add_uplot(
+            (x, z, z, z, z),
+            (X_SERIES, _line("road [mm]", "#777777"),
+             _line("w [mm]", "#1f6fd0", width=2.0), _line("β [°]", "#e08a00", scale="deg"),
+             CURSOR),
+            title="Road height, effective height w and angle β",
+            scales={**x_scale, "y": {"auto": True}, "deg": {"auto": True}},
+            axes=(_axis("x [m]", side=2), _axis("mm"), _axis("°", side=1, scale="deg")),
+            aspect=1.6)
+        self.plot_forces = gui.add_uplot(
+            (x, z, z, z),
+            (X_SERIES, _line("Fz [kN]", "#1f6fd0", width=2.0),
+             _line("Fx [kN]", "#d03030", width=2.0), CURSOR),
+            title="Forces on the tyre", scales={**x_scale, "y": {"auto": True}},
+            axes=(_axis("x [m]", side=2), _axis("kN")), aspect=1.6)
+        self.plot_spin = gui.add_uplot(
+            (x, z, z),
+            (X_SERIES, _line("Δω [rad/s]", "#2a9d4a", width=2.0), CURSOR),
+            title="Rim spin fluctuation Ω − Ω(0)", scales={**x_scale, "y": {"auto": True}},
+            axes=(_axis("x [m]", side=2), _axis("rad/s")), aspect=1.6)
+        self.plot_side = gui.add_uplot(
+            (x, z, z, z, z, z, z),
+            (X_SERIES, _line("road", "#555555", width=2.0),
+             _line("sampled", "#999999", dash=(3, 3)),
+             _line("basic curve", sc_color(sc.BASIC_CURVE_COLOR), width=2.0),
+             _line("effective plane", sc_color(sc.PLANE_COLOR), width=3.0),
+             _line("followers", sc_color(sc.FOLLOWER_COLOR), points=True),
+             _line("tyre", "#222222", width=1.2)),
+            title="Side view of the construction [mm]",
+            scales={**x_scale, "y": {"auto": True}},
+            axes=(_axis("x [m]", side=2), _axis("mm")), aspect=1.4)
+
+    def _sync_road_controls(self) -> None:
+        if hasattr(self, "axle_mode"):
+            load_mode = self.axle_mode.value == "Constant load"
+            self.load.visible = load_mode
+            self.axle_height.visible = not load_mode
+        kind = self.road_kind.value
+        synthetic = kind != SESSION_ROAD
+        self.height.visible = self.start.visible = synthetic
+        self.length.visible = kind in ("Cleat", "Plank")
+
+    # -- inputs -> runs -----------------------------------------------------------------
+    def inputs(self) -> RunInputs:
+        kind = self.road_kind.value
+        return RunInputs(
+            road_kind="session" if kind == SESSION_ROAD else ROAD_CHOICES[kind],
+            obstacle_height=self.height.value / 1000.0,
+            obstacle_length=self.length.value / 1000.0,
+            obstacle_start=float(self.start.value), speed=float(self.speed.value),
+            axle_mode="load" if self.axle_mode.value == "Constant load" else "height",
+            axle_height=self.axle_height.value / 1000.0 if self._height_touched else None,
+            load=float(self.load.value), wheel_inertia=float(self.inertia.value),
+            distance=float(self.distance.value))
+
+    def _on_input(self, event) -> None:
+        if event.client is None:
+            return  # set from Python, not by the user
+        if event.target is self.axle_height:
+            self._height_touched = True
+        self._sync_road_controls()
+        self.request_run()
+
+    def _on_session_change(self) -> None:
+        has_road = self.session.road is not None
+        options = ([SESSION_ROAD] if has_road else []) + list(ROAD_CHOICES)
+        if tuple(options) != tuple(self.road_kind.options):
+            self.road_kind.options = tuple(options)
+            if has_road:
+                self.road_kind.value = SESSION_ROAD
+            self._sync_road_controls()
+        self.request_run()
+
+    def request_run(self) -> None:
+        """Re-simulate with the current inputs in the background (latest wins)."""
+        if self._stop.is_set():
+            return
+        inputs = self.inputs()
+        tyre, road = self.session.tyre, self.session.road
+        self.progress.visible = True
+        self.status.content = "Simulating …"
+        threading.Thread(target=self._runs.submit, args=(lambda: self._run(tyre, road, inputs),),
+                         daemon=True, name="swift-run").start()
+
+    def _run(self, tyre, road_file, inputs: RunInputs) -> None:
+        if self._stop.is_set():
+            return
+        started = time.perf_counter()
+        try:
+            road = make_road(inputs, road_file)
+            prepared = prepare(tyre, road, inputs)
+        except Exception as exc:  # shown to the user; the previous run stays on screen
+            log.exception("SWIFT run failed")
+            self.status.content = f"**Run failed:** {exc}"
+            self.progress.visible = False
+            return
+        self.last_run_seconds = time.perf_counter() - started
+        self._install(prepared)
+        if self._runs.pending:
+            return  # a newer run follows at once: keep the indicator up
+        self.progress.visible = False
+        d = prepared.anim.data
+        self.status.content = (
+            f"**{prepared.road_name}** at {inputs.speed:g} m/s — {len(d)} samples over "
+            f"{prepared.anim.duration:.3f} s, simulated in {self.last_run_seconds:.2f} s. "
+            f"Peak Fz {d['Fz'].max() / 1000:.2f} kN, Fx {d['Fx'].min() / 1000:+.2f} … "
+            f"{d['Fx'].max() / 1000:+.2f} kN.")
+
+    def _install(self, prepared: Prepared) -> None:
+        """Make a finished run the current one: scene, plots, position range."""
+        with self._lock:
+            old = self._prepared
+            self._prepared = prepared
+            scene = self._scene
+            if scene is None or scene.dims != prepared.dims:
+                if scene is not None:
+                    scene.remove()
+                scene = sc.SwiftScene(self.client.scene, prepared.dims, prepared.road_x,
+                                      prepared.road_z, plane_length=prepared.plane_length)
+                self._scene = scene
+            else:
+                if (old is None or not np.array_equal(old.road_x, prepared.road_x)
+                        or not np.array_equal(old.road_z, prepared.road_z)):
+                    scene.set_road(prepared.road_x, prepared.road_z)
+                scene.set_plane_length(prepared.plane_length)
+            anim = prepared.anim
+            # Keep the wheel where it was along the road, if the new run gets there.
+            x_now = None if old is None else old.anim.sample(self._t)["x"]
+            if x_now is not None and anim.x[0] <= x_now <= anim.x[-1]:
+                self._t = anim.time_at_distance(x_now)
+            else:
+                self._t = float(anim.t[0])
+            self._history = plots.history(anim)
+            rig = getattr(prepared.run, "rig", None)
+            if rig is not None and prepared.inputs.axle_mode == "height":
+                self.axle_height.value = round(1000.0 * float(rig.height), 1)
+            self.position.min = float(np.floor(anim.x[0] * 100) / 100)
+            self.position.max = float(np.ceil(anim.x[-1] * 100) / 100)
+            self._show(self._t, plots_too=True)
+            if not self._camera_set:
+                self._set_camera()
+        self._wake.set()
+
+    # -- playback ----------------------------------------------------------------------
+    def set_playing(self, playing: bool) -> None:
+        self._playing = playing
+        self.play_button.label = "Pause" if playing else "Play"
+        if playing:
+            self._wake.set()
+
+    def _on_scrub(self, event) -> None:
+        if event.client is None:
+            return
+        with self._lock:
+            if self._prepared is None:
+                return
+            if self._playing:
+                self.set_playing(False)
+            self._t = self._prepared.anim.time_at_distance(float(self.position.value))
+            self._show(self._t, plots_too=True)
+
+    def _redraw(self) -> None:
+        with self._lock:
+            if self._prepared is not None:
+                self._show(self._t, plots_too=True)
+
+    def show_time(self, t: float) -> None:
+        """Jump to time t of the run (pauses nothing; used by tests and the scrubber)."""
+        with self._lock:
+            self._t = t
+            self._show(t, plots_too=True)
+
+    def _playback_loop(self) -> None:
+        period = 1.0 / FPS
+        last = time.perf_counter()
+        while not self._stop.is_set():
+            if not self._camera_set and self._prepared is not None:
+                self._set_camera()
+            if not self._playing or self._prepared is None:
+                self._wake.wait(0.25 if self._camera_set else 0.05)
+                self._wake.clear()
+                last = time.perf_counter()
+                continue
+            now = time.perf_counter()
+            try:
+                with self._lock:
+                    prepared = self._prepared
+                    anim = prepared.anim
+                    rate = slow_motion_factors().get(self.rate.value, 0.05)
+                    self._t += (now - last) * rate
+                    if self._t > anim.t[-1]:
+                        self._t = float(anim.t[0])  # loop
+                    self._show(self._t)
+            except Exception:  # the tab went away, or a handle was removed under us
+                if self._stop.is_set():
+                    return
+                log.exception("SWIFT playback frame failed")
+                time.sleep(0.5)
+            last = now
+            delay = period - (time.perf_counter() - now)
+            if delay > 0:
+                self._stop.wait(delay)
+
+    def _show(self, t: float, *, plots_too: bool = False) -> None:
+        """Draw instant t (caller holds the lock)."""
+        prepared, scene = self._prepared, self._scene
+        if prepared is None or scene is None:
+            return
+        sample, construction, state = prepared.frame(t, float(self.exaggeration.value))
+        with self.client.atomic():
+            scene.update(state, half_length=sample["a"])
+            self._follow(sample)
+        self.frames_sent += 1
+        now = time.perf_counter()
+        if plots_too or now - self._last_slider > 1.0 / SLIDER_HZ:
+            self._last_slider = now
+            self.position.value = round(sample["x"], 3)
+        if plots_too or now - self._last_plot > 1.0 / PLOT_HZ:
+            self._last_plot = now
+            self._update_plots(prepared, sample, construction, state)
+
+    def _follow(self, sample: p.Sample) -> None:
+        """Keep the look-at point on the wheel, and the user's orbit (direction and
+        distance, position − look_at) as it is: that offset does not change when the
+        camera is translated, so a camera report arriving late cannot make it drift."""
+        x = sample["x"]
+        last, self._last_wheel_x = self._last_wheel_x, x
+        if not self.follow.value or last is None or not self._camera_set or abs(x - last) < 1e-6:
+            return
+        camera = self.client.camera
+        if time.perf_counter() - self._camera_set_at < CAMERA_ECHO_GRACE:
+            # The browser may still report the camera it had before ours arrived.
+            look_at, offset = self._camera_pose[1], self._camera_pose[0] - self._camera_pose[1]
+        else:
+            look_at = np.asarray(camera.look_at, dtype=float)
+            offset = np.asarray(camera.position, dtype=float) - look_at
+        target = np.array([x + self._look_ahead, look_at[1], look_at[2]])
+        camera.position = target + offset
+        camera.look_at = target
+
+    def _camera_known(self) -> bool:
+        """Whether the browser has reported its camera (setting it earlier goes wrong)."""
+        try:
+            return self.client.camera.update_timestamp > 0.0
+        except AssertionError:
+            return False
+
+    def _set_camera(self) -> None:
+        if not self._camera_known():
+            return  # the playback loop tries again
+        with self._lock:
+            prepared = self._prepared
+            if prepared is None:
+                return
+            s = prepared.anim.sample(self._t)
+            position, look_at = sc.side_view_camera(prepared.dims, s["x"], s.axle_z)
+            self._last_wheel_x = s["x"]
+            self._look_ahead = float(look_at[0] - s["x"])
+        camera = self.client.camera
+        camera.fov = sc.CAMERA_FOV
+        camera.up_direction = (0.0, 0.0, 1.0)
+        camera.position = position
+        camera.look_at = look_at
+        self._camera_pose = (np.asarray(position), np.asarray(look_at))
+        self._camera_set_at = time.perf_counter()
+        self._camera_set = True
+
+    def _update_plots(self, prepared: Prepared, sample: p.Sample,
+                      construction: p.ConstructionView, state: p.FrameState) -> None:
+        h, x = self._history, sample["x"]
+        lo, hi = plots.padded_range(h["road_mm"], h["w_mm"])
+        self.plot_road.data = plots.with_cursor(
+            h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"]], x, lo, hi)
+        lo, hi = plots.padded_range(h["Fz_kN"], h["Fx_kN"])
+        self.plot_forces.data = plots.with_cursor(h["x"], [h["Fz_kN"], h["Fx_kN"]], x, lo, hi)
+        lo, hi = plots.padded_range(h["domega"])
+        self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, lo, hi)
+        belt = state.poses[p.WHEEL].position + state.poses[p.BELT].position
+        self.plot_side.data = plots.side_view(construction, (belt[0], belt[2]),
+                                              prepared.dims.unloaded_radius)
+
+    # -- export ------------------------------------------------------------------------
+    def _current(self) -> Prepared | None:
+        with self._lock:
+            prepared = self._prepared
+        if prepared is None:
+            self.client.add_notification("Nothing to export", "No run has finished yet.",
+                                         color="yellow", auto_close_seconds=4.0)
+        return prepared
+
+    def _download_csv(self) -> None:
+        prepared = self._current()
+        if prepared is None:
+            return
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "swift_run.csv"
+            prepared.run.to_csv(path)
+            content = path.read_bytes()
+        name = rec.safe_name(f"swift_{prepared.road_name}_{prepared.inputs.speed:g}mps")
+        self.client.send_file_download(f"{name}.csv", content, save_immediately=True)
+
+    def _recording(self, prepared: Prepared) -> bytes:
+        rate = slow_motion_factors().get(self.rate.value, 0.05)
+        self.export_note.content = "Recording …"
+        data = rec.record(prepared, exaggeration=float(self.exaggeration.value), rate=rate)
+        return data
+
+    def _download_recording(self) -> None:
+        prepared = self._current()
+        if prepared is None:
+            return
+        data = self._recording(prepared)
+        name = rec.safe_name(f"swift_{prepared.road_name}")
+        self.client.send_file_download(f"{name}.viser", data, save_immediately=True)
+        self.export_note.content = (
+            f"`{name}.viser` ({len(data) / 1e6:.2f} MB). Replay it with **Save replay "
+            "page**, or open viser's client with `?playbackPath=` pointing at it.")
+
+    def _save_replay(self) -> None:
+        prepared = self._current()
+        if prepared is None:
+            return
+        rate = slow_motion_factors().get(self.rate.value, 0.05)
+        data = self._recording(prepared)
+        files = rec.save_replay(prepared, self.recordings_dir,
+                                f"swift_{prepared.road_name}_{prepared.inputs.speed:g}mps",
+                                exaggeration=float(self.exaggeration.value), rate=rate,
+                                recording=data)
+        page = files["page"]
+        self.export_note.content = (
+            f"Saved `{page}` and `{files['recording'].name}` "
+            f"({len(data) / 1e6:.2f} MB). Serve the folder with any static server, e.g. "
+            f"`python -m http.server -d {page.parent}`, then open "
+            f"`http://localhost:8000/{page.name}`.")
+
+    # -- lifetime ----------------------------------------------------------------------
+    def close(self) -> None:
+        """Stop the playback thread and drop the subscription (on tab disconnect)."""
+        self._stop.set()
+        self._wake.set()
+        try:
+            self._unsubscribe()
+        except Exception:
+            log.debug("unsubscribe failed", exc_info=True)
+
+
+def sc_color(rgb: tuple[int, int, int]) -> str:
+    return "#{:02x}{:02x}{:02x}".format(*rgb)
+
+
+class _LatestOnly:
+    """Run the newest submitted job; a job submitted while one runs replaces any waiting.
+
+    Like ``explorer.session.LatestOnly``, plus ``pending`` so the panel knows whether a
+    newer run is about to start (and keeps its progress indicator up).
+    """
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._job = None
+        self._busy = False
+
+    @property
+    def pending(self) -> bool:
+        with self._lock:
+            return self._job is not None
+
+    def submit(self, job) -> None:
+        with self._lock:
+            self._job = job
+            if self._busy:
+                return
+            self._busy = True
+        while True:
+            with self._lock:
+                job, self._job = self._job, None
+                if job is None:
+                    self._busy = False
+                    return
+            try:
+                job()
+            except Exception:
+                log.exception("SWIFT run failed")

@@ -1,0 +1,159 @@
+"""GUI latency of the explorer in headless Chromium (a plain script; `make bench` runs it).
+
+Over 50 slider changes each (arrow key on a focused slider thumb, one change at a time):
+- server: from the callback's start to the plot data flushed to the websocket, read from
+  the app's own timestamps (``ExplorerApp.timings``);
+  the wall time includes waiting for a core and the GIL, so the CPU time of the redraw
+  thread is printed too (what the redraw costs on an idle machine);
+- end to end: from the key press (a capturing ``keydown`` listener in the page) to the
+  first animation frame in which every chart of the visible tab draws new data (a
+  ``requestAnimationFrame`` loop in the page watches each uPlot chart's data).
+
+Targets on this machine (issue 4): server ≤ 5 ms at p95, end to end ≤ 150 ms at p95,
+for the operating-point slider (Fz) with the default curves. The λ slider (LMUY) and the
+load + camber families are measured too and reported against the same targets.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from explorer.app import ExplorerApp  # noqa: E402
+from tests.browser.conftest import (  # noqa: E402
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    VIEWPORT,
+    _wait_for_new_view,
+    dismiss_notifications,
+    slider_thumb,
+)
+
+CHANGES = 50
+SERVER_TARGET_MS = 5.0
+E2E_TARGET_MS = 150.0
+
+WATCH_JS = """
+(ids) => {
+  const w = window;
+  w.__bench = {keyTimes: [], drawTimes: []};
+  document.addEventListener('keydown', () => w.__bench.keyTimes.push(performance.now()),
+                            true);
+  const charts = () => ids.map(id => w.__viserTestpoints.uplots[id]?.chart);
+  let last = charts().map(c => c && c.data);
+  let pending = new Set();
+  const frame = (t) => {
+    const now = charts();
+    now.forEach((c, i) => {
+      if (c && c.data !== last[i]) { pending.add(i); last[i] = c.data; }
+    });
+    if (pending.size === ids.length) {
+      w.__bench.drawTimes.push(performance.now());
+      pending = new Set();
+    }
+    requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+}
+"""
+
+
+def _percentiles(values) -> tuple[float, float]:
+    a = np.asarray(values, dtype=float)
+    return float(np.percentile(a, 50)), float(np.percentile(a, 95))
+
+
+def _measure(page, app, label: str, charts: list[str], *, key: str = "ArrowRight"):
+    view = page.view
+    ids = [view.charts.charts[k].uuid for k in charts]
+    page.evaluate(WATCH_JS, ids)
+    thumb = slider_thumb(page, label)
+    thumb.focus()
+    start = len(app.timings.snapshot())
+    e2e = []
+    for _ in range(CHANGES):
+        n_draw = page.evaluate("() => window.__bench.drawTimes.length")
+        page.keyboard.press(key)  # one slider step per change
+        page.wait_for_function(f"() => window.__bench.drawTimes.length > {n_draw}",
+                               timeout=10_000)
+        key_t = page.evaluate("() => window.__bench.keyTimes.at(-1)")
+        draw_t = page.evaluate("() => window.__bench.drawTimes.at(-1)")
+        e2e.append(draw_t - key_t)
+        time.sleep(0.06)  # the browser sends at most one GUI update per 50 ms
+    records = np.asarray(app.timings.snapshot()[start:]) * 1e3
+    event, begin, computed, sent, cpu = records.T
+    parts = {"waiting for the redraw": begin - event, "curves computed": computed - begin,
+             "sending to viser": sent - computed, "CPU time of the redraw": cpu}
+    return sent - event, e2e, parts
+
+
+def _report(name: str, server, e2e, parts) -> None:
+    s50, s95 = _percentiles(server)
+    e50, e95 = _percentiles(e2e)
+    print(f"{name}")
+    print(f"  server  event → data sent : p50 {s50:6.2f} ms  p95 {s95:6.2f} ms  "
+          f"(target ≤ {SERVER_TARGET_MS:.0f} ms p95: {s95 / SERVER_TARGET_MS:.2f}× target, "
+          f"{len(server)} redraws)")
+    print("    of which " + ", ".join(
+        f"{k} p50 {_percentiles(v)[0]:.2f} / p95 {_percentiles(v)[1]:.2f} ms"
+        for k, v in parts.items()))
+    print(f"  browser key → redrawn    : p50 {e50:6.1f} ms  p95 {e95:6.1f} ms  "
+          f"(target ≤ {E2E_TARGET_MS:.0f} ms p95: {e95 / E2E_TARGET_MS:.2f}× target, "
+          f"{len(e2e)} changes)")
+
+
+def main() -> int:
+    if not CHROMIUM.exists():
+        print(f"skipped: {CHROMIUM} is absent (make chromium)")
+        return 0
+    from playwright.sync_api import sync_playwright
+
+    app = ExplorerApp(port=0, verbose=False)
+    try:
+        with sync_playwright() as p:
+            context = p.chromium.launch_persistent_context(
+                tempfile.mkdtemp(prefix="dte-bench-"), executable_path=str(CHROMIUM),
+                headless=True, args=CHROMIUM_ARGS, viewport=VIEWPORT)
+            page = context.new_page()
+            before = set(app.views)
+            page.goto(app.url)
+            page.view = _wait_for_new_view(app, before)
+            page.wait_for_function(
+                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
+                timeout=30_000)
+            time.sleep(1.0)
+            dismiss_notifications(page)
+            forces = ["Fy_alpha", "Fx_kappa"]
+            print(f"GUI latency, {CHANGES} slider changes each, headless Chromium "
+                  "(software WebGL), tab 'Forces' (Fy–α and Fx–κ on screen); load average "
+                  f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
+            _report("Fz slider (operating point), default curves",
+                    *_measure(page, app, "Fz (N)", forces))
+            page.get_by_role("tab", name="Scaling λ", exact=True).first.click()
+            time.sleep(0.5)
+            # λμy moves Fy only (α = 0: Fx does not see it), so only Fy–α is redrawn.
+            _report("LMUY slider (scaling factor: Tyre.with_params + curves)",
+                    *_measure(page, app, "LMUY", ["Fy_alpha"], key="ArrowLeft"))
+            page.get_by_role("tab", name="Inputs", exact=True).first.click()
+            time.sleep(0.3)
+            page.get_by_text("Load family").first.click()
+            page.get_by_text("Camber family").first.click()
+            time.sleep(1.0)
+            _report("Fz slider with load and camber families on",
+                    *_measure(page, app, "Fz (N)", forces, key="ArrowLeft"))
+            context.close()
+    finally:
+        app.stop()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

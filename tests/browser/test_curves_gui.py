@@ -1,0 +1,180 @@
+"""The explorer in headless Chromium: page load, live curves, λ edits, upload, download.
+
+Each test opens its own tab, so it has its own session on the server (issue 4: tabs do
+not share state). Plot values are read from the page's own uPlot charts.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from models import load_tyre
+from tests.browser.conftest import (
+    dismiss_notifications,
+    number_box,
+    slider_thumb,
+    uplot_data,
+    wait_for_uplot_change,
+)
+from tests.conftest import MANUAL_TYRE, PRESETS
+
+# Series of a simple chart: x, "as loaded", families…, current, operating point.
+CURRENT, BASELINE = -2, 1
+
+
+def _fy_peak(data, series: int = CURRENT) -> float:
+    """max |Fy| of one series (default: the current tyre's) of the Fy–α chart."""
+    return float(np.nanmax(np.abs(np.asarray(data[series], dtype=float))))
+
+
+def _chart(page, key: str) -> str:
+    return page.view.charts.charts[key].uuid
+
+
+def _open_tab(page, name: str) -> None:
+    page.get_by_role("tab", name=name, exact=True).first.click()
+
+
+def _set_number(page, label: str, value: str) -> None:
+    box = number_box(page, label)
+    box.fill(value)
+    box.press("Enter")
+
+
+def test_page_loads_without_console_errors(open_page, artifacts_dir):
+    page = open_page()
+    page.wait_for_function(
+        "() => Object.keys(window.__viserTestpoints.uplots).length >= 2", timeout=30_000)
+    page.wait_for_timeout(500)
+    assert page.errors == []
+    assert page.get_by_text("swift_205_60R15_manual.tir").first.is_visible()
+    page.screenshot(path=artifacts_dir / "gui_curves.png")
+
+
+def test_fz_slider_changes_the_plotted_fy_peak(open_page):
+    page = open_page()
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    thumb = slider_thumb(page, "Fz (N)")
+    thumb.focus()
+    for _ in range(20):  # 20 × 10 N steps
+        thumb.press("ArrowRight")
+    page.wait_for_function("(t) => t.getAttribute('aria-valuenow') === '4200'",
+                           arg=thumb.element_handle())
+    after = wait_for_uplot_change(page, uuid, before)
+    assert page.view.session.point.Fz == 4200.0
+    # The peak follows the load: D_y = μ_y·F_z (33) with μ_y falling with load (34),
+    # PDY2 = 0.14522 > 0 with PDY1 < 0, so |D_y| grows less than F_z.
+    ratio = _fy_peak(after) / _fy_peak(before)
+    assert 1.0 < ratio < 4200.0 / 4000.0
+    # What the page draws is what the session computes for that point.
+    expected = page.view.session.curves().plots["Fy_alpha"].current.y
+    np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
+    assert page.errors == []
+
+
+def test_lmuy_changes_the_peak_by_its_ratio(open_page):
+    page = open_page()
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    _open_tab(page, "Scaling λ")
+    _set_number(page, "LMUY", "0.8")
+    after = wait_for_uplot_change(page, uuid, before)
+    # LVY = 0 in the file: S_Vy = 0 at γ = 0 (39); the peak is |D_y| ∝ λμy (34).
+    assert _fy_peak(after) / _fy_peak(before) == pytest.approx(0.8, rel=2e-4)
+    # The dashed baseline (the file as loaded) keeps the old peak.
+    assert _fy_peak(after, BASELINE) == pytest.approx(_fy_peak(before), rel=1e-12)
+    assert page.view.session.edits() == [("LMUY", 1.0, 0.8)]
+    assert page.errors == []
+
+
+def test_tabs_have_their_own_sessions(open_page):
+    first = open_page()
+    second = open_page()
+    _open_tab(first, "Scaling λ")
+    uuid = _chart(first, "Fy_alpha")
+    before = uplot_data(first, uuid)
+    _set_number(first, "LMUY", "0.5")
+    wait_for_uplot_change(first, uuid, before)
+    assert first.view.session.tyre.params["LMUY"] == 0.5
+    assert second.view.session.tyre.params["LMUY"] == 1.0
+    assert uplot_data(second, _chart(second, "Fy_alpha")) == before
+
+
+def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
+    page = open_page()
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    _open_tab(page, "File")
+    upload = page.locator("input[type=file]").first
+    upload.set_input_files(str(PRESETS / "tyres" / "mfmc_120_70R17_front.tir"))
+    loaded = page.locator(".mantine-Notification-root").filter(has_text="Loaded")
+    loaded.first.wait_for(timeout=15_000)
+    session = page.view.session
+    assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
+    assert page.get_by_text("mfmc_120_70R17_front.tir").first.is_visible()
+    _open_tab(page, "Forces")  # charts of a hidden tab are not drawn
+    after = wait_for_uplot_change(page, uuid, before)
+    expected = session.curves().plots["Fy_alpha"].current.y
+    np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
+    dismiss_notifications(page)
+    _open_tab(page, "File")
+
+    broken = tmp_path / "broken.tir"
+    broken.write_bytes(MANUAL_TYRE.read_bytes().replace(b"[LATERAL_COEFFICIENTS]",
+                                                        b"[LATERAL_COEFFICIENTS"))
+    upload.set_input_files(str(broken))
+    notice = page.locator(".mantine-Notification-root").filter(has_text="broken.tir:")
+    notice.first.wait_for(timeout=15_000)
+    assert "malformed section header" in notice.first.inner_text()
+    # The tyre, and therefore the plot, stay as they were.
+    assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
+    _open_tab(page, "Forces")
+    page.wait_for_timeout(500)
+    np.testing.assert_array_equal(uplot_data(page, uuid), after)
+    assert page.errors == []
+
+
+def test_downloaded_tir_reloads_to_the_edited_value(open_page, tmp_path):
+    page = open_page()
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    _open_tab(page, "Scaling λ")
+    _set_number(page, "LKY", "1.25")
+    wait_for_uplot_change(page, uuid, before)
+    _open_tab(page, "File")
+    with page.expect_download(timeout=15_000) as info:
+        page.get_by_role("button", name="Download edited .tir").click()
+    download = info.value
+    assert download.suggested_filename == "swift_205_60R15_manual_edited.tir"
+    path = tmp_path / download.suggested_filename
+    download.save_as(path)
+    reloaded = load_tyre(path)
+    assert reloaded.params["LKY"] == 1.25
+    original = load_tyre(MANUAL_TYRE)
+    changed = {k for k in original.params if reloaded.params[k] != original.params[k]}
+    assert changed == {"LKY"}
+
+
+def test_screenshots_of_the_main_views(open_page, artifacts_dir):
+    page = open_page()
+    slider_thumb(page, "α (deg)").focus()
+    for _ in range(30):
+        page.keyboard.press("ArrowRight")  # α = 3°
+    page.wait_for_function("() => true")
+    _set_number(page, "κ (–)", "0.05")
+    page.get_by_text("Load family").first.click()
+    page.wait_for_timeout(1200)
+    assert math.degrees(page.view.session.point.alpha) == pytest.approx(3.0)
+    page.screenshot(path=artifacts_dir / "gui_curves_family.png")
+    for tab in ("Moments", "Combined", "Camber & load", "Teaching", "File"):
+        _open_tab(page, tab)
+        page.wait_for_timeout(1200)
+        page.screenshot(path=artifacts_dir / f"gui_{tab.split()[0].lower()}.png")
+    _open_tab(page, "Scaling λ")
+    page.wait_for_timeout(500)
+    page.screenshot(path=artifacts_dir / "gui_scaling.png")
+    assert page.errors == []
