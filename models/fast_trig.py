@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.magic import magic_argument
-
 
 def _owned(x) -> bool:
     """True for a fresh array this module may overwrite (not a scalar, not an input)."""
@@ -74,6 +72,19 @@ def sin_c_arctan(C, y) -> np.ndarray:
 def cos_c_arctan(C, y) -> np.ndarray:
     """cos(C·arctan y), the outer part of (13), with the half angle folded into C."""
     return _cos_from(_half_tan(np.arctan(y), 0.5 * C))
+
+
+def magic_argument(B, E, x) -> np.ndarray:
+    """B·x − E·(B·x − arctan(B·x)) of (12)/(13), as models.magic.magic_argument (the
+    formula's one statement), computed in place on its own temporaries."""
+    Bx = B * x
+    if not _owned(Bx) or np.shape(E) not in ((), Bx.shape):
+        return Bx - E * (Bx - np.arctan(Bx))
+    inner = np.arctan(Bx)
+    np.subtract(Bx, inner, out=inner)
+    inner *= E
+    Bx -= inner
+    return Bx
 
 
 def magic_sine(B, C, D, E, x) -> np.ndarray:

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.fast_trig import cos_c_arctan
-from models.magic import EPS, magic_argument
+from models.fast_trig import cos_c_arctan, magic_argument
+from models.magic import EPS
 
 
 def weighting(B, C, E, x, SH) -> np.ndarray:

@@ -23,6 +23,10 @@ def test_magic_formula_matches_the_plain_one() -> None:
     B, C = rng.uniform(0.1, 30, n), rng.uniform(0.5, 2.5, n)
     D, E = rng.uniform(-5000, 5000, n), rng.uniform(-10, 1, n)
     x = rng.uniform(-2, 2, n)
+    np.testing.assert_array_equal(fast_trig.magic_argument(B, E, x), magic.magic_argument(B, E, x))
+    assert fast_trig.magic_argument(2.0, 0.5, 0.3) == magic.magic_argument(2.0, 0.5, 0.3)
+    np.testing.assert_array_equal(fast_trig.magic_argument(B[:5], 0.5, x[0]),
+                                  magic.magic_argument(B[:5], 0.5, x[0]))
     np.testing.assert_allclose(fast_trig.magic_sine(B, C, D, E, x),
                                magic.magic_sine(B, C, D, E, x), rtol=0, atol=1e-11)
     np.testing.assert_allclose(fast_trig.magic_cosine(B, C, D, E, x),
