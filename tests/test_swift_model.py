@@ -1,0 +1,74 @@
+"""The inline right-hand side agrees with the documented equation functions."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from models import load_tyre, rdf
+from models.swift.contact import effective_rolling_radius
+from models.swift.model import INDEX, OUTPUTS, STATES, Rig
+from models.swift.parameters import SwiftParameters
+from models.swift.ring import belt_stiffness
+from models.swift.road import EffectiveRoad
+from models.swift.simulate import make_model
+from models.swift.vertical import free_radius, load_factor, residual_vertical_force
+from tests.conftest import MANUAL_TYRE
+
+
+def test_rhs_matches_the_equation_functions():
+    tyre = load_tyre(MANUAL_TYRE)
+    p = SwiftParameters.from_params(tyre)
+    road = rdf.cleat(0.01, 0.05, start=1.0)
+    rig = Rig(speed=12.0, x0=0.9, height=0.3, slip_angle=0.02)
+    model = make_model(tyre, road, rig, increment=0.01, use_mode=24)
+    y = np.zeros(len(STATES))
+    values = {"omega": 39.0, "rho_bx": 3e-4, "rho_bz": 3e-3, "rho_btheta": 1e-3,
+              "v_bz": 0.05, "rho_rx": 1e-4, "q_x": 0.01, "a": 0.05, "rho_bq": 2.5e-3,
+              "rho_by": 1e-4, "rho_ry": 2e-4, "zeta_y": 0.01}
+    for name, value in values.items():
+        y[INDEX[name]] = value
+    model.slip.refresh(4500.0, 0.01, 0.01)
+    out = [0.0] * len(OUTPUTS)
+    model.rhs(0.01, y.tolist(), out)
+    o = dict(zip(OUTPUTS, out, strict=True))
+    # the follower sees the exact basic curve (up to the 0.5 mm grid)
+    xb = 0.9 + 12.0 * 0.01 + 3e-4
+    env = EffectiveRoad(road, tyre, 0.01)
+    spacing = 2 * (p.q_limp1 * 0.05 + p.q_limp2 * 0.05**2)
+    zr, zf = env.basic_curve(np.array([xb - spacing / 2, xb + spacing / 2]))
+    assert o["w"] == pytest.approx((zr + zf) / 2, abs=2e-6)
+    assert o["beta"] == pytest.approx(math.atan((zf - zr) / spacing), abs=1e-4)
+    # vertical: residual spring of vertical.py at the state's deflection and belt stiffness
+    c_bx, _ = belt_stiffness(39.0, 2.5e-3, p)
+    Frx = p.c_rx * 1e-4
+    Fry = p.c_ry * 2e-4
+    s = load_factor(39.0, Frx, Fry, p)
+    Fn = residual_vertical_force(o["rho_rz"], s, c_bx, p)
+    # VERTICAL_DAMPING on the rate of the belt's approach to the plane: the belt's
+    # vertical speed and the effective road rising under it (dw/dx·V)
+    cb = math.cos(o["beta"])
+    h = 1e-6
+    ends = np.array([xb - spacing / 2, xb + spacing / 2])
+    dwdx = np.mean((env.basic_curve(ends + h) - env.basic_curve(ends - h)) / (2 * h))
+    rate = (0.0 - dwdx * 12.0) * cb + 0.05 * cb
+    assert o["Fn"] == pytest.approx(Fn - p.Kz * rate, rel=2e-5)
+    # effective rolling radius (222) at the total deflection
+    rho_z = float(free_radius(39.0, p)) - o["Rl"]
+    assert o["Re"] == pytest.approx(float(effective_rolling_radius(free_radius(39.0, p),
+                                                                   rho_z, p)))
+    # slip forces: the SlipForces expansion at the state's load and slips
+    Fx, Fy, Mz, My, _ = model.slip.forces(o["Fn"], o["kappa"], o["alpha"])
+    assert (o["Fx_contact"], o["Fy"], o["Mz"], o["My"]) == pytest.approx((Fx, Fy, Mz, My))
+    # and the expansion is the Magic Formula near its point (second order: a band of
+    # ±3 % load and ±0.002 slip costs well under 0.1 %)
+    Fz, kappa, alpha = 4000.0, 0.01, 0.02
+    model.slip.refresh(Fz * 1.03, kappa + 0.002, alpha - 0.002)
+    near = model.slip.forces(Fz, kappa, alpha)
+    exact = model.slip.exact(Fz, kappa, alpha)
+    for value, name in zip(near, ("Fx", "Fy", "Mz", "My", "Mx"), strict=True):
+        assert value == pytest.approx(float(exact[name]), rel=1e-3, abs=1e-3), name
+    model.slip.refresh(Fz, kappa, alpha)  # at the point itself: exact
+    assert model.slip.forces(Fz, kappa, alpha)[0] == float(exact["Fx"])
