@@ -6,6 +6,10 @@ relaxation lengths (88)–(89); then the low-load scale, mirroring of the output
 Table 18 output mask. Inputs broadcast like numpy arrays; work that depends on the load
 only keeps the load's shape.
 
+The intermediates describe the point the formulas were evaluated at (``Fz_eval``,
+``kappa_eval``, ``alpha_eval``, ``gamma_eval``: clipped, and mirrored for a negative
+USE_MODE); only the six outputs carry the low-load scale Fz/FZMIN and the lift-off zero.
+
 Large inputs (more than BLOCK points) are evaluated in blocks of BLOCK points: the same
 vectorised pass over slices that stay in the processor's cache, written into the full
 output arrays. It is a loop over blocks, never over points. For them the intermediates
