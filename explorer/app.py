@@ -94,7 +94,9 @@ class ExplorerApp:
 
     def _on_disconnect(self, client) -> None:
         with self._lock:
-            self.views.pop(client.client_id, None)
+            view = self.views.pop(client.client_id, None)
+        if view is not None:
+            view.close()
 
     def wait_for_tab(self, timeout: float = 10.0) -> TabView:
         """The first tab's view, once built (for tests and the benchmark)."""

@@ -365,6 +365,10 @@ class TabView:
         self.swift_open = gui.add_button("Open the 3-D view", visible=False,
                                          hint="Builds the SWIFT scene and narrows the plots")
         self.swift_open.on_click(self._guard(self._on_swift_open))
+        self.swift_wide = gui.add_checkbox(
+            "Room for the 3-D scene", initial_value=False, visible=False,
+            hint="Narrow the plot panel so the 3-D canvas beside it is large")
+        self.swift_wide.on_update(self._guard(self._on_swift_room))
         self._swift_available = available
         self._update_swift_tab()
 
@@ -384,6 +388,7 @@ class TabView:
             self.swift_note.content = ""
         self.swift_open.visible = (self._swift_available and is_swift
                                    and self._swift_panel is None)
+        self.swift_wide.visible = self._swift_panel is not None
 
     # -- operating point -----------------------------------------------------------------
     def _point_value(self, name: str) -> float:
@@ -538,7 +543,20 @@ class TabView:
                 with self.swift_tab:
                     self._swift_panel = SwiftPanel(self.client, self.session)
                 self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE)
+                self.swift_wide.value = True
             self._update_swift_tab()
+
+    def _on_swift_room(self, event) -> None:
+        self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE if event.target.value else PLOT_WIDTH)
+
+    def close(self) -> None:
+        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
+        panel = self._swift_panel
+        if panel is not None and hasattr(panel, "close"):
+            try:
+                panel.close()
+            except Exception as err:
+                log.debug("closing the SWIFT panel failed: %s", err)
 
     def _tyre_changed(self, *, rebuild: bool) -> None:
         """A new tyre or model: controls that depend on it are rebuilt."""
