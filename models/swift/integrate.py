@@ -43,6 +43,23 @@ ROAD_PER_STEP = 5.0e-3
 # could be off by a factor the scheme no longer tolerates (it needs 0 < λ/λ_A < 2).
 A_LOAD_BAND = (0.3, 100.0)
 A_ADHESION_BAND = 0.1
+# Long steps (Integrator.run) need the basic curve level over the follower's reach: half
+# the follower spacing for up to LONG_STEP_CONTACT times the present contact length, plus
+# LONG_STEP_MARGIN [m], beyond where the belt centre travels during the step.
+LONG_STEP_CONTACT = 2.0
+LONG_STEP_MARGIN = 0.01
+LONG_STEP_MAX = 1.0e-3  # [s]
+LONG_STEP_RATIO = 2  # at most this many fine steps in one long step
+
+
+def long_step_ticks(h: float, every: int) -> int:
+    """The long step in fine steps: the largest divisor k ≤ LONG_STEP_RATIO of ``every``
+    with k·h ≤ LONG_STEP_MAX."""
+    best = 1
+    for k in range(1, min(every, LONG_STEP_RATIO) + 1):
+        if every % k == 0 and k * h <= LONG_STEP_MAX * (1 + 1e-9):
+            best = k
+    return best
 
 
 def step_size(speed: float, output_interval: float) -> float:
@@ -110,22 +127,29 @@ def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.nd
 class Integrator:
     """ETD2RK on a :class:`SwiftModel`, recording at a fixed output interval."""
 
-    def __init__(self, model: SwiftModel, h: float) -> None:
+    def __init__(self, model: SwiftModel, h: float, coarse: int = 1) -> None:
         self.model = model
         self.h = h
+        self.coarse = max(int(coarse), 1)  # long step = coarse·h where the road is level
         self.jacobian_updates = 0
-        self._P1: np.ndarray | None = None
-        self._QP2: np.ndarray | None = None
+        self.long_steps = 0
+        self._fine: tuple[np.ndarray, np.ndarray] | None = None
+        self._long: tuple[np.ndarray, np.ndarray] | None = None
         self._at = (math.nan, math.nan)  # (load, adhesion) where A was built
+
+    @staticmethod
+    def _step_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+        _, P1, P2 = phi_matrices(A, h)
+        Q = P1 - P2 - P2 @ A @ P1  # y(n+1) = y(n) + Q·f(y(n)) + P2·f(a)
+        return P1, np.hstack([Q, P2])
 
     def update_matrix(self, t: float, y: Sequence[float]) -> None:
         """Rebuild A at (t, y) and the step matrices P1 = hφ1(hA), [Q | P2] of ETD2RK."""
         model = self.model
         A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
-        _, P1, P2 = phi_matrices(A, self.h)
-        Q = P1 - P2 - P2 @ A @ P1  # y(n+1) = y(n) + Q·f(y(n)) + P2·f(a)
-        self._P1 = P1
-        self._QP2 = np.hstack([Q, P2])
+        self._fine = self._step_matrices(A, self.h)
+        self._long = (self._step_matrices(A, self.coarse * self.h) if self.coarse > 1
+                      else self._fine)
         self._at = (model.probe[0], model.slip.m)
         self.jacobian_updates += 1
 
@@ -134,7 +158,10 @@ class Integrator:
         """Integrate from (t0, y0); record ``n_out`` samples, one every ``every`` steps.
 
         Returns (t, states, outputs) arrays of shapes (n_out,), (n_out, states),
-        (n_out, outputs).
+        (n_out, outputs). Where the basic curve under the follower is level for a whole
+        long step (:data:`LONG_STEP_MARGIN` around it), the step is ``coarse`` times longer:
+        the road input is then constant and ETD2RK is exact for the linear part, so only the
+        slow nonlinearity is stepped coarsely.
         """
         model, h = self.model, self.h
         rhs, slip, probe = model.rhs, model.slip, model.probe
@@ -148,8 +175,14 @@ class Integrator:
         outputs = np.empty((n_out, len(OUTPUTS)))
         out = [0.0] * len(OUTPUTS)
         total = (n_out - 1) * every
+        coarse = self.coarse
+        H = coarse * h
+        level = model.level_between
+        rig, p = model.rig, model.p
+        V, x0, i_a, i_bx = rig.speed, rig.x0, INDEX["a"], INDEX["rho_bx"]
         k = 0
-        for n in range(total + 1):
+        n = 0
+        while True:
             t = t0 + n * h
             record = out if n % every == 0 else None
             f = rhs(t, ys, record)
@@ -171,9 +204,24 @@ class Integrator:
             if n == total:
                 break
             fn = asarray(f)
-            a = y + self._P1 @ fn
-            fa = rhs(t + h, a.tolist())
-            y += self._QP2 @ concatenate((fn, fa))
+            if coarse > 1 and n % coarse == 0 and n + coarse <= total:
+                a_max = LONG_STEP_CONTACT * ys[i_a]
+                reach = p.q_limp1 * a_max + p.q_limp2 * a_max * a_max + LONG_STEP_MARGIN
+                xb = x0 + V * t + ys[i_bx]
+                long = level(xb - reach, xb + V * H + reach)
+            else:
+                long = False
+            if long:
+                P1, QP2 = self._long
+                step, ticks = H, coarse
+                self.long_steps += 1
+            else:
+                P1, QP2 = self._fine
+                step, ticks = h, 1
+            a = y + P1 @ fn
+            fa = rhs(t + step, a.tolist())
+            y += QP2 @ concatenate((fn, fa))
+            n += ticks
             ys = y.tolist()
             if not isfinite(sum(ys)):
                 raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")

@@ -45,6 +45,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from models.swift.contact import contact_damping_time
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
@@ -137,6 +139,17 @@ class SwiftModel:
         self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
         self.probe = [0.0, 0.0, 0.0]  # last (Fn, κ, α) seen by the right-hand side
         self.rhs = _make_rhs(self)
+        # prefix counts of the grid cells where the basic curve is not level
+        z = np.asarray(grid.z)
+        self._uneven = np.concatenate(([0], np.cumsum(np.diff(z) != 0.0))).tolist()
+
+    def level_between(self, x_lo: float, x_hi: float) -> bool:
+        """True when the basic curve is level (no step's function) on [x_lo, x_hi]."""
+        g = self.grid
+        n = len(self._uneven) - 1
+        i = min(max(int((x_lo - g.x0) / g.dx) - 1, 0), n)
+        j = min(max(int((x_hi - g.x0) / g.dx) + 2, 0), n)
+        return self._uneven[j] == self._uneven[i]
 
     @property
     def size(self) -> int:

@@ -22,7 +22,7 @@ import numpy as np
 
 from models.errors import TyreFileError
 from models.swift.contact import half_contact_length_scalar
-from models.swift.integrate import Integrator, steady_state, step_size
+from models.swift.integrate import Integrator, long_step_ticks, steady_state, step_size
 from models.swift.model import INDEX, OUTPUTS, STATES, Rig, SwiftModel
 from models.swift.parameters import SwiftParameters
 from models.swift.road import EffectiveRoad
@@ -240,12 +240,15 @@ def simulate(
     n_out = max(round(duration * output_rate), 1) + 1
     interval = 1.0 / output_rate
     h = step_size(speed, interval)
-    integrator = Integrator(model, h)
+    every = round(interval / h)
+    integrator = Integrator(model, h, coarse=long_step_ticks(h, every))
     y0 = y.copy()
-    t, states, outputs = integrator.run(y, 0.0, n_out, round(interval / h))
+    t, states, outputs = integrator.run(y, 0.0, n_out, every)
     data = _pack(t, states, outputs, rig, road, track)
     stats = {
-        "step": h, "steps": (n_out - 1) * round(interval / h),
+        "step": h, "steps": (n_out - 1) * every - integrator.long_steps * (
+            integrator.coarse - 1),
+        "long_steps": integrator.long_steps,
         "slip_refreshes": model.slip.refreshes,
         "jacobian_updates": integrator.jacobian_updates,
         "wall_time": time.perf_counter() - started,
