@@ -58,6 +58,7 @@ def test_steady_free_rolling_is_the_mf_steady_state(tyre):
     for name in ("Fz", "Fx", "Fy", "Mz", "My", "omega", "rho_bz"):
         assert np.ptp(d[name]) <= 1e-6 * (1.0 + abs(d[name][0]))  # no start-up transient
     assert d["Fz"][0] == pytest.approx(4000.0, rel=1e-9)  # default height carries FNOMIN
+    assert run.stats["start_residual"] < 1e-9
     check_mf_steady_state(tyre, run, gamma=0.02)
     end = d[-1]
     # (9) with (7): κ = −(Vx − Re·Ω)/Vx at the contact in steady state
@@ -195,4 +196,6 @@ def test_bad_rig_input_is_reported(tyre):
         simulate(tyre, rdf.flat(), speed=10.0, height=0.3, load=4000.0)
     with pytest.raises(ValueError, match="speed"):
         simulate(tyre, rdf.flat(), speed=-1.0)
+    with pytest.raises(ValueError, match="driven"):
+        simulate(tyre, rdf.flat(), speed=10.0, omega=30.0)
     assert INDEX["omega"] == 1

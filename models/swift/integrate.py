@@ -229,12 +229,13 @@ class Integrator:
 
 
 def steady_state(model: SwiftModel, y0: Sequence[float], t: float = 0.0, *,
-                 unknown_height: float | None = None, tol: float = 1e-9,
-                 max_iter: int = 40) -> np.ndarray:
+                 tol: float = 1e-9, max_iter: int = 40) -> np.ndarray:
     """Newton on f(y) = 0 (rim angle excluded, held states kept) with MF refreshes.
 
     Every iteration rebuilds the slip-force expansion at the current state, so the
-    converged state is a steady state of the exact Magic Formula.
+    converged state is a steady state of the exact Magic Formula. The road is taken as it
+    is under the wheel at time ``t``. ``model.steady_residual`` is set to the largest
+    remaining derivative scaled by its state's magnitude (≈ 0 when converged).
     """
     rhs, slip, probe = model.rhs, model.slip, model.probe
     y = np.asarray(y0, dtype=float).copy()
@@ -256,4 +257,6 @@ def steady_state(model: SwiftModel, y0: Sequence[float], t: float = 0.0, *,
             break
     rhs(t, y.tolist())
     slip.refresh(probe[0], probe[1], probe[2])
+    f = np.asarray(rhs(t, y.tolist()))[free]
+    model.steady_residual = float(np.max(np.abs(f) / (scale * 1e3))) if f.size else 0.0
     return y

@@ -138,6 +138,7 @@ class SwiftModel:
         # preload that makes the static contact load equal rig.load at the reference height
         self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
         self.probe = [0.0, 0.0, 0.0]  # last (Fn, κ, α) seen by the right-hand side
+        self.steady_residual = math.nan  # set by integrate.steady_state
         self.rhs = _make_rhs(self)
         # prefix counts of the grid cells where the basic curve is not level
         z = np.asarray(grid.z)

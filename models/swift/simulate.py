@@ -88,7 +88,9 @@ class SwiftRun:
     """One simulated run: ``data`` is a structured array with the fields :data:`FIELDS`.
 
     ``initial_state`` is the model state at t = 0 (order :data:`models.swift.model.STATES`),
-    ``stats`` the step, step count, slip-force refreshes, Jacobian updates and wall time.
+    ``stats`` the step, step count, long steps, slip-force refreshes, Jacobian updates,
+    ``start_residual`` (the largest scaled derivative left at the start: ≈ 0 means the run
+    started in steady state) and wall time.
     """
 
     data: np.ndarray
@@ -189,6 +191,8 @@ def simulate(
         raise ValueError(f"duration must be positive, not {duration}")
     if spin not in ("free", "driven"):
         raise ValueError(f"spin must be 'free' or 'driven', not {spin!r}")
+    if omega is not None and spin != "driven":
+        raise ValueError("omega= sets the spin of a driven rim: pass spin='driven' too")
     p = params or SwiftParameters.from_params(tyre)
     mode = tyre.use_mode if use_mode is None else int(use_mode)
     try:
@@ -251,6 +255,7 @@ def simulate(
         "long_steps": integrator.long_steps,
         "slip_refreshes": model.slip.refreshes,
         "jacobian_updates": integrator.jacobian_updates,
+        "start_residual": model.steady_residual,
         "wall_time": time.perf_counter() - started,
     }
     return SwiftRun(data=data, tyre_name=p.source or "tyre",
