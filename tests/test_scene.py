@@ -176,16 +176,19 @@ def test_frame_state_draws_the_construction_where_it_is():
     rear, front = state.poses[p.FOLLOWER_REAR].position, state.poses[p.FOLLOWER_FRONT].position
     assert rear == pytest.approx([c.followers[0, 0], y, c.followers[0, 1]])
     assert front == pytest.approx([c.followers[1, 0], y, c.followers[1, 1]])
-    assert state.segments[p.FOLLOWER_LINE][0] == pytest.approx(np.stack([rear, front]))
+    # The line between them, relative to the rear follower (its parent node).
+    assert state.segments[p.FOLLOWER_LINE][0] == pytest.approx(np.stack([0 * rear,
+                                                                          front - rear]))
     # The plane passes through (x, w) turned by −β about y (its +x rises at β).
     plane = state.poses[p.PLANE]
-    assert plane.position == pytest.approx([s["x"], 0.0, 0.004])
+    normal = np.array([-np.sin(beta), 0.0, np.cos(beta)])
+    assert plane.position - p.PLANE_LIFT * normal == pytest.approx([s["x"], 0.0, 0.004])
     assert p.rotate(plane.wxyz, np.array([1.0, 0, 0])) == pytest.approx(
         [np.cos(beta), 0, np.sin(beta)])
     # The contact patch lies on that plane, under the belt centre.
     foot = state.poses[p.CONTACT].position
-    normal = np.array([-np.sin(beta), 0.0, np.cos(beta)])
-    assert np.dot(foot - plane.position, normal) == pytest.approx(0.0, abs=1e-12)
+    assert np.dot(foot - np.array([s["x"], 0.0, 0.004]), normal) == pytest.approx(0.0,
+                                                                                  abs=1e-12)
     belt_centre = state.poses[p.WHEEL].position + state.poses[p.BELT].position
     along = np.cross(belt_centre - foot, normal)
     assert along == pytest.approx(np.zeros(3), abs=1e-12)
@@ -196,11 +199,17 @@ def test_force_arrows_scale_with_the_forces():
     s = anim.sample(0.1)  # Fz = 4500 N, Fx = −500 N, Fy = 0
     state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=1.0, fz0=4000.0)
     per_newton = p.FORCE_ARROW_PER_FZ0 * 0.3135 / 4000.0
-    fz, fx = state.arrows[:, 1] - state.arrows[:, 0]
+    # Arrows start at the contact point, drawn in front of the near sidewall.
+    origin = state.poses[p.FORCES].position
+    assert origin[0] == pytest.approx(state.poses[p.CONTACT].position[0])
+    assert origin[1] < -0.205 / 2
+    fz = np.diff(state.arrows[p.FORCE_FZ], axis=0)[0]
+    fx = np.diff(state.arrows[p.FORCE_FX], axis=0)[0]
     assert fz == pytest.approx([0, 0, 4500 * per_newton])
     assert fx == pytest.approx([-500 * per_newton, 0, 0])
-    assert len(state.arrows) == 2  # no Fy arrow without lateral force
+    assert p.FORCE_FY not in state.arrows  # no Fy arrow without lateral force
     assert state.labels[p.LABEL_FZ][0] == "Fz +4.50 kN"
+    assert state.labels[p.LABEL_FZ][1] == pytest.approx(origin + fz)  # at the tip
     assert "w = 0.0 mm" in state.labels[p.LABEL_STATE][0]
 
 
@@ -208,8 +217,9 @@ def test_spring_spans_patch_to_ring():
     anim = p.Animation(synthetic_data(), axle_z=0.29)
     s = anim.sample(0.0)
     state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=1.0, fz0=4000.0)
-    seg = state.segments[p.SPRING]
+    seg = state.segments[p.SPRING]  # in the contact frame: z along the plane normal
     z = seg[:, :, 2]
     # From the plane (w = 0) up to the ring bottom: axle 0.29 + ρbz 0.0025 − ring radius.
+    assert state.poses[p.CONTACT].position[2] == pytest.approx(0.0)
     assert z.min() == pytest.approx(0.0)
     assert z.max() == pytest.approx(0.29 + 0.0025 - DIMS.ring_radius)

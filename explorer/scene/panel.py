@@ -125,7 +125,7 @@ class SwiftPanel:
                                            hint="Wheel-centre position along the road")
             self.position.on_update(self._on_scrub)
             self.exaggeration = gui.add_slider(
-                "Exaggeration ×", min=1.0, max=50.0, step=1.0, initial_value=10.0,
+                "Exaggeration ×", min=1.0, max=50.0, step=1.0, initial_value=5.0,
                 hint="Belt displacements ρbx, ρbz, wind-up (and out-of-plane) drawn this "
                      "many times their size")
             self.exaggeration.on_update(lambda _e: self._redraw())
@@ -319,10 +319,12 @@ class SwiftPanel:
                 scene = sc.SwiftScene(self.client.scene, prepared.dims, prepared.road_x,
                                       prepared.road_z, plane_length=prepared.plane_length)
                 self._scene = scene
+                scene.set_basic_curves(*prepared.overview())
             else:
                 if (old is None or not np.array_equal(old.road_x, prepared.road_x)
                         or not np.array_equal(old.road_z, prepared.road_z)):
                     scene.set_road(prepared.road_x, prepared.road_z)
+                scene.set_basic_curves(*prepared.overview())
                 scene.set_plane_length(prepared.plane_length)
             anim = prepared.anim
             # Keep the wheel where it was along the road, if the new run gets there.

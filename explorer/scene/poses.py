@@ -29,22 +29,23 @@ RIM = f"{WHEEL}/rim"
 BELT = f"{WHEEL}/belt"
 CONTACT = f"{ROOT}/contact"  # frame on the effective plane under the belt centre
 PATCH = f"{CONTACT}/patch"
-SPRING = f"{ROOT}/spring"  # the residual spring, belt to contact patch
+SPRING = f"{CONTACT}/spring"  # the residual spring, contact patch to belt
 CONSTRUCTION = f"{ROOT}/construction"
 PLANE = f"{CONSTRUCTION}/plane"
 BASIC_FUNCTIONS = f"{CONSTRUCTION}/basic_functions"
 BASIC_CURVE = f"{CONSTRUCTION}/basic_curve"
-FOLLOWER_LINE = f"{CONSTRUCTION}/follower_line"
 FOLLOWER_REAR = f"{CONSTRUCTION}/follower_rear"
+FOLLOWER_LINE = f"{FOLLOWER_REAR}/line"  # points relative to the rear follower
 FOLLOWER_FRONT = f"{CONSTRUCTION}/follower_front"
 FORCES = f"{ROOT}/forces"
 FORCE_FZ = f"{FORCES}/fz"  # one arrow node per force, so each can hide on its own
 FORCE_FX = f"{FORCES}/fx"
 FORCE_FY = f"{FORCES}/fy"
 LABEL_STATE = f"{ROOT}/label_state"
-LABEL_FZ = f"{FORCES}/label_fz"
-LABEL_FX = f"{FORCES}/label_fx"
-LABEL_FY = f"{FORCES}/label_fy"
+# Labels in world coordinates: viser draws a label at its own position, not its parent's.
+LABEL_FZ = f"{ROOT}/label_fz"
+LABEL_FX = f"{ROOT}/label_fx"
+LABEL_FY = f"{ROOT}/label_fy"
 
 # The construction and the force arrows are drawn in a vertical plane just in front of
 # the tyre's near (−y) sidewall, where the side-view camera sees them.
@@ -193,6 +194,7 @@ class FrameState:
     """Everything that changes from frame to frame."""
 
     poses: dict[str, Pose] = field(default_factory=dict)
+    # Points are in the frame of the node's parent (see frame_state).
     segments: dict[str, np.ndarray] = field(default_factory=dict)  # name → (N, 2, 3)
     arrows: dict[str, np.ndarray] = field(default_factory=dict)  # name → (2, 3) tail, tip
     labels: dict[str, tuple[str, np.ndarray]] = field(default_factory=dict)  # text, pos
@@ -226,27 +228,45 @@ def _polyline(points: np.ndarray) -> np.ndarray:
     return np.stack([points[:-1], points[1:]], axis=1)
 
 
-def spring_points(bottom: np.ndarray, top: np.ndarray, tangent: np.ndarray, *,
-                  coils: int = 5, amplitude: float = 0.01) -> np.ndarray:
-    """A zigzag from ``bottom`` to ``top`` (3-vectors), swinging along ``tangent``."""
+def spring_points(length: float, *, y: float, coils: int = 5,
+                  amplitude: float = 0.01) -> np.ndarray:
+    """A zigzag up the local z axis from 0 to ``length``, swinging along x, at y."""
     n = 2 * coils + 1
-    s = np.linspace(0.0, 1.0, n + 2)
-    swing = np.zeros(n + 2)
-    swing[1:-1] = amplitude * np.where(np.arange(n) % 2 == 0, 1.0, -1.0)
-    # Straight lead-ins at both ends, as a drawn spring has.
-    s[1:-1] = 0.1 + 0.8 * np.linspace(0.0, 1.0, n)
-    return bottom + s[:, None] * (top - bottom) + swing[:, None] * tangent
+    s = np.concatenate([[0.0], 0.1 + 0.8 * np.linspace(0.0, 1.0, n), [1.0]])
+    swing = np.concatenate([[0.0], amplitude * np.where(np.arange(n) % 2 == 0, 1.0, -1.0),
+                            [0.0]])  # straight lead-ins at both ends, as a drawn spring has
+    return np.stack([swing, np.full(n + 2, y), s * length], axis=-1)
+
+
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+
+
+def basic_segments(construction: ConstructionView, y: float) -> tuple[np.ndarray, np.ndarray]:
+    """The basic functions and the basic curve as line segments in the overlay plane.
+
+    They depend on the road only, not on the wheel's position: the view draws them once
+    per run, for the whole stretch (:meth:`explorer.scene.runs.Prepared.overview`).
+    """
+    bfs = [_polyline(_at_overlay(c, y)) for c in construction.basic_functions if len(c) >= 2]
+    return (np.concatenate(bfs) if bfs else np.zeros((0, 2, 3)),
+            _polyline(_at_overlay(construction.basic_curve, y)))
 
 
 def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimensions, *,
                 exaggeration: float, fz0: float) -> FrameState:
-    """Poses, curves, arrows and labels of the SWIFT view at one instant."""
+    """Poses, curves, arrows and labels of the SWIFT view at one instant.
+
+    Everything that moves with the wheel is a node *pose*; line and arrow points are in
+    the local frame of a posed node (spring: the contact frame; follower line: the rear
+    follower; arrows and their labels: the force origin), so that a browser which
+    applies poses a frame before geometry still draws them in the right place.
+    """
     state = FrameState()
     y_overlay = -(dims.width / 2 + OVERLAY_GAP)
 
     # Wheel at the axle; rim turned by the spin angle; belt offset and turned further.
     centre = np.array([sample["x"], 0.0, sample.axle_z])
-    state.poses[WHEEL] = Pose(centre, np.array([1.0, 0.0, 0.0, 0.0]))
+    state.poses[WHEEL] = Pose(centre, IDENTITY.copy())
     state.poses[RIM] = Pose(np.zeros(3), quat_axis(1, sample.spin))
     belt = belt_pose(sample, exaggeration)
     state.poses[BELT] = belt
@@ -255,8 +275,7 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     # The effective plane: through the follower line's midpoint at height w, angle β.
     beta = construction.beta
     normal = np.array([-np.sin(beta), 0.0, np.cos(beta)])
-    tangent = np.array([np.cos(beta), 0.0, np.sin(beta)])
-    plane_q = quat_axis(1, -beta)  # turns +x onto the rising tangent
+    plane_q = quat_axis(1, -beta)  # turns +x onto the rising tangent, +z onto the normal
     x_mid = float(construction.centre[0])
     on_plane = np.array([x_mid, 0.0, construction.w])
     # Drawn a hair above the road, so that on level road it is not hidden in it.
@@ -267,39 +286,34 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     foot[1] = 0.0
     state.poses[CONTACT] = Pose(foot, plane_q)
 
-    # Residual spring from the patch up to the rigid ring, drawn in front of the tyre.
+    # Residual spring from the patch up to the rigid ring (contact frame: z = normal),
+    # drawn in front of the tyre.
     ring_bottom = belt_centre - dims.ring_radius * normal
     length = float(np.dot(ring_bottom - foot, normal))
     min_length = 0.004  # fully compressed coils still read as a spring
-    top = foot + max(length, min_length) * normal
-    bottom = foot.copy()
-    top[1] = bottom[1] = y_overlay
-    state.segments[SPRING] = _polyline(spring_points(bottom, top, tangent))
+    state.segments[SPRING] = _polyline(spring_points(max(length, min_length), y=y_overlay))
 
-    # The construction: basic functions, basic curve, followers and their line.
-    bfs = [_polyline(_at_overlay(c, y_overlay)) for c in construction.basic_functions
-           if len(c) >= 2]
-    state.segments[BASIC_FUNCTIONS] = (np.concatenate(bfs) if bfs else np.zeros((0, 2, 3)))
-    state.segments[BASIC_CURVE] = _polyline(_at_overlay(construction.basic_curve, y_overlay))
+    # The two follower points and the line between them.
     followers = _at_overlay(construction.followers, y_overlay)
-    state.segments[FOLLOWER_LINE] = followers[None]
-    state.poses[FOLLOWER_REAR] = Pose(followers[0], np.array([1.0, 0, 0, 0]))
-    state.poses[FOLLOWER_FRONT] = Pose(followers[1], np.array([1.0, 0, 0, 0]))
+    state.poses[FOLLOWER_REAR] = Pose(followers[0], IDENTITY.copy())
+    state.poses[FOLLOWER_FRONT] = Pose(followers[1], IDENTITY.copy())
+    state.segments[FOLLOWER_LINE] = np.stack([np.zeros(3), followers[1] - followers[0]])[None]
 
     # Forces on the tyre at the contact point, in road axes.
     scale = FORCE_ARROW_PER_FZ0 * dims.unloaded_radius / fz0
     origin = foot.copy()
     origin[1] = y_overlay - 0.01
+    state.poses[FORCES] = Pose(origin, IDENTITY.copy())
     forces = [("Fz", 2, sample["Fz"], FORCE_FZ, LABEL_FZ),
               ("Fx", 0, sample["Fx"], FORCE_FX, LABEL_FX)]
     if abs(sample["Fy"]) > 1.0:  # lateral force only when there is one to show
         forces.append(("Fy", 1, sample["Fy"], FORCE_FY, LABEL_FY))
     for name, axis, value, node, label in forces:
-        tip = origin.copy()
-        tip[axis] += scale * value
+        tip = np.zeros(3)
+        tip[axis] = scale * value
         if abs(scale * value) > 1e-3:  # shorter than its own head: label only
-            state.arrows[node] = np.stack([origin, tip])
-        state.labels[label] = (f"{name} {value / 1000:+.2f} kN", tip)
+            state.arrows[node] = np.stack([np.zeros(3), tip])
+        state.labels[label] = (f"{name} {value / 1000:+.2f} kN", origin + tip)
 
     text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
             f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")

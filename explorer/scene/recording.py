@@ -61,6 +61,7 @@ def record(prepared: Prepared, *, exaggeration: float, rate: float,
         server.initial_camera.fov = sc.CAMERA_FOV
         scene = sc.SwiftScene(server.scene, prepared.dims, prepared.road_x, prepared.road_z,
                               plane_length=prepared.plane_length)
+        scene.set_basic_curves(*prepared.overview())
         _, _, state = prepared.frame(t0, exaggeration)
         scene.update(state, half_length=anim.sample(t0)["a"])
         serializer = server.get_scene_serializer()

@@ -115,6 +115,16 @@ class Prepared:
         return (self.anim.time_at_distance(self.focus_x - before),
                 self.anim.time_at_distance(self.focus_x + after))
 
+    def overview(self) -> tuple[np.ndarray, np.ndarray]:
+        """Basic functions and basic curve over the whole drawn stretch, as overlay
+        segments (they belong to the road, so they are drawn once per run)."""
+        lo, hi = float(self.road_x[0]), float(self.road_x[-1])
+        n = min(int((hi - lo) / 0.002) + 1, 20001)  # 2 mm: smooth at any zoom
+        c = self.effective_road.construction_at(0.5 * (lo + hi), self.fz0,
+                                                half_width=0.5 * (hi - lo), samples=n)
+        y = -(self.dims.width / 2 + p.OVERLAY_GAP)
+        return p.basic_segments(p.ConstructionView.from_construction(c), y)
+
     def frame(self, t: float, exaggeration: float) -> tuple[p.Sample, p.ConstructionView,
                                                             p.FrameState]:
         s = self.anim.sample(t)

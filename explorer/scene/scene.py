@@ -63,6 +63,8 @@ class SwiftScene:
         self.dims = dims
         self.handles: dict[str, viser.SceneNodeHandle] = {}
         self._road_handles: list[viser.SceneNodeHandle] = []
+        self._visible: dict[str, bool] = {}
+        self._texts: dict[str, str] = {}
         self._build_wheel()
         self._build_construction(plane_length)
         self.set_road(road_x, road_z)
@@ -101,11 +103,11 @@ class SwiftScene:
                                                    BASIC_FUNCTION_COLOR, thickness=0.0025)
         h[p.BASIC_CURVE] = s.add_line_segments(p.BASIC_CURVE, empty, BASIC_CURVE_COLOR,
                                                thickness=0.005)
-        h[p.FOLLOWER_LINE] = s.add_line_segments(p.FOLLOWER_LINE, empty, FOLLOWER_COLOR,
-                                                 thickness=0.003)
         for name in (p.FOLLOWER_REAR, p.FOLLOWER_FRONT):
             h[name] = s.add_icosphere(name, radius=0.007, color=FOLLOWER_COLOR,
                                       subdivisions=2, cast_shadow=False)
+        h[p.FOLLOWER_LINE] = s.add_line_segments(p.FOLLOWER_LINE, empty, FOLLOWER_COLOR,
+                                                 thickness=0.003)
         h[p.FORCES] = s.add_frame(p.FORCES, show_axes=False)
         for name, color in ((p.FORCE_FZ, p.FZ_COLOR), (p.FORCE_FX, p.FX_COLOR),
                             (p.FORCE_FY, p.FY_COLOR)):
@@ -143,6 +145,22 @@ class SwiftScene:
         self.handles[p.ROAD] = road
 
     # -- per frame ----------------------------------------------------------------
+    def set_basic_curves(self, basic_functions: np.ndarray, basic_curve: np.ndarray) -> None:
+        """Draw the basic functions and the basic curve (road-fixed: once per run)."""
+        for name, segments in ((p.BASIC_FUNCTIONS, basic_functions),
+                               (p.BASIC_CURVE, basic_curve)):
+            handle = self.handles[name]
+            if len(segments):
+                handle.points = np.asarray(segments, dtype=np.float32)
+            self._set_visible(name, len(segments) > 0)
+
+    def _set_visible(self, name: str, visible: bool) -> None:
+        # Only on change: every assignment is a message, and the browser's scene tree
+        # recomputes visibility for each.
+        if self._visible.get(name) != visible:
+            self.handles[name].visible = visible
+            self._visible[name] = visible
+
     def update(self, state: p.FrameState, *, half_length: float) -> None:
         """Copy one frame onto the nodes (viser merges updates: no backlog builds up)."""
         h = self.handles
@@ -153,42 +171,30 @@ class SwiftScene:
                 handle.wxyz = pose.wxyz
         h[p.PATCH].scale = (max(2.0 * half_length, 1e-3), 1.0, 1.0)
         for name, segments in state.segments.items():
-            handle = h[name]
-            if len(segments) == 0:
-                handle.visible = False
-                continue
-            handle.points = segments.astype(np.float32)
-            handle.visible = True
+            if len(segments):
+                h[name].points = segments.astype(np.float32)
+            self._set_visible(name, len(segments) > 0)
         for name in (p.FORCE_FZ, p.FORCE_FX, p.FORCE_FY):
-            arrow = h[name]
             points = state.arrows.get(name)
-            if points is None:
-                arrow.visible = False
-            else:
-                arrow.points = points[None].astype(np.float32)
-                arrow.visible = True
+            if points is not None:
+                h[name].points = points[None].astype(np.float32)
+            self._set_visible(name, points is not None)
         for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY, p.LABEL_STATE):
             label = h[name]
             if name in state.labels:
                 text, position = state.labels[name]
-                label.text = text
+                if self._texts.get(name) != text:
+                    label.text = text
+                    self._texts[name] = text
                 label.position = position
-                label.visible = True
-            else:
-                label.visible = False
-
-    def set_visible(self, visible: bool) -> None:
-        for name in (p.WHEEL, p.CONTACT, p.SPRING, p.CONSTRUCTION, p.FORCES, p.LABEL_STATE):
-            handle = self.handles.get(name)
-            if handle is not None:
-                handle.visible = visible
+            self._set_visible(name, name in state.labels)
 
     def remove(self) -> None:
         for handle in self._road_handles:
             handle.remove()
-        for name in (p.WHEEL, p.CONTACT, p.SPRING, p.PLANE, p.BASIC_FUNCTIONS, p.BASIC_CURVE,
-                     p.FOLLOWER_LINE, p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES,
-                     p.LABEL_STATE):
+        for name in (p.WHEEL, p.CONTACT, p.PLANE, p.BASIC_FUNCTIONS, p.BASIC_CURVE,
+                     p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES, p.LABEL_STATE,
+                     p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
             handle = self.handles.get(name)
             if handle is not None:
                 handle.remove()
