@@ -56,6 +56,17 @@ def _backend_module(model: ModelKind):
     raise TyreFileError(f"no steady-state model for {model}")
 
 
+def _located(err: TyreFileError, document: Any) -> TyreFileError:
+    """``err`` with the line and section of its key in ``document`` when it lacks them."""
+    if err.line is not None or not err.key:
+        return err
+    entry = document.entry(err.key)
+    if entry is None:
+        return err
+    return TyreFileError(err.message, file=err.file or document.name, line=entry.line,
+                         section=entry.section, key=err.key)
+
+
 def _default_params(model: ModelKind) -> dict[str, float]:
     return {k: float(v) for k, v in defaults(model).items() if not isinstance(v, str)}
 
@@ -120,9 +131,17 @@ class Tyre:
         else:
             # Built once, here, so a bad parameter fails at load with file and key.
             try:
-                self._prepare()
+                backend, prepared = self._prepare()
             except _BackendUnavailableError as err:  # evaluate() will say so again
                 warnings.append(f"{document.name}: {err.message}")
+            except TyreFileError as err:
+                raise _located(err, document) from None
+            else:
+                # The conditions a model's chapter states on its data (MF-MCTyre 1.1:
+                # C_y + C_γ < 2 (129), …), on load and after every with_params.
+                check = getattr(backend, "check_parameters", None)
+                if check is not None:
+                    warnings += check(prepared, source=document.name)
             if model == ModelKind.MF6X:
                 warnings.append(
                     f"{document.name}: evaluated with the MF-Tyre 5.2 equations as asked; "

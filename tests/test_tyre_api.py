@@ -219,3 +219,50 @@ def test_large_inputs_give_the_same_numbers_as_small_ones(tyre) -> None:
     for flag in big.clipped.FIELDS:
         np.testing.assert_array_equal(getattr(big.clipped, flag),
                                       np.concatenate([getattr(h.clipped, flag) for h in halves]))
+
+
+MC_PRESET = MANUAL_TYRE.parent / "mfmc_120_70R17_front.tir"
+
+
+def test_mc11_parameter_checks_show_in_warnings_on_load_and_after_with_params() -> None:
+    """models.mfmc.check_parameters runs at construction: C_y + C_γ < 2 (129)."""
+    bike = load_tyre(MC_PRESET)
+    assert bike.model == ModelKind.MC11
+    assert not [w for w in bike.warnings if "(129)" in w]  # 0.95·1 + 0.7·1 = 1.65 < 2
+    # PCY1·LCY + PCY2·LCC = 0.95 + 1.05 = 2.0: not below 2.
+    edited = bike.with_params(PCY2=1.05)
+    found = [w for w in edited.warnings if "(129)" in w]
+    assert len(found) == 1 and found[0].startswith(f"{MC_PRESET.name}: PCY1, PCY2:")
+    assert not [w for w in edited.with_params(PCY2=0.7).warnings if "(129)" in w]
+    # The same through the text of a file: PCY1 = 1.4, 1.4 + 0.7 = 2.1.
+    text = MC_PRESET.read_bytes().replace(b"PCY1                     = 0.95",
+                                          b"PCY1                     = 1.4")
+    assert text != MC_PRESET.read_bytes()
+    from_text = load_tyre(text, name="bike.tir")
+    assert [w for w in from_text.warnings if w.startswith("bike.tir: PCY1, PCY2:")
+            and "2.1" in w and "(129)" in w]
+    # LCC scales C_γ (138): 0.95 + 0.7·1.6 = 2.07.
+    assert [w for w in bike.with_params(LCC=1.6).warnings if "(129)" in w]
+
+
+@pytest.mark.parametrize("path", [MANUAL_TYRE, MC_PRESET], ids=["mf52", "mc11"])
+@pytest.mark.parametrize("value", [0.0, -0.5])
+def test_lfzo_not_positive_is_an_error_naming_the_key(path, value) -> None:
+    """λFz0 ≤ 0 has no nominal load F'_z0 (15)/(114): an error, not inf from exp(p_Kx3·df_z)."""
+    tyre = load_tyre(path)
+    with pytest.raises(TyreFileError) as caught:
+        tyre.with_params(LFZO=value)
+    err = caught.value
+    assert err.key == "LFZO" and err.file == path.name and err.line is not None
+    assert "nominal load must be positive" in str(err) and "LFZO" in str(err)
+    # In the text of a file: the error names the file and the line of LFZO.
+    lines = path.read_bytes().split(b"\n")
+    (index,) = [i for i, line in enumerate(lines) if line.startswith(b"LFZO ")]
+    lines[index] = b"LFZO = " + str(value).encode()
+    with pytest.raises(TyreFileError) as caught:
+        load_tyre(b"\n".join(lines), name="bad.tir")
+    assert str(caught.value).startswith(f"bad.tir:{index + 1}: ")
+    assert caught.value.key == "LFZO"
+    # A small positive λFz0 is still a tyre with finite forces.
+    r = tyre.with_params(LFZO=0.2).evaluate(3000.0, 0.1, 0.05, 0.02)
+    assert all(np.isfinite(r[name]).all() for name in ("Fx", "Fy", "Mz", "My", "Mx"))

@@ -91,6 +91,11 @@ class MF52Parameters:
             object.__setattr__(self, key, value)
         if self.FNOMIN <= 0.0:
             raise TyreFileError("the nominal load must be positive", file=source, key="FNOMIN")
+        if self.LFZO <= 0.0:  # (15): else df_z (14) runs away and exp(p_Kx3·df_z) overflows
+            raise TyreFileError(
+                "the nominal load must be positive: F'_z0 = FNOMIN·LFZO (15) needs LFZO > 0",
+                file=source, key="LFZO",
+            )
         if self.UNLOADED_RADIUS <= 0.0:
             raise TyreFileError(
                 "the unloaded radius must be positive", file=source, key="UNLOADED_RADIUS"

@@ -126,6 +126,11 @@ def prepare(
     for key in COEFFICIENTS:
         value = _number(upper, key, source)
         values[key] = 0.0 if value is None else value
+    if values["LFZO"] <= 0.0:  # (114): else df_z (113) runs away and exp(p_Kx3·df_z) overflows
+        raise TyreFileError(
+            "the nominal load must be positive: F'_z0 = FNOMIN·LFZO (114) needs LFZO > 0",
+            file=source, key="LFZO",
+        )
     # The validity ranges and any other numeric key ride along (models.limits reads them).
     for key, value in upper.items():
         if key not in values and isinstance(value, int | float) and not isinstance(value, bool):
