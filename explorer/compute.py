@@ -377,6 +377,7 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
         Series("slope K = BCD", "guide", slope),
         Series("SV level", "guide", SV * level),
         Series("shifted origin (α_y = 0)", "origin", origin),
+        Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach, fy)),
     )
     fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
                    "α (deg)", "Fy (N)", x, series)

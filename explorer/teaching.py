@@ -58,12 +58,10 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
     phase = camber_phase(p)
     asym = peak * math.sin(p.get("Cy", math.nan) * math.pi / 2.0 + phase)
     lines = [
-        f"**At the operating point** {point_text}",
-        "",
-        "**Sine version (12)**, F<sub>x0</sub> and F<sub>y0</sub>:  "
-        "Y = D·sin[C·arctan{B·x − E·(B·x − arctan(B·x))}] + S<sub>V</sub>",
-        "",
-        "**Cosine version (13)**, trail (42):  "
+        f"#### Magic Formula at {point_text}",
+        "**Sine version (12)** for F<sub>x0</sub> (17) and F<sub>y0</sub> (29): "
+        "Y = D·sin[C·arctan{B·x − E·(B·x − arctan(B·x))}] + S<sub>V</sub>  ",
+        "**Cosine version (13)** for the pneumatic trail (42): "
         "t = D<sub>t</sub>·cos[C<sub>t</sub>·arctan{B<sub>t</sub>·x − E<sub>t</sub>·"
         "(B<sub>t</sub>·x − arctan(B<sub>t</sub>·x))}]·cos α",
         "",
@@ -71,23 +69,28 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
-        f"On the F<sub>y</sub>–α plot below: peak **D<sub>y</sub> = {fmt(peak)} N** "
-        f"(μ<sub>y</sub> = {fmt(p.get('muy', math.nan))}); "
-        f"asymptote **D·sin(Cπ/2{' + φγ' if 'Cgam' in p else ''}) = {fmt(asym)} N**; "
-        f"slope at the shifted origin **K<sub>y</sub> = {fmt(p.get('Ky', math.nan))} N/rad** "
-        f"= {fmt(p.get('Ky', math.nan) * math.pi / 180.0)} N/deg; "
-        f"origin shifted to α = −S<sub>Hy</sub> = {fmt(-math.degrees(p.get('SHy', 0.0)))}°, "
+        "**Drawn on the F<sub>y0</sub>–α plot below** (κ = 0, so F<sub>y</sub> = "
+        "F<sub>y0</sub>):",
+        f"- peak **D<sub>y</sub> = {fmt(peak)} N** = μ<sub>y</sub>·F<sub>z</sub> "
+        f"(33), μ<sub>y</sub> = {fmt(p.get('muy', math.nan))}",
+        f"- asymptote **D<sub>y</sub>·sin(C<sub>y</sub>π/2"
+        f"{' + φγ' if 'Cgam' in p else ''}) = {fmt(asym)} N**: where the curve goes "
+        "far beyond the peak",
+        f"- slope at the shifted origin **K<sub>y</sub> = B·C·D = "
+        f"{fmt(p.get('Ky', math.nan))} N/rad** = "
+        f"{fmt(p.get('Ky', math.nan) * math.pi / 180.0)} N/deg (36)",
+        f"- shifted origin α = −S<sub>Hy</sub> = {fmt(-math.degrees(p.get('SHy', 0.0)))}°, "
         f"F<sub>y</sub> = S<sub>Vy</sub> = {fmt(p.get('SVy', 0.0))} N"
-        + (" (MF-MCTyre: no S<sub>Vy</sub>; the camber phase φγ = "
-           f"{fmt(phase)} rad lifts the origin to D<sub>y</sub>·sin φγ)." if "Cgam" in p
-           else "."),
+        + (" (MF-MCTyre (128) has no S<sub>Vy</sub>; the camber phase φγ = "
+           f"{fmt(phase)} rad lifts the origin to D<sub>y</sub>·sin φγ)" if "Cgam" in p
+           else " (30), (38), (39)"),
         "",
         "D sets the peak; C how far the force falls after it (C > 1: a peak, then the "
-        "asymptote D·sin(Cπ/2)); B = K/(C·D) stretches the slip axis, so K = B·C·D is the "
-        "slope at the origin; E < 1 bends the curve near the peak (E ≤ 1, (23), (35)); "
+        "asymptote D·sin(Cπ/2)); B = K/(C·D) stretches the slip axis, so that K = B·C·D is "
+        "the slope at the origin; E ≤ 1 ((23), (35)) shapes the curve around the peak; "
         "S<sub>H</sub> and S<sub>V</sub> move the origin (ply-steer, conicity, camber).",
         "",
-        f"Outputs: F<sub>x</sub> = {fmt(p.get('Fx', math.nan))} N, "
+        f"**Outputs at the point:** F<sub>x</sub> = {fmt(p.get('Fx', math.nan))} N, "
         f"F<sub>y</sub> = {fmt(p.get('Fy', math.nan))} N, "
         f"M<sub>z</sub> = {fmt(p.get('Mz', math.nan))} N·m, "
         f"M<sub>x</sub> = {fmt(p.get('Mx', math.nan))} N·m, "

@@ -33,7 +33,7 @@ CONTROL_WIDTH = 430  # px, the docked control panel
 PLOT_WIDTH = 950  # px, the docked plot panel (the rest of a 1400 px window)
 PLOT_WIDTH_WITH_SCENE = 560  # px, when the SWIFT 3-D scene needs the canvas
 PAIR_ASPECT = 2.65  # two charts of this aspect fill the plot panel at 900 px height
-TRIPLE_ASPECT = 3.6
+TRIPLE_ASPECT = 4.2
 
 USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
     "4: combined slip": 4,
@@ -54,6 +54,18 @@ SLIDERS = (  # name, label, unit, hint
     ("Vx", "Vx (m/s)", "m/s", "Forward speed Vx (rolling resistance (84))"),
 )
 ANGLES = ("alpha", "gamma")
+
+
+def _si_unit(spec) -> str:
+    """The SI unit of a parameter from its schema dimension ('' for coefficients)."""
+    if spec is None or spec.dimension.is_dimensionless:
+        return ""
+    symbols = {"length": "m", "angle": "rad", "force": "N", "mass": "kg", "time": "s"}
+    parts = []
+    for name, exp in vars(spec.dimension).items():
+        if exp:
+            parts.append(symbols[name] + ("" if exp == 1 else f"^{exp}"))
+    return "·".join(parts)
 
 
 class Timings:
@@ -297,8 +309,9 @@ class TabView:
         lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
         if spec:
             lines.append(spec.explanation)
-        lines.append(f"as loaded: `{fmt(loaded, 8) if loaded is not None else '—'}`, "
-                     f"now: `{fmt(now, 8)}`")
+        unit = _si_unit(spec)
+        lines.append(f"as loaded: `{loaded:.10g}` {unit}, now: `{now:.10g}` {unit}"
+                     if loaded is not None else f"not in the file; now `{now:.10g}` {unit}")
         self._param["info"].content = "  \n".join(lines)
         self._param["value"].value = repr(now)
 
@@ -313,7 +326,7 @@ class TabView:
             self.charts.add(gui, plots["Fy_alpha"], aspect=PAIR_ASPECT)
             self.charts.add(gui, plots["Fx_kappa"], aspect=PAIR_ASPECT)
         with panel.add_tab("Moments"):
-            self.charts.add(gui, plots["Mz_alpha"], aspect=PAIR_ASPECT)
+            self.charts.add(gui, plots["Mz_alpha"], aspect=3.0)
             self.charts.add(gui, plots["Mx_alpha"], aspect=TRIPLE_ASPECT)
             self.charts.add(gui, plots["My_Vx"], aspect=TRIPLE_ASPECT)
         with panel.add_tab("Combined"):
@@ -605,8 +618,9 @@ class TabView:
         tyre = state.tyre
         n = len(tyre.edits)
         edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
-        return (f"**{tyre.document.name}** · {tyre.model} · FNOMIN "
-                f"{fmt(tyre.params.get('FNOMIN', math.nan))} N{edits}")
+        return (f"**{tyre.document.name}**  \n{tyre.model} · FNOMIN "
+                f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
+                f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
 
     def _readout(self, state, curves) -> str:
         p = curves.point

@@ -383,3 +383,41 @@ def test_presets_load(session):
     for path in sorted((PRESETS / "tyres").glob("*.tir")):
         session.load_path(path)
         assert np.isfinite(session.curves().plots["Fy_alpha"].current.y).all()
+
+
+# -- the GUI's callback guard (no browser: a stand-in client) --------------------------
+class _Client:
+    def __init__(self) -> None:
+        self.notes: list[tuple[str, str, str]] = []
+
+    def add_notification(self, title, body, *, color=None, auto_close_seconds=None):
+        self.notes.append((title, body, color))
+
+
+class _Event:
+    def __init__(self, client) -> None:
+        self.client = client
+
+
+def test_a_failing_callback_notifies_and_logs_no_traceback(caplog):
+    from explorer.view import TabView
+
+    view = TabView.__new__(TabView)  # only what _guard and notify use
+    view.client = _Client()
+    view._event_time = 0.0
+
+    def bad_file(_event):
+        raise TyreFileError("not a number", file="x.tir", line=3, key="PDY1")
+
+    def bug(_event):
+        raise ZeroDivisionError("division by zero")
+
+    ran = []
+    view._guard(bad_file)(_Event(view.client))
+    view._guard(bug)(_Event(view.client))
+    view._guard(lambda e: ran.append(e))(_Event(None))  # set from Python: ignored
+    titles = [(t, b) for t, b, _ in view.client.notes]
+    assert titles[0] == ("Not applied", "x.tir:3: PDY1: not a number")
+    assert titles[1] == ("Something went wrong", "ZeroDivisionError: division by zero")
+    assert ran == []
+    assert all(record.exc_info is None for record in caplog.records)
