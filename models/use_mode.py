@@ -6,9 +6,11 @@
   3: all six, each from its pure-slip formula; 4: all six, combined slip.
 - A negative USE_MODE mirrors the tyre (note "USE_MODE"): the model is evaluated at −α,
   −γ and Fy, Mx, Mz change sign. The lateral intermediates that are themselves forces
-  or yaw/roll moments built from Fy (Fy0, Mz0, Mzr, SVyk) are mirrored with them, so
-  Fy = Fy0·Gyk + SVyk and Mz0 = −t·Fy0 + Mzr still hold in the mirrored result; the
-  shape coefficients stay those of the evaluation at (−α, −γ).
+  or yaw/roll moments built from Fy (:data:`MIRRORED`) are mirrored with them, and so is
+  the moment arm s of Fx in Mz, so that Fy = Fy0·Gyk + SVyk, S_Vyκ = D_Vyκ·sin(…),
+  Mz0 = −t·Fy0 + Mzr and Mz = −t·F'y + Mzr + s·Fx ((41)/(76), (143)/(178)) still hold
+  in the mirrored result; the shape coefficients (B, C, D, E, K, S_H, S_Vy, t) stay those
+  of the evaluation at (−α, −γ).
 Shared by MF-Tyre 5.2 and MF-MCTyre 1.1.
 """
 
@@ -29,7 +31,15 @@ OUTPUT_MASK: dict[int, frozenset[str]] = {
     4: frozenset({"Fx", "Fy", "Fz", "Mx", "My", "Mz"}),
 }
 
-MIRRORED = ("Fy", "Mx", "Mz", "Fy0", "Mz0", "Mzr", "SVyk")
+# Negated for a mirrored tyre, outputs and intermediates alike (a name a model does not
+# give is skipped): the lateral forces, F_y0 at γ = 0 of MF-MCTyre (143), (180), the
+# κ-induced side force and its peak (73)–(74), F'_y (78), the yaw moments, and the arm s
+# (80)/(182) (s·F_x is a yaw moment and s contains s_sz2·F_y).
+MIRRORED = (
+    "Fy", "Mx", "Mz",
+    "Fy0", "Fy0_gamma0", "SVyk", "DVyk", "Fy_prime",
+    "Mz0", "Mzr0", "Mzr", "s",
+)  # fmt: skip
 
 
 @dataclass(frozen=True, slots=True)

@@ -266,3 +266,34 @@ def test_lfzo_not_positive_is_an_error_naming_the_key(path, value) -> None:
     # A small positive λFz0 is still a tyre with finite forces.
     r = tyre.with_params(LFZO=0.2).evaluate(3000.0, 0.1, 0.05, 0.02)
     assert all(np.isfinite(r[name]).all() for name in ("Fx", "Fy", "Mz", "My", "Mx"))
+
+
+@pytest.mark.parametrize("path", [MANUAL_TYRE, MC_PRESET], ids=["mf52", "mc11"])
+def test_mirrored_result_satisfies_76_in_its_own_intermediates(path) -> None:
+    """USE_MODE −4: M_z = −t·F'_y + M_zr + s·F_x ((76), (178)) with the result's own
+    t, F'_y, M_zr, s; F_y = F_y0·G_yκ + S_Vyκ (65)/(167); S_Vyκ = D_Vyκ·sin(r_Vy5·arctan(
+    r_Vy6·κ))·λ (73)/(175); and each mirrored intermediate is the unmirrored one negated."""
+    tyre = load_tyre(path)
+    left = tyre.with_params(USE_MODE=-4)
+    Fz = 0.8 * tyre.params["FNOMIN"]
+    kappa = np.array([-0.08, -0.02, 0.0, 0.03, 0.1])[:, None]
+    alpha = np.linspace(-0.15, 0.15, 7)
+    gamma = 0.04 if tyre.model != ModelKind.MC11 else 0.3
+    r = left.evaluate(Fz, kappa, alpha, gamma)
+    assert r.use_mode == -4 and not r.clipped.any.any()
+    np.testing.assert_allclose(r.Mz, -r["t"] * r["Fy_prime"] + r["Mzr"] + r["s"] * r.Fx,
+                               rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(r.Fy, r.Fy0 * r.Gyk + r.SVyk, rtol=1e-12, atol=1e-9)
+    lam = tyre.params["LKYKA" if tyre.model == ModelKind.MC11 else "LVYKA"]
+    p = tyre.params
+    np.testing.assert_allclose(
+        r.SVyk, r.DVyk * np.sin(p["RVY5"] * np.arctan(p["RVY6"] * kappa)) * lam,
+        rtol=1e-12, atol=1e-9)
+    right = tyre.evaluate(Fz, kappa, -alpha, -gamma, use_mode=4)
+    for name in ("Fy", "Mz", "Fy0", "SVyk", "DVyk", "Fy_prime", "Mzr", "s"):
+        np.testing.assert_array_equal(r[name], -right[name], err_msg=name)
+    for name in ("t", "Ky", "Gyk", "By"):  # shape quantities stay those at (−α, −γ)
+        np.testing.assert_array_equal(r[name], right[name], err_msg=name)
+    if tyre.model == ModelKind.MC11:  # (143): M_z0 = −t_0·F_y0,γ=0 + M_zr0
+        np.testing.assert_allclose(r["Mz0"], -r["t0"] * r["Fy0_gamma0"] + r["Mzr0"],
+                                   rtol=1e-12, atol=1e-9)

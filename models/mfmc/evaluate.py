@@ -26,23 +26,9 @@ from models.mfmc.moments import overturning, rolling_resistance
 from models.mfmc.params import Prepared, load_increment, prepare
 from models.mfmc.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
 from models.result import Clipped, MFResult
-from models.use_mode import MIRRORED as USE_MODE_MIRRORED
-from models.use_mode import (
-    UseMode,
-    mask_outputs,
-    mirror_inputs,
-    mirror_outputs,
-    parse_use_mode,
-)
+from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
 
 MODEL_NAME = "MF-MCTyre 1.1"
-
-# Lateral forces, yaw moments and the lateral moment arm s (182) that models.use_mode does
-# not list: a mirrored tyre negates them with Fy, so Mz0 = −t0·Fy0_gamma0 + Mzr0 and (178)
-# still hold in its result. Names use_mode already mirrors are left to it.
-MC_MIRRORED = tuple(
-    name for name in ("Fy0_gamma0", "Fy_prime", "Mzr0", "s") if name not in USE_MODE_MIRRORED
-)
 
 
 def _as_float(x) -> np.ndarray:
@@ -206,8 +192,5 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
     intermediates["kappa_eval"] = kappa_e
     intermediates["alpha_eval"] = alpha_e
     intermediates["gamma_eval"] = gamma_e
-    mirror_outputs(mode, intermediates)
-    if mode.mirrored:
-        for name in MC_MIRRORED:
-            intermediates[name] = -intermediates[name]
+    mirror_outputs(mode, intermediates)  # Fy0_gamma0, Mzr0, s too (models.use_mode)
     return outputs, {name: np.asarray(v) for name, v in intermediates.items()}, lim.clipped
