@@ -39,7 +39,9 @@ N_SPEED = 61
 N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
-CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # within the γ slider range
+CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
+# Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
+CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
 
@@ -203,8 +205,10 @@ def _with_point(grid: np.ndarray, x_now: float) -> tuple[np.ndarray, int]:
     return np.insert(grid, i, x_now), i
 
 
-def _camber_family(r: InputRange) -> tuple[float, ...]:
-    return tuple(g for g in CAMBER_FAMILY_DEG if r.lo - 1e-9 <= g <= r.hi + 1e-9)
+def camber_family(r: InputRange) -> tuple[float, ...]:
+    """The camber angles (deg) of the camber family, within the γ slider range."""
+    family = CAMBER_FAMILY_WIDE_DEG if min(-r.lo, r.hi) >= 30.0 else CAMBER_FAMILY_DEG
+    return tuple(g for g in family if r.lo - 1e-9 <= g <= r.hi + 1e-9)
 
 
 @dataclass(frozen=True)
@@ -269,7 +273,7 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                       Vx=p.Vx)
             batch.add(f"gamma.load{j}", Fz=fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
     if settings.camber_family:
-        for j, gd in enumerate(_camber_family(ranges["gamma"])):
+        for j, gd in enumerate(camber_family(ranges["gamma"])):
             gr = gd * DEG
             batch.add(f"alpha.camber{j}", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=gr, Vx=p.Vx)
             batch.add(f"kappa.camber{j}", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=gr,
@@ -289,7 +293,7 @@ def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
         for j, f in enumerate(LOAD_FAMILY):
             out.append(Series(f"Fz = {f * fz0:.0f} N", "family", cur[f"{block}.load{j}"][q]))
     if settings.camber_family and camber and f"{block}.camber0" in cur:
-        for j, gd in enumerate(_camber_family(gamma_r)):
+        for j, gd in enumerate(camber_family(gamma_r)):
             out.append(Series(f"γ = {gd:+.0f}°", "family", cur[f"{block}.camber{j}"][q]))
     return out
 

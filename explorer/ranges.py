@@ -19,7 +19,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 # Widest span a slider gets from the validity range (degrees for angles).
-PLOT_SPAN = {"alpha": 20.0, "kappa": 1.0, "gamma": 15.0}
+PLOT_SPAN = {"alpha": 20.0, "kappa": 1.0, "gamma": 60.0}  # γ: motorcycle tyres reach 60°
 BEYOND = 1.5  # factor on every slider range when the user goes beyond the validity range
 SPEED_SPAN = 3.0  # Vx slider up to SPEED_SPAN × LONGVL (the measurement speed)
 FALLBACK_FNOMIN = 4000.0  # N, only when a file has no FNOMIN at all

@@ -20,7 +20,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from explorer.compute import CAMBER_FAMILY_DEG, LOAD_FAMILY
+from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
 from explorer.plots import Charts
 from explorer.session import MAX_UPLOAD_BYTES, Session
 from explorer.teaching import fmt, teaching_markdown
@@ -209,7 +209,9 @@ class TabView:
             self.load_family.on_update(self._guard(self._on_family))
             self.camber_family = gui.add_checkbox(
                 "Camber family", initial_value=False,
-                hint="Curves at γ = " + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_DEG))
+                hint="Curves at γ = " + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_DEG)
+                     + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
+                     + " when the file's camber range reaches ±30°: motorcycle tyres)")
             self.camber_family.on_update(self._guard(self._on_family))
 
     def _file_mode_label(self) -> str:

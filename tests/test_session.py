@@ -421,3 +421,14 @@ def test_a_failing_callback_notifies_and_logs_no_traceback(caplog):
     assert titles[1] == ("Something went wrong", "ZeroDivisionError: division by zero")
     assert ran == []
     assert all(record.exc_info is None for record in caplog.records)
+
+
+def test_motorcycle_tyre_gets_its_camber_range_and_family(session):
+    session.load_path(PRESETS / "tyres" / "mfmc_120_70R17_front.tir")  # CAMMIN/MAX = ±60°
+    assert session.model == ModelKind.MC11
+    r = session.ranges()["gamma"]
+    assert (r.lo, r.hi) == (-60.0, 60.0)
+    session.set_settings(camber_family=True)
+    labels = [s.label for s in session.curves().plots["Fy_alpha"].series if s.role == "family"]
+    assert labels == ["γ = -40°", "γ = -20°", "γ = +0°", "γ = +20°", "γ = +40°"]
+    assert session.ranges()["Fz"].lo == 100  # FZMIN of the file
