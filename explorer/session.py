@@ -110,8 +110,9 @@ class LatestOnly:
                 self.runs += 1
             try:
                 job()
-            except Exception:  # a failing redraw must not stop later ones
-                log.exception("coalesced job failed")
+            except Exception as err:  # a failing redraw must not stop later ones
+                log.error("coalesced job failed: %s: %s", type(err).__name__, err)
+                log.debug("coalesced job failed", exc_info=True)
 
 
 class Session:
@@ -369,8 +370,9 @@ class Session:
         for callback in callbacks:
             try:
                 callback(self)
-            except Exception:
-                log.exception("session subscriber failed")
+            except Exception as err:
+                log.error("session subscriber failed: %s: %s", type(err).__name__, err)
+                log.debug("session subscriber failed", exc_info=True)
 
 
 def _check_model(tyre) -> None:

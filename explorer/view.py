@@ -589,6 +589,13 @@ class TabView:
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
+        try:
+            self._draw()
+        except Exception as err:  # e.g. the tab closed mid-redraw
+            log.error("redraw failed: %s: %s", type(err).__name__, err)
+            self.notify("Plots not updated", f"{type(err).__name__}: {err}", error=True)
+
+    def _draw(self) -> None:
         start, cpu_start = time.perf_counter(), time.thread_time()
         event_time = self._event_time or start
         state = self.session.snapshot()

@@ -14,6 +14,8 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from explorer.compute import (
     CAMBER_FAMILY_DEG,
@@ -38,6 +40,7 @@ from tests.conftest import MANUAL_TYRE, PRESETS
 # The example file: FNOMIN = 4000 N, LFZO = 1, PDY1 = -0.99006, LVY = 0, PKY1 = -14.946.
 FNOMIN = 4000.0
 PDY1 = -0.99006
+_MANUAL = load_tyre(MANUAL_TYRE)
 
 
 @pytest.fixture(scope="module")
@@ -432,3 +435,27 @@ def test_motorcycle_tyre_gets_its_camber_range_and_family(session):
     labels = [s.label for s in session.curves().plots["Fy_alpha"].series if s.role == "family"]
     assert labels == ["γ = -40°", "γ = -20°", "γ = +0°", "γ = +20°", "γ = +40°"]
     assert session.ranges()["Fz"].lo == 100  # FZMIN of the file
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    alpha=st.floats(-30.0, 30.0), kappa=st.floats(-1.5, 1.5), gamma=st.floats(-22.5, 22.5),
+    Fz=st.floats(0.0, 13500.0), Vx=st.floats(0.0, 75.0), limits=st.booleans(),
+    families=st.booleans(), use_mode=st.sampled_from([None, 0, 1, 2, 3, 4, -4]),
+)
+def test_any_point_in_the_beyond_ranges_gives_consistent_plots(
+        alpha, kappa, gamma, Fz, Vx, limits, families, use_mode):
+    session = Session(_MANUAL)
+    session.set_settings(beyond=True, limits=limits, load_family=families,
+                         camber_family=families, use_mode=use_mode)
+    session.set_point(alpha=math.radians(alpha), kappa=kappa, gamma=math.radians(gamma),
+                      Fz=Fz, Vx=Vx)
+    curves = session.curves()
+    for plot in curves.plots.values():
+        assert all(len(s.y) == len(plot.x) for s in plot.series)
+        lo, hi = nice_range(*plot.y_extent())
+        assert math.isfinite(lo) and math.isfinite(hi) and lo < hi
+    for key in ("Fx", "Fy", "Mz", "Mx", "My"):
+        assert math.isfinite(curves.point[key])
+    if Fz == 0.0:  # lift-off: no force (magic-formula.md, validity ranges)
+        assert curves.point["Fy"] == 0.0 and curves.point["Fx"] == 0.0
