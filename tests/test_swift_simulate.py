@@ -127,7 +127,7 @@ def in_plane_modes(tyre, run):
     model = make_model(tyre, rdf.flat(), run.rig, use_mode=run.use_mode)
     y = run.initial_state
     model.rhs(0.0, y.tolist())
-    model.slip.refresh(*model.probe)
+    model.slip.refresh(*model.probe[:3])
     A = numerical_jacobian(model.rhs, 0.0, y, frozen=model.frozen(), central=True)
     ev, vectors = np.linalg.eig(A)
     keep = ev.imag > 1.0

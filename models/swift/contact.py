@@ -15,24 +15,42 @@ import numpy as np
 
 from models.swift.parameters import SwiftParameters
 
-
 # --- contact length (231) -------------------------------------------------------------
+# √(Fz/Fz0) in (231) has an infinite slope at zero load. Through the two-point follower
+# (longer contact → other effective height → other load) that makes the enveloping loop
+# statically unstable near lift-off on a sloping basic curve: its gain da/dFz·dFz/dw·dw/da
+# exceeds 1 below ≈ 500 N for a 20 mm step. Below x_r = CONTACT_ROOT_BLEND·Fz0 the root is
+# replaced by the parabola √x_r·u·(1.5 − 0.5·u), u = (Fz/Fz0)/x_r, which meets it with
+# equal value and slope at x_r and keeps the slope finite (1.5/√x_r) at zero load (ours).
+CONTACT_ROOT_BLEND = 0.25
+
+
+def _root(fz):
+    """√fz above CONTACT_ROOT_BLEND, the C¹ parabola below (see the comment above)."""
+    xr = CONTACT_ROOT_BLEND
+    u = np.asarray(fz, dtype=float) / xr
+    return np.where(u >= 1.0, np.sqrt(np.maximum(fz, 0.0)), math.sqrt(xr) * u * (1.5 - 0.5 * u))
+
+
 def half_contact_length(Fz, R0: float, Fz0: float, q_a1: float, q_a2: float):
     """(231) with Fz normalised by Fz0 (note, step 7): a = R0·(q_a2·Fz/Fz0 + q_a1·√(Fz/Fz0)).
 
     The manual prints √(Fz²) and √Fz, which only has the dimension of a length when Fz is
     normalised; ``a`` is the *half* contact length (≈ 54 mm at 4 kN for the example tyre).
-    Vectorised; a load ≤ 0 gives a = 0.
+    Below CONTACT_ROOT_BLEND·Fz0 the root is blended (see above). Vectorised; a load ≤ 0
+    gives a = 0.
     """
     fz = np.maximum(np.asarray(Fz, dtype=float), 0.0) / Fz0
-    return R0 * (q_a2 * fz + q_a1 * np.sqrt(fz))
+    return R0 * (q_a2 * fz + q_a1 * _root(fz))
 
 
 def half_contact_length_scalar(Fz: float, R0: float, Fz0: float, q_a1: float,
                                q_a2: float) -> float:
     """:func:`half_contact_length` for one float."""
     fz = Fz / Fz0 if Fz > 0.0 else 0.0
-    return R0 * (q_a2 * fz + q_a1 * math.sqrt(fz))
+    xr = CONTACT_ROOT_BLEND
+    root = math.sqrt(fz) if fz >= xr else math.sqrt(xr) * (fz / xr) * (1.5 - 0.5 * fz / xr)
+    return R0 * (q_a2 * fz + q_a1 * root)
 
 
 # FLT_A filters the contact length against load changes. The manual only calls it a

@@ -39,16 +39,23 @@ _SCALE = np.array([SCALES[name] for name in STATES])
 MAX_STEP = 1.0e-3
 ROAD_PER_STEP = 5.0e-3
 # Rebuild A when the load left [0.7, 1.3]·(load at A) ± 100 N, contact was lost or made,
-# or the adhesion level moved by more than 0.1: beyond that the stiff contact modes of A
-# could be off by a factor the scheme no longer tolerates (it needs 0 < λ/λ_A < 2).
+# or the contact relaxation length σc = m·a left [0.75, 1.33]·(σc at A): beyond that the
+# stiff contact modes of A (slip relaxation V/σc, the slip damping on the patch) could be
+# off by a factor the scheme no longer tolerates (it needs 0 < λ/λ_A < 2).
 A_LOAD_BAND = (0.3, 100.0)
-A_ADHESION_BAND = 0.1
+A_RELAXATION_BAND = (0.75, 1.0 / 0.75)
 # Long steps (Integrator.run) need the basic curve level over the follower's reach: half
 # the follower spacing for up to LONG_STEP_CONTACT times the present contact length, plus
 # LONG_STEP_MARGIN [m], beyond where the belt centre travels during the step.
 LONG_STEP_CONTACT = 2.0
 LONG_STEP_MARGIN = 0.01
 LONG_STEP_MAX = 1.0e-3  # [s]
+# Step halving: the ETD2RK correction (y(n+1) − a) must stay below ERROR_SCALE times the
+# typical magnitude of each state (SCALES), else the step is halved, at most MAX_HALVINGS
+# times. Calibrated so that 10 m/s over the 10 mm cleat needs no halving, and lift-off and
+# touch-down at 20–40 m/s get it.
+ERROR_SCALE = 0.05
+MAX_HALVINGS = 3
 LONG_STEP_RATIO = 2  # at most this many fine steps in one long step
 
 
@@ -133,24 +140,34 @@ class Integrator:
         self.coarse = max(int(coarse), 1)  # long step = coarse·h where the road is level
         self.jacobian_updates = 0
         self.long_steps = 0
-        self._fine: tuple[np.ndarray, np.ndarray] | None = None
-        self._long: tuple[np.ndarray, np.ndarray] | None = None
-        self._at = (math.nan, math.nan)  # (load, adhesion) where A was built
+        self.steps = 0
+        self.rejected = 0
+        self._A: np.ndarray | None = None
+        self._matrices: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._at = (math.nan, math.nan)  # (load, σc) where A was built
 
-    @staticmethod
-    def _step_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
-        _, P1, P2 = phi_matrices(A, h)
-        Q = P1 - P2 - P2 @ A @ P1  # y(n+1) = y(n) + Q·f(y(n)) + P2·f(a)
-        return P1, np.hstack([Q, P2])
+    def _step_matrices(self, level: int) -> tuple[np.ndarray, np.ndarray]:
+        """(P1, [Q | P2]) for the step h·2^−level (level −1: the long step), cached."""
+        found = self._matrices.get(level)
+        if found is None:
+            A = self._A
+            h = self.coarse * self.h if level < 0 else self.h / 2**level
+            with np.errstate(over="ignore", invalid="ignore"):
+                _, P1, P2 = phi_matrices(A, h)
+                Q = P1 - P2 - P2 @ A @ P1  # y(n+1) = y(n) + Q·f(y(n)) + P2·f(a)
+            if not (np.all(np.isfinite(P1)) and np.all(np.isfinite(Q))):
+                raise FloatingPointError(
+                    "SWIFT integration: the linearised model grows faster than the step can "
+                    f"follow (step {h:.3g} s); the state left the model's range")
+            found = self._matrices[level] = (P1, np.hstack([Q, P2]))
+        return found
 
     def update_matrix(self, t: float, y: Sequence[float]) -> None:
-        """Rebuild A at (t, y) and the step matrices P1 = hφ1(hA), [Q | P2] of ETD2RK."""
+        """Rebuild A at (t, y); the step matrices follow on demand."""
         model = self.model
-        A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
-        self._fine = self._step_matrices(A, self.h)
-        self._long = (self._step_matrices(A, self.coarse * self.h) if self.coarse > 1
-                      else self._fine)
-        self._at = (model.probe[0], model.slip.m)
+        self._A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
+        self._matrices = {}
+        self._at = (model.probe[0], model.probe[3])
         self.jacobian_updates += 1
 
     def run(self, y0: Sequence[float], t0: float, n_out: int, every: int) -> tuple[
@@ -158,43 +175,54 @@ class Integrator:
         """Integrate from (t0, y0); record ``n_out`` samples, one every ``every`` steps.
 
         Returns (t, states, outputs) arrays of shapes (n_out,), (n_out, states),
-        (n_out, outputs). Where the basic curve under the follower is level for a whole
-        long step (:data:`LONG_STEP_MARGIN` around it), the step is ``coarse`` times longer:
-        the road input is then constant and ETD2RK is exact for the linear part, so only the
-        slow nonlinearity is stepped coarsely.
+        (n_out, outputs).
+
+        Steps: the basic step h; twice as long (``coarse``·h) where the basic curve under
+        the follower is level for the whole step (:data:`LONG_STEP_MARGIN` around it) —
+        the road input is then constant and ETD2RK exact for the linear part; and halved
+        down to h/2^MAX_HALVINGS where the second-order correction of ETD2RK (its
+        embedded error estimate against exponential Euler) exceeds :data:`ERROR_SCALE`
+        — at lift-off and touch-down, where the right-hand side changes abruptly.
         """
         model, h = self.model, self.h
         rhs, slip, probe = model.rhs, model.slip, model.probe
         refresh = slip.refresh
-        asarray, concatenate, isfinite = np.asarray, np.concatenate, math.isfinite
+        asarray, isfinite = np.asarray, math.isfinite
         rel, absolute = A_LOAD_BAND
+        s_lo, s_hi = A_RELAXATION_BAND
+        inv_tol = 1.0 / (ERROR_SCALE * _SCALE)
         y = np.asarray(y0, dtype=float).copy()
         ys = y.tolist()
         times = np.empty(n_out)
         states = np.empty((n_out, len(STATES)))
         outputs = np.empty((n_out, len(OUTPUTS)))
         out = [0.0] * len(OUTPUTS)
-        total = (n_out - 1) * every
+        deepest = MAX_HALVINGS
+        unit = h / 2**deepest  # time is counted in the smallest step
+        fine = 2**deepest  # units per basic step
+        out_units = every * fine
+        total = (n_out - 1) * out_units
         coarse = self.coarse
-        H = coarse * h
-        level = model.level_between
+        long_units = coarse * fine
+        level_road = model.level_between
         rig, p = model.rig, model.p
         V, x0, i_a, i_bx = rig.speed, rig.x0, INDEX["a"], INDEX["rho_bx"]
         k = 0
         n = 0
+        depth = 0  # present halving depth; relaxes back one level per accepted step
         while True:
-            t = t0 + n * h
-            record = out if n % every == 0 else None
+            t = t0 + n * unit
+            record = out if n % out_units == 0 else None
             f = rhs(t, ys, record)
-            Fn, kappa, alpha = probe
+            Fn, kappa, alpha, sigma = probe
             pt, tol = slip.point, slip.tol  # SlipForces.stale, inline
             if (abs(Fn - pt[0]) > tol[0] or abs(kappa - pt[1]) > tol[1]
                     or abs(alpha - pt[2]) > tol[2] or pt[0] != pt[0]):
                 refresh(Fn, kappa, alpha)
                 f = rhs(t, ys, record)
-            Fa = self._at[0]  # _matrix_stale, inline
+            Fa, sa = self._at  # is A stale? (inline for speed)
             if (Fa != Fa or (Fn > 0.0) != (Fa > 0.0) or abs(Fn - Fa) > rel * Fa + absolute
-                    or abs(slip.m - self._at[1]) > A_ADHESION_BAND):
+                    or not sa * s_lo < sigma < sa * s_hi):
                 self.update_matrix(t, ys)
             if record is not None:
                 times[k] = t
@@ -204,24 +232,35 @@ class Integrator:
             if n == total:
                 break
             fn = asarray(f)
-            if coarse > 1 and n % coarse == 0 and n + coarse <= total:
+            # after halving, lengthen again by one level once aligned to the longer step
+            lvl = depth
+            if lvl > 0 and n % (fine >> (lvl - 1)) == 0:
+                lvl -= 1
+            if lvl == 0 and coarse > 1 and n % long_units == 0 and n + long_units <= total:
                 a_max = LONG_STEP_CONTACT * ys[i_a]
                 reach = p.q_limp1 * a_max + p.q_limp2 * a_max * a_max + LONG_STEP_MARGIN
                 xb = x0 + V * t + ys[i_bx]
-                long = level(xb - reach, xb + V * H + reach)
-            else:
-                long = False
-            if long:
-                P1, QP2 = self._long
-                step, ticks = H, coarse
-                self.long_steps += 1
-            else:
-                P1, QP2 = self._fine
-                step, ticks = h, 1
-            a = y + P1 @ fn
-            fa = rhs(t + step, a.tolist())
-            y += QP2 @ concatenate((fn, fa))
-            n += ticks
+                if level_road(xb - reach, xb + V * coarse * h + reach):
+                    lvl = -1
+            while True:
+                P1, QP2 = self._step_matrices(lvl)
+                units = long_units if lvl < 0 else fine >> lvl
+                a = y + P1 @ fn
+                fa = rhs(t + units * unit, a.tolist())
+                y_new = y + QP2 @ asarray(f + fa)
+                if lvl >= deepest:
+                    break
+                a -= y_new  # the ETD2RK correction, against exponential Euler
+                a *= inv_tol
+                if a.max() <= 1.0 and a.min() >= -1.0:
+                    break
+                self.rejected += 1
+                lvl = lvl + 1 if lvl >= 0 else 0
+            depth = max(lvl, 0)
+            self.steps += 1
+            self.long_steps += lvl < 0
+            y = y_new
+            n += units
             ys = y.tolist()
             if not isfinite(sum(ys)):
                 raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")

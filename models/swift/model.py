@@ -47,7 +47,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.swift.contact import contact_damping_time
+from models.swift.contact import CONTACT_ROOT_BLEND, contact_damping_time
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
 from models.swift.road import BasicCurveGrid
@@ -87,6 +87,13 @@ SIGMA_MIN = 1.0e-3
 # belt modes keep their frequency through a cleat. In a steady state rho_bq = |F_b|/c_bx0.
 # The stiffness then falls monotonically with speed and load. Inference, ours.
 BELT_STIFFNESS_LAG = 0.1
+# The contact length (231) is a function of the load measured at (near) standstill. At
+# speed the bracket s of (220) (Q_V2 ≈ 2.5 in the example: 2.5× stiffer at 10 m/s) makes
+# the same deflection carry s times the load; we take the contact length to follow the
+# deflection — (231) at Fn/s: at speed the stiffer tyre has the shorter contact of its
+# smaller deflection — which also keeps the gain of the enveloping loop (see
+# contact.CONTACT_ROOT_BLEND) independent of Q_V2. Inference, ours.
+CONTACT_LENGTH_AT_STANDSTILL_LOAD = True
 
 
 @dataclass(frozen=True)
@@ -137,7 +144,7 @@ class SwiftModel:
         self.axle_mass = p.m_a + rig.axle_mass
         # preload that makes the static contact load equal rig.load at the reference height
         self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
-        self.probe = [0.0, 0.0, 0.0]  # last (Fn, κ, α) seen by the right-hand side
+        self.probe = [0.0, 0.0, 0.0, 0.0]  # last (Fn, κ, α, σc) seen by the right-hand side
         self.steady_residual = math.nan  # set by integrate.steady_state
         self.rhs = _make_rhs(self)
         # prefix counts of the grid cells where the basic curve is not level
@@ -210,6 +217,8 @@ def _make_rhs(model: SwiftModel):
     zeros11 = [0.0] * 11
     inv_lag = 1.0 / BELT_STIFFNESS_LAG
     max_ratio = MAX_SERIES_STIFFNESS_RATIO
+    root_blend = CONTACT_ROOT_BLEND
+    root_scale = math.sqrt(CONTACT_ROOT_BLEND)
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -282,8 +291,12 @@ def _make_rhs(model: SwiftModel):
         Fn_total = with_bottoming(Fn, Rl, p) if bottoming else Fn  # acts on the rim
         F_bot = Fn_total - Fn
         # -- contact length (231) and its filter (FLT_A) ---------------------------------
-        fz = Fn / Fz0
-        da = flt_a * (R0 * (q_a2 * fz + q_a1 * sqrt(fz)) - af)
+        # the contact length follows the deflection: (231) at the load this deflection
+        # would carry at standstill, Fn/s (CONTACT_LENGTH_AT_STANDSTILL_LOAD)
+        fz = Fn / (s * Fz0) if s > 0.0 else 0.0
+        root = sqrt(fz) if fz >= root_blend else (
+            root_scale * (fz / root_blend) * (1.5 - 0.5 * fz / root_blend))
+        da = flt_a * (R0 * (q_a2 * fz + q_a1 * root) - af)
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
@@ -304,7 +317,7 @@ def _make_rhs(model: SwiftModel):
             Vsy = Vy + vby + Rlb * vbg + vry  # deflection rates (SLIP_FROM_DEFLECTION_RATES)
             dzy = (Vsy - absVx * zy) / sigma
         alpha = atan(zy)
-        probe[0], probe[1], probe[2] = Fn, kappa, alpha
+        probe[0], probe[1], probe[2], probe[3] = Fn, kappa, alpha, sigma
         # -- slip forces: MF-Tyre 5.2 expansion, SlipForces.forces ------------------------
         if Fn > 0.0:
             pt = slip.point

@@ -90,7 +90,8 @@ class SwiftRun:
     ``initial_state`` is the model state at t = 0 (order :data:`models.swift.model.STATES`),
     ``stats`` the step, step count, long steps, slip-force refreshes, Jacobian updates,
     ``start_residual`` (the largest scaled derivative left at the start: ≈ 0 means the run
-    started in steady state) and wall time.
+    started in steady state) and wall time; ``notes`` what the user should know about
+    this run (inputs adjusted or ignored), one sentence each.
     """
 
     data: np.ndarray
@@ -102,6 +103,7 @@ class SwiftRun:
     increment: float
     initial_state: np.ndarray = field(default_factory=lambda: np.zeros(len(STATES)))
     stats: dict = field(default_factory=dict)
+    notes: tuple[str, ...] = ()
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[name]
@@ -250,18 +252,27 @@ def simulate(
     t, states, outputs = integrator.run(y, 0.0, n_out, every)
     data = _pack(t, states, outputs, rig, road, track)
     stats = {
-        "step": h, "steps": (n_out - 1) * every - integrator.long_steps * (
-            integrator.coarse - 1),
-        "long_steps": integrator.long_steps,
+        "step": h, "steps": integrator.steps, "long_steps": integrator.long_steps,
+        "rejected_steps": integrator.rejected,
         "slip_refreshes": model.slip.refreshes,
         "jacobian_updates": integrator.jacobian_updates,
         "start_residual": model.steady_residual,
         "wall_time": time.perf_counter() - started,
     }
+    notes = []
+    if road_in.increment_raised:
+        notes.append(f"road increment raised to the manual's minimum {road_in.increment:g} m")
+    if p.road_direction < 0.0:
+        notes.append("ROAD_DIRECTION < 0 is ignored: the rig always drives toward +x")
+    if model.steady_residual > 1e-6:
+        notes.append("no exact steady state under the start position: the run starts "
+                     "with a transient")
+    if np.any(outputs[:, OUTPUTS.index("Fn")] <= 0.0):
+        notes.append("the tyre lost contact with the road during the run")
     return SwiftRun(data=data, tyre_name=p.source or "tyre",
                     road_name=getattr(road, "name", "road"), speed=float(speed),
                     use_mode=mode, rig=rig, increment=road_in.increment,
-                    initial_state=y0, stats=stats)
+                    initial_state=y0, stats=stats, notes=tuple(notes))
 
 
 def make_model(tyre, road, rig: Rig, *, params: SwiftParameters | None = None,
