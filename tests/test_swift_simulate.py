@@ -166,16 +166,35 @@ def test_the_belt_rings_at_its_in_plane_frequencies_after_the_cleat(tyre, cleat_
     assert np.sqrt(np.mean(late**2)) < 1e-3 * np.sqrt(np.mean(early**2))
 
 
-@pytest.mark.parametrize("speed", [1.0, 20.0, 40.0])
+@pytest.mark.parametrize("speed", [1.0, 10.0, 20.0, 40.0])
 def test_presets_stay_finite_from_1_to_40_m_s(tyre, speed):
     for name in ("cleat_10x50mm.rdf", "cleat_20x50mm.rdf", "manual_polyline.rdf"):
         road = rdf.read_rdf(PRESETS / "roads" / name)
-        start = road.feature_range[0] - 0.3
-        duration = min(1.0 / speed, 0.05) if speed > 1.0 else 0.3
-        run = simulate(tyre, road, speed=speed, duration=duration, x0=start, increment=0.01)
+        start, end = road.feature_range
+        # over the whole obstacle (at most 1.5 m of it at 1 m/s, to keep the test short)
+        travel = min(end - start + 0.6, 1.5) if speed == 1.0 else end - start + 0.6
+        run = simulate(tyre, road, speed=speed, duration=travel / speed, x0=start - 0.3,
+                       increment=0.01)
         for field in run.fields:
             assert np.all(np.isfinite(run[field])), (name, speed, field)
         assert run["Fz"].max() > run["Fz"][0]  # it did meet the obstacle
+        assert run["Fz"].max() < 30 * run["Fz"][0]  # no numerical spikes
+
+
+def test_step_halving_keeps_a_lift_off_run_converged(tyre, monkeypatch):
+    """20 m/s over the 20 mm cleat lifts the wheel off: the default steps (with halving)
+    agree with steps four times shorter."""
+    import models.swift.integrate as integrate
+
+    road = rdf.read_rdf(PRESETS / "roads" / "cleat_20x50mm.rdf")
+    kw = {"speed": 20.0, "duration": 0.06, "x0": 0.6, "increment": 0.01, "use_mode": 21}
+    run = simulate(tyre, road, **kw)
+    assert run["Fz"].min() == 0.0 and "lost contact" in " ".join(run.notes)
+    assert run.stats["rejected_steps"] > 0
+    monkeypatch.setattr(integrate, "ROAD_PER_STEP", integrate.ROAD_PER_STEP / 4)
+    fine = simulate(tyre, road, **kw)
+    for name in ("Fz", "Fx"):
+        assert np.max(np.abs(run[name] - fine[name])) < 0.03 * np.ptp(fine[name]), name
 
 
 def test_csv_round_trip(cleat_run, artifacts_dir):

@@ -134,6 +134,22 @@ def test_contact_length_and_rolling_radius(p):
     assert float(effective_rolling_radius(0.31, rho_fz0, p)) == pytest.approx(expected)
 
 
+def test_contact_length_root_is_blended_near_zero_load(p):
+    from models.swift.contact import CONTACT_ROOT_BLEND
+
+    Fr = CONTACT_ROOT_BLEND * p.Fz0  # above: (231) as printed
+    F = np.array([Fr * (1 - 1e-7), Fr, Fr * (1 + 1e-7), 2 * Fr])
+    a = half_contact_length(F, p.R0, p.Fz0, p.q_a1, p.q_a2)
+    exact = p.R0 * (p.q_a2 * F / p.Fz0 + p.q_a1 * np.sqrt(F / p.Fz0))
+    np.testing.assert_allclose(a[1:], exact[1:], rtol=1e-12)
+    assert a[0] == pytest.approx(exact[0], rel=1e-9)  # continuous, and C¹:
+    slope_in = (a[1] - a[0]) / (F[1] - F[0])
+    slope_out = (a[2] - a[1]) / (F[2] - F[1])
+    assert slope_in == pytest.approx(slope_out, rel=1e-4)
+    small = half_contact_length(np.array([0.0, 1.0]), p.R0, p.Fz0, p.q_a1, p.q_a2)
+    assert small[1] / 1.0 < 1e-4  # finite slope at zero load (√ would give 2.1 mm at 1 N)
+
+
 def test_relaxation_lengths_236_237(p):
     Kx, Ky, Re = 80000.0, -60000.0, 0.305
     s_k, s_a = relaxation_lengths(p, 4000.0, Kx, Ky, Re)
