@@ -32,10 +32,18 @@ Modelling choices that the manual leaves open (each one named here, once):
   plane), so F_rx and its torque −R_lb·F_rx on the belt are work-conjugate; the rim's own
   rotation is the rolling, V_c,sx = v_patch − R_e·Ω. In steady state this is the MF slip
   (9), and the compliances in series are those of (236);
+- :data:`BELT_STIFFNESS_LAG`: (208)–(210) evaluated at the belt's load (its deflection at
+  the nominal stiffness), low-passed;
+- :data:`CONTACT_LENGTH_AT_STANDSTILL_LOAD`: (231) at the load the present deflection
+  carries at standstill; :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
+- :data:`models.swift.vertical.MAX_SERIES_STIFFNESS_RATIO`: where (220) is stiffer than a
+  belt in series can follow;
+- the adhesion level m of (232)–(233): :func:`models.swift.contact.adhesion_level`;
 - the effective plane is evaluated under the belt centre; the road profile is taken along
   the direction of travel even with a slip angle (a 2-D road);
-- the extra rolling-radius variation over obstacles the manual mentions has no formula and
-  is left out (note, step 8).
+- left out, for want of a formula in the manual: the extra rolling-radius variation over
+  obstacles (note, step 8) and the phase-leading network of the aligning moment (Maurice,
+  1999) — M_z is the MF aligning moment at the contact patch's transient slips.
 
 The right-hand side works on plain floats (it is the inner loop of the integration).
 """
@@ -54,7 +62,9 @@ from models.swift.road import BasicCurveGrid
 from models.swift.slip import SlipForces
 from models.swift.vertical import MAX_SERIES_STIFFNESS_RATIO, with_bottoming
 
-SLIP_FROM_DEFLECTION_RATES = True  # see the module docstring
+# See the module docstring. False adds the kinematic slip angle of the yawed belt and patch,
+# −Vx·(ρbψ + ρrψ), to the lateral slip velocity (steady rolling then differs from the MF).
+SLIP_FROM_DEFLECTION_RATES = True
 
 STATES = (
     "theta", "omega", "rho_bx", "rho_bz", "rho_btheta", "v_bx", "v_bz", "v_btheta",
@@ -217,6 +227,7 @@ def _make_rhs(model: SwiftModel):
     zeros11 = [0.0] * 11
     inv_lag = 1.0 / BELT_STIFFNESS_LAG
     max_ratio = MAX_SERIES_STIFFNESS_RATIO
+    rates_only = SLIP_FROM_DEFLECTION_RATES
     root_blend = CONTACT_ROOT_BLEND
     root_scale = math.sqrt(CONTACT_ROOT_BLEND)
 
@@ -315,6 +326,8 @@ def _make_rhs(model: SwiftModel):
         dqx = (-Vsx * sigma / D - absVx * qx) / D
         if lateral:
             Vsy = Vy + vby + Rlb * vbg + vry  # deflection rates (SLIP_FROM_DEFLECTION_RATES)
+            if not rates_only:
+                Vsy -= Vx * (rbp + rrp)
             dzy = (Vsy - absVx * zy) / sigma
         alpha = atan(zy)
         probe[0], probe[1], probe[2], probe[3] = Fn, kappa, alpha, sigma

@@ -24,7 +24,6 @@ basic curve once per simulation so the time integration only interpolates.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -445,15 +444,3 @@ def _feature_range(road, track: str) -> tuple[float | None, float | None]:
     if rng is None:
         return None, None
     return rng
-
-
-def describe_choices() -> Mapping[str, str]:
-    """The inferred choices of this module, for the UI's "how is this built" panel."""
-    return {
-        "rigid wheel length": "λ_RIGID(h) = √(2·R0·|h| − h²) (note step 2)",
-        "basic function placement": BASIC_FUNCTION_PLACEMENT,
-        "offset": f"λ_os = Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0), shifted by {OFFSET_DIRECTION:+g}·λ_os "
-                  "(toward the approaching tyre)",
-        "contact length": "a = R0·(Q_A2·Fz/Fz0 + Q_A1·√(Fz/Fz0)) (231, normalised)",
-        "sampling": f"zero-order hold every ROAD_INCREMENT (≥ {MIN_ROAD_INCREMENT} m)",
-    }

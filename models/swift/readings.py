@@ -1,0 +1,51 @@
+"""Every reading of SWIFT-Tyre 1.0 that the manual leaves open, in one list for the UI.
+
+Each entry names the constant or function that implements it (change it there); the
+reasons are in the comments next to them and in ../shared/notes/swift.md.
+"""
+
+from __future__ import annotations
+
+from models.swift import contact, integrate, model, ring, road, vertical
+
+READINGS: dict[str, str] = {
+    "masses and inertias": "fractions of m0 = MASS and I0 = m0·R0² (note)",
+    "damping": "k = 2·κ·√(m·c) with the mode's own m and c (note; parameters.mode_damping)",
+    "rigid wheel length": "λ_RIGID(h) = √(2·R0·|h| − h²) (note step 2; road.rigid_wheel_length)",
+    "basic function placement": road.BASIC_FUNCTION_PLACEMENT,
+    "basic function offset": (
+        "λ_os = Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0), moved toward the approaching tyre "
+        f"(road.OFFSET_DIRECTION = {road.OFFSET_DIRECTION:+g})"),
+    "road sampling": (
+        f"zero-order hold every ROAD_INCREMENT, at least {road.MIN_ROAD_INCREMENT} m "
+        "(manual)"),
+    "contact length": (
+        "(231) with Fz/Fz0, half length; root blended below "
+        f"{contact.CONTACT_ROOT_BLEND}·FNOMIN (contact.CONTACT_ROOT_BLEND); at speed taken "
+        "at the standstill load of the present deflection "
+        "(model.CONTACT_LENGTH_AT_STANDSTILL_LOAD)"),
+    "contact length filter": "FLT_A as the bandwidth [rad/s] of a first-order lag",
+    "vertical force": (
+        "(220) with its bracket; Q_FZ1 from (221); residual spring in series with the belt "
+        "reproducing (220) statically, up to "
+        f"{vertical.MAX_SERIES_STIFFNESS_RATIO}·c_bz (vertical.MAX_SERIES_STIFFNESS_RATIO)"),
+    "bottoming": "max of (220) and the BOTTOM_STIFF spring, C¹ over BOTTOM_TRNSF",
+    "belt stiffness correction": (
+        "(208)–(210) at the belt's load deflection |F_b|/c_bx0, low-passed "
+        f"({model.BELT_STIFFNESS_LAG} s, model.BELT_STIFFNESS_LAG), at least "
+        f"{ring.BELT_STIFFNESS_FLOOR} of nominal (ring.BELT_STIFFNESS_FLOOR)"),
+    "contact slip": (
+        "from the rates of the belt and residual deflections, as (236)–(237) imply "
+        "(model.SLIP_FROM_DEFLECTION_RATES); the patch hangs on the belt's bottom point"),
+    "adhesion level": (
+        "m = 1 − composite slip / brush-model full-sliding slip (3·D/K), rounded within "
+        "Q_AMIN, at least contact.ADHESION_MIN (contact.adhesion_level)"),
+    "left out": (
+        "rolling-radius variation over obstacles and the aligning-moment phase-leading "
+        "network (no formula in the manual); ROAD_DIRECTION (the rig drives toward +x)"),
+    "slip forces": "MF-Tyre 5.2 (Tyre.evaluate), second-order expansion refreshed on the go",
+    "integration": (
+        f"ETD2RK, step ≤ {integrate.MAX_STEP * 1e3:g} ms and ≤ "
+        f"{integrate.ROAD_PER_STEP * 1e3:g} mm of road, halved on its error estimate, "
+        "doubled where the road is level"),
+}
