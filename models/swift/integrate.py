@@ -215,9 +215,10 @@ class Integrator:
             record = out if n % out_units == 0 else None
             f = rhs(t, ys, record)
             Fn, kappa, alpha, sigma = probe
-            pt, tol = slip.point, slip.tol  # SlipForces.stale, inline
-            if (abs(Fn - pt[0]) > tol[0] or abs(kappa - pt[1]) > tol[1]
-                    or abs(alpha - pt[2]) > tol[2] or pt[0] != pt[0]):
+            pt, tol = slip.point, slip.tol  # SlipForces.stale, inline; no force off the road
+            if (pt[0] != pt[0] or ((Fn > 0.0 or pt[0] > 0.0) and (
+                    abs(Fn - pt[0]) > tol[0] or abs(kappa - pt[1]) > tol[1]
+                    or abs(alpha - pt[2]) > tol[2]))):
                 refresh(Fn, kappa, alpha)
                 f = rhs(t, ys, record)
             Fa, sa = self._at  # is A stale? (inline for speed)

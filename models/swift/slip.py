@@ -90,10 +90,17 @@ class SlipForces:
         self.refreshes += 1
 
     def stale(self, Fz: float, kappa: float, alpha: float) -> bool:
-        """True when (Fz, κ, α) has left the band around the expansion point."""
+        """True when (Fz, κ, α) has left the band around the expansion point.
+
+        Off the road (Fz ≤ 0, expansion made off the road) nothing is stale: no force.
+        """
         p, tol = self.point, self.tol
+        if p[0] != p[0]:
+            return True
+        if Fz <= 0.0 and p[0] <= 0.0:
+            return False
         return (abs(Fz - p[0]) > tol[0] or abs(kappa - p[1]) > tol[1]
-                or abs(alpha - p[2]) > tol[2] or p[0] != p[0])
+                or abs(alpha - p[2]) > tol[2])
 
     def forces(self, Fz: float, kappa: float, alpha: float) -> list[float]:
         """The expansion at (Fz, κ, α): [Fx, Fy, Mz, My, Mx] (0 at Fz ≤ 0, lift-off)."""
