@@ -13,10 +13,10 @@ import math
 import numpy as np
 import pytest
 
+import models.blocks
 import models.mfmc as mc
 from tests.mfmc_data import DOCUMENTED, motorcycle_preset
 
-mc_evaluate = importlib.import_module("models.mfmc.evaluate")  # the module, not the function
 mc_params = importlib.import_module("models.mfmc.params")
 
 
@@ -290,7 +290,7 @@ def test_broadcasting_and_chunked_path_agree_with_pointwise_evaluation(monkeypat
     alpha = rng.uniform(-0.3, 0.3, n)
     gamma = rng.uniform(-1.0, 1.0, n)
     whole = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, gamma, 20.0)
-    monkeypatch.setattr(mc_evaluate, "CHUNK", 128)  # force the sliced path
+    monkeypatch.setattr(models.blocks, "BLOCK", 128)  # force the sliced path
     sliced = mc.evaluate(DOCUMENTED, Fz, kappa, alpha, gamma, 20.0)
     assert sliced.names() == whole.names()
     for name, value in whole.as_dict().items():
@@ -351,3 +351,26 @@ def test_tyre_layer_dispatches_to_mfmc():
     assert r.model == mc.MODEL_NAME
     for name in ("Fx", "Fy", "Mz", "Mx", "My", "Kgam", "Bgam", "Cgam", "Egam"):
         np.testing.assert_array_equal(r[name], direct[name])
+
+
+def test_mc_specific_terms_of_the_shared_5_2_functions():
+    """The MF-Tyre 5.2 functions MF-MCTyre shares keep the MC differences: E_xα ≤ 1 (164)
+    (no limit in (62)), S_Vyκ scaled by LKYKA (175) not LVYKA (73), and (186) without the
+    (85) fallback when q_sy1 = q_sy2 = 0."""
+    from models.mf52 import combined as shared
+
+    p = mc.prepare({**DOCUMENTED, "REX1": 1.5, "REX2": 0.0})
+    r = mc.evaluate(p, 1600.0, 0.05, 0.1, 0.2)
+    assert float(r["Exa"]) == 1.0  # (164)
+    assert float(shared.longitudinal(p, 0.0, 0.05, 0.1, 1.0)["Exa"]) == 1.5  # (62), 5.2 terms
+    base = mc.evaluate(DOCUMENTED, 1600.0, 0.05, 0.1, 0.2)
+    assert float(base.SVyk) != 0.0
+    half = mc.evaluate({**DOCUMENTED, "LKYKA": 0.5}, 1600.0, 0.05, 0.1, 0.2)
+    assert float(half.SVyk) == pytest.approx(0.5 * float(base.SVyk), rel=1e-14)
+    assert float(mc.evaluate({**DOCUMENTED, "LVYKA": 0.5}, 1600.0, 0.05, 0.1, 0.2).SVyk) == (
+        float(base.SVyk))
+    q = {**DOCUMENTED, "QSY1": 0.0, "QSY2": 0.0, "QSY3": 0.01, "QSY4": 0.002, "LONGVL": 20.0}
+    Fz, Vx = 1500.0, 30.0
+    v = Vx / 20.0
+    expected = -q["UNLOADED_RADIUS"] * Fz * (0.01 * v + 0.002 * v**4) * q.get("LMY", 1.0)
+    assert float(mc.evaluate(q, Fz, 0.02, 0.0, 0.0, Vx).My) == pytest.approx(expected, rel=1e-13)

@@ -29,16 +29,22 @@ def aligning_torque(
     Fx: Array,
     Fy: Array,
     SVyk: Array,
+    *,
+    Fy_prime: Array | None = None,
 ) -> dict[str, Array]:
-    """(76) M'_z = −t·F'_y + M_zr + s·F_x at the equivalent slip angles (81)–(82)."""
+    """(76) M'_z = −t·F'_y + M_zr + s·F_x at the equivalent slip angles (81)–(82).
+
+    ``Fy_prime`` replaces (78) where a model defines F'_y otherwise (MF-MCTyre (180)).
+    """
     ratio_kappa = Kx / nonzero(Ky) * kappa
     ratio_kappa_sq = ratio_kappa * ratio_kappa
     alpha_t_eq = equivalent_slip_angle(c["alpha_t"], ratio_kappa_sq)           # (81)
     alpha_r_eq = equivalent_slip_angle(c["alpha_r"], ratio_kappa_sq)           # (82)
     t = aligning.trail(c, alpha_t_eq, cos_alpha)                               # (77)
     Mzr = aligning.residual_torque(c, alpha_r_eq, cos_alpha)                   # (79)
-    # (78): in 5.2 F'_y = F_y − S_Vyκ with F_y as computed, camber included (note).
-    Fy_prime = Fy - SVyk
+    if Fy_prime is None:
+        # (78): in 5.2 F'_y = F_y − S_Vyκ with F_y as computed, camber included (note).
+        Fy_prime = Fy - SVyk
     s = ((p.SSZ1 + p.SSZ2 * (Fy / p.Fz0) + (p.SSZ3 + p.SSZ4 * dfz) * gamma)    # (80)
          * p.R0 * p.LS)
     Mz = -t * Fy_prime + Mzr + s * Fx                                          # (76)

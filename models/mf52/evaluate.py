@@ -10,42 +10,35 @@ The intermediates describe the point the formulas were evaluated at (``Fz_eval``
 ``kappa_eval``, ``alpha_eval``, ``gamma_eval``: clipped, and mirrored for a negative
 USE_MODE); only the six outputs carry the low-load scale Fz/FZMIN and the lift-off zero.
 
-Large inputs (more than BLOCK points) are evaluated in blocks of BLOCK points: the same
-vectorised pass over slices that stay in the processor's cache, written into the full
-output arrays. It is a loop over blocks, never over points. For them the intermediates
-are computed when first asked for (a second pass over the same, copied, inputs), so
-10⁶ points do not allocate sixty arrays nobody reads; small inputs (every GUI curve)
-get everything from the one pass.
+Large inputs are evaluated in blocks (models.blocks, shared with MF-MCTyre 1.1): the
+same vectorised pass over cache-sized slices, with the intermediates computed when first
+asked for; small inputs (every GUI curve) get everything from the one pass.
 """
 
 from __future__ import annotations
 
-import math
 from functools import cache
 
 import numpy as np
 
+from models.blocks import BLOCK, evaluate_points
 from models.fast_trig import cos_half_tan
-from models.limits import apply_limits, broadcast_clipped
+from models.limits import apply_limits
 from models.mf52 import aligning, combined, combined_moment, moments, pure_slip
 from models.mf52.parameters import MF52Parameters
 from models.mf52.radius import effective_rolling_radius
 from models.mf52.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
 from models.result import Clipped, MFResult
-from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs, parse_use_mode
+from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
 
 MODEL_NAME = "MF-Tyre 5.2"
 
-BLOCK = 65536  # points per block for large inputs (see the module docstring)
+__all__ = ["BLOCK", "MODEL_NAME", "evaluate", "intermediate_names"]
 
 # Helpers of the combined modules that become outputs, not intermediates.
 _OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
 
 Arrays = dict[str, np.ndarray]
-
-
-def _as_float(x) -> np.ndarray:
-    return np.asarray(x, dtype=np.float64)
 
 
 def evaluate(
@@ -64,29 +57,10 @@ def evaluate(
     ``use_mode`` is a steady-state USE_MODE (Table 18; a dynamic one is reduced to its
     steady part, negative mirrors); ``limits`` switches the validity ranges on or off.
     """
-    Fz, kappa, alpha, gamma = _as_float(Fz), _as_float(kappa), _as_float(alpha), _as_float(gamma)
-    Vx = _as_float(p.LONGVL if Vx is None else Vx)
-    shape = np.broadcast_shapes(Fz.shape, kappa.shape, alpha.shape, gamma.shape, Vx.shape)
-    mode = parse_use_mode(use_mode)
-    size = math.prod(shape)
-    common = {"shape": shape, "use_mode": mode.value, "model": MODEL_NAME}
-    if size <= BLOCK:
-        outputs, intermediates, clipped = _evaluate_arrays(
-            p, Fz, kappa, alpha, gamma, Vx, mode, limits, full=True
-        )
-        return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
-                        **common)
-    # A private copy of the inputs: the intermediates are computed from it later, so a
-    # caller reusing its arrays cannot change them.
-    flat = [np.array(np.broadcast_to(x, shape).reshape(-1))
-            for x in (Fz, kappa, alpha, gamma, Vx)]
-    outputs, _, clipped = _evaluate_blocks(p, flat, shape, mode, limits, full=False)
-
-    def compute_rest() -> Arrays:
-        return _evaluate_blocks(p, flat, shape, mode, limits, full=True)[1]
-
-    return MFResult(outputs, {}, clipped=clipped, names=intermediate_names(mode),
-                    compute_rest=compute_rest, **common)
+    return evaluate_points(
+        _evaluate_arrays, p, Fz, kappa, alpha, gamma, p.LONGVL if Vx is None else Vx,
+        use_mode=use_mode, limits=limits, model=MODEL_NAME, names=intermediate_names,
+    )
 
 
 @cache
@@ -95,42 +69,6 @@ def intermediate_names(mode: UseMode) -> list[str]:
     p = MF52Parameters({"FNOMIN": 1.0, "UNLOADED_RADIUS": 1.0}, source="<names>")
     one = np.ones(1)
     return list(_evaluate_arrays(p, one, one, one, one, one, mode, True, full=True)[1])
-
-
-def _evaluate_blocks(
-    p: MF52Parameters,
-    flat: list[np.ndarray],
-    shape: tuple[int, ...],
-    mode: UseMode,
-    limits: bool,
-    *,
-    full: bool,
-) -> tuple[Arrays, Arrays, Clipped]:
-    """The pass of :func:`_evaluate_arrays` over blocks, assembled into full arrays."""
-    size = flat[0].size
-    results: list[Arrays] = [{}, {}, {}]
-    for start in range(0, size, BLOCK):
-        block = slice(start, min(start + BLOCK, size))
-        outputs, intermediates, clipped = _evaluate_arrays(
-            p, *(x[block] for x in flat), mode, limits, full=full
-        )
-        for target, part in zip(results, (outputs, intermediates, clipped.as_dict()),
-                                strict=True):
-            for name, value in part.items():
-                if start == 0:
-                    # Every input is a full block here, so a 0-d value depends on the
-                    # parameters only and is the same in every block.
-                    if np.ndim(value) == 0:
-                        target[name] = value
-                        continue
-                    target[name] = np.empty(size, dtype=np.result_type(value))
-                if np.ndim(target[name]) == 1:
-                    target[name][block] = value
-    outputs, intermediates, flags = (
-        {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in part.items()}
-        for part in results
-    )
-    return outputs, intermediates, Clipped(**flags)
 
 
 def _evaluate_arrays(

@@ -15,7 +15,15 @@ def overturning(p: MF52Parameters, Fz: Array, gamma: Array, Fy: Array) -> Array:
 
 
 def rolling_resistance(
-    p: MF52Parameters, Fz: Array, Fx: Array, Vx: Array, SVx: Array, Kx: Array, SHx: Array
+    p: MF52Parameters,
+    Fz: Array,
+    Fx: Array,
+    Vx: Array,
+    SVx: Array,
+    Kx: Array,
+    SHx: Array,
+    *,
+    fallback_85: bool = True,
 ) -> Array:
     """Rolling resistance torque M_y, (84) or, when q_sy1 = q_sy2 = 0, (85).
 
@@ -24,8 +32,10 @@ def rolling_resistance(
     (85) as printed, M_y = R_0·(S_Vx + K_x·S_Hx): R_0 times the force at zero slip, which
         is already negative for a tyre with rolling resistance; λMy scales it too, being
         the scale factor of the rolling resistance torque (Table 6).
+    ``fallback_85=False``: (84) always. MF-MCTyre's (186) is (84) without (85): its S_Hx
+    (125) already puts the rolling resistance force into F_x.
     """
-    if p.QSY1 == 0.0 and p.QSY2 == 0.0:
+    if fallback_85 and p.QSY1 == 0.0 and p.QSY2 == 0.0:
         return p.R0 * (SVx + Kx * SHx) * p.LMY                          # (85)
     v = Vx * p.inv_Vref
     v2 = v * v

@@ -7,6 +7,9 @@ shape of the load input (a curve at one load does the load work once).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
 from models.fast_trig import magic_sine
@@ -26,18 +29,36 @@ def load_increment(p: MF52Parameters, Fz: Array) -> Array:
     return (Fz - p.Fz0s) / p.Fz0s
 
 
+def horizontal_shift_x(p: MF52Parameters, Fz: Array, dfz: Array, SVx: Array, Kx: Array) -> Array:
+    """(26) S_Hx = (p_Hx1 + p_Hx2·df_z)·λHx."""
+    return (p.PHX1 + p.PHX2 * dfz) * p.LHX
+
+
+ShiftX = Callable[[Any, Array, Array, Array, Array], Array]
+
+
 def longitudinal(
-    p: MF52Parameters, Fz: Array, dfz: Array, kappa: Array, gamma: Array
+    p: MF52Parameters,
+    Fz: Array,
+    dfz: Array,
+    kappa: Array,
+    gamma: Array,
+    *,
+    shift: ShiftX = horizontal_shift_x,
 ) -> dict[str, Array]:
-    """Pure longitudinal force F_x0(κ, F_z) (16)–(27) and its coefficients."""
+    """Pure longitudinal force F_x0(κ, F_z) (16)–(27) and its coefficients.
+
+    ``shift(p, F_z, df_z, S_Vx, K_x)`` gives S_Hx: (26) here; MF-MCTyre 1.1 supplies its
+    (125), which is built from S_Vx and K_x.
+    """
     gamma_x = gamma * p.LGAX                                          # (19)
     Cx = p.PCX1 * p.LCX                                               # (20)
     mux = (p.PDX1 + p.PDX2 * dfz) * (1.0 - p.PDX3 * gamma_x**2) * p.LMUX  # (22)
     Dx = mux * Fz                                                     # (21)
     Kx = Fz * (p.PKX1 + p.PKX2 * dfz) * np.exp(p.PKX3 * dfz) * p.LKX  # (24)
     Bx = Kx / nonzero(Cx * Dx)                                        # (25)
-    SHx = (p.PHX1 + p.PHX2 * dfz) * p.LHX                             # (26)
     SVx = Fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * p.LMUX               # (27)
+    SHx = shift(p, Fz, dfz, SVx, Kx)                                  # (26)
     kappa_x = kappa + SHx                                             # (18)
     Ex = (p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz**2) * p.LEX            # (23) ...
     if p.PEX4 != 0.0:

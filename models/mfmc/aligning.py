@@ -5,9 +5,10 @@ The pneumatic trail multiplies the side force from slip only: (143) and (180) us
 has the extra camber terms q_Dz10, q_Dz11 (155). The trail has no horizontal shift (153);
 the shift moved to the residual torque (156).
 
-The trail (144)/(179), the residual torque (146)/(181) and the equivalent slip angles
-(183)–(184) have exactly the MF-Tyre 5.2 form; the evaluation uses the 5.2 functions
-(models.mf52.aligning, models.mf52.combined_moment) with these coefficients.
+The trail (144)/(179), the residual torque (146)/(181), the equivalent slip angles
+(183)–(184) and the moment arm s (182) have exactly the MF-Tyre 5.2 form; the evaluation
+uses the 5.2 functions (models.mf52.aligning, models.mf52.combined_moment) with these
+coefficients, and its own F'_y (180).
 """
 
 from __future__ import annotations
@@ -50,10 +51,3 @@ def coefficients(p, Fz, dfz, alpha, gamma):
         "gamma_z": gamma_z, "SHt": SHt, "alpha_t": alpha_t, "Bt": Bt, "Ct": Ct, "Dt": Dt,
         "Et": Et, "Br": Br, "Dr": Dr, "SHr": SHr, "alpha_r": alpha_r,
     }  # fmt: skip
-
-
-def moment_arm(p, Fy, dfz, gamma):
-    """(182): s = {s_sz1 + s_sz2·(F_y/F_z0) + (s_sz3 + s_sz4·df_z)·γ}·R0·λ_s."""
-    return (
-        p["SSZ1"] + p["SSZ2"] * (Fy / p["FNOMIN"]) + (p["SSZ3"] + p["SSZ4"] * dfz) * gamma
-    ) * p["UNLOADED_RADIUS"] * p["LS"]  # fmt: skip

@@ -1,5 +1,6 @@
 """Lateral force of MF-MCTyre 1.1: pure slip with the camber force inside the sine
-(127)–(141), combined slip (167)–(177).
+(127)–(141). Combined slip (167)–(177) is MF-Tyre 5.2's (65)–(75) with r_By4 (170) and
+LKYKA (175): models.mf52.combined with the MC terms (models.mfmc.evaluate.COMBINED).
 
 Unlike MF-Tyre 5.2, camber does not shift the curve (no S_Vy, no p_Hy3): the camber force
 has its own Magic Formula, B_γ, C_γ, E_γ, K_γ, added to the slip term *inside* the sine
@@ -13,8 +14,6 @@ import numpy as np
 
 from models.fast_trig import sin_c_arctan, sin_half_tan
 from models.magic import magic_argument, nonzero, sgn
-from models.weighting import cos_arctan
-from models.weighting import weighting as weighting_function
 
 
 def pure(p, Fz, dfz, alpha, gamma):
@@ -74,27 +73,3 @@ def camber_argument(Bgam, Egam, gamma_y):
     D_γ = D_y and K_γ = ∂F_y0/∂γ_y at α_y = 0, γ = 0 as (139) states.
     """
     return magic_argument(Bgam, Egam, gamma_y)
-
-
-def weighting(p, dfz, kappa, alpha, gamma):
-    """(169)–(174), (177): G_yκ with r_By4 (170); ``gamma`` unscaled, as printed."""
-    Byk = (
-        (p["RBY1"] + p["RBY4"] * gamma * gamma)
-        * cos_arctan(p["RBY2"] * (alpha - p["RBY3"])) * p["LYKA"]
-    )  # (170)  # fmt: skip
-    Cyk = p["RCY1"]  # (171)
-    Eyk = p["REY1"] + p["REY2"] * dfz  # (173), no limit printed
-    SHyk = p["RHY1"] + p["RHY2"] * dfz  # (174)
-    kappa_s = kappa + SHyk  # (169)
-    Gyk = weighting_function(Byk, Cyk, Eyk, kappa_s, SHyk)  # (177)
-    return {"Byk": Byk, "Cyk": Cyk, "Eyk": Eyk, "SHyk": SHyk, "kappa_s": kappa_s, "Gyk": Gyk}
-
-
-def kappa_induced(p, Fz, dfz, mu_y, kappa, alpha, gamma):
-    """(175)–(176): the κ-induced side force S_Vyκ, scaled by λ_Fyκ = LKYKA (Table 29)."""
-    DVyk = (
-        mu_y * Fz * (p["RVY1"] + p["RVY2"] * dfz + p["RVY3"] * gamma)
-        * cos_arctan(p["RVY4"] * alpha)
-    )  # (176)  # fmt: skip
-    SVyk = DVyk * sin_c_arctan(p["RVY5"], p["RVY6"] * kappa) * p["LKYKA"]  # (175)
-    return {"DVyk": DVyk, "SVyk": SVyk}

@@ -1,0 +1,111 @@
+"""Steady-state evaluation over broadcast inputs, in cache-sized blocks: one driver for
+MF-Tyre 5.2 (models.mf52) and MF-MCTyre 1.1 (models.mfmc).
+
+Each model supplies its one vectorised pass, a :data:`Pass`:
+``one_pass(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full) -> (outputs,
+intermediates, clipped)``, where ``full=False`` skips what only the intermediates need.
+:func:`evaluate_points` broadcasts the inputs and
+
+- up to :data:`BLOCK` points (every GUI curve): one full pass, everything at once;
+- more: the pass over slices of BLOCK points written into full output arrays, so the
+  formulas' temporaries stay in cache and in the allocator's pool instead of each being
+  a fresh, page-faulted block of memory (which costs more than the arithmetic on it).
+  It is a loop over blocks, never over points. The intermediates are then computed when
+  first asked for (a second pass over a private copy of the inputs, so a caller reusing
+  its arrays cannot change them), so 10⁶ points do not allocate sixty arrays nobody reads.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from models.limits import broadcast_clipped
+from models.result import Clipped, MFResult
+from models.use_mode import UseMode, parse_use_mode
+
+BLOCK = 65536  # points per block for large inputs
+
+Arrays = dict[str, np.ndarray]
+Pass = Callable[..., tuple[Arrays, Arrays, Clipped]]
+
+
+def as_float(x) -> np.ndarray:
+    return np.asarray(x, dtype=np.float64)
+
+
+def evaluate_points(
+    one_pass: Pass,
+    p: Any,
+    Fz,
+    kappa,
+    alpha,
+    gamma,
+    Vx,
+    *,
+    use_mode: int,
+    limits: bool,
+    model: str,
+    names: Callable[[UseMode], list[str]],
+) -> MFResult:
+    """``one_pass`` at every broadcast point of the inputs, as one :class:`MFResult`.
+
+    ``names(mode)`` lists the intermediates a full pass gives (for a large input whose
+    intermediates are computed on first access).
+    """
+    inputs = [as_float(x) for x in (Fz, kappa, alpha, gamma, Vx)]
+    shape = np.broadcast_shapes(*(x.shape for x in inputs))
+    mode = parse_use_mode(use_mode)
+    common = {"shape": shape, "use_mode": mode.value, "model": model}
+    if math.prod(shape) <= BLOCK:
+        outputs, intermediates, clipped = one_pass(p, *inputs, mode, limits, full=True)
+        return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
+                        **common)  # fmt: skip
+    flat = [np.array(np.broadcast_to(x, shape).reshape(-1)) for x in inputs]  # private copy
+    outputs, _, clipped = in_blocks(one_pass, p, flat, shape, mode, limits, full=False)
+
+    def compute_rest() -> Arrays:
+        return in_blocks(one_pass, p, flat, shape, mode, limits, full=True)[1]
+
+    return MFResult(outputs, {}, clipped=clipped, names=names(mode),
+                    compute_rest=compute_rest, **common)  # fmt: skip
+
+
+def in_blocks(
+    one_pass: Pass,
+    p: Any,
+    flat: list[np.ndarray],
+    shape: tuple[int, ...],
+    mode: UseMode,
+    limits: bool,
+    *,
+    full: bool,
+) -> tuple[Arrays, Arrays, Clipped]:
+    """``one_pass`` block by block over the flattened inputs, assembled into full arrays."""
+    size = flat[0].size
+    results: list[Arrays] = [{}, {}, {}]
+    for start in range(0, size, BLOCK):
+        block = slice(start, min(start + BLOCK, size))
+        outputs, intermediates, clipped = one_pass(
+            p, *(x[block] for x in flat), mode, limits, full=full
+        )
+        for target, part in zip(results, (outputs, intermediates, clipped.as_dict()),
+                                strict=True):  # fmt: skip
+            for name, value in part.items():
+                if start == 0:
+                    # Every input is a full block here, so a 0-d value depends on the
+                    # parameters only and is the same in every block.
+                    if np.ndim(value) == 0:
+                        target[name] = value
+                        continue
+                    target[name] = np.empty(size, dtype=np.result_type(value))
+                if np.ndim(target[name]) == 1:
+                    target[name][block] = value
+    outputs, intermediates, flags = (
+        {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in part.items()}
+        for part in results
+    )
+    return outputs, intermediates, Clipped(**flags)
