@@ -56,6 +56,12 @@ LONG_STEP_MAX = 1.0e-3  # [s]
 # touch-down at 20–40 m/s get it.
 ERROR_SCALE = 0.05
 MAX_HALVINGS = 3
+# Where the correction of a long step (level road) is below QUIET_FRACTION of the
+# tolerance (the ringing has died out), the next QUIET_STEPS long steps leave the second
+# stage out (exponential Euler, one right-hand side per step); any refresh of the slip
+# forces or of A, or a change of step, ends this.
+QUIET_FRACTION = 0.01
+QUIET_STEPS = 4
 LONG_STEP_RATIO = 2  # at most this many fine steps in one long step
 
 
@@ -142,6 +148,7 @@ class Integrator:
         self.long_steps = 0
         self.steps = 0
         self.rejected = 0
+        self.single_stage = 0
         self._A: np.ndarray | None = None
         self._matrices: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._at = (math.nan, math.nan)  # (load, σc) where A was built
@@ -210,6 +217,8 @@ class Integrator:
         k = 0
         n = 0
         depth = 0  # present halving depth; relaxes back one level per accepted step
+        quiet = 0  # steps that may leave out the second stage (see QUIET_FRACTION)
+        last = 0  # level of the previous step
         while True:
             t = t0 + n * unit
             record = out if n % out_units == 0 else None
@@ -221,10 +230,12 @@ class Integrator:
                     or abs(alpha - pt[2]) > tol[2]))):
                 refresh(Fn, kappa, alpha)
                 f = rhs(t, ys, record)
+                quiet = 0
             Fa, sa = self._at  # is A stale? (inline for speed)
             if (Fa != Fa or (Fn > 0.0) != (Fa > 0.0) or abs(Fn - Fa) > rel * Fa + absolute
                     or not sa * s_lo < sigma < sa * s_hi):
                 self.update_matrix(t, ys)
+                quiet = 0
             if record is not None:
                 times[k] = t
                 states[k] = ys
@@ -243,20 +254,32 @@ class Integrator:
                 xb = x0 + V * t + ys[i_bx]
                 if level_road(xb - reach, xb + V * coarse * h + reach):
                     lvl = -1
-            while True:
-                P1, QP2 = self._step_matrices(lvl)
+            if quiet and lvl == last == -1:
+                # the last corrections were negligible: exponential Euler alone
+                P1, _ = self._step_matrices(lvl)
                 units = long_units if lvl < 0 else fine >> lvl
-                a = y + P1 @ fn
-                fa = rhs(t + units * unit, a.tolist())
-                y_new = y + QP2 @ asarray(f + fa)
-                if lvl >= deepest:
-                    break
-                a -= y_new  # the ETD2RK correction, against exponential Euler
-                a *= inv_tol
-                if a.max() <= 1.0 and a.min() >= -1.0:
-                    break
-                self.rejected += 1
-                lvl = lvl + 1 if lvl >= 0 else 0
+                y_new = y + P1 @ fn
+                quiet -= 1
+                self.single_stage += 1
+            else:
+                while True:
+                    P1, QP2 = self._step_matrices(lvl)
+                    units = long_units if lvl < 0 else fine >> lvl
+                    a = y + P1 @ fn
+                    fa = rhs(t + units * unit, a.tolist())
+                    y_new = y + QP2 @ asarray(f + fa)
+                    if lvl >= deepest:
+                        break
+                    a -= y_new  # the ETD2RK correction, against exponential Euler
+                    a *= inv_tol
+                    err = max(a.max(), -a.min())
+                    if err <= 1.0:
+                        if err < QUIET_FRACTION and lvl < 0:
+                            quiet = QUIET_STEPS
+                        break
+                    self.rejected += 1
+                    lvl = lvl + 1 if lvl >= 0 else 0
+            last = lvl
             depth = max(lvl, 0)
             self.steps += 1
             self.long_steps += lvl < 0

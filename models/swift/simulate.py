@@ -253,7 +253,7 @@ def simulate(
     data = _pack(t, states, outputs, rig, road, track)
     stats = {
         "step": h, "steps": integrator.steps, "long_steps": integrator.long_steps,
-        "rejected_steps": integrator.rejected,
+        "rejected_steps": integrator.rejected, "single_stage_steps": integrator.single_stage,
         "slip_refreshes": model.slip.refreshes,
         "jacobian_updates": integrator.jacobian_updates,
         "start_residual": model.steady_residual,
