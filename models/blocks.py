@@ -13,6 +13,9 @@ intermediates, clipped)``, where ``full=False`` skips what only the intermediate
   It is a loop over blocks, never over points. The intermediates are then computed when
   first asked for (a second pass over a private copy of the inputs, so a caller reusing
   its arrays cannot change them), so 10⁶ points do not allocate sixty arrays nobody reads.
+
+Both passes also end alike: :func:`pass_outputs` (low-load scale, F_z, mirroring, the
+Table 18 mask) and :func:`add_evaluation_point` (the point the formulas saw, mirroring).
 """
 
 from __future__ import annotations
@@ -23,9 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from models.limits import broadcast_clipped
+from models.limits import LimitedInputs, broadcast_clipped
 from models.result import Clipped, MFResult
-from models.use_mode import UseMode, parse_use_mode
+from models.use_mode import UseMode, mask_outputs, mirror_outputs, parse_use_mode
 
 BLOCK = 65536  # points per block for large inputs
 
@@ -109,3 +112,30 @@ def in_blocks(
         for part in results
     )
     return outputs, intermediates, Clipped(**flags)
+
+
+def pass_outputs(
+    mode: UseMode, lim: LimitedInputs, Fz: np.ndarray, **forces: np.ndarray
+) -> Arrays:
+    """The outputs of one pass from F_x, F_y, M_x, M_y, M_z at the evaluation point.
+
+    They carry the low-load scale F_z/FZMIN and the lift-off zero (models.limits); F_z is
+    the input load (0 when lifted off); then the mirroring and the Table 18 mask.
+    """
+    outputs = forces
+    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
+        outputs = {name: value * lim.scale for name, value in outputs.items()}
+    outputs["Fz"] = np.maximum(Fz, 0.0)
+    mirror_outputs(mode, outputs)
+    mask_outputs(mode, outputs)
+    return outputs
+
+
+def add_evaluation_point(mode: UseMode, lim: LimitedInputs, intermediates: Arrays) -> None:
+    """The point the formulas were evaluated at (clipped; mirrored inputs for a negative
+    USE_MODE) joins the intermediates, whose lateral forces and moments are mirrored."""
+    intermediates["Fz_eval"] = lim.Fz
+    intermediates["kappa_eval"] = lim.kappa
+    intermediates["alpha_eval"] = lim.alpha
+    intermediates["gamma_eval"] = lim.gamma
+    mirror_outputs(mode, intermediates)

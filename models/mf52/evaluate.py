@@ -21,7 +21,7 @@ from functools import cache
 
 import numpy as np
 
-from models.blocks import BLOCK, evaluate_points
+from models.blocks import BLOCK, add_evaluation_point, evaluate_points, pass_outputs
 from models.fast_trig import cos_half_tan
 from models.limits import apply_limits
 from models.mf52 import aligning, combined, combined_moment, moments, pure_slip
@@ -29,7 +29,7 @@ from models.mf52.parameters import MF52Parameters
 from models.mf52.radius import effective_rolling_radius
 from models.mf52.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
 from models.result import Clipped, MFResult
-from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
+from models.use_mode import UseMode, mirror_inputs
 
 MODEL_NAME = "MF-Tyre 5.2"
 
@@ -117,12 +117,7 @@ def _evaluate_arrays(
     Mx = moments.overturning(p, Fz_e, gamma_e, Fy)                            # (83)
     My = moments.rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"])
 
-    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
-    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
-        outputs = {name: value * lim.scale for name, value in outputs.items()}
-    outputs["Fz"] = np.maximum(Fz, 0.0)
-    mirror_outputs(mode, outputs)
-    mask_outputs(mode, outputs)
+    outputs = pass_outputs(mode, lim, Fz, Fx=Fx, Fy=Fy, Mx=Mx, My=My, Mz=Mz)
     if not full:
         return outputs, {}, lim.clipped
 
@@ -135,9 +130,5 @@ def _evaluate_arrays(
     intermediates["Re"] = effective_rolling_radius(p, Fz_e)                  # (4)
     intermediates["sigma_kappa"] = longitudinal_relaxation_length(p, Fz_e, dfz)  # (88)
     intermediates["sigma_alpha"] = lateral_relaxation_length(p, Fz_e, gamma_e)  # (89)
-    intermediates["Fz_eval"] = Fz_e
-    intermediates["kappa_eval"] = kappa_e
-    intermediates["alpha_eval"] = alpha_e
-    intermediates["gamma_eval"] = gamma_e
-    mirror_outputs(mode, intermediates)
+    add_evaluation_point(mode, lim, intermediates)
     return outputs, intermediates, lim.clipped

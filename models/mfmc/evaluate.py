@@ -17,7 +17,7 @@ from functools import cache
 
 import numpy as np
 
-from models.blocks import evaluate_points
+from models.blocks import add_evaluation_point, evaluate_points, pass_outputs
 from models.fast_trig import cos_half_tan
 from models.limits import apply_limits
 from models.mf52 import combined
@@ -29,7 +29,7 @@ from models.mfmc import aligning, lateral, longitudinal
 from models.mfmc.params import Prepared, load_increment, prepare
 from models.mfmc.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
 from models.result import MFResult
-from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
+from models.use_mode import UseMode, mirror_inputs
 
 MODEL_NAME = "MF-MCTyre 1.1"
 
@@ -116,12 +116,7 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
     My = rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"],
                             fallback_85=False)
 
-    outputs = {"Fx": Fx, "Fy": Fy, "Mx": Mx, "My": My, "Mz": Mz}
-    if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
-        outputs = {name: value * lim.scale for name, value in outputs.items()}
-    outputs["Fz"] = np.maximum(Fz, 0.0)
-    mirror_outputs(mode, outputs)
-    mask_outputs(mode, outputs)
+    outputs = pass_outputs(mode, lim, Fz, Fx=Fx, Fy=Fy, Mx=Mx, My=My, Mz=Mz)
     if not full:
         return outputs, {}, lim.clipped
 
@@ -138,9 +133,5 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
     intermediates["Re"] = effective_rolling_radius(p, Fz_e)  # (103)
     intermediates["sigma_kappa"] = longitudinal_relaxation_length(p, Fz_e, dfz)  # (189)
     intermediates["sigma_alpha"] = lateral_relaxation_length(p, Fz_e, gamma_e)  # (190)
-    intermediates["Fz_eval"] = Fz_e
-    intermediates["kappa_eval"] = kappa_e
-    intermediates["alpha_eval"] = alpha_e
-    intermediates["gamma_eval"] = gamma_e
-    mirror_outputs(mode, intermediates)  # Fy0_gamma0, Mzr0, s too (models.use_mode)
+    add_evaluation_point(mode, lim, intermediates)  # mirrors Fy0_gamma0, Mzr0, s too
     return outputs, {name: np.asarray(v) for name, v in intermediates.items()}, lim.clipped
