@@ -121,6 +121,8 @@ def pass_outputs(
 
     They carry the low-load scale F_z/FZMIN and the lift-off zero (models.limits); F_z is
     the input load (0 when lifted off); then the mirroring and the Table 18 mask.
+    Reading: the intermediates are not scaled; at low load they stay those of the
+    evaluation point F_z = FZMIN (:func:`add_evaluation_point`).
     """
     outputs = forces
     if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off

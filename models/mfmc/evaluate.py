@@ -34,8 +34,9 @@ from models.use_mode import UseMode, mirror_inputs
 MODEL_NAME = "MF-MCTyre 1.1"
 
 # Combined slip (158)–(177) is (56)–(75) plus: r_Bx3·γ² in B_xα (161) and r_By4·γ² in
-# B_yκ (170), γ unscaled as printed; E_xα ≤ 1 as printed in (164) (E_yκ (173) has no
-# limit); S_Vyκ scaled by λ_Fyκ = LKYKA (175), Table 29.
+# B_yκ (170); E_xα ≤ 1 as printed in (164) (E_yκ (173) has no limit, as printed); S_Vyκ
+# scaled by λ_Fyκ = LKYKA (175), Table 29. Reading: γ enters (161), (170), (176) and
+# (182) unscaled (not γ·λγ), as printed, like (74) and (80) of MF-Tyre 5.2.
 COMBINED = combined.CombinedTerms(camber_in_B=True, limit_Exa=True, kappa_induced_scale="LKYKA")
 
 # Helpers of the combined modules that become outputs, not intermediates.
@@ -103,7 +104,9 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
         Gyk0 = cy["Gyk"]
         if p.RBY4 != 0.0:
             Gyk0 = combined.lateral_weighting(p, dfz, kappa_e, alpha_e, 0.0, COMBINED)["Gyk"]
-        cm = aligning_torque(  # (178) with (179), (181)–(184); K_y with camber in (183)–(184)
+        # (178) with (179), (181)–(184). Reading: K_y in (183)–(184) is the K_y of (135)
+        # with camber (as printed), not the γ = 0 one of the trail's force.
+        cm = aligning_torque(
             p, dfz, kappa_e, gamma_e, cos_alpha, coef, lon["Kx"], lat["Ky"], Fx, Fy,
             cy["SVyk"], Fy_prime=lat0["Fy0"] * Gyk0,
         )
@@ -127,7 +130,9 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
         intermediates.pop(name, None)
     intermediates.update(
         Fy0_gamma0=lat0["Fy0"], Ky_gamma0=lat0["Ky"], **pure_mz,
-        Kz=-coef["Dt"] * lat0["Ky"],  # (157): t at α = 0 is D_t; K_y of the trail's force
+        # (157), reading: K_z = −D_t·K_y,γ=0: t at α = 0 is D_t (S_Ht = 0 (153)), and K_y
+        # is that of the force the trail acts on, F_y0 at γ = 0 (143).
+        Kz=-coef["Dt"] * lat0["Ky"],
     )  # fmt: skip
     intermediates.update(cm)
     intermediates["Re"] = effective_rolling_radius(p, Fz_e)  # (103)
