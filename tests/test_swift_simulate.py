@@ -122,6 +122,21 @@ def test_cleat_run_rises_swings_and_rings_down(tyre, cleat_run):
     assert d["Fx"][-1] == pytest.approx(d["Fx"][0], abs=1e-2)
 
 
+def test_construction_redraws_the_simulated_effective_road(tyre, cleat_run):
+    """construction_at with the run's contact length gives the w and β the run used
+    (at the belt centre, x + ρbx; the run interpolates a 0.5 mm table)."""
+    from models.swift.road import EffectiveRoad
+
+    road = rdf.read_rdf(PRESETS / "roads" / "cleat_10x50mm.rdf")
+    env = EffectiveRoad(road, tyre, cleat_run.increment)
+    d = cleat_run.data
+    for i in (30, 45, 50, 55, 70):
+        c = env.construction_at(d["x"][i] + d["rho_bx"][i], d["Fz"][i], a=d["a"][i])
+        assert c.w == pytest.approx(d["w"][i], abs=5e-6)
+        assert c.beta == pytest.approx(d["beta"][i], abs=2e-4)
+        assert c.a == d["a"][i]
+
+
 def in_plane_modes(tyre, run):
     """Natural frequencies [Hz] and damping ratios of the linearised rig at the start."""
     model = make_model(tyre, rdf.flat(), run.rig, use_mode=run.use_mode)

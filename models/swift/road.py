@@ -339,7 +339,18 @@ class EffectiveRoad:
 
     def evaluate(self, x, Fz) -> tuple[np.ndarray, np.ndarray]:
         """Effective height w and plane angle β [rad] at ``x`` for load ``Fz`` (broadcast)."""
-        xr, zr, xf, zf = self.follower(x, Fz)
+        return self.evaluate_at_length(x, self.params.half_contact_length(Fz))
+
+    def evaluate_at_length(self, x, a) -> tuple[np.ndarray, np.ndarray]:
+        """w and β [rad] at ``x`` for the half contact length ``a`` [m] (broadcast).
+
+        For redrawing a simulated instant: the rig's ``a`` (FLT_A-filtered, at speed the
+        standstill-equivalent load) is in ``SwiftRun.data["a"]``.
+        """
+        x = np.asarray(x, dtype=float)
+        half = 0.5 * follower_spacing(a, self.params.q_limp1, self.params.q_limp2)
+        xr, xf = np.broadcast_arrays(x - half, x + half)
+        zr, zf = self.basic_curve(xr), self.basic_curve(xf)
         spacing = xf - xr
         w = 0.5 * (zr + zf)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -356,20 +367,25 @@ class EffectiveRoad:
                               z=tuple(self.basic_curve(xs).tolist()))
 
     # -- the picture --------------------------------------------------------------------
-    def construction_at(self, x: float, Fz: float, *, half_width: float | None = None,
-                        samples: int = 201, samples_per_function: int = 33) -> Construction:
+    def construction_at(self, x: float, Fz: float, *, a: float | None = None,
+                        half_width: float | None = None, samples: int = 201,
+                        samples_per_function: int = 33) -> Construction:
         """The construction at wheel position ``x`` and load ``Fz`` (for the 3-D view).
 
-        ``half_width`` (default R0) sets the window [x − half_width, x + half_width]; the
-        basic functions of every step whose function meets the window are included whole.
+        ``a`` [m], when given, is the half contact length to use instead of (231) at
+        ``Fz`` — pass ``SwiftRun.data["a"]`` of the instant to draw exactly the follower
+        the simulation used. ``half_width`` (default R0) sets the window
+        [x − half_width, x + half_width]; the basic functions of every step whose function
+        meets the window are included whole; ``samples`` points sample the basic curve
+        over the window, ``samples_per_function`` each basic function.
         """
         x, Fz = float(x), float(Fz)
         p = self.params
         hw = p.R0 if half_width is None else float(half_width)
         lo, hi = x - hw, x + hw
-        a = float(p.half_contact_length(Fz))
+        a = float(p.half_contact_length(Fz)) if a is None else max(float(a), 0.0)
         spacing = float(follower_spacing(a, p.q_limp1, p.q_limp2))
-        w, beta = (float(v) for v in self.evaluate(x, Fz))
+        w, beta = (float(v) for v in self.evaluate_at_length(x, a))
         xr, xf = x - spacing / 2.0, x + spacing / 2.0
         zr, zf = (float(v) for v in self.basic_curve(np.array([xr, xf])))
 
