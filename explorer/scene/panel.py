@@ -34,7 +34,11 @@ PLOT_HZ = 8.0  # plot cursors and the side view: enough to follow, light on the 
 SLIDER_HZ = 8.0  # the position slider while playing
 CAMERA_ECHO_GRACE = 1.5  # s after setting the camera in which browser reports are stale
 ROAD_CHOICES = {"Cleat": "cleat", "Plank": "plank", "Step": "step"}
-SESSION_ROAD = "Loaded road file"
+SESSION_ROAD = "File: "  # + the road file's name: the tab's road (File tab)
+
+
+def _session_road_label(road) -> str:
+    return SESSION_ROAD + Path(str(getattr(road, "name", "road"))).name
 
 
 def _repo_static() -> Path:
@@ -98,6 +102,7 @@ class SwiftPanel:
         self._look_ahead = 0.0  # look-at point ahead of the wheel centre [m]
         self._camera_pose = (np.zeros(3), np.zeros(3))  # (position, look_at) we last set
         self._camera_set_at = -math.inf
+        self._camera_aspect = 1.0
         self.frames_sent = 0  # for the benchmark
         self.last_run_seconds = math.nan
         self._build_gui()
@@ -136,7 +141,7 @@ class SwiftPanel:
         with gui.add_folder("Road"):
             options = list(ROAD_CHOICES)
             if self.session.road is not None:
-                options.insert(0, SESSION_ROAD)
+                options.insert(0, _session_road_label(self.session.road))
             self.road_kind = gui.add_dropdown("Road", tuple(options),
                                               initial_value=options[0])
             self.height = gui.add_slider("Height [mm]", min=-50.0, max=50.0, step=1.0,
@@ -237,7 +242,7 @@ class SwiftPanel:
             self.load.visible = load_mode
             self.axle_height.visible = not load_mode
         kind = self.road_kind.value
-        synthetic = kind != SESSION_ROAD
+        synthetic = not kind.startswith(SESSION_ROAD)
         self.height.visible = self.start.visible = synthetic
         self.length.visible = kind in ("Cleat", "Plank")
 
@@ -245,7 +250,7 @@ class SwiftPanel:
     def inputs(self) -> RunInputs:
         kind = self.road_kind.value
         return RunInputs(
-            road_kind="session" if kind == SESSION_ROAD else ROAD_CHOICES[kind],
+            road_kind="session" if kind.startswith(SESSION_ROAD) else ROAD_CHOICES[kind],
             obstacle_height=self.height.value / 1000.0,
             obstacle_length=self.length.value / 1000.0,
             obstacle_start=float(self.start.value), speed=float(self.speed.value),
@@ -264,11 +269,13 @@ class SwiftPanel:
 
     def _on_session_change(self) -> None:
         has_road = self.session.road is not None
-        options = ([SESSION_ROAD] if has_road else []) + list(ROAD_CHOICES)
+        label = _session_road_label(self.session.road) if has_road else None
+        options = ([label] if has_road else []) + list(ROAD_CHOICES)
         if tuple(options) != tuple(self.road_kind.options):
+            was_file = self.road_kind.value.startswith(SESSION_ROAD)
             self.road_kind.options = tuple(options)
-            if has_road:
-                self.road_kind.value = SESSION_ROAD
+            if has_road and (was_file or self.road_kind.value not in options):
+                self.road_kind.value = label  # a new road file is shown at once
             self._sync_road_controls()
         self.request_run()
 
@@ -334,6 +341,7 @@ class SwiftPanel:
             else:
                 self._t = float(anim.t[0])
             self._history = plots.history(anim)
+            self._set_plot_ranges(prepared)
             rig = getattr(prepared.run, "rig", None)
             if rig is not None and prepared.inputs.axle_mode == "height":
                 self.axle_height.value = round(1000.0 * float(rig.height), 1)
@@ -360,7 +368,7 @@ class SwiftPanel:
             if self._playing:
                 self.set_playing(False)
             self._t = self._prepared.anim.time_at_distance(float(self.position.value))
-            self._show(self._t, plots_too=True)
+            self._show(self._t, plots_too=True, echo_position=False)
 
     def _redraw(self) -> None:
         with self._lock:
@@ -377,7 +385,8 @@ class SwiftPanel:
         period = 1.0 / FPS
         last = time.perf_counter()
         while not self._stop.is_set():
-            if not self._camera_set and self._prepared is not None:
+            if self._prepared is not None and (not self._camera_set
+                                               or self._canvas_reshaped()):
                 self._set_camera()
             if not self._playing or self._prepared is None:
                 self._wake.wait(0.25 if self._camera_set else 0.05)
@@ -404,7 +413,7 @@ class SwiftPanel:
             if delay > 0:
                 self._stop.wait(delay)
 
-    def _show(self, t: float, *, plots_too: bool = False) -> None:
+    def _show(self, t: float, *, plots_too: bool = False, echo_position: bool = True) -> None:
         """Draw instant t (caller holds the lock)."""
         prepared, scene = self._prepared, self._scene
         if prepared is None or scene is None:
@@ -415,7 +424,7 @@ class SwiftPanel:
             self._follow(sample)
         self.frames_sent += 1
         now = time.perf_counter()
-        if plots_too or now - self._last_slider > 1.0 / SLIDER_HZ:
+        if echo_position and (plots_too or now - self._last_slider > 1.0 / SLIDER_HZ):
             self._last_slider = now
             self.position.value = round(sample["x"], 3)
         if plots_too or now - self._last_plot > 1.0 / PLOT_HZ:
@@ -448,6 +457,14 @@ class SwiftPanel:
         except AssertionError:
             return False
 
+    def _canvas_reshaped(self) -> bool:
+        """The canvas changed shape (a panel docked or resized) since the view was set:
+        the framing depends on it, so the side view is set again."""
+        if not self._camera_known():
+            return False
+        aspect = self.client.camera.aspect
+        return abs(aspect / self._camera_aspect - 1.0) > 0.15
+
     def _set_camera(self) -> None:
         if not self._camera_known():
             return  # the playback loop tries again
@@ -456,7 +473,10 @@ class SwiftPanel:
             if prepared is None:
                 return
             s = prepared.anim.sample(self._t)
-            position, look_at = sc.side_view_camera(prepared.dims, s["x"], s.axle_z)
+            aspect = self.client.camera.aspect
+            self._camera_aspect = aspect
+            position, look_at = sc.side_view_camera(prepared.dims, s["x"], s.axle_z,
+                                                    aspect=aspect)
             self._last_wheel_x = s["x"]
             self._look_ahead = float(look_at[0] - s["x"])
         camera = self.client.camera
@@ -468,19 +488,39 @@ class SwiftPanel:
         self._camera_set_at = time.perf_counter()
         self._camera_set = True
 
+    def _set_plot_ranges(self, prepared: Prepared) -> None:
+        """Fixed y ranges per run. uPlot's auto-range cannot skip the NaN gaps of the
+        cursor and side-view series (it takes min/max over them and gets NaN)."""
+        h = self._history
+        x_scale = {"time": False, "auto": True}
+        self._ranges = {
+            "road": plots.padded_range(h["road_mm"], h["w_mm"]),
+            "forces": plots.padded_range(h["Fz_kN"], h["Fx_kN"]),
+            "spin": plots.padded_range(h["domega"]),
+        }
+        z = 1000.0 * prepared.road_z
+        span = float(np.ptp(z))
+        self._side_top = float(z.max()) + max(8.0, 0.8 * span)
+        self._ranges["side"] = (float(z.min()) - max(3.0, 0.15 * span), self._side_top)
+        for plot, key, extra in ((self.plot_road, "road", {"deg": {"auto": True}}),
+                                 (self.plot_forces, "forces", {}),
+                                 (self.plot_spin, "spin", {}),
+                                 (self.plot_side, "side", {})):
+            plot.scales = {"x": x_scale, "y": {"auto": False, "range": self._ranges[key]},
+                           **extra}
+
     def _update_plots(self, prepared: Prepared, sample: p.Sample,
                       construction: p.ConstructionView, state: p.FrameState) -> None:
-        h, x = self._history, sample["x"]
-        lo, hi = plots.padded_range(h["road_mm"], h["w_mm"])
+        h, x, r = self._history, sample["x"], self._ranges
         self.plot_road.data = plots.with_cursor(
-            h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"]], x, lo, hi)
-        lo, hi = plots.padded_range(h["Fz_kN"], h["Fx_kN"])
-        self.plot_forces.data = plots.with_cursor(h["x"], [h["Fz_kN"], h["Fx_kN"]], x, lo, hi)
-        lo, hi = plots.padded_range(h["domega"])
-        self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, lo, hi)
+            h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"]], x, *r["road"])
+        self.plot_forces.data = plots.with_cursor(h["x"], [h["Fz_kN"], h["Fx_kN"]], x,
+                                                  *r["forces"])
+        self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, *r["spin"])
         belt = state.poses[p.WHEEL].position + state.poses[p.BELT].position
         self.plot_side.data = plots.side_view(construction, (belt[0], belt[2]),
-                                              prepared.dims.unloaded_radius)
+                                              prepared.dims.unloaded_radius,
+                                              top=self._side_top / 1000.0)
 
     # -- export ------------------------------------------------------------------------
     def _current(self) -> Prepared | None:

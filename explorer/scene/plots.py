@@ -66,11 +66,12 @@ def padded_range(*arrays: np.ndarray, pad: float = 0.08,
 
 
 def side_view(c: ConstructionView, belt_centre: tuple[float, float],
-              outer_radius: float) -> tuple[np.ndarray, ...]:
+              outer_radius: float, *, top: float | None = None) -> tuple[np.ndarray, ...]:
     """The construction as aligned series over one x grid, heights in mm.
 
     Returns (x, road, sampled road, basic curve, effective plane, followers, tyre);
-    each series is NaN where it has no point (lines span the gaps).
+    each series is NaN where it has no point (lines span the gaps). The tyre's outline
+    is kept below ``top`` [m] (default: a little above the construction).
     """
     curves: list[np.ndarray] = []
     road = c.road if c.road is not None else c.basic_curve[:0]
@@ -89,8 +90,9 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
     xb, zb = belt_centre
     phi = np.linspace(-np.pi, 0.0, 181)
     arc = np.stack([xb + outer_radius * np.cos(phi), zb + outer_radius * np.sin(phi)], -1)
-    heights = np.concatenate([cv[:, 1] for cv in curves])
-    top = float(heights.max()) + max(0.01, 0.6 * float(np.ptp(heights)))
+    if top is None:
+        heights = np.concatenate([cv[:, 1] for cv in curves])
+        top = float(heights.max()) + max(0.01, 0.6 * float(np.ptp(heights)))
     arc = arc[arc[:, 1] <= top]
     curves.append(arc if len(arc) else arc.reshape(0, 2))
     xs = np.concatenate([cv[:, 0] for cv in curves])

@@ -56,6 +56,9 @@ PLANE_LIFT = 0.0015  # metres: the effective plane's drawing above its true heig
 # Arrow length per newton: Fz0 draws as 0.45·R0.
 FORCE_ARROW_PER_FZ0 = 0.45
 
+# Fy is drawn when it exceeds this fraction of Fz0 (with a slip angle or camber).
+LATERAL_SHOWN = 0.005
+
 # Displacement fields of the rigid ring (manual Table 50) that the view exaggerates.
 BELT_FIELDS = ("rho_bx", "rho_by", "rho_bz", "rho_btheta", "rho_bgamma", "rho_bpsi")
 
@@ -306,7 +309,7 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     state.poses[FORCES] = Pose(origin, IDENTITY.copy())
     forces = [("Fz", 2, sample["Fz"], FORCE_FZ, LABEL_FZ),
               ("Fx", 0, sample["Fx"], FORCE_FX, LABEL_FX)]
-    if abs(sample["Fy"]) > 1.0:  # lateral force only when there is one to show
+    if abs(sample["Fy"]) > LATERAL_SHOWN * fz0:  # lateral force only when there is one
         forces.append(("Fy", 1, sample["Fy"], FORCE_FY, LABEL_FY))
     for name, axis, value, node, label in forces:
         tip = np.zeros(3)

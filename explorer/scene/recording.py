@@ -38,7 +38,10 @@ def viewer_html() -> bytes:
 def _camera(prepared: Prepared) -> tuple[np.ndarray, np.ndarray]:
     """Fixed side view on the obstacle (a recording's camera does not follow the wheel)."""
     s = prepared.anim.sample(prepared.anim.time_at_distance(prepared.focus_x))
-    return sc.side_view_camera(prepared.dims, prepared.focus_x, s.axle_z, look_ahead=0.0)
+    # The replay page is a full window (about 1.7 wide); a little wider view than live,
+    # as the camera stays put while the wheel rolls past.
+    return sc.side_view_camera(prepared.dims, prepared.focus_x, s.axle_z, look_ahead=0.0,
+                               aspect=1.2)
 
 
 def record(prepared: Prepared, *, exaggeration: float, rate: float,
@@ -86,7 +89,7 @@ def replay_query(prepared: Prepared, recording_url: str) -> str:
 
     return (f"?playbackPath={recording_url}&initialCameraPosition={vec(position)}"
             f"&initialCameraLookAt={vec(look_at)}&initialCameraUp=0,0,1"
-            f"&initialCameraFov={math.degrees(sc.CAMERA_FOV):.1f}")
+            f"&initialCameraFov={sc.CAMERA_FOV:.4f}")  # radians, as the server API
 
 
 def safe_name(name: str) -> str:

@@ -25,23 +25,29 @@ PROFILE_COLOR = (60, 60, 56)
 TICK_COLOR = (235, 235, 230)
 
 
-def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float,
-                     *, look_ahead: float = 0.15) -> tuple[np.ndarray, np.ndarray]:
+CAMERA_FOV = np.radians(40.0)  # vertical field of view
+
+
+def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float, *,
+                     look_ahead: float = 0.1,
+                     aspect: float = 1.6) -> tuple[np.ndarray, np.ndarray]:
     """Camera position and look-at: from the −y side, slightly above and behind.
 
-    Frames the tyre and about half a metre of road ahead of it (where the obstacle
-    comes from) with a 40° vertical field of view.
+    Frames the whole tyre and a little road ahead of it (where the obstacle comes from)
+    in a canvas of width/height ``aspect``: far enough for both the height and, on a
+    narrow canvas between docked panels, the width.
     """
-    look_at = np.array([x + look_ahead, 0.0, z_axle - 0.35 * dims.unloaded_radius])
-    distance = 3.8 * dims.unloaded_radius + 0.35
+    r0 = dims.unloaded_radius
+    look_at = np.array([x + look_ahead, 0.0, z_axle - 0.1 * r0])
+    half_height = 1.35 * r0  # tyre, arrows and labels
+    half_width = 1.25 * r0 + abs(look_ahead)
+    tan_v = np.tan(CAMERA_FOV / 2)
+    distance = max(half_height / tan_v, half_width / (tan_v * max(aspect, 0.2))) + 0.5 * r0
     elevation, azimuth = np.radians(14.0), np.radians(-12.0)
     offset = distance * np.array([np.cos(elevation) * np.sin(azimuth),
                                   -np.cos(elevation) * np.cos(azimuth),
                                   np.sin(elevation)])
     return look_at + offset, look_at
-
-
-CAMERA_FOV = np.radians(40.0)
 
 
 def _add_part(scene: viser.SceneApi, name: str, mesh: trimesh.Trimesh, *,

@@ -1,0 +1,133 @@
+"""The SWIFT 3-D view in headless Chromium: drawn, animated, scrubbed, without errors.
+
+The explorer's default road is presets/roads/cleat_10x50mm.rdf (a 10 mm × 50 mm cleat
+whose leading edge is at x = 1 m); the SWIFT tab runs 2 m from x = 0 at 10 m/s.
+Screenshots go to tests/artifacts/ (swift_*.png).
+"""
+
+from __future__ import annotations
+
+import io
+import time
+
+import numpy as np
+import pytest
+
+from explorer.scene import poses as p
+from tests.browser.conftest import _wait_for_new_view, dismiss_notifications, number_box
+
+CLEAT_START, CLEAT_LENGTH = 1.0, 0.05  # presets/roads/cleat_10x50mm.rdf
+
+
+def _open_swift(page):
+    """Open the SWIFT 3-D tab and its scene; returns the tab's SwiftPanel."""
+    page.get_by_role("tab", name="SWIFT 3-D", exact=True).first.click()
+    page.get_by_role("button", name="Open the 3-D view").click()
+    deadline = time.monotonic() + 30
+    while page.view._swift_panel is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    panel = page.view._swift_panel
+    assert panel is not None, "the SWIFT panel was not built"
+    page.wait_for_function(
+        "() => window.__viserMutable?.nodeRefFromName?.['/swift/wheel/belt/tread'] "
+        "!== undefined", timeout=60_000)
+    deadline = time.monotonic() + 60
+    while panel._prepared is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert panel._prepared is not None, "the first SWIFT run did not finish"
+    # The scene looks washed out for its first seconds in software WebGL (viser.md).
+    page.wait_for_timeout(5000)
+    dismiss_notifications(page)
+    return panel
+
+
+def _wheel_x(page) -> float:
+    return page.evaluate("() => window.__viserMutable.nodeRefFromName['/swift/wheel']"
+                         ".position.x")
+
+
+def _canvas_pixels(page, path) -> np.ndarray:
+    from PIL import Image
+
+    png = page.locator("canvas").first.screenshot(path=str(path))
+    return np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=float)
+
+
+@pytest.fixture(scope="module")
+def swift_page(chromium, explorer_app):
+    """One tab with the SWIFT view open, shared by this module's tests (in order: they
+    play, then pause and scrub, then re-simulate), as opening it takes a while."""
+    before = set(explorer_app.views)
+    page = chromium.new_page()
+    page.errors = []
+    page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: page.errors.append(str(e)))
+    page.goto(explorer_app.url)
+    page.view = _wait_for_new_view(explorer_app, before)
+    page.wait_for_function(
+        "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
+        timeout=30_000)
+    dismiss_notifications(page)
+    panel = _open_swift(page)
+    yield page, panel
+    page.close()
+
+
+def test_scene_is_drawn_and_plays(swift_page, artifacts_dir):
+    page, panel = swift_page
+    first = _canvas_pixels(page, artifacts_dir / "swift_playing_1.png")
+    # Not blank: a flat canvas has no variance; the tyre, road and overlay give plenty.
+    assert first.std() > 20.0
+    x0 = _wheel_x(page)
+    page.wait_for_timeout(1500)
+    second = _canvas_pixels(page, artifacts_dir / "swift_playing_2.png")
+    assert first.shape == second.shape
+    assert np.mean(np.abs(first - second)) > 0.5  # the wheel rolled, the camera followed
+    assert _wheel_x(page) != x0
+    assert panel.frames_sent > 10
+    assert page.errors == []
+
+
+def test_scrubbing_puts_the_wheel_on_the_cleat(swift_page, artifacts_dir):
+    page, panel = swift_page
+    page.get_by_role("button", name="Pause").click()
+    deadline = time.monotonic() + 10
+    while panel._playing and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not panel._playing
+    on_cleat = CLEAT_START + CLEAT_LENGTH / 2
+    box = number_box(page, "Position [m]")
+    box.fill(f"{on_cleat:.3f}")
+    box.press("Enter")
+    page.wait_for_function(
+        f"() => Math.abs(window.__viserMutable.nodeRefFromName['/swift/wheel'].position.x"
+        f" - {on_cleat}) < 0.002", timeout=30_000)
+    # On the cleat the effective plane is raised (w > 0) and the load is up.
+    sample = panel._prepared.anim.sample(panel._t)
+    assert sample["x"] == pytest.approx(on_cleat, abs=1e-3)
+    assert sample["w"] > 0.002
+    plane_z = page.evaluate(
+        f"() => window.__viserMutable.nodeRefFromName['{p.PLANE}'].position.z")
+    assert plane_z > 0.002
+    page.wait_for_timeout(2500)
+    page.screenshot(path=str(artifacts_dir / "swift_on_cleat.png"))
+    assert page.errors == []
+
+
+def test_changing_speed_resimulates_without_freezing(swift_page):
+    page, panel = swift_page
+    first = panel._prepared
+    box = number_box(page, "Speed [m/s]")
+    box.fill("15")
+    box.press("Enter")
+    # The progress bar shows while the run goes on in the background ...
+    page.wait_for_selector(".mantine-Progress-root", state="attached", timeout=10_000)
+    deadline = time.monotonic() + 60
+    while "15 m/s" not in panel.status.content and time.monotonic() < deadline:
+        time.sleep(0.05)
+    # ... and the new run replaces the old one.
+    assert panel._prepared is not first
+    assert panel._prepared.inputs.speed == 15.0
+    assert panel._prepared.anim.duration == pytest.approx(2.0 / 15.0, abs=2e-3)
+    assert not panel.progress.visible
+    assert page.errors == []
