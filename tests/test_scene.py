@@ -223,3 +223,116 @@ def test_spring_spans_patch_to_ring():
     assert state.poses[p.CONTACT].position[2] == pytest.approx(0.0)
     assert z.min() == pytest.approx(0.0)
     assert z.max() == pytest.approx(0.29 + 0.0025 - DIMS.ring_radius)
+
+
+# --- plots ------------------------------------------------------------------------------
+def test_cursor_is_a_vertical_line_inserted_at_x():
+    from explorer.scene import plots
+
+    x = np.array([0.0, 1.0, 2.0])
+    y = np.array([0.0, 10.0, 0.0])
+    xs, ys, cursor = plots.with_cursor(x, [y], 0.5, -1.0, 11.0)
+    assert xs.tolist() == [0.0, 0.5, 0.5, 1.0, 2.0]
+    assert ys.tolist() == [0.0, 5.0, 5.0, 10.0, 0.0]  # the line itself is unchanged
+    assert np.isnan(cursor[[0, 3, 4]]).all()
+    assert cursor[1:3].tolist() == [-1.0, 11.0]
+
+
+def test_side_view_series_share_one_sorted_grid():
+    from explorer.scene import plots
+
+    c = flat_construction(0.0, w=0.002)
+    out = plots.side_view(c, (0.0, 0.29), 0.3135, top=0.02)
+    x = out[0]
+    assert np.all(np.diff(x) >= 0)
+    assert all(len(series) == len(x) for series in out)
+    followers = out[5]
+    assert np.count_nonzero(np.isfinite(followers)) == 2
+    assert np.nanmax(followers) == pytest.approx(2.0)  # mm
+    tyre = out[6]
+    # The tyre's outline, kept under top = 20 mm: its lowest point is 290 − 313.5 mm.
+    assert np.nanmax(tyre) <= 20.0
+    assert np.nanmin(tyre) == pytest.approx(290.0 - 313.5)
+
+
+# --- the scene on a real simulation --------------------------------------------------
+@pytest.fixture(scope="module")
+def prepared():
+    from explorer.scene.runs import RunInputs, make_road, prepare
+    from models import load_tyre
+    from tests.conftest import MANUAL_TYRE
+
+    inputs = RunInputs(obstacle_height=0.01, obstacle_length=0.05, obstacle_start=0.5,
+                       speed=10.0, distance=1.0)
+    return prepare(load_tyre(MANUAL_TYRE), make_road(inputs), inputs)
+
+
+def test_poses_follow_the_run(prepared):
+    anim, data = prepared.anim, prepared.run.data
+    i = len(data) // 2
+    t = float(data["t"][i])
+    _, construction, state = prepared.frame(t, exaggeration=7.0)
+    # The wheel centre is the run's axle: x(t), z_axle(t).
+    assert state.poses[p.WHEEL].position == pytest.approx(
+        [data["x"][i], 0.0, data["z_axle"][i]])
+    # The belt is offset by exaggeration·ρ and turned by θ + exaggeration·ρbθ.
+    assert state.poses[p.BELT].position == pytest.approx(
+        7.0 * np.array([data["rho_bx"][i], data["rho_by"][i], data["rho_bz"][i]]))
+    q = state.poses[p.BELT].wxyz
+    assert q == pytest.approx(p.quat_mul(
+        p.quat_axis(2, 7.0 * data["rho_bpsi"][i]),
+        p.quat_mul(p.quat_axis(0, 7.0 * data["rho_bgamma"][i]),
+                   p.quat_axis(1, data["theta"][i] + 7.0 * data["rho_btheta"][i]))))
+    # The follower points are EffectiveRoad.construction_at's at x(t), Fz(t).
+    c = prepared.effective_road.construction_at(data["x"][i], data["Fz"][i])
+    y = -(prepared.dims.width / 2 + p.OVERLAY_GAP)
+    assert state.poses[p.FOLLOWER_REAR].position == pytest.approx([c.rear[0], y, c.rear[1]])
+    assert state.poses[p.FOLLOWER_FRONT].position == pytest.approx(
+        [c.front[0], y, c.front[1]])
+    assert construction.w == pytest.approx(c.w)
+    assert anim.duration == pytest.approx(0.1)
+
+
+def test_scene_nodes_are_built_and_updated():
+    import viser
+
+    from explorer.scene import scene as sc
+
+    server = viser.ViserServer(host="127.0.0.1", port=0, verbose=False)
+    try:
+        anim = p.Animation(synthetic_data(), axle_z=0.29)
+        x = np.linspace(-1.0, 2.0, 4)
+        swift = sc.SwiftScene(server.scene, DIMS, x, np.zeros(4), plane_length=0.2)
+        for name in (p.ROAD, p.WHEEL, p.RIM, p.BELT, f"{p.BELT}/tread", p.PATCH, p.SPRING,
+                     p.PLANE, p.BASIC_CURVE, p.FOLLOWER_REAR, p.FOLLOWER_FRONT,
+                     p.FORCE_FZ, p.LABEL_STATE):
+            assert server.scene.get_handle_by_name(name) is not None, name
+        s = anim.sample(0.08)
+        state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=3.0,
+                              fz0=4000.0)
+        swift.update(state, half_length=0.05)
+        wheel = server.scene.get_handle_by_name(p.WHEEL)
+        assert wheel.position == pytest.approx([s["x"], 0.0, 0.29])
+        belt = server.scene.get_handle_by_name(p.BELT)
+        assert belt.wxyz == pytest.approx(state.poses[p.BELT].wxyz)
+        assert swift.handles[p.PATCH].scale == pytest.approx((0.1, 1.0, 1.0))  # 2a
+        assert swift.handles[p.LABEL_STATE].text.startswith("w = 0.0 mm")
+        swift.remove()
+        assert server.scene.get_handle_by_name(p.WHEEL) is None
+    finally:
+        server.stop()
+
+
+def test_recording_and_replay_page(prepared, tmp_path):
+    from explorer.scene import recording as rec
+
+    files = rec.save_replay(prepared, tmp_path, "cleat test/10 m/s", exaggeration=5.0,
+                            rate=0.1)
+    assert files["recording"].name == "cleat_test_10_m_s.viser"
+    data = files["recording"].read_bytes()
+    # A zstd-compressed .viser file: 8-byte length, then the zstd frame magic.
+    assert data[8:12] == b"\x28\xb5\x2f\xfd"
+    assert len(data) < 1_000_000
+    page = files["page"].read_text()
+    assert "viewer.html?playbackPath=cleat_test_10_m_s.viser" in page.replace("&amp;", "&")
+    assert files["viewer"].read_bytes() == rec.viewer_html()
