@@ -147,7 +147,7 @@ class TabView:
         try:
             self.client.add_notification(
                 title, body, color="red" if error else "blue",
-                auto_close_seconds=None if error else 4.0)
+                auto_close_seconds=None if error else 2.5)
         except Exception as err:  # the tab may be gone
             log.debug("notification failed: %s", err)
 

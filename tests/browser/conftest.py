@@ -158,4 +158,4 @@ def dismiss_notifications(page) -> None:
     """Close notifications (e.g. 'Software WebGL rendering detected') that cover controls."""
     for button in page.locator(".mantine-Notification-root button").all():
         with contextlib.suppress(Exception):  # it may close by itself meanwhile
-            button.click(timeout=1000)
+            button.click(timeout=300)

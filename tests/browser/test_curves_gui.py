@@ -35,6 +35,7 @@ def _chart(page, key: str) -> str:
 
 
 def _open_tab(page, name: str) -> None:
+    dismiss_notifications(page)  # viser shows them over the top-left of the panels
     page.get_by_role("tab", name=name, exact=True).first.click()
 
 
@@ -162,14 +163,12 @@ def test_downloaded_tir_reloads_to_the_edited_value(open_page, tmp_path):
 def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     """The views at α = 4°, κ = 0.05 with a λμy edit (so the dashed baseline shows)."""
     page = open_page()
-    slider_thumb(page, "α (deg)").focus()
-    for _ in range(40):
-        page.keyboard.press("ArrowRight")  # 0.1° steps: α = 4°
+    _set_number(page, "α (deg)", "4")
     _set_number(page, "κ (–)", "0.05")
     page.get_by_text("Load family").first.click()
     _open_tab(page, "Scaling λ")
     _set_number(page, "LMUY", "0.85")
-    page.wait_for_timeout(1500)
+    page.wait_for_timeout(800)
     session = page.view.session
     assert math.degrees(session.point.alpha) == pytest.approx(4.0)
     assert session.settings.load_family and session.edits() == [("LMUY", 1.0, 0.85)]
@@ -179,7 +178,7 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     page.screenshot(path=artifacts_dir / "gui_forces.png")
     for tab in ("Moments", "Combined", "Camber & load", "Teaching", "File"):
         _open_tab(page, tab)
-        page.wait_for_timeout(1200)
+        page.wait_for_timeout(700)
         page.screenshot(path=artifacts_dir / f"gui_{tab.split()[0].lower()}.png")
     _open_tab(page, "Parameters")
     page.wait_for_timeout(500)
