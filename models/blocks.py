@@ -37,7 +37,7 @@ Pass = Callable[..., tuple[Arrays, Arrays, Clipped]]
 
 
 def as_float(x) -> np.ndarray:
-    return np.asarray(x, dtype=np.float64)
+    return np.asarray(x, dtype=np.float64)  # no copy of a float64 array
 
 
 def evaluate_points(
@@ -59,8 +59,10 @@ def evaluate_points(
     ``names(mode)`` lists the intermediates a full pass gives (for a large input whose
     intermediates are computed on first access).
     """
-    inputs = [as_float(x) for x in (Fz, kappa, alpha, gamma, Vx)]
-    shape = np.broadcast_shapes(*(x.shape for x in inputs))
+    # Written out, not looped: this runs once per GUI curve, where microseconds count.
+    inputs = [as_float(Fz), as_float(kappa), as_float(alpha), as_float(gamma), as_float(Vx)]
+    shape = np.broadcast_shapes(inputs[0].shape, inputs[1].shape, inputs[2].shape,
+                                inputs[3].shape, inputs[4].shape)
     mode = parse_use_mode(use_mode)
     common = {"shape": shape, "use_mode": mode.value, "model": model}
     if math.prod(shape) <= BLOCK:

@@ -66,11 +66,15 @@ class Prepared(Mapping[str, float]):
     of the data set (models.limits), ``source`` the file name for messages.
     """
 
-    __slots__ = ("Fz0", "Fz0s", "Ky_over_muy", "R0", "_values", "inv_Vref", "source", "valid")
+    # The coefficients also sit in the instance __dict__, so ``p.PCY2`` is a plain attribute
+    # read (the shared 5.2 functions read dozens per call; __getattr__ would cost more).
+    __slots__ = ("Fz0", "Fz0s", "Ky_over_muy", "R0", "__dict__", "_values", "inv_Vref",
+                 "source", "valid")  # fmt: skip
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         init = object.__setattr__
         init(self, "_values", MappingProxyType(dict(values)))
+        self.__dict__.update(self._values)
         init(self, "source", source)
         init(self, "valid", ValidityRange.from_params(self._values))
         v = self._values
