@@ -4,7 +4,7 @@ Layout (1400×900 and up): the control panel is docked left (operating point, mo
 scaling factors, parameter editor); a plot panel docked right holds the tabs Curves |
 Combined | Teaching | File | SWIFT 3-D.
 
-Every callback goes through :meth:`TabView._guard`: events that Python itself caused
+Every callback goes through :meth:`TabView.guard`: events that Python itself caused
 (``event.client is None``: a value set from here) are ignored, and whatever a callback
 raises becomes a notification in that tab, never a traceback in the log.
 """
@@ -21,11 +21,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
+from explorer.controls import TyreControls
 from explorer.plots import Charts
 from explorer.session import MAX_UPLOAD_BYTES, Session
 from explorer.teaching import fmt, teaching_markdown
 from models.errors import TyreFileError
-from models.schema import ModelKind, find, scaling_factors
+from models.schema import ModelKind, find
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +46,6 @@ USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the f
     "−3: not combined, mirrored": -3,
     "−2: lateral only, mirrored": -2,
 }
-LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
 SLIDERS = (  # name, label, unit, hint
     ("alpha", "α (deg)", "deg", "Slip angle α (10); ISO: α > 0 gives Fy < 0"),
     ("kappa", "κ (–)", "", "Longitudinal slip κ (9); κ > 0 drives"),
@@ -54,18 +54,6 @@ SLIDERS = (  # name, label, unit, hint
     ("Vx", "Vx (m/s)", "m/s", "Forward speed Vx (rolling resistance (84))"),
 )
 ANGLES = ("alpha", "gamma")
-
-
-def _si_unit(spec) -> str:
-    """The SI unit of a parameter from its schema dimension ('' for coefficients)."""
-    if spec is None or spec.dimension.is_dimensionless:
-        return ""
-    symbols = {"length": "m", "angle": "rad", "force": "N", "mass": "kg", "time": "s"}
-    parts = []
-    for name, exp in vars(spec.dimension).items():
-        if exp:
-            parts.append(symbols[name] + ("" if exp == 1 else f"^{exp}"))
-    return "·".join(parts)
 
 
 class Timings:
@@ -98,12 +86,10 @@ class TabView:
         self.presets = presets
         self.roads = roads
         self.timings = timings
-        self._gui_lock = threading.RLock()
+        self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
         self._last_tyre = None
         self._last_teaching = ""
-        self._lambda_handles: dict[str, object] = {}
-        self._tyre_controls: list[object] = []  # rebuilt when the tyre changes
         self._swift_panel = None
         self.charts = Charts()
         gui = client.gui
@@ -123,7 +109,7 @@ class TabView:
         self.request_redraw()
 
     # -- callbacks -----------------------------------------------------------------------
-    def _guard(self, fn: Callable, *, user_only: bool = True) -> Callable:
+    def guard(self, fn: Callable, *, user_only: bool = True) -> Callable:
         """Run a callback safely: notify instead of raising (see module docstring)."""
 
         @functools.wraps(fn)
@@ -162,9 +148,8 @@ class TabView:
         tabs = gui.add_tab_group()
         with tabs.add_tab("Inputs"):
             self._build_inputs(gui)
-        self.lambda_tab = tabs.add_tab("Scaling λ")
-        self.param_tab = tabs.add_tab("Parameters")
-        self._build_tyre_controls()
+        self.tyre_controls = TyreControls(self, tabs.add_tab("Scaling λ"),
+                                          tabs.add_tab("Parameters"))
 
     def _build_inputs(self, gui) -> None:
         s = self.session
@@ -176,146 +161,48 @@ class TabView:
                 value = r.clamp(self._point_value(name))
                 handle = gui.add_slider(label, min=r.lo, max=r.hi, step=r.step,
                                         initial_value=value, hint=hint)
-                handle.on_update(self._guard(functools.partial(self._on_slider, name)))
+                handle.on_update(self.guard(functools.partial(self._on_slider, name)))
                 self.sliders[name] = handle
             self.beyond = gui.add_checkbox(
                 "Beyond validity", initial_value=False,
                 hint="Let the sliders go beyond the file's validity range (×1.5)")
-            self.beyond.on_update(self._guard(self._on_beyond))
+            self.beyond.on_update(self.guard(self._on_beyond))
             self.limits = gui.add_checkbox(
                 "Clip to validity", initial_value=True,
                 hint="Clip κ, α, γ, Fz to the file's validity range before the formulas "
                      "(the manual's 'extreme input values'); off: extrapolate")
-            self.limits.on_update(self._guard(self._on_limits))
+            self.limits.on_update(self.guard(self._on_limits))
             reset = gui.add_button("Straight running at Fz0", icon=None,
                                    hint="α = κ = γ = 0, Fz = FNOMIN, Vx = LONGVL")
-            reset.on_click(self._guard(self._on_point_reset))
+            reset.on_click(self.guard(self._on_point_reset))
         with gui.add_folder("Model"):
             self.model_dropdown = gui.add_dropdown(
                 "Model", options=[m.value for m in s.model_choices()],
                 initial_value=s.model.value,
                 hint="The file's model is detected; MF-Tyre 5.2 and MF-MCTyre 1.1 "
                      "parameters are not interchangeable")
-            self.model_dropdown.on_update(self._guard(self._on_model))
+            self.model_dropdown.on_update(self.guard(self._on_model))
             self.use_mode = gui.add_dropdown(
                 "USE_MODE", options=[self._file_mode_label(), *USE_MODES],
                 initial_value=self._file_mode_label(),
                 hint="Table 18: which outputs, combined or not; negative mirrors the tyre")
-            self.use_mode.on_update(self._guard(self._on_use_mode))
+            self.use_mode.on_update(self.guard(self._on_use_mode))
         with gui.add_folder("Families"):
             self.load_family = gui.add_checkbox(
                 "Load family", initial_value=False,
                 hint="Curves at " + ", ".join(f"{f:g}" for f in LOAD_FAMILY) + " × FNOMIN")
-            self.load_family.on_update(self._guard(self._on_family))
+            self.load_family.on_update(self.guard(self._on_family))
             self.camber_family = gui.add_checkbox(
                 "Camber family", initial_value=False,
                 hint="Curves at γ = " + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_DEG)
                      + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
                      + " when the file's camber range reaches ±30°: motorcycle tyres)")
-            self.camber_family.on_update(self._guard(self._on_family))
+            self.camber_family.on_update(self.guard(self._on_family))
 
     def _file_mode_label(self) -> str:
         mode = self.session.tyre.use_mode
         steady = abs(mode) % 10 * (-1 if mode < 0 else 1)
         return f"file: {mode} → {steady}"
-
-    def _build_tyre_controls(self) -> None:
-        """Scaling factors and the parameter editor of the current tyre's model."""
-        gui = self.client.gui
-        for handle in self._tyre_controls:
-            handle.remove()
-        self._tyre_controls = []
-        self._lambda_handles = {}
-        s = self.session
-        tyre = s.tyre
-        specs = scaling_factors(s.model)
-        with self.lambda_tab:
-            top = gui.add_markdown(
-                f"Scaling factors of **{s.model}** (manual Tables "
-                f"{'28–30' if s.model == ModelKind.MC11 else '6–8'}); hover a key for its "
-                "meaning. Default 1.")
-            self._tyre_controls.append(top)
-            reset_all = gui.add_button("Reset all λ")
-            reset_all.on_click(self._guard(lambda _e: self._reset_lambdas(None)))
-            self._tyre_controls.append(reset_all)
-            for group in LAMBDA_GROUPS:
-                members = [spec for spec in specs if spec.group == group]
-                if not members:
-                    continue
-                folder = gui.add_folder(f"{group.capitalize()} ({len(members)})",
-                                        expand_by_default=group == "pure slip")
-                self._tyre_controls.append(folder)
-                with folder:
-                    for spec in members:
-                        value = float(tyre.params.get(spec.key, 1.0))
-                        hi = max(2.0, math.ceil(abs(value) * 1.5 * 10) / 10)
-                        lo = min(0.0, math.floor(value * 1.5 * 10) / 10)
-                        handle = gui.add_slider(
-                            spec.key, min=lo, max=hi, step=0.01, initial_value=value,
-                            hint=f"{spec.symbol}: {spec.explanation}")
-                        handle.on_update(self._guard(
-                            functools.partial(self._on_lambda, spec.key)))
-                        self._lambda_handles[spec.key] = handle
-                    button = gui.add_button(f"Reset {group} λ")
-                    button.on_click(self._guard(functools.partial(
-                        self._on_reset_group, [m.key for m in members])))
-        with self.param_tab:
-            self._build_param_editor(gui)
-
-    def _build_param_editor(self, gui) -> None:
-        tyre = self.session.tyre
-        keys = sorted(k for k, v in tyre.params.items() if isinstance(v, float | int))
-        self._param_keys = keys
-        intro = gui.add_markdown(
-            "Any parameter of the file (SI units; the export writes the file's own "
-            "[UNITS]). Type part of a key or of its meaning to filter.")
-        search = gui.add_text("Search", "")
-        options = self._param_options("")
-        dropdown = gui.add_dropdown("Parameter", options=options, initial_value=options[0])
-        info = gui.add_markdown("")
-        value = gui.add_text("Value (SI)", "")
-        apply = gui.add_button("Apply value")
-        reset = gui.add_button("Reset to file value")
-        self._tyre_controls += [intro, search, dropdown, info, value, apply, reset]
-        self._param = {"search": search, "dropdown": dropdown, "info": info, "value": value}
-        search.on_update(self._guard(self._on_param_search))
-        dropdown.on_update(self._guard(self._on_param_select))
-        apply.on_click(self._guard(self._on_param_apply))
-        reset.on_click(self._guard(self._on_param_reset))
-        self._show_param(self._selected_key())
-
-    def _param_options(self, text: str) -> list[str]:
-        needle = text.strip().lower()
-        out = []
-        for key in self._param_keys:
-            spec = find(key)
-            explanation = spec.explanation if spec else ""
-            if needle and needle not in key.lower() and needle not in explanation.lower():
-                continue
-            out.append(f"{key} — {explanation[:48]}" if explanation else key)
-        return out[:200] or ["(no match)"]
-
-    def _selected_key(self) -> str | None:
-        choice = self._param["dropdown"].value
-        key = choice.split(" — ")[0].strip()
-        return key if key in self.session.tyre.params else None
-
-    def _show_param(self, key: str | None) -> None:
-        if key is None:
-            self._param["info"].content = "No parameter matches."
-            return
-        spec = find(key)
-        s = self.session
-        now = s.value(key)
-        loaded = s.baseline.params.get(key)
-        lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
-        if spec:
-            lines.append(spec.explanation)
-        unit = _si_unit(spec)
-        lines.append(f"as loaded: `{loaded:.10g}` {unit}, now: `{now:.10g}` {unit}"
-                     if loaded is not None else f"not in the file; now `{now:.10g}` {unit}")
-        self._param["info"].content = "  \n".join(lines)
-        self._param["value"].value = repr(now)
 
     # -- layout: plots -------------------------------------------------------------------
     def _build_plots(self, gui) -> None:
@@ -355,14 +242,14 @@ class TabView:
         self.preset = gui.add_dropdown("Preset tyre", options=names,
                                        initial_value=current if current in names else names[0])
         load = gui.add_button("Load preset")
-        load.on_click(self._guard(self._on_load_preset))
+        load.on_click(self.guard(self._on_load_preset))
         self.upload = gui.add_upload_button(
             "Upload .tir", mime_type="*/*",
             hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // (1024 * 1024)} MB")
-        self.upload.on_upload(self._guard(self._on_upload))
+        self.upload.on_upload(self.guard(self._on_upload))
         download = gui.add_button("Download edited .tir",
                                   hint="The loaded file with only the edited values changed")
-        download.on_click(self._guard(self._on_download))
+        download.on_click(self.guard(self._on_download))
         if self.roads:
             road_names = list(self.roads)
             road = self.session.road
@@ -371,7 +258,7 @@ class TabView:
                                 road_names[0])
             self.road_dropdown = gui.add_dropdown("Road (SWIFT)", options=road_names,
                                                   initial_value=current_road)
-            self.road_dropdown.on_update(self._guard(self._on_road))
+            self.road_dropdown.on_update(self.guard(self._on_road))
         self.edits_md = gui.add_markdown("")
 
     def _build_swift_tab(self, gui) -> None:
@@ -379,11 +266,11 @@ class TabView:
         self.swift_note = gui.add_markdown("")
         self.swift_open = gui.add_button("Open the 3-D view", visible=False,
                                          hint="Builds the SWIFT scene and narrows the plots")
-        self.swift_open.on_click(self._guard(self._on_swift_open))
+        self.swift_open.on_click(self.guard(self._on_swift_open))
         self.swift_wide = gui.add_checkbox(
             "Room for the 3-D scene", initial_value=False, visible=False,
             hint="Narrow the plot panel so the 3-D canvas beside it is large")
-        self.swift_wide.on_update(self._guard(self._on_swift_room))
+        self.swift_wide.on_update(self.guard(self._on_swift_room))
         self._swift_available = available
         self._update_swift_tab()
 
@@ -433,7 +320,7 @@ class TabView:
 
     def _on_beyond(self, event) -> None:
         self.session.set_settings(beyond=bool(event.target.value))
-        with self._gui_lock:
+        with self.gui_lock:
             self._sync_sliders()
         self.request_redraw()
 
@@ -446,7 +333,7 @@ class TabView:
 
         p = default_point(self.session.tyre)
         self.session.set_point(Fz=p.Fz, Vx=p.Vx, alpha=0.0, kappa=0.0, gamma=0.0)
-        with self._gui_lock:
+        with self.gui_lock:
             self._sync_sliders()
         self.request_redraw()
 
@@ -461,63 +348,6 @@ class TabView:
     def _on_family(self, _event) -> None:
         self.session.set_settings(load_family=bool(self.load_family.value),
                                   camber_family=bool(self.camber_family.value))
-        self.request_redraw()
-
-    # -- scaling factors and parameters --------------------------------------------------
-    def _on_lambda(self, key: str, event) -> None:
-        value = float(event.target.value)
-        if not math.isfinite(value):
-            raise ValueError(f"{key}: {value} is not a number")
-        self.session.edit(key, value)
-        self.request_redraw()
-
-    def _reset_lambdas(self, keys: list[str] | None) -> None:
-        keys = list(self._lambda_handles) if keys is None else keys
-        self.session.reset(keys)
-        with self._gui_lock:
-            for key in keys:
-                handle = self._lambda_handles.get(key)
-                if handle is not None:
-                    handle.value = self.session.value(key)
-        self.request_redraw()
-
-    def _on_reset_group(self, keys: list[str], _event) -> None:
-        self._reset_lambdas(keys)
-
-    def _on_param_search(self, event) -> None:
-        options = self._param_options(str(event.target.value))
-        dropdown = self._param["dropdown"]
-        dropdown.options = options
-        dropdown.value = options[0]
-        self._show_param(self._selected_key())
-
-    def _on_param_select(self, _event) -> None:
-        self._show_param(self._selected_key())
-
-    def _on_param_apply(self, _event) -> None:
-        key = self._selected_key()
-        if key is None:
-            raise ValueError("choose a parameter first")
-        text = str(self._param["value"].value).strip()
-        try:
-            value = float(text)
-        except ValueError:
-            raise ValueError(f"{key}: {text!r} is not a number") from None
-        self.session.edit(key, value)
-        self._after_param_edit(key)
-
-    def _on_param_reset(self, _event) -> None:
-        key = self._selected_key()
-        if key is not None:
-            self.session.reset([key])
-            self._after_param_edit(key)
-
-    def _after_param_edit(self, key: str) -> None:
-        with self._gui_lock:
-            self._show_param(key)
-            handle = self._lambda_handles.get(key)
-            if handle is not None:
-                handle.value = self.session.value(key)
         self.request_redraw()
 
     # -- file ----------------------------------------------------------------------------
@@ -553,7 +383,7 @@ class TabView:
     def _on_swift_open(self, _event) -> None:
         from explorer.scene.panel import SwiftPanel
 
-        with self._gui_lock:
+        with self.gui_lock:
             if self._swift_panel is None:
                 with self.swift_tab:
                     self._swift_panel = SwiftPanel(self.client, self.session)
@@ -575,9 +405,9 @@ class TabView:
 
     def _tyre_changed(self, *, rebuild: bool) -> None:
         """A new tyre or model: controls that depend on it are rebuilt."""
-        with self._gui_lock, self.client.atomic():
+        with self.gui_lock, self.client.atomic():
             if rebuild:
-                self._build_tyre_controls()
+                self.tyre_controls.build()
             self.model_dropdown.options = [m.value for m in self.session.model_choices()]
             self.model_dropdown.value = self.session.model.value
             self.use_mode.options = [self._file_mode_label(), *USE_MODES]
@@ -601,7 +431,7 @@ class TabView:
         state = self.session.snapshot()
         curves = self.session.curves(state)
         computed = time.perf_counter()
-        with self._gui_lock, self.client.atomic():
+        with self.gui_lock, self.client.atomic():
             self.charts.update(curves.plots)
             self.readout.content = self._readout(state, curves)
             text = teaching_markdown(curves.point, self._point_text(state))

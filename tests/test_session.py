@@ -405,7 +405,7 @@ class _Event:
 def test_a_failing_callback_notifies_and_logs_no_traceback(caplog):
     from explorer.view import TabView
 
-    view = TabView.__new__(TabView)  # only what _guard and notify use
+    view = TabView.__new__(TabView)  # only what guard and notify use
     view.client = _Client()
     view._event_time = 0.0
 
@@ -416,9 +416,9 @@ def test_a_failing_callback_notifies_and_logs_no_traceback(caplog):
         raise ZeroDivisionError("division by zero")
 
     ran = []
-    view._guard(bad_file)(_Event(view.client))
-    view._guard(bug)(_Event(view.client))
-    view._guard(lambda e: ran.append(e))(_Event(None))  # set from Python: ignored
+    view.guard(bad_file)(_Event(view.client))
+    view.guard(bug)(_Event(view.client))
+    view.guard(lambda e: ran.append(e))(_Event(None))  # set from Python: ignored
     titles = [(t, b) for t, b, _ in view.client.notes]
     assert titles[0] == ("Not applied", "x.tir:3: PDY1: not a number")
     assert titles[1] == ("Something went wrong", "ZeroDivisionError: division by zero")

@@ -10,7 +10,7 @@ General on purpose (the SWIFT 3-D tests use them too):
 - ``open_page`` (function): ``open_page(url=None) -> Page`` opens a new tab (a new
   session on the server), waits until it is connected and its GUI is built, and records
   console errors and page errors in ``page.errors``; the tabs are closed afterwards;
-- helpers: :func:`slider_thumb`, :func:`number_box`, :func:`uplot_data`,
+- helpers: :func:`labelled`, :func:`slider_thumb`, :func:`number_box`, :func:`uplot_data`,
   :func:`wait_for_uplot_change`, :func:`dismiss_notifications`.
 """
 
@@ -112,6 +112,16 @@ def _wait_for_new_view(app, before: set, timeout: float = 30.0):
 
 def _exact(text: str) -> re.Pattern:
     return re.compile(rf"^\s*{re.escape(text)}\s*$")
+
+
+def labelled(page, label: str):
+    """The input in the row of the viser label ``label`` (text and number inputs).
+
+    viser 1.1.1 renders ``<label for=UUID>`` but gives a text input a generated id, so
+    the input is found in the label's row (label → p → div → row) instead.
+    """
+    row = page.locator("label").filter(has_text=_exact(label)).first.locator("xpath=../../..")
+    return row.locator("input, textarea").first
 
 
 def slider_thumb(page, label: str):

@@ -14,6 +14,7 @@ import pytest
 from models import load_tyre
 from tests.browser.conftest import (
     dismiss_notifications,
+    labelled,
     number_box,
     slider_thumb,
     uplot_data,
@@ -89,6 +90,12 @@ def test_lmuy_changes_the_peak_by_its_ratio(open_page):
     # The dashed baseline (the file as loaded) keeps the old peak.
     assert _fy_peak(after, BASELINE) == pytest.approx(_fy_peak(before), rel=1e-12)
     assert page.view.session.edits() == [("LMUY", 1.0, 0.8)]
+    # Reset all λ: the curve is the file's again, and so is the slider.
+    page.get_by_role("button", name="Reset all λ").click()
+    restored = wait_for_uplot_change(page, uuid, after)
+    assert _fy_peak(restored) == pytest.approx(_fy_peak(before), rel=1e-12)
+    assert page.view.session.edits() == []
+    assert number_box(page, "LMUY").input_value() == "1"
     assert page.errors == []
 
 
@@ -139,14 +146,26 @@ def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
     assert page.errors == []
 
 
-def test_downloaded_tir_reloads_to_the_edited_value(open_page, tmp_path):
+def test_downloaded_tir_reloads_to_the_edited_values(open_page, tmp_path):
     page = open_page()
     uuid = _chart(page, "Fy_alpha")
     before = uplot_data(page, uuid)
     _open_tab(page, "Scaling λ")
     _set_number(page, "LKY", "1.25")
-    wait_for_uplot_change(page, uuid, before)
+    edited = wait_for_uplot_change(page, uuid, before)
+    # Any other parameter through the searchable editor: PKY1 (36).
+    _open_tab(page, "Parameters")
+    search = labelled(page, "Search")
+    search.fill("PKY1")
+    search.press("Enter")
+    page.get_by_text("Maximum value of stiffness").first.wait_for(timeout=10_000)
+    value = labelled(page, "Value (SI)")
+    value.fill("-16.5")
+    value.press("Enter")
+    page.get_by_role("button", name="Apply value").click()
+    wait_for_uplot_change(page, uuid, edited)
     _open_tab(page, "File")
+    page.get_by_text("PKY1").first.wait_for(timeout=10_000)  # the edits table
     with page.expect_download(timeout=15_000) as info:
         page.get_by_role("button", name="Download edited .tir").click()
     download = info.value
@@ -154,10 +173,11 @@ def test_downloaded_tir_reloads_to_the_edited_value(open_page, tmp_path):
     path = tmp_path / download.suggested_filename
     download.save_as(path)
     reloaded = load_tyre(path)
-    assert reloaded.params["LKY"] == 1.25
+    assert reloaded.params["LKY"] == 1.25 and reloaded.params["PKY1"] == -16.5
     original = load_tyre(MANUAL_TYRE)
     changed = {k for k in original.params if reloaded.params[k] != original.params[k]}
-    assert changed == {"LKY"}
+    assert changed == {"LKY", "PKY1"}
+    assert page.errors == []
 
 
 def test_screenshots_of_the_main_views(open_page, artifacts_dir):

@@ -1,0 +1,200 @@
+"""Tyre-dependent controls: the scaling factors (λ) and the parameter editor.
+
+Both are rebuilt when the tyre or its model changes (MF-Tyre 5.2 and MF-MCTyre 1.1 have
+different λ sets, Tables 6–8 and 28–30). Each λ slider is labelled with its file key
+and carries the manual's symbol and explanation as its hint; the editor reaches every
+numeric parameter of the file, filtered by key or meaning. Callbacks go through the
+owning :class:`explorer.view.TabView`'s guard.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+from models.schema import ModelKind, find, scaling_factors
+
+LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
+
+
+def _si_unit(spec) -> str:
+    """The SI unit of a parameter from its schema dimension ('' for coefficients)."""
+    if spec is None or spec.dimension.is_dimensionless:
+        return ""
+    symbols = {"length": "m", "angle": "rad", "force": "N", "mass": "kg", "time": "s"}
+    parts = []
+    for name, exp in vars(spec.dimension).items():
+        if exp:
+            parts.append(symbols[name] + ("" if exp == 1 else f"^{exp}"))
+    return "·".join(parts)
+
+
+class TyreControls:
+    """The "Scaling λ" and "Parameters" tabs of one browser tab."""
+
+    def __init__(self, view, lambda_tab, param_tab) -> None:
+        self.view = view
+        self.session = view.session
+        self.lambda_tab = lambda_tab
+        self.param_tab = param_tab
+        self.lambdas: dict[str, object] = {}  # key -> slider
+        self._handles: list[object] = []  # removed on rebuild
+        self._param: dict[str, object] = {}
+        self._param_keys: list[str] = []
+        self.build()
+
+    def set_lambda_values(self, keys) -> None:
+        """Put the sliders of ``keys`` back on the session's values (after a reset)."""
+        for key in keys:
+            handle = self.lambdas.get(key)
+            if handle is not None:
+                handle.value = self.session.value(key)
+
+    def build(self) -> None:
+        """(Re)build both tabs for the current tyre and model."""
+        gui = self.view.client.gui
+        for handle in self._handles:
+            handle.remove()
+        self._handles = []
+        self.lambdas = {}
+        s = self.session
+        tyre = s.tyre
+        specs = scaling_factors(s.model)
+        with self.lambda_tab:
+            top = gui.add_markdown(
+                f"Scaling factors of **{s.model}** (manual Tables "
+                f"{'28–30' if s.model == ModelKind.MC11 else '6–8'}); hover a key for its "
+                "meaning. Default 1.")
+            self._handles.append(top)
+            reset_all = gui.add_button("Reset all λ")
+            reset_all.on_click(self.view.guard(lambda _e: self._reset_lambdas(None)))
+            self._handles.append(reset_all)
+            for group in LAMBDA_GROUPS:
+                members = [spec for spec in specs if spec.group == group]
+                if not members:
+                    continue
+                folder = gui.add_folder(f"{group.capitalize()} ({len(members)})",
+                                        expand_by_default=group == "pure slip")
+                self._handles.append(folder)
+                with folder:
+                    for spec in members:
+                        value = float(tyre.params.get(spec.key, 1.0))
+                        hi = max(2.0, math.ceil(abs(value) * 1.5 * 10) / 10)
+                        lo = min(0.0, math.floor(value * 1.5 * 10) / 10)
+                        handle = gui.add_slider(
+                            spec.key, min=lo, max=hi, step=0.01, initial_value=value,
+                            hint=f"{spec.symbol}: {spec.explanation}")
+                        handle.on_update(self.view.guard(
+                            functools.partial(self._on_lambda, spec.key)))
+                        self.lambdas[spec.key] = handle
+                    button = gui.add_button(f"Reset {group} λ")
+                    button.on_click(self.view.guard(functools.partial(
+                        self._on_reset_group, [m.key for m in members])))
+        with self.param_tab:
+            self._build_param_editor(gui)
+
+    def _build_param_editor(self, gui) -> None:
+        tyre = self.session.tyre
+        keys = sorted(k for k, v in tyre.params.items() if isinstance(v, float | int))
+        self._param_keys = keys
+        intro = gui.add_markdown(
+            "Any parameter of the file (SI units; the export writes the file's own "
+            "[UNITS]). Type part of a key or of its meaning to filter.")
+        search = gui.add_text("Search", "")
+        options = self._param_options("")
+        dropdown = gui.add_dropdown("Parameter", options=options, initial_value=options[0])
+        info = gui.add_markdown("")
+        value = gui.add_text("Value (SI)", "")
+        apply = gui.add_button("Apply value")
+        reset = gui.add_button("Reset to file value")
+        self._handles += [intro, search, dropdown, info, value, apply, reset]
+        self._param = {"search": search, "dropdown": dropdown, "info": info, "value": value}
+        search.on_update(self.view.guard(self._on_param_search))
+        dropdown.on_update(self.view.guard(self._on_param_select))
+        apply.on_click(self.view.guard(self._on_param_apply))
+        reset.on_click(self.view.guard(self._on_param_reset))
+        self._show_param(self._selected_key())
+
+    def _param_options(self, text: str) -> list[str]:
+        needle = text.strip().lower()
+        out = []
+        for key in self._param_keys:
+            spec = find(key)
+            explanation = spec.explanation if spec else ""
+            if needle and needle not in key.lower() and needle not in explanation.lower():
+                continue
+            out.append(f"{key} — {explanation[:48]}" if explanation else key)
+        return out[:200] or ["(no match)"]
+
+    def _selected_key(self) -> str | None:
+        choice = self._param["dropdown"].value
+        key = choice.split(" — ")[0].strip()
+        return key if key in self.session.tyre.params else None
+
+    def _show_param(self, key: str | None) -> None:
+        if key is None:
+            self._param["info"].content = "No parameter matches."
+            return
+        spec = find(key)
+        s = self.session
+        now = s.value(key)
+        loaded = s.baseline.params.get(key)
+        lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
+        if spec:
+            lines.append(spec.explanation)
+        unit = _si_unit(spec)
+        lines.append(f"as loaded: `{loaded:.10g}` {unit}, now: `{now:.10g}` {unit}"
+                     if loaded is not None else f"not in the file; now `{now:.10g}` {unit}")
+        self._param["info"].content = "  \n".join(lines)
+        self._param["value"].value = repr(now)
+
+    def _on_lambda(self, key: str, event) -> None:
+        value = float(event.target.value)
+        if not math.isfinite(value):
+            raise ValueError(f"{key}: {value} is not a number")
+        self.session.edit(key, value)
+        self.view.request_redraw()
+
+    def _reset_lambdas(self, keys: list[str] | None) -> None:
+        keys = list(self.lambdas) if keys is None else keys
+        self.session.reset(keys)
+        with self.view.gui_lock:
+            self.set_lambda_values(keys)
+        self.view.request_redraw()
+
+    def _on_reset_group(self, keys: list[str], _event) -> None:
+        self._reset_lambdas(keys)
+
+    def _on_param_search(self, event) -> None:
+        options = self._param_options(str(event.target.value))
+        dropdown = self._param["dropdown"]
+        dropdown.options = options
+        dropdown.value = options[0]
+        self._show_param(self._selected_key())
+
+    def _on_param_select(self, _event) -> None:
+        self._show_param(self._selected_key())
+
+    def _on_param_apply(self, _event) -> None:
+        key = self._selected_key()
+        if key is None:
+            raise ValueError("choose a parameter first")
+        text = str(self._param["value"].value).strip()
+        try:
+            value = float(text)
+        except ValueError:
+            raise ValueError(f"{key}: {text!r} is not a number") from None
+        self.session.edit(key, value)
+        self._after_param_edit(key)
+
+    def _on_param_reset(self, _event) -> None:
+        key = self._selected_key()
+        if key is not None:
+            self.session.reset([key])
+            self._after_param_edit(key)
+
+    def _after_param_edit(self, key: str) -> None:
+        with self.view.gui_lock:
+            self._show_param(key)
+            self.set_lambda_values([key])
+        self.view.request_redraw()
