@@ -29,7 +29,7 @@ from explorer.scene.runs import Prepared, RunInputs, make_road, prepare, slow_mo
 
 log = logging.getLogger(__name__)
 
-FPS = 40.0  # frames per second sent while playing (target ≥ 30)
+FPS = 60.0  # frames per second aimed at while playing (issue 6: ≥ 30 sent on this machine)
 PLOT_HZ = 8.0  # plot cursors and the side view: enough to follow, light on the link
 SLIDER_HZ = 8.0  # the position slider while playing
 CAMERA_ECHO_GRACE = 1.5  # s after setting the camera in which browser reports are stale

@@ -38,8 +38,8 @@ def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float, *,
     narrow canvas between docked panels, the width.
     """
     r0 = dims.unloaded_radius
-    look_at = np.array([x + look_ahead, 0.0, z_axle - 0.1 * r0])
-    half_height = 1.35 * r0  # tyre, arrows and labels
+    look_at = np.array([x + look_ahead, 0.0, z_axle - 0.25 * r0])
+    half_height = 1.9 * r0  # tyre, arrows and labels, with some road
     half_width = 1.25 * r0 + abs(look_ahead)
     tan_v = np.tan(CAMERA_FOV / 2)
     distance = max(half_height / tan_v, half_width / (tan_v * max(aspect, 0.2))) + 0.5 * r0

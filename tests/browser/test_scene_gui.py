@@ -131,3 +131,44 @@ def test_changing_speed_resimulates_without_freezing(swift_page):
     assert panel._prepared.anim.duration == pytest.approx(2.0 / 15.0, abs=2e-3)
     assert not panel.progress.visible
     assert page.errors == []
+
+
+def test_committed_replay_page_plays_from_a_static_server(chromium, artifacts_dir):
+    """static/recordings/: viser's client replays the .viser file with no explorer."""
+    import functools
+    import http.server
+    import threading
+
+    from tests.conftest import ROOT
+
+    folder = ROOT / "static" / "recordings"
+    pages = sorted(folder.glob("*.html"))
+    pages = [q for q in pages if q.name != "viewer.html"]
+    assert pages, f"no replay page in {folder}"
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(folder))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    page = chromium.new_page()
+    errors: list[str] = []
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        page.goto(f"http://127.0.0.1:{httpd.server_address[1]}/{pages[0].name}")
+        page.frame_locator("iframe").locator("canvas").first.wait_for(timeout=60_000)
+        page.wait_for_timeout(5000)  # past the washed-out first seconds (viser.md)
+        frame = page.frames[1]
+        frame.wait_for_function(
+            "() => window.__viserMutable?.nodeRefFromName?.['/swift/wheel'] !== undefined",
+            timeout=30_000)
+        x0 = frame.evaluate(
+            "() => window.__viserMutable.nodeRefFromName['/swift/wheel'].position.x")
+        page.screenshot(path=str(artifacts_dir / "swift_replay.png"))
+        # The recording plays: the wheel rolls on.
+        frame.wait_for_function(
+            "(x0) => window.__viserMutable.nodeRefFromName['/swift/wheel'].position.x "
+            "!== x0", arg=x0, timeout=30_000)
+    finally:
+        page.close()
+        httpd.shutdown()
+    # The only miss is the browser's own request for /favicon.ico.
+    assert [e for e in errors if "404" not in e] == []
