@@ -36,8 +36,14 @@ def _chart(page, key: str) -> str:
 
 
 def _open_tab(page, name: str) -> None:
+    tab = page.get_by_role("tab", name=name, exact=True).first
     dismiss_notifications(page)  # viser shows them over the top-left of the panels
-    page.get_by_role("tab", name=name, exact=True).first.click()
+    try:
+        tab.click(timeout=3000)
+    except Exception:  # one without a close button (upload progress) closes by itself
+        page.locator(".mantine-Notification-root").first.wait_for(state="detached",
+                                                                  timeout=15_000)
+        tab.click()
 
 
 def _set_number(page, label: str, value: str) -> None:
