@@ -198,6 +198,10 @@ class TabView:
                      + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
                      + " when the file's camber range reaches ±30°: motorcycle tyres)")
             self.camber_family.on_update(self.guard(self._on_family))
+        gui.add_markdown(
+            "<small>Plots: **solid** the tyre with its edits, **dashed** the file as "
+            "loaded, **red dot** this operating point; families in colour. Axes of "
+            "TYDEX W / ISO: α > 0 gives F<sub>y</sub> < 0, κ > 0 drives.</small>")
 
     def _file_mode_label(self) -> str:
         mode = self.session.tyre.use_mode
@@ -338,8 +342,20 @@ class TabView:
         self.request_redraw()
 
     def _on_model(self, event) -> None:
-        self.session.set_model(event.target.value)
+        try:
+            self.session.set_model(event.target.value)
+        except Exception:
+            self.model_dropdown.value = self.session.model.value  # show what is evaluated
+            raise
         self._tyre_changed(rebuild=True)
+        tyre = self.session.tyre
+        defaults = [w for w in tyre.warnings if "take their defaults" in w]
+        note = ("" if tyre.model == self.session.detected_model else
+                f"The file is {self.session.detected_model}: its parameters are not "
+                "interchangeable with this model's. ")
+        self.notify(f"Evaluated as {tyre.model}",
+                    note + (f"{len(defaults)} section(s) with keys taking schema defaults "
+                            "(File tab)." if defaults else ""))
 
     def _on_use_mode(self, event) -> None:
         self.session.set_settings(use_mode=USE_MODES.get(event.target.value))
