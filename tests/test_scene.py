@@ -242,8 +242,8 @@ def test_side_view_series_share_one_sorted_grid():
     from explorer.scene import plots
 
     c = flat_construction(0.0, w=0.002)
-    out = plots.side_view(c, (0.0, 0.29), 0.3135, top=0.02)
-    x = out[0]
+    out = plots.side_view(c, (0.0, 0.29), 0.3135, top=0.02, origin=0.1)
+    x = out[0] + 0.1  # the chart's x is relative to the wheel centre
     assert np.all(np.diff(x) >= 0)
     assert all(len(series) == len(x) for series in out)
     followers = out[5]
@@ -336,3 +336,19 @@ def test_recording_and_replay_page(prepared, tmp_path):
     page = files["page"].read_text()
     assert "viewer.html?playbackPath=cleat_test_10_m_s.viser" in page.replace("&amp;", "&")
     assert files["viewer"].read_bytes() == rec.viewer_html()
+
+
+def test_slip_angle_and_camber_turn_the_wheel():
+    anim = p.Animation(synthetic_data(), axle_z=0.29)
+    s = anim.sample(0.1)
+    alpha, gamma = np.radians(4.0), np.radians(2.0)
+    state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=1.0, fz0=4000.0,
+                          slip_angle=alpha, camber=gamma)
+    q = state.poses[p.WHEEL].wxyz
+    # The spin axis (+y) of a wheel yawed by −α and inclined by γ.
+    axis = p.rotate(q, np.array([0.0, 1.0, 0.0]))
+    assert axis == pytest.approx([np.sin(alpha) * np.cos(gamma), np.cos(alpha) * np.cos(gamma),
+                                  np.sin(gamma)])
+    # The wheel's heading (+x) turns to the right (−y) for α > 0.
+    heading = p.rotate(q, np.array([1.0, 0.0, 0.0]))
+    assert heading[1] == pytest.approx(-np.sin(alpha))

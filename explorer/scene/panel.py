@@ -180,8 +180,13 @@ class SwiftPanel:
                                                "(the tyre's own I_AY part is added)")
             self.distance = gui.add_slider("Distance [m]", min=1.0, max=4.0, step=0.5,
                                            initial_value=2.0)
+            self.slip_angle = gui.add_slider(
+                "Slip angle [°]", min=-10.0, max=10.0, step=0.5, initial_value=0.0,
+                hint="Side slip: lateral force Fy and the out-of-plane belt motion")
+            self.camber = gui.add_slider("Camber [°]", min=-5.0, max=5.0, step=0.5,
+                                         initial_value=0.0)
             for handle in (self.speed, self.axle_mode, self.axle_height, self.load,
-                           self.inertia, self.distance):
+                           self.inertia, self.distance, self.slip_angle, self.camber):
                 handle.on_update(self._on_input)
 
         with gui.add_folder("Plots"):
@@ -214,9 +219,10 @@ class SwiftPanel:
             axes=(_axis("x [m]", side=2), _axis("mm"), _axis("°", side=1, scale="deg")),
             aspect=1.6)
         self.plot_forces = gui.add_uplot(
-            (x, z, z, z),
+            (x, z, z, z, z),
             (X_SERIES, _line("Fz [kN]", "#1f6fd0", width=2.0),
-             _line("Fx [kN]", "#d03030", width=2.0), CURSOR),
+             _line("Fx [kN]", "#d03030", width=2.0), _line("Fy [kN]", "#1e9e3c", width=1.6),
+             CURSOR),
             title="Forces on the tyre", scales={**x_scale, "y": {"auto": True}},
             axes=(_axis("x [m]", side=2), _axis("kN")), aspect=1.6)
         self.plot_spin = gui.add_uplot(
@@ -232,9 +238,9 @@ class SwiftPanel:
              _line("effective plane", sc_color(sc.PLANE_COLOR), width=3.0),
              _line("followers", sc_color(sc.FOLLOWER_COLOR), points=True),
              _line("tyre", "#222222", width=1.2)),
-            title="Side view of the construction [mm]",
+            title="Side view: road, basic curve, followers, plane, tyre",
             scales={**x_scale, "y": {"auto": True}},
-            axes=(_axis("x [m]", side=2), _axis("mm")), aspect=1.4)
+            axes=(_axis("from the wheel centre [m]", side=2), _axis("mm")), aspect=1.4)
 
     def _sync_road_controls(self) -> None:
         if hasattr(self, "axle_mode"):
@@ -257,6 +263,8 @@ class SwiftPanel:
             axle_mode="load" if self.axle_mode.value == "Constant load" else "height",
             axle_height=self.axle_height.value / 1000.0 if self._height_touched else None,
             load=float(self.load.value), wheel_inertia=float(self.inertia.value),
+            slip_angle=math.radians(float(self.slip_angle.value)),
+            camber=math.radians(float(self.camber.value)),
             distance=float(self.distance.value))
 
     def _on_input(self, event) -> None:
@@ -492,20 +500,25 @@ class SwiftPanel:
         """Fixed y ranges per run. uPlot's auto-range cannot skip the NaN gaps of the
         cursor and side-view series (it takes min/max over them and gets NaN)."""
         h = self._history
-        x_scale = {"time": False, "auto": True}
+        # Static x ranges: viser keeps a chart's relative x zoom across data updates,
+        # which drifts when the data's x range changes; a fixed range is left alone.
+        x_run = {"time": False, "range": (float(h["x"][0]), float(h["x"][-1]))}
+        r0 = prepared.dims.unloaded_radius
+        x_side = {"time": False, "range": (-r0, r0)}
         self._ranges = {
             "road": plots.padded_range(h["road_mm"], h["w_mm"]),
-            "forces": plots.padded_range(h["Fz_kN"], h["Fx_kN"]),
+            "forces": plots.padded_range(h["Fz_kN"], h["Fx_kN"], h["Fy_kN"]),
             "spin": plots.padded_range(h["domega"]),
         }
         z = 1000.0 * prepared.road_z
         span = float(np.ptp(z))
         self._side_top = float(z.max()) + max(8.0, 0.8 * span)
         self._ranges["side"] = (float(z.min()) - max(3.0, 0.15 * span), self._side_top)
-        for plot, key, extra in ((self.plot_road, "road", {"deg": {"auto": True}}),
-                                 (self.plot_forces, "forces", {}),
-                                 (self.plot_spin, "spin", {}),
-                                 (self.plot_side, "side", {})):
+        for plot, key, x_scale, extra in (
+                (self.plot_road, "road", x_run, {"deg": {"auto": True}}),
+                (self.plot_forces, "forces", x_run, {}),
+                (self.plot_spin, "spin", x_run, {}),
+                (self.plot_side, "side", x_side, {})):
             plot.scales = {"x": x_scale, "y": {"auto": False, "range": self._ranges[key]},
                            **extra}
 
@@ -514,13 +527,14 @@ class SwiftPanel:
         h, x, r = self._history, sample["x"], self._ranges
         self.plot_road.data = plots.with_cursor(
             h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"]], x, *r["road"])
-        self.plot_forces.data = plots.with_cursor(h["x"], [h["Fz_kN"], h["Fx_kN"]], x,
-                                                  *r["forces"])
+        self.plot_forces.data = plots.with_cursor(
+            h["x"], [h["Fz_kN"], h["Fx_kN"], h["Fy_kN"]], x, *r["forces"])
         self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, *r["spin"])
-        belt = state.poses[p.WHEEL].position + state.poses[p.BELT].position
-        self.plot_side.data = plots.side_view(construction, (belt[0], belt[2]),
+        # True to scale here (no exaggeration): the belt centre is axle + ρ.
+        belt = (sample["x"] + sample["rho_bx"], sample.axle_z + sample["rho_bz"])
+        self.plot_side.data = plots.side_view(construction, belt,
                                               prepared.dims.unloaded_radius,
-                                              top=self._side_top / 1000.0)
+                                              top=self._side_top / 1000.0, origin=sample["x"])
 
     # -- export ------------------------------------------------------------------------
     def _current(self) -> Prepared | None:

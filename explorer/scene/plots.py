@@ -66,8 +66,12 @@ def padded_range(*arrays: np.ndarray, pad: float = 0.08,
 
 
 def side_view(c: ConstructionView, belt_centre: tuple[float, float],
-              outer_radius: float, *, top: float | None = None) -> tuple[np.ndarray, ...]:
+              outer_radius: float, *, top: float | None = None,
+              origin: float = 0.0) -> tuple[np.ndarray, ...]:
     """The construction as aligned series over one x grid, heights in mm.
+
+    x is in metres from ``origin`` (the wheel centre, so the chart's x range is fixed
+    while the wheel rolls); ``belt_centre`` is (x, z) in road axes, true to scale.
 
     Returns (x, road, sampled road, basic curve, effective plane, followers, tyre);
     each series is NaN where it has no point (lines span the gaps). The tyre's outline
@@ -97,7 +101,7 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
     curves.append(arc if len(arc) else arc.reshape(0, 2))
     xs = np.concatenate([cv[:, 0] for cv in curves])
     order = np.argsort(xs, kind="stable")
-    out = [xs[order]]
+    out = [xs[order] - origin]
     offset = 0
     for cv in curves:
         column = np.full(xs.shape, np.nan)

@@ -255,8 +255,16 @@ def basic_segments(construction: ConstructionView, y: float) -> tuple[np.ndarray
             _polyline(_at_overlay(construction.basic_curve, y)))
 
 
+def wheel_orientation(slip_angle: float, camber: float) -> np.ndarray:
+    """The wheel plane in road axes: yawed by −α (a positive slip angle, with Fy < 0,
+    heads the wheel to the right of its path) and inclined by γ about x (positive γ,
+    also giving Fy < 0, leans the top to the right), as the MF sign conventions imply."""
+    return quat_mul(quat_axis(2, -slip_angle), quat_axis(0, camber))
+
+
 def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimensions, *,
-                exaggeration: float, fz0: float) -> FrameState:
+                exaggeration: float, fz0: float, slip_angle: float = 0.0,
+                camber: float = 0.0) -> FrameState:
     """Poses, curves, arrows and labels of the SWIFT view at one instant.
 
     Everything that moves with the wheel is a node *pose*; line and arrow points are in
@@ -269,11 +277,11 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
 
     # Wheel at the axle; rim turned by the spin angle; belt offset and turned further.
     centre = np.array([sample["x"], 0.0, sample.axle_z])
-    state.poses[WHEEL] = Pose(centre, IDENTITY.copy())
+    state.poses[WHEEL] = Pose(centre, wheel_orientation(slip_angle, camber))
     state.poses[RIM] = Pose(np.zeros(3), quat_axis(1, sample.spin))
-    belt = belt_pose(sample, exaggeration)
+    belt = belt_pose(sample, exaggeration)  # in the wheel's axes
     state.poses[BELT] = belt
-    belt_centre = centre + belt.position
+    belt_centre = centre + rotate(state.poses[WHEEL].wxyz, belt.position)
 
     # The effective plane: through the follower line's midpoint at height w, angle β.
     beta = construction.beta

@@ -6,6 +6,7 @@ result for frames and plot data.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 from dataclasses import dataclass, field
@@ -31,6 +32,8 @@ class RunInputs:
     axle_height: float | None = None  # [m]; None: the height carrying FNOMIN
     load: float | None = None  # [N] in "load" mode; None: FNOMIN
     wheel_inertia: float = 0.8  # rim + brake + hub about the spin axis [kg m²]
+    slip_angle: float = 0.0  # [rad]
+    camber: float = 0.0  # [rad]
     distance: float = 2.0  # [m] the run, starting at x = 0
     increment: float = 0.01  # effective-road sample increment [m]; cleats need 1 cm
 
@@ -67,7 +70,8 @@ def simulate(tyre, road, inputs: RunInputs):
     from models.swift.simulate import simulate as swift_simulate
 
     kwargs: dict = dict(speed=inputs.speed, duration=inputs.duration, x0=0.0,
-                        wheel_inertia=inputs.wheel_inertia, increment=inputs.increment)
+                        wheel_inertia=inputs.wheel_inertia, increment=inputs.increment,
+                        slip_angle=inputs.slip_angle, camber=inputs.camber)
     if inputs.axle_mode == "load":
         kwargs["load"] = inputs.load if inputs.load is not None else nominal_load(tyre.params)
     elif inputs.axle_height is not None:
@@ -101,8 +105,12 @@ class Prepared:
         if hit is not None:
             return hit
         s = self.anim.sample(t)
-        view = p.ConstructionView.from_construction(
-            self.effective_road.construction_at(s["x"], s["Fz"]))
+        c = self.effective_road.construction_at(s["x"], s["Fz"])
+        # The road as drawn: the polyline itself, whose vertical edges are two points
+        # at one x (Construction.road_z samples Road.height there, which is
+        # right-continuous, so both points of an edge get the upper height).
+        road = np.stack(g.road_window(self.road_x, self.road_z, *c.window), -1)
+        view = dataclasses.replace(p.ConstructionView.from_construction(c), road=road)
         with self._lock:
             if len(self._cache) > 4096:
                 self._cache.clear()
@@ -129,7 +137,9 @@ class Prepared:
                                                             p.FrameState]:
         s = self.anim.sample(t)
         c = self.construction(t)
-        return s, c, p.frame_state(s, c, self.dims, exaggeration=exaggeration, fz0=self.fz0)
+        return s, c, p.frame_state(s, c, self.dims, exaggeration=exaggeration, fz0=self.fz0,
+                                   slip_angle=self.inputs.slip_angle,
+                                   camber=self.inputs.camber)
 
 
 def axle_heights(run) -> np.ndarray | float:
