@@ -21,6 +21,7 @@ Angles on the plots are degrees; the model is evaluated in radians.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
@@ -102,13 +103,17 @@ class Plot:
         raise KeyError(label)
 
     def y_extent(self) -> tuple[float, float]:
-        """Finite min and max over every series (NaN ignored); (0, 0) if none."""
-        values = [s.y[np.isfinite(s.y)] for s in self.series if s.role != "guide"]
-        values = [v for v in values if v.size]
-        if not values:
-            return (0.0, 0.0)
-        joined = np.concatenate(values)
-        return (float(joined.min()), float(joined.max()))
+        """Min and max over every series but the guides, NaN ignored; (0, 0) if none."""
+        lo, hi = math.inf, -math.inf
+        for s in self.series:
+            if s.role == "guide" or not len(s.y):
+                continue
+            s_lo, s_hi = float(np.fmin.reduce(s.y)), float(np.fmax.reduce(s.y))  # skip NaN
+            if math.isfinite(s_lo):
+                lo = min(lo, s_lo)
+            if math.isfinite(s_hi):
+                hi = max(hi, s_hi)
+        return (lo, hi) if lo <= hi else (0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -190,7 +195,15 @@ POINT_QUANTITIES = (
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
 
 
+@functools.lru_cache(maxsize=64)
 def _grid(r: InputRange, n: int, *, dense_near_zero: bool = False) -> np.ndarray:
+    """A sweep over the range (cached: ranges change only with the tyre or "beyond")."""
+    grid = _make_grid(r, n, dense_near_zero)
+    grid.flags.writeable = False
+    return grid
+
+
+def _make_grid(r: InputRange, n: int, dense_near_zero: bool) -> np.ndarray:
     u = np.linspace(-1.0, 1.0, n)
     if dense_near_zero and r.lo < 0.0 < r.hi:
         # κ: sinh spacing puts the points where the slip stiffness acts.

@@ -157,9 +157,9 @@ class Chart:
 
 
 def _same(a: tuple[np.ndarray, ...], b: tuple[np.ndarray, ...]) -> bool:
+    """Bit-identical data (NaN included): a plain byte comparison, cheaper than ==."""
     return len(a) == len(b) and all(
-        x.shape == y.shape and np.array_equal(x, y, equal_nan=True)
-        for x, y in zip(a, b, strict=True))
+        x.shape == y.shape and x.tobytes() == y.tobytes() for x, y in zip(a, b, strict=True))
 
 
 def send_data(handle, data: tuple[np.ndarray, ...]) -> None:
