@@ -311,6 +311,8 @@ class SwiftPanel:
             self.progress.visible = False
             return
         self.last_run_seconds = time.perf_counter() - started
+        if self._stop.is_set():
+            return  # the tab closed while this ran
         self._install(prepared)
         if self._runs.pending:
             return  # a newer run follows at once: keep the indicator up

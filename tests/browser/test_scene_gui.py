@@ -172,3 +172,19 @@ def test_committed_replay_page_plays_from_a_static_server(chromium, artifacts_di
         httpd.shutdown()
     # The only miss is the browser's own request for /favicon.ico.
     assert [e for e in errors if "404" not in e] == []
+
+
+def test_csv_download(swift_page, tmp_path):
+    page, panel = swift_page
+    page.get_by_text("Export", exact=True).first.click()  # the folder starts collapsed
+    with page.expect_download(timeout=30_000) as info:
+        page.get_by_role("button", name="Download CSV").click()
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(path)
+    lines = path.read_text().splitlines()
+    header = next(line for line in lines if not line.startswith("#"))
+    assert header.split(",")[:3] == ["t", "x", "road_z"]
+    rows = [line for line in lines if line[:1].isdigit() or line[:1] == "-"]
+    assert len(rows) == len(panel._prepared.run.data)
+    assert path.suffix == ".csv"
+    assert page.errors == []
