@@ -328,7 +328,7 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
 
     text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
             f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")
-    # Behind the tyre at hub height: in the side view's frame, clear of the arrows.
-    state.labels[LABEL_STATE] = (text, centre + np.array([-dims.unloaded_radius - 0.04,
-                                                          y_overlay, 0.25 * dims.unloaded_radius]))
+    # Above the tyre: in the side view's frame on narrow canvases too.
+    state.labels[LABEL_STATE] = (text, centre + np.array([0.0, y_overlay,
+                                                          dims.unloaded_radius + 0.09]))
     return state

@@ -121,7 +121,7 @@ class SwiftScene:
                                    shaft_radius=0.005, head_radius=0.012, head_length=0.03)
         for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
             h[name] = s.add_label(name, "", anchor="bottom-left", font_screen_scale=0.8)
-        h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="center-right")
+        h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="bottom-center")
 
     def set_plane_length(self, length: float) -> None:
         self.handles[p.PLANE].scale = (float(length), 1.0, 1.0)
