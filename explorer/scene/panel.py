@@ -116,7 +116,8 @@ class SwiftPanel:
     def _build_gui(self) -> None:
         gui = self.client.gui
         self.status = gui.add_markdown("Simulating …")
-        self.progress = gui.add_progress_bar(0.0, animated=True, visible=False)
+        # A full, striped (animated) bar while a run is under way.
+        self.progress = gui.add_progress_bar(100.0, animated=True, visible=False)
 
         with gui.add_folder("Playback"):
             self.play_button = gui.add_button("Pause" if self._playing else "Play",
