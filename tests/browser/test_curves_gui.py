@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 import pytest
+from playwright.sync_api import expect
 
 from models import load_tyre
 from tests.browser.conftest import (
@@ -101,7 +102,7 @@ def test_lmuy_changes_the_peak_by_its_ratio(open_page):
     restored = wait_for_uplot_change(page, uuid, after)
     assert _fy_peak(restored) == pytest.approx(_fy_peak(before), rel=1e-12)
     assert page.view.session.edits() == []
-    assert number_box(page, "LMUY").input_value() == "1"
+    expect(number_box(page, "LMUY")).to_have_value("1")
     assert page.errors == []
 
 
