@@ -1,9 +1,10 @@
 """What the SWIFT 3-D view shows at one instant, as plain numbers (no viser here).
 
-``Animation`` wraps a ``SwiftRun``: it interpolates the run at any time and integrates
-the rim spin angle. ``frame_state`` turns one such sample and the effective-road
-construction at that place into node poses (name → position, wxyz), line segments,
-arrows and label texts; ``explorer.scene.scene`` only copies them onto viser nodes.
+``Animation`` wraps a ``SwiftRun``'s data: it interpolates the run at any time, with the
+rim angle θ (the run's ``theta``, or ∫Ω dt) and the axle height. ``frame_state`` turns
+one such sample and the effective-road construction at that place into node poses
+(name → position, wxyz), line segments, arrows and label texts;
+``explorer.scene.scene`` only copies them onto viser nodes.
 
 Axes are the road's: x forward, y left, z up (the manual's and ISO 8855's). A positive
 rotation about +y moves the wheel's top forward, so the rim spin angle θ = ∫Ω dt with
