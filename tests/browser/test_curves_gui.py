@@ -10,7 +10,6 @@ import math
 
 import numpy as np
 import pytest
-from playwright.sync_api import expect
 
 from models import load_tyre
 from tests.browser.conftest import (
@@ -22,6 +21,8 @@ from tests.browser.conftest import (
     wait_for_uplot_change,
 )
 from tests.conftest import MANUAL_TYRE, PRESETS
+
+expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
 
 # Series of a simple chart: x, "as loaded", families…, current, operating point.
 CURRENT, BASELINE = -2, 1
