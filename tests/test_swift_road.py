@@ -185,3 +185,17 @@ def test_grid_follower_matches_the_exact_curve(tyre):
         w_exact, beta_exact = env.evaluate(x, 4000.0)
         assert w == pytest.approx(float(w_exact), abs=2e-6)
         assert math.atan(tan_beta) == pytest.approx(float(beta_exact), abs=2e-4)
+
+
+def test_construction_draws_a_cleat_with_vertical_edges() -> None:
+    """The drawn road keeps both heights at a vertical edge (not a ramp from height())."""
+    from models.rdf import cleat
+    from models.swift.road import EffectiveRoad
+
+    road = cleat(0.01, 0.05, start=1.0)
+    tyre = load_tyre(MANUAL_TYRE)
+    c = EffectiveRoad(road, tyre, 0.01).construction_at(1.02, 4000.0)
+    at_edge = c.road_z[np.isclose(c.road_x, 1.0)]
+    np.testing.assert_allclose(sorted(at_edge), [0.0, 0.01], atol=1e-12)
+    at_end = c.road_z[np.isclose(c.road_x, 1.05)]
+    np.testing.assert_allclose(sorted(at_end), [0.0, 0.01], atol=1e-12)

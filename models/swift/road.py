@@ -401,10 +401,7 @@ class EffectiveRoad:
                 length=float(s.length[i]), offset=float(s.offset[i]),
                 start=float(s.start[i]), end=float(s.end[i]), x=fx, z=fz))
 
-        road_x = np.asarray(getattr(self.road, "x", np.empty(0)), dtype=float)
-        inside = road_x[(road_x > lo) & (road_x < hi)]
-        road_x = np.concatenate(([lo], inside, [hi]))
-        road_z = np.asarray(self.road.height(road_x, self.track), dtype=float)
+        road_x, road_z = self._polyline(lo, hi)
         sampled_x, sampled_z = self._staircase(lo, hi)
         basic_x = np.linspace(lo, hi, samples)
         return Construction(
@@ -412,6 +409,24 @@ class EffectiveRoad:
             window=(lo, hi), road_x=road_x, road_z=road_z, sampled_x=sampled_x,
             sampled_z=sampled_z, basic_functions=tuple(functions), basic_x=basic_x,
             basic_z=self.basic_curve(basic_x))
+
+    def _polyline(self, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
+        """The road's own vertices within (lo, hi), with its heights at the window ends.
+
+        The vertices' own heights are used, not ``height()`` at them: heights are
+        right-continuous, so at a vertical edge (two vertices at one x) ``height()`` gives
+        the upper value twice and a cleat would draw as a ramp.
+        """
+        ends = np.asarray(self.road.height(np.array([lo, hi]), self.track), dtype=float)
+        x_all = np.asarray(getattr(self.road, "x", np.empty(0)), dtype=float)
+        z_name = "z_right" if self.track == "right" else "z_left"
+        if not hasattr(self.road, z_name):
+            return np.array([lo, hi]), ends
+        z_all = np.asarray(getattr(self.road, z_name), dtype=float) + float(
+            getattr(self.road, "offset", 0.0))
+        inside = (x_all > lo) & (x_all < hi)
+        return (np.concatenate(([lo], x_all[inside], [hi])),
+                np.concatenate((ends[:1], z_all[inside], ends[1:])))
 
     def _staircase(self, lo: float, hi: float) -> tuple[np.ndarray, np.ndarray]:
         """The zero-order-hold road on [lo, hi] as a polyline with vertical risers."""
@@ -430,6 +445,7 @@ class _Profile:
         if x.ndim != 1 or x.shape != z.shape or x.size == 0 or np.any(np.diff(x) < 0):
             raise ValueError("profile x and z must be 1-D, of one length, x non-decreasing")
         self.x, self.z, self.name = x, z, name
+        self.z_left = self.z_right = z  # one track: the Road attributes construction_at reads
 
     def height(self, s, track: str = "left") -> np.ndarray:
         # right-continuous at vertical edges, like models.rdf.Road.height
