@@ -2,7 +2,8 @@
 
 Over 50 slider changes each (arrow key on a focused slider thumb, one change at a time):
 - server: from the callback's start to the plot data flushed to the websocket, read from
-  the app's own timestamps (``ExplorerApp.timings``);
+  the app's own timestamps (``ExplorerApp.timings``), the app running in a process of its
+  own as in use;
   the wall time includes waiting for a core and the GIL, so the CPU time of the redraw
   thread is printed too (what the redraw costs on an idle machine);
 - end to end: from the key press (a capturing ``keydown`` listener in the page) to the
@@ -16,7 +17,9 @@ load + camber families are measured too and reported against the same targets.
 
 from __future__ import annotations
 
+import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -27,12 +30,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from explorer.app import ExplorerApp  # noqa: E402
 from tests.browser.conftest import (  # noqa: E402
     CHROMIUM,
     CHROMIUM_ARGS,
     VIEWPORT,
-    _wait_for_new_view,
     dismiss_notifications,
     slider_thumb,
 )
@@ -66,18 +67,68 @@ WATCH_JS = """
 """
 
 
+# The explorer runs in its own process, as `tyre-explorer serve` does (in this process the
+# benchmark's own Playwright client would compete with it for the GIL). It answers on
+# stdin: "charts" → {plot key: chart uuid} of the first tab, "timings" → its records.
+SERVER = """
+import json, sys
+from explorer.app import ExplorerApp
+app = ExplorerApp(port=0, verbose=False)
+print(json.dumps({"url": app.url}), flush=True)
+for line in sys.stdin:
+    command = line.strip()
+    if command == "charts":
+        view = app.wait_for_tab()
+        print(json.dumps({k: c.uuid for k, c in view.charts.charts.items()}), flush=True)
+    elif command == "timings":
+        print(json.dumps(app.timings.snapshot()), flush=True)
+    elif command == "quit":
+        break
+app.stop()
+"""
+
+
+class Server:
+    def __init__(self) -> None:
+        self.process = subprocess.Popen(
+            [sys.executable, "-c", SERVER], cwd=ROOT, stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        self.url = self._read_json()["url"]
+
+    def _read_json(self):
+        while True:
+            line = self.process.stdout.readline()
+            if not line:
+                raise RuntimeError("the explorer process ended")
+            if line.startswith(("{", "[")):
+                return json.loads(line)
+
+    def ask(self, command: str):
+        self.process.stdin.write(command + "\n")
+        self.process.stdin.flush()
+        return self._read_json()
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            self.process.stdin.write("quit\n")
+            self.process.stdin.flush()
+            try:
+                self.process.wait(10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+
+
 def _percentiles(values) -> tuple[float, float]:
     a = np.asarray(values, dtype=float)
     return float(np.percentile(a, 50)), float(np.percentile(a, 95))
 
 
-def _measure(page, app, label: str, charts: list[str], *, key: str = "ArrowRight"):
-    view = page.view
-    ids = [view.charts.charts[k].uuid for k in charts]
-    page.evaluate(WATCH_JS, ids)
+def _measure(page, server, label: str, charts: list[str], *, key: str = "ArrowRight"):
+    uuids = server.ask("charts")
+    page.evaluate(WATCH_JS, [uuids[k] for k in charts])
     thumb = slider_thumb(page, label)
     thumb.focus()
-    start = len(app.timings.snapshot())
+    start = len(server.ask("timings"))
     e2e = []
     for _ in range(CHANGES):
         n_draw = page.evaluate("() => window.__bench.drawTimes.length")
@@ -88,7 +139,7 @@ def _measure(page, app, label: str, charts: list[str], *, key: str = "ArrowRight
         draw_t = page.evaluate("() => window.__bench.drawTimes.at(-1)")
         e2e.append(draw_t - key_t)
         time.sleep(0.06)  # the browser sends at most one GUI update per 50 ms
-    records = np.asarray(app.timings.snapshot()[start:]) * 1e3
+    records = np.asarray(server.ask("timings")[start:]) * 1e3
     event, begin, computed, sent, cpu = records.T
     parts = {"waiting for the redraw": begin - event, "curves computed": computed - begin,
              "sending to viser": sent - computed, "CPU time of the redraw": cpu}
@@ -116,16 +167,14 @@ def main() -> int:
         return 0
     from playwright.sync_api import sync_playwright
 
-    app = ExplorerApp(port=0, verbose=False)
+    server = Server()
     try:
         with sync_playwright() as p:
             context = p.chromium.launch_persistent_context(
                 tempfile.mkdtemp(prefix="dte-bench-"), executable_path=str(CHROMIUM),
                 headless=True, args=CHROMIUM_ARGS, viewport=VIEWPORT)
             page = context.new_page()
-            before = set(app.views)
-            page.goto(app.url)
-            page.view = _wait_for_new_view(app, before)
+            page.goto(server.url)
             page.wait_for_function(
                 "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
                 timeout=30_000)
@@ -136,22 +185,22 @@ def main() -> int:
                   "(software WebGL), tab 'Forces' (Fy–α and Fx–κ on screen); load average "
                   f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
             _report("Fz slider (operating point), default curves",
-                    *_measure(page, app, "Fz (N)", forces))
+                    *_measure(page, server, "Fz (N)", forces))
             page.get_by_role("tab", name="Scaling λ", exact=True).first.click()
             time.sleep(0.5)
             # λμy moves Fy only (α = 0: Fx does not see it), so only Fy–α is redrawn.
             _report("LMUY slider (scaling factor: Tyre.with_params + curves)",
-                    *_measure(page, app, "LMUY", ["Fy_alpha"], key="ArrowLeft"))
+                    *_measure(page, server, "LMUY", ["Fy_alpha"], key="ArrowLeft"))
             page.get_by_role("tab", name="Inputs", exact=True).first.click()
             time.sleep(0.3)
             page.get_by_text("Load family").first.click()
             page.get_by_text("Camber family").first.click()
             time.sleep(1.0)
             _report("Fz slider with load and camber families on",
-                    *_measure(page, app, "Fz (N)", forces, key="ArrowLeft"))
+                    *_measure(page, server, "Fz (N)", forces, key="ArrowLeft"))
             context.close()
     finally:
-        app.stop()
+        server.close()
     return 0
 
 
