@@ -14,7 +14,7 @@ import threading
 import time
 from pathlib import Path
 
-from explorer.session import Session, _check_model, _load_tyre
+from explorer.session import Session, check_model, read_tyre
 from explorer.view import TabView, Timings
 
 log = logging.getLogger(__name__)
@@ -52,8 +52,8 @@ class ExplorerApp:
         from models.rdf import read_rdf
 
         tyre_path = Path(tyre_path)
-        self.tyre = _load_tyre(tyre_path, tyre_path.name, None)  # TyreFileError if bad
-        _check_model(self.tyre)
+        self.tyre = read_tyre(tyre_path, tyre_path.name, None)  # TyreFileError if bad
+        check_model(self.tyre)
         if road_path is None and DEFAULT_ROAD.is_file():
             road_path = DEFAULT_ROAD
         self.road = read_rdf(Path(road_path)) if road_path is not None else None

@@ -53,7 +53,7 @@ MODEL_CHOICES: dict[ModelKind, tuple[ModelKind, ...]] = {
 SUPPORTED_MODELS = tuple(MODEL_CHOICES)
 
 
-def _load_tyre(content: bytes | str | Path, name: str | None, model: ModelKind | None):
+def read_tyre(content: bytes | str | Path, name: str | None, model: ModelKind | None):
     from models import load_tyre  # the model library, imported once it is needed
 
     return load_tyre(content, name=name, model=model)
@@ -136,8 +136,8 @@ class Session:
     @classmethod
     def from_file(cls, path: str | Path, *, road=None) -> Session:
         path = Path(path)
-        tyre = _load_tyre(path, path.name, None)
-        _check_model(tyre)
+        tyre = read_tyre(path, path.name, None)
+        check_model(tyre)
         return cls(tyre, road=road)
 
     # -- reading -----------------------------------------------------------------------
@@ -291,7 +291,7 @@ class Session:
                 return
             source = self._baseline.to_tir()
             asked = None if kind == self._detected else kind
-            baseline = _load_tyre(source, self._baseline.document.name, asked)
+            baseline = read_tyre(source, self._baseline.document.name, asked)
             edits = {k: v for k, v in self._edits.items()}
             tyre = baseline.with_params(**edits) if edits else baseline
             self._baseline, self._tyre = baseline, tyre
@@ -309,8 +309,8 @@ class Session:
             raise TyreFileError(
                 f"file is {len(content) / 1e6:.1f} MB; uploads are limited to "
                 f"{MAX_UPLOAD_BYTES // (1024 * 1024)} MB", file=name)
-        tyre = _load_tyre(bytes(content), name, None)
-        _check_model(tyre)
+        tyre = read_tyre(bytes(content), name, None)
+        check_model(tyre)
         self._replace_tyre(tyre)
         return tyre.warnings
 
@@ -375,7 +375,7 @@ class Session:
                 log.debug("session subscriber failed", exc_info=True)
 
 
-def _check_model(tyre) -> None:
+def check_model(tyre) -> None:
     if tyre.model not in SUPPORTED_MODELS:
         raise TyreFileError(
             f"{tyre.model} files are not evaluated by this explorer (it implements the 2002 "
