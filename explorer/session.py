@@ -54,6 +54,7 @@ SUPPORTED_MODELS = tuple(MODEL_CHOICES)
 
 
 def read_tyre(content: bytes | str | Path, name: str | None, model: ModelKind | None):
+    """``models.load_tyre`` (path or bytes; ``name`` for messages; ``model`` overrides)."""
     from models import load_tyre  # the model library, imported once it is needed
 
     return load_tyre(content, name=name, model=model)
@@ -376,6 +377,7 @@ class Session:
 
 
 def check_model(tyre) -> None:
+    """Refuse, as TyreFileError, a tyre of a model the explorer does not evaluate."""
     if tyre.model not in SUPPORTED_MODELS:
         raise TyreFileError(
             f"{tyre.model} files are not evaluated by this explorer (it implements the 2002 "
