@@ -39,7 +39,7 @@ test: $(STAMP_TEST) chromium
 	$(BIN)/python -m pytest -q
 
 bench: $(STAMP_TEST) chromium
-	@for f in tests/bench/*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
+	@for f in tests/bench/[!_]*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
 clean:
 	rm -rf $(VENV) build *.egg-info tests/artifacts
