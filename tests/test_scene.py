@@ -352,3 +352,13 @@ def test_slip_angle_and_camber_turn_the_wheel():
     # The wheel's heading (+x) turns to the right (−y) for α > 0.
     heading = p.rotate(q, np.array([1.0, 0.0, 0.0]))
     assert heading[1] == pytest.approx(-np.sin(alpha))
+
+
+def test_the_panel_tells_what_swift_leaves_out() -> None:
+    """The manual gives no formula for some effects; the SWIFT tab says so (note, step 8)."""
+    from explorer.scene.panel import readings_markdown
+
+    text = readings_markdown()
+    assert "rolling-radius variation over obstacles" in text
+    assert "phase-leading" in text
+    assert "λ_RIGID" in text

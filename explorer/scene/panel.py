@@ -26,6 +26,7 @@ from explorer.scene import poses as p
 from explorer.scene import recording as rec
 from explorer.scene import scene as sc
 from explorer.scene.runs import Prepared, RunInputs, make_road, prepare, slow_motion_factors
+from models.swift.readings import READINGS
 
 log = logging.getLogger(__name__)
 
@@ -35,6 +36,16 @@ SLIDER_HZ = 8.0  # the position slider while playing
 CAMERA_ECHO_GRACE = 1.5  # s after setting the camera in which browser reports are stale
 ROAD_CHOICES = {"Cleat": "cleat", "Plank": "plank", "Step": "step"}
 SESSION_ROAD = "File: "  # + the road file's name: the tab's road (File tab)
+
+
+def readings_markdown() -> str:
+    """The SWIFT readings the manual leaves open (models.swift.readings), for the UI.
+
+    The manual gives no equations of motion and no formula for some effects; the user
+    should see what this implementation chose and what it leaves out.
+    """
+    lines = [f"- **{name}**: {text}" for name, text in READINGS.items()]
+    return "Where the manual is silent, this SWIFT-Tyre 1.0 reads it as:\n\n" + "\n".join(lines)
 
 
 def _session_road_label(road) -> str:
@@ -204,6 +215,9 @@ class SwiftPanel:
                 "Save replay page", hint=f"Recording + static page under {self.recordings_dir}")
             self.save_button.on_click(lambda e: self._save_replay())
             self.export_note = gui.add_markdown("")
+
+        with gui.add_folder("What this SWIFT assumes", expand_by_default=False):
+            gui.add_markdown(readings_markdown())
 
     def _build_plots(self) -> None:
         gui = self.client.gui
