@@ -29,6 +29,8 @@ def _si_unit(spec) -> str:
     return "·".join(parts)
 
 
+LFZO_MIN = 0.1  # λFz0 slider floor: F'z0 = Fz0·λFz0 (15) divides df_z (14)
+
 class TyreControls:
     """The "Scaling λ" and "Parameters" tabs of one browser tab."""
 
@@ -81,6 +83,8 @@ class TyreControls:
                         value = float(tyre.params.get(spec.key, 1.0))
                         hi = max(2.0, math.ceil(abs(value) * 1.5 * 10) / 10)
                         lo = min(0.0, math.floor(value * 1.5 * 10) / 10)
+                        if spec.key == "LFZO":  # (15): a nominal load must stay positive
+                            lo = LFZO_MIN
                         handle = gui.add_slider(
                             spec.key, min=lo, max=hi, step=0.01, initial_value=value,
                             hint=f"{spec.symbol}: {spec.explanation}")
