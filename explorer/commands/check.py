@@ -15,45 +15,23 @@ import os
 import sys
 from typing import Any
 
+from explorer.commands.common import add_command, add_model
 from models.errors import TyreFileError
 from models.schema import ModelKind
 from models.tir import TirDocument, detect_model, read_tir
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
 
-# --model accepts these short names as well as the full ModelKind values.
-MODEL_NAMES: dict[str, ModelKind] = {
-    "mf52": ModelKind.MF52,
-    "mc11": ModelKind.MC11,
-    "swift": ModelKind.SWIFT10,
-    "swift10": ModelKind.SWIFT10,
-    "mf6x": ModelKind.MF6X,
-    **{kind.value.lower(): kind for kind in ModelKind},
-}
-
 _SHOWN_WARNINGS = 2
 
 
-def model_arg(text: str) -> ModelKind:
-    try:
-        return MODEL_NAMES[text.strip().lower()]
-    except KeyError:
-        raise argparse.ArgumentTypeError(
-            f"unknown model {text!r} (choose from mf52, mc11, swift, mf6x)"
-        ) from None
-
-
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "check",
-        help="read .tir files and report model, parameters, units and warnings",
-        description=__doc__.split("\n\n")[1] if __doc__ else None,
-    )
+    parser = add_command(subparsers, "check",
+                         "read .tir files and report model, parameters, units and warnings",
+                         __doc__)
     parser.add_argument("files", nargs="+", metavar="FILE", help=".tir property file(s)")
     parser.add_argument("--json", action="store_true",
                         help="print the parsed file(s) as JSON (SI values) instead")
-    parser.add_argument("--model", type=model_arg, default=None,
-                        help="read as this model instead of the detected one "
-                             "(mf52, mc11, swift, mf6x)")
+    add_model(parser, verb="read")
     parser.add_argument("-v", "--verbose", action="store_true",
                         help="list every note and warning under each file's line")
     parser.set_defaults(func=run)
@@ -71,14 +49,18 @@ def unit_summary(doc: TirDocument) -> str:
     return ", ".join(converted) + " (converted to SI)" if converted else "SI"
 
 
+def defaults_model(model: ModelKind) -> ModelKind:
+    """The model whose defaults fill a file in: MF-Tyre 6.x files are read as 5.2."""
+    return ModelKind.MF52 if model is ModelKind.MF6X else model
+
+
 def all_warnings(doc: TirDocument, model: ModelKind) -> list[str]:
-    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
-    return [str(w) for w in doc.warnings] + [str(w) for w in doc.default_warnings(defaults_for)]
+    defaults = doc.default_warnings(defaults_model(model))
+    return [str(w) for w in doc.warnings] + [str(w) for w in defaults]
 
 
 def summary_line(doc: TirDocument, model: ModelKind, notes: list[str]) -> str:
-    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
-    missing = doc.missing_keys(defaults_for)
+    missing = doc.missing_keys(defaults_model(model))
     warnings = all_warnings(doc, model)
     parts = [
         f"{doc.name}: {model}",
@@ -112,7 +94,6 @@ def _strip_file(warning: str, name: str) -> str:
 
 
 def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, Any]:
-    defaults_for = ModelKind.MF52 if model is ModelKind.MF6X else model
     sections = []
     for name in doc.sections():
         params = []
@@ -146,7 +127,7 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
         "notes": notes,
         "units": doc.units,
         "parameters": doc.numeric_params(),
-        "defaults": {s.key: s.default for s in doc.missing_keys(defaults_for)},
+        "defaults": {s.key: s.default for s in doc.missing_keys(defaults_model(model))},
         "sections": sections,
         "warnings": all_warnings(doc, model),
     }

@@ -13,6 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from explorer.commands.common import add_command
 from models.errors import TyreFileError
 from models.tir import TirDocument, read_tir
 from models.tir.document import split_key
@@ -21,11 +22,9 @@ from models.tir.reader import expects_number, spec_for
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "edit",
-        help="set parameters of a .tir file (values in the file's units), keeping the rest",
-        description=__doc__.split("\n\n")[1] if __doc__ else None,
-    )
+    parser = add_command(
+        subparsers, "edit",
+        "set parameters of a .tir file (values in the file's units), keeping the rest", __doc__)
     parser.add_argument("file", metavar="FILE", help=".tir property file to read")
     parser.add_argument("assignments", nargs="*", metavar="KEY=VALUE",
                         help="e.g. LMUY=0.9 or VERTICAL.FNOMIN=4500 (file units)")

@@ -9,35 +9,39 @@ ROAD_INCREMENT of the tyre file unless --increment overrides it (cleats need 0.0
 from __future__ import annotations
 
 import argparse
-import sys
 
 import numpy as np
 
+from explorer.commands.common import (
+    add_command,
+    add_increment,
+    add_output,
+    add_road,
+    add_track,
+    add_tyre,
+    say,
+    write_output,
+)
 from models.errors import TyreFileError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "envelope",
-        help="SWIFT effective road input (basic curve, w, beta) along a road, as CSV",
-        description=__doc__.split("\n\n")[1] if __doc__ else None,
-    )
-    parser.add_argument("tyre", metavar="TYRE.tir", help="SWIFT-Tyre property file")
-    parser.add_argument("--road", required=True, metavar="ROAD.rdf", help="road property file")
+    parser = add_command(
+        subparsers, "envelope",
+        "SWIFT effective road input (basic curve, w, beta) along a road, as CSV", __doc__)
+    add_tyre(parser, "SWIFT-Tyre property file")
+    add_road(parser)
     parser.add_argument("--fz", type=float, default=None, metavar="N",
                         help="vertical load for the contact length [N] (default: FNOMIN)")
-    parser.add_argument("--output", "-o", default="-", metavar="CSV",
-                        help="output file ('-' for standard output, the default)")
-    parser.add_argument("--increment", type=float, default=None, metavar="M",
-                        help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
+    add_output(parser, metavar="CSV")
+    add_increment(parser)
     parser.add_argument("--dx", type=float, default=0.001, metavar="M",
                         help="spacing of the output rows [m] (default 0.001)")
     parser.add_argument("--from", dest="x_from", type=float, default=None, metavar="X",
                         help="first x [m] (default: a tyre diameter before the first feature)")
     parser.add_argument("--to", dest="x_to", type=float, default=None, metavar="X",
                         help="last x [m] (default: a tyre diameter after the last feature)")
-    parser.add_argument("--track", choices=("left", "right"), default="left",
-                        help="road track (default left)")
+    add_track(parser)
     parser.set_defaults(func=run)
 
 
@@ -70,20 +74,13 @@ def run(args: argparse.Namespace) -> int:
     w, beta = effective.evaluate(x, fz)
     table = np.column_stack([x, road.height(x, args.track), effective.basic_curve(x), w, beta])
     header = "x,road_z,basic_curve,w,beta"
-    out = sys.stdout if args.output == "-" else open(args.output, "w", encoding="utf-8")  # noqa: SIM115
-    try:
-        np.savetxt(out, table, delimiter=",", header=header, comments="", fmt="%.9g")
-    finally:
-        if out is not sys.stdout:
-            out.close()
+    write_output(args.output, lambda out: np.savetxt(
+        out, table, delimiter=",", header=header, comments="", fmt="%.9g"))
     if args.output != "-":
         note = " (raised to the manual's minimum 0.01 m)" if effective.increment_raised else ""
         a_mm = float(p.half_contact_length(fz)) * 1e3
-        print(
-            f"{args.output}: {n} rows, Fz = {fz:g} N, a = {a_mm:.1f} mm,"
+        say(f"{args.output}: {n} rows, Fz = {fz:g} N, a = {a_mm:.1f} mm,"
             f" follower spacing {float(p.spacing(fz))*1e3:.1f} mm, increment "
             f"{effective.increment:g} m{note}, {len(effective.steps)} steps; "
-            f"w from {w.min()*1e3:.2f} to {w.max()*1e3:.2f} mm",
-            file=sys.stderr,
-        )
+            f"w from {w.min()*1e3:.2f} to {w.max()*1e3:.2f} mm")
     return 0

@@ -22,46 +22,39 @@ from typing import TextIO
 
 import numpy as np
 
-from explorer.commands.check import model_arg
+from explorer.commands.common import (
+    add_command,
+    add_model,
+    add_no_limits,
+    add_output,
+    add_tyre,
+    say,
+    use_mode_arg,
+    write_output,
+)
 from models.errors import TyreFileError
 from models.result import OUTPUTS, MFResult
-from models.use_mode import parse_use_mode
 
 REQUIRED = ("Fz", "kappa", "alpha", "gamma")
 OPTIONAL = ("Vx",)
 
 
-def use_mode_arg(text: str) -> int:
-    try:
-        value = int(text)
-        parse_use_mode(value)  # Table 18, or a clear message
-    except ValueError as err:
-        raise argparse.ArgumentTypeError(str(err)) from None
-    return value
-
-
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "eval",
-        help="evaluate the steady-state model on a CSV table of operating points",
-        description=__doc__.split("\n\n")[1] if __doc__ else None,
-    )
-    parser.add_argument("tyre", metavar="TYRE.tir", help="tyre property file")
+    parser = add_command(subparsers, "eval",
+                         "evaluate the steady-state model on a CSV table of operating points",
+                         __doc__)
+    add_tyre(parser)
     parser.add_argument("--input", "-i", required=True, metavar="IN.csv",
                         help="CSV with columns Fz,kappa,alpha,gamma[,Vx] (SI, radians); "
                              "- for stdin")
-    parser.add_argument("--output", "-o", default="-", metavar="OUT.csv",
-                        help="CSV to write (default: - for stdout)")
+    add_output(parser)
     parser.add_argument("--use-mode", type=use_mode_arg, default=None, metavar="N",
                         help="USE_MODE (Table 18: 0-4, negative mirrors; +10/+20 are "
                              "reduced to the steady part); default: the file's")
-    parser.add_argument("--no-limits", action="store_true",
-                        help="do not clip inputs to the file's validity ranges")
+    add_no_limits(parser)
     parser.add_argument("--all", action="store_true",
                         help="also write every intermediate quantity and the clipped flags")
-    parser.add_argument("--model", type=model_arg, default=None,
-                        help="evaluate as this model instead of the detected one "
-                             "(mf52, mc11, swift, mf6x)")
+    add_model(parser)
     parser.set_defaults(func=run)
 
 
@@ -175,21 +168,10 @@ def run(args: argparse.Namespace) -> int:
         values["Fz"], values["kappa"], values["alpha"], values["gamma"], values.get("Vx"),
         use_mode=args.use_mode, limits=not args.no_limits,
     )
-    if args.output == "-":
-        write_table(sys.stdout, header, rows, result, args.all)
-        sys.stdout.flush()
-    else:
-        buffer = io.StringIO()
-        write_table(buffer, header, rows, result, args.all)
-        try:
-            with open(args.output, "w", newline="", encoding="utf-8") as out:
-                out.write(buffer.getvalue())
-        except OSError as err:
-            raise TyreFileError(f"cannot write the file: {err.strerror}",
-                                file=args.output) from None
+    write_output(args.output, lambda out: write_table(out, header, rows, result, args.all))
     if tyre.warnings:
-        print(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
-              f"(tyre-explorer check -v {args.tyre} lists them)", file=sys.stderr)
+        say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
+            f"(tyre-explorer check -v {args.tyre} lists them)")
     _report_clipping(args.tyre, result)
     return 0
 
@@ -206,4 +188,4 @@ def _report_clipping(tyre_name: str, result: MFResult) -> None:
     if lifted:
         notes.append(f"{lifted} point(s) with Fz <= 0 give zero force")
     if notes:
-        print(f"{tyre_name}: " + "; ".join(notes), file=sys.stderr)
+        say(f"{tyre_name}: " + "; ".join(notes))

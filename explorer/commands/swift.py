@@ -12,19 +12,24 @@ from __future__ import annotations
 
 import argparse
 import math
-import sys
 
+from explorer.commands.common import (
+    add_command,
+    add_increment,
+    add_road,
+    add_track,
+    add_tyre,
+    say,
+)
 from models.errors import TyreFileError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    parser = subparsers.add_parser(
-        "swift",
-        help="simulate a SWIFT-Tyre rolling over a road (cleat test) and write CSV",
-        description=__doc__.split("\n\n")[1] if __doc__ else None,
-    )
-    parser.add_argument("tyre", metavar="TYRE.tir", help="SWIFT-Tyre property file")
-    parser.add_argument("--road", required=True, metavar="ROAD.rdf", help="road property file")
+    parser = add_command(
+        subparsers, "swift",
+        "simulate a SWIFT-Tyre rolling over a road (cleat test) and write CSV", __doc__)
+    add_tyre(parser, "SWIFT-Tyre property file")
+    add_road(parser)
     parser.add_argument("--speed", type=float, required=True, metavar="M/S",
                         help="forward speed of the axle [m/s]")
     parser.add_argument("--output", "-o", required=True, metavar="CSV", help="output file")
@@ -37,8 +42,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="simulated time [s] (default 1)")
     parser.add_argument("--x0", type=float, default=None, metavar="M",
                         help="start position [m] (default: 0.5 m before the first feature)")
-    parser.add_argument("--increment", type=float, default=None, metavar="M",
-                        help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
+    add_increment(parser)
     parser.add_argument("--use-mode", type=int, default=None, metavar="N",
                         help="USE_MODE 21–24 (default: the file's)")
     parser.add_argument("--slip-angle", type=float, default=0.0, metavar="DEG",
@@ -55,8 +59,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="rim/hub inertia added to the tyre's I_AY share [kg·m²]")
     parser.add_argument("--rate", type=float, default=1000.0, metavar="HZ",
                         help="output rate [Hz] (default 1000)")
-    parser.add_argument("--track", choices=("left", "right"), default="left",
-                        help="road track (default left)")
+    add_track(parser)
     parser.set_defaults(func=run)
 
 
@@ -89,12 +92,9 @@ def run(args: argparse.Namespace) -> int:
     result.to_csv(args.output)
     d = result.data
     stats = result.stats
-    print(
-        f"{args.output}: {len(result)} rows, {args.duration:g} s at {args.speed:g} m/s over "
+    say(f"{args.output}: {len(result)} rows, {args.duration:g} s at {args.speed:g} m/s over "
         f"{result.road_name} (USE_MODE {result.use_mode}, axle {result.rig.axle} "
         f"{result.rig.height:.4f} m); Fz {d['Fz'].min():.0f}…{d['Fz'].max():.0f} N, "
         f"Fx {d['Fx'].min():.0f}…{d['Fx'].max():.0f} N; computed in "
-        f"{stats['wall_time']:.3f} s ({args.duration / stats['wall_time']:.1f}× real time)",
-        file=sys.stderr,
-    )
+        f"{stats['wall_time']:.3f} s ({args.duration / stats['wall_time']:.1f}× real time)")
     return 0
