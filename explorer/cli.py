@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import importlib
-import importlib.util
 import sys
 from collections.abc import Sequence
 
@@ -25,12 +24,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
-        module = f"explorer.commands.{name}"
-        # Subcommands land one by one (each issue adds its own); until a module exists
-        # the entry point still works with the ones that do.
-        if importlib.util.find_spec(module) is None:
-            continue
-        importlib.import_module(module).register(sub)
+        # every listed command must exist: a missing module is an ImportError, not a gap
+        importlib.import_module(f"explorer.commands.{name}").register(sub)
     return parser
 
 
