@@ -12,18 +12,15 @@ A plain script (`make bench` runs it). Targets (issue 6):
 from __future__ import annotations
 
 import statistics
-import sys
 import tempfile
 import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from _timing import TYRES
 
-from explorer.scene.runs import RunInputs, make_road, prepare, simulate  # noqa: E402
-from models import load_tyre  # noqa: E402
+from explorer.scene.runs import RunInputs, make_road, prepare, simulate
+from models import load_tyre
 
-TYRE = ROOT / "presets" / "tyres" / "swift_205_60R15_manual.tir"
+TYRE = TYRES / "swift_205_60R15_manual.tir"
 FPS_TARGET = 30.0
 RESIM_TARGET_S = 0.5
 REPEATS = 5

@@ -3,31 +3,21 @@ and the writer runs on every download). Prints milliseconds per file against the
 
 from __future__ import annotations
 
-import sys
-import time
-from pathlib import Path
+from _timing import ROOT, TYRES, best_of
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-
-from models.tir import detect_model, read_tir  # noqa: E402
+from models.tir import detect_model, read_tir
 
 TARGET_MS = 5.0  # "a few ms" per typical file
 SHARED = ROOT.parent / "shared" / "tyre-files" / "tir"
-FILES = sorted((ROOT / "presets" / "tyres").glob("*.tir")) + sorted(
+FILES = sorted(TYRES.glob("*.tir")) + sorted(
     p for p in SHARED.glob("*.tir") if "NOT_TNO" not in p.name
 )
 
 
 def per_call_ms(fn, repeat: int = 30) -> float:
-    fn()  # warm up
-    best = float("inf")
-    for _ in range(3):
-        start = time.perf_counter()
-        for _ in range(repeat):
-            fn()
-        best = min(best, (time.perf_counter() - start) / repeat)
-    return best * 1e3
+    """Milliseconds per call: the best of three rounds of ``repeat`` calls."""
+    rounds = best_of(lambda: [fn() for _ in range(repeat)], 3, warm_up=True)
+    return rounds.wall / repeat * 1e3
 
 
 def main() -> None:

@@ -5,37 +5,21 @@
 2. A GUI-sized batch, 6 curves × 500 points, as one (6, 500) call and as six calls of
    500: target < 3 ms.
 Times are the best of several repeats (the machine is shared; the best run is the one
-least disturbed by other work). CPU time of the same runs is printed alongside.
+least disturbed by other work); the least CPU time is printed alongside.
 """
 
 from __future__ import annotations
 
 import sys
-import time
-from pathlib import Path
 
 import numpy as np
+from _timing import TYRES, best_of
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from models import load_tyre
 
-from models import load_tyre  # noqa: E402
-
-TYRE = ROOT / "presets" / "tyres" / "swift_205_60R15_manual.tir"
+TYRE = TYRES / "swift_205_60R15_manual.tir"
 TARGET_THROUGHPUT = 3.0e6  # points per second
 TARGET_GUI = 3.0e-3  # seconds
-
-
-def best_of(fn, repeats: int) -> tuple[float, float]:
-    """Best wall time and the CPU time of that run."""
-    best_wall, best_cpu = float("inf"), float("inf")
-    for _ in range(repeats):
-        w0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall, cpu = time.perf_counter() - w0, time.process_time() - c0
-        if wall < best_wall:
-            best_wall, best_cpu = wall, cpu
-    return best_wall, best_cpu
 
 
 def main() -> int:
@@ -48,7 +32,7 @@ def main() -> int:
     gamma = rng.uniform(-0.1, 0.1, n)
     tyre.evaluate(Fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000])  # warm up
 
-    wall, cpu = best_of(lambda: tyre.evaluate(Fz, kappa, alpha, gamma, use_mode=4), 7)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(Fz, kappa, alpha, gamma, use_mode=4), 7)
     rate = n / wall
     print(f"combined slip, 10^6 points: {wall * 1e3:7.1f} ms (cpu {cpu * 1e3:.1f} ms)  "
           f"{rate / 1e6:5.2f} M points/s  = {rate / TARGET_THROUGHPUT:4.2f} x target (3 M/s)")
@@ -56,7 +40,7 @@ def main() -> int:
     # GUI: six curves of 500 points, e.g. F_y(α) at six loads.
     loads = np.array([1000.0, 2500.0, 4000.0, 5500.0, 7000.0, 8500.0])[:, None]
     a = np.linspace(-0.3, 0.3, 500)
-    wall, cpu = best_of(lambda: tyre.evaluate(loads, 0.0, a, 0.0), 200)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(loads, 0.0, a, 0.0), 200)
     print(f"GUI batch, one (6, 500) call:   {wall * 1e3:6.3f} ms (cpu {cpu * 1e3:.3f} ms)  "
           f"= {TARGET_GUI / wall:5.1f} x under target (3 ms)")
     # ... and as six separate calls (each curve its own load), combined slip at κ = 0.05.
@@ -64,12 +48,12 @@ def main() -> int:
         for Fz_curve in loads[:, 0]:
             tyre.evaluate(Fz_curve, 0.05, a, 0.02)
 
-    wall, cpu = best_of(six_calls, 200)
+    wall, cpu, _ = best_of(six_calls, 200)
     print(f"GUI batch, six 500-point calls: {wall * 1e3:6.3f} ms (cpu {cpu * 1e3:.3f} ms)  "
           f"= {TARGET_GUI / wall:5.1f} x under target (3 ms)")
     # ... and a full combined grid of 3000 points with everything varying per point.
     g = np.s_[:3000]
-    wall, cpu = best_of(lambda: tyre.evaluate(Fz[g], kappa[g], alpha[g], gamma[g]), 200)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(Fz[g], kappa[g], alpha[g], gamma[g]), 200)
     print(f"3000 random combined points:    {wall * 1e3:6.3f} ms (cpu {cpu * 1e3:.3f} ms)  "
           f"= {TARGET_GUI / wall:5.1f} x under target (3 ms)")
     return 0

@@ -4,38 +4,22 @@
    to ±60°, every intermediate kept): target ≥ 3 M points/s, as MF-Tyre 5.2.
 2. The same as a 1000 × 1000 κ–α carpet at one load and camber (the GUI's surfaces).
 3. A GUI-sized batch: F_y(γ) at six loads, 6 × 500 points: target < 3 ms.
-Times are the best of several repeats on a shared machine; the CPU time of that run is
-printed alongside (wall ≫ CPU means the cores were busy with other work).
+Times are the best of several repeats on a shared machine; the least CPU time is printed
+alongside (wall ≫ CPU means the cores were busy with other work).
 """
 
 from __future__ import annotations
 
 import sys
-import time
-from pathlib import Path
 
 import numpy as np
+from _timing import TYRES, best_of
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from models import load_tyre
 
-from models import load_tyre  # noqa: E402
-
-TYRE = ROOT / "presets" / "tyres" / "mfmc_120_70R17_front.tir"
+TYRE = TYRES / "mfmc_120_70R17_front.tir"
 TARGET_THROUGHPUT = 3.0e6  # points per second
 TARGET_GUI = 3.0e-3  # seconds
-
-
-def best_of(fn, repeats: int) -> tuple[float, float]:
-    """Best wall time and the CPU time of that run."""
-    best_wall, best_cpu = float("inf"), float("inf")
-    for _ in range(repeats):
-        wall, cpu = time.perf_counter(), time.process_time()
-        fn()
-        wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-        if wall < best_wall:
-            best_wall, best_cpu = wall, cpu
-    return best_wall, best_cpu
 
 
 def rate_line(label: str, n: int, wall: float, cpu: float) -> str:
@@ -56,16 +40,16 @@ def main() -> int:
     gamma = rng.uniform(-1.05, 1.05, n)
     tyre.evaluate(Fz[:1000], kappa[:1000], alpha[:1000], gamma[:1000])  # warm up
 
-    wall, cpu = best_of(lambda: tyre.evaluate(Fz, kappa, alpha, gamma, use_mode=4), 7)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(Fz, kappa, alpha, gamma, use_mode=4), 7)
     print(rate_line("combined slip, 10^6 random points", n, wall, cpu))
     k = np.linspace(-0.3, 0.3, 1000)[:, None]
     a = np.linspace(-0.2, 0.2, 1000)[None, :]
-    wall, cpu = best_of(lambda: tyre.evaluate(Fz0, k, a, 0.5, use_mode=4), 7)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(Fz0, k, a, 0.5, use_mode=4), 7)
     print(rate_line("combined slip, 1000 x 1000 carpet", n, wall, cpu))
 
     loads = Fz0 * np.array([0.4, 0.7, 1.0, 1.3, 1.6, 1.9])[:, None]
     g = np.linspace(-1.05, 1.05, 500)
-    wall, cpu = best_of(lambda: tyre.evaluate(loads, 0.02, 0.01, g), 200)
+    wall, cpu, _ = best_of(lambda: tyre.evaluate(loads, 0.02, 0.01, g), 200)
     print(f"GUI batch, Fy(γ) as one (6, 500) call: {wall * 1e3:6.3f} ms (cpu {cpu * 1e3:.3f} ms)"
           f"  = {TARGET_GUI / wall:5.1f} x under target (3 ms)")
     return 0

@@ -13,31 +13,16 @@ from __future__ import annotations
 
 import os
 import sys
-import time
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from _timing import ROADS, TYRES, best_of
 
-from models import load_tyre, rdf  # noqa: E402
-from models.swift.simulate import simulate  # noqa: E402
+from models import load_tyre, rdf
+from models.swift.simulate import simulate
 
 TARGET_REAL_TIME = 10.0
 TARGET_RESIMULATION_S = 0.5
-TYRE = ROOT / "presets" / "tyres" / "swift_205_60R15_manual.tir"
-CLEAT = ROOT / "presets" / "roads" / "cleat_10x50mm.rdf"
-
-
-def best_of(fn, repeat: int = 5) -> tuple[float, float, object]:
-    fn()  # warm up (imports, caches)
-    wall = cpu = float("inf")
-    result = None
-    for _ in range(repeat):
-        w0, c0 = time.perf_counter(), time.process_time()
-        result = fn()
-        wall = min(wall, time.perf_counter() - w0)
-        cpu = min(cpu, time.process_time() - c0)
-    return wall, cpu, result
+TYRE = TYRES / "swift_205_60R15_manual.tir"
+CLEAT = ROADS / "cleat_10x50mm.rdf"
 
 
 def main() -> int:
@@ -48,7 +33,8 @@ def main() -> int:
     ok = True
     for mode in (24, 21):
         wall, cpu, run = best_of(lambda m=mode: simulate(
-            tyre, road, speed=10.0, duration=1.0, x0=0.5, increment=0.01, use_mode=m))
+            tyre, road, speed=10.0, duration=1.0, x0=0.5, increment=0.01, use_mode=m),
+            5, warm_up=True)
         stats = run.stats
         print(f"  1 s at 10 m/s over the 10 mm cleat, USE_MODE {mode}: wall {wall*1e3:6.1f} ms"
               f" ({1.0/wall:5.1f}× real time), CPU {cpu*1e3:6.1f} ms ({1.0/cpu:5.1f}×);"
@@ -58,7 +44,7 @@ def main() -> int:
               f" {stats['jacobian_updates']} Jacobians]")
         ok &= 1.0 / cpu >= TARGET_REAL_TIME
     wall, cpu, run = best_of(lambda: simulate(
-        tyre, road, speed=10.0, duration=0.2, x0=0.9, increment=0.01))
+        tyre, road, speed=10.0, duration=0.2, x0=0.9, increment=0.01), 5, warm_up=True)
     print(f"  2 m run at 10 m/s (0.2 s, USE_MODE 24): wall {wall*1e3:6.1f} ms, CPU"
           f" {cpu*1e3:6.1f} ms; target < {TARGET_RESIMULATION_S*1e3:g} ms: ratio"
           f" {cpu/TARGET_RESIMULATION_S:.2f} (CPU), {wall/TARGET_RESIMULATION_S:.2f} (wall)")
