@@ -134,54 +134,44 @@ class Road:
 # and the same road in a file are one code path.
 def flat(*, mu: float = 1.0, name: str = "flat") -> Road:
     """A level road at height 0."""
-    return read_rdf(_parametric_text("flat", {}, mu, "a flat road"), name=name)
+    return _parametric("flat", {}, mu, "a flat road", name)
 
 
-def cleat(
-    height: float,
-    length: float,
-    start: float = 1.0,
-    bevel: float = 0.0,
-    *,
-    mu: float = 1.0,
-    name: str | None = None,
-) -> Road:
+def cleat(height: float, length: float, start: float = 1.0, bevel: float = 0.0, *,
+          mu: float = 1.0, name: str | None = None) -> Road:
     """A cleat of ``height`` whose base runs from ``start`` to ``start + length`` [m]."""
-    params = {"HEIGHT": height, "LENGTH": length, "START": start, "BEVEL": bevel}
     title = f"cleat {_mm(height)} mm high, {_mm(length)} mm long at {start:g} m"
-    return read_rdf(_parametric_text("cleat", params, mu, title), name=name or title)
+    return _parametric("cleat", _raised(height, length, start, bevel), mu, title, name)
 
 
-def plank(
-    height: float,
-    length: float,
-    start: float = 1.0,
-    bevel: float = 0.0,
-    *,
-    mu: float = 1.0,
-    name: str | None = None,
-) -> Road:
+def plank(height: float, length: float, start: float = 1.0, bevel: float = 0.0, *,
+          mu: float = 1.0, name: str | None = None) -> Road:
     """A plank (a wide cleat) of ``height``, ``length`` wide along the road [m]."""
-    params = {"HEIGHT": height, "LENGTH": length, "START": start, "BEVEL": bevel}
     title = f"plank {_mm(length)} mm wide, {_mm(height)} mm high at {start:g} m"
-    return read_rdf(_parametric_text("plank", params, mu, title), name=name or title)
+    return _parametric("plank", _raised(height, length, start, bevel), mu, title, name)
 
 
-def step(
-    height: float,
-    start: float = 1.0,
-    length: float | None = None,
-    *,
-    mu: float = 1.0,
-    name: str | None = None,
-) -> Road:
+def step(height: float, start: float = 1.0, length: float | None = None, *,
+         mu: float = 1.0, name: str | None = None) -> Road:
     """A step of ``height`` at ``start``; with ``length``, back down at ``start + length``."""
     params: dict[str, float] = {"HEIGHT": height, "START": start}
     title = f"step {_mm(height)} mm at {start:g} m"
     if length is not None:
         params["LENGTH"] = length
         title += f", back at {start + length:g} m"
-    return read_rdf(_parametric_text("step", params, mu, title), name=name or title)
+    return _parametric("step", params, mu, title, name)
+
+
+def _raised(height: float, length: float, start: float, bevel: float) -> dict[str, float]:
+    """The parameters of a cleat or a plank (the two share them)."""
+    return {"HEIGHT": height, "LENGTH": length, "START": start, "BEVEL": bevel}
+
+
+def _parametric(road_type: str, params: Mapping[str, float], mu: float, title: str,
+                name: str | None) -> Road:
+    """The road of this ROAD_TYPE, read back from its .rdf text (named ``title`` unless
+    ``name`` is given)."""
+    return read_rdf(_parametric_text(road_type, params, mu, title), name=name or title)
 
 
 def _mm(value: float) -> str:
