@@ -278,3 +278,72 @@ def test_number_styles(value, style, text):
     from models.tir.numbers import number_text
 
     assert number_text(value, Fraction(1), style=style) == text
+
+
+# --- the in-place edit path equals a whole re-read ----------------------------------------
+
+def whole_reread(doc, edits):
+    """What ``with_values`` gave before it had an in-place path: the edited text, re-read."""
+    from models.tir.reader import parse_text
+    from models.tir.writer import apply_edits
+
+    return parse_text(apply_edits(doc, edits), name=doc.name, encoding=doc._encoding)
+
+
+def assert_same_document(a, b):
+    assert a.text() == b.text()
+    assert a.lines == b.lines  # kinds, keys and value spans of every line
+    assert a._entries == b._entries and a._flat == b._flat
+    assert list(a._flat) == list(b._flat)  # and the order numeric_params() gives
+    assert a.warnings == b.warnings and a.units == b.units and a.unit_names == b.unit_names
+    assert a.sections() == b.sections() and a.tables() == b.tables()
+    assert a.numeric_params() == b.numeric_params()
+    assert a.to_bytes() == b.to_bytes()
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(source=st.sampled_from(EDIT_SOURCES), data=st.data())
+def test_in_place_edits_equal_a_whole_reread(source, data):
+    from models.tir.writer import edit_in_place
+
+    doc = read_tir(source)
+    keys = sorted(doc.numeric_params())
+    for _ in range(3):  # a chain of edits, as a dragged slider makes
+        chosen = data.draw(st.lists(st.sampled_from(keys), min_size=1, max_size=4,
+                                    unique=True))
+        values = data.draw(st.lists(
+            st.floats(allow_nan=False, allow_infinity=False, min_value=-1e9, max_value=1e9)
+            | st.integers(-10**6, 10**6).map(float), min_size=len(chosen),
+            max_size=len(chosen)))
+        edits = dict(zip(chosen, values, strict=True))
+        try:
+            full = whole_reread(doc, edits)
+        except TyreFileError as err:
+            with pytest.raises(TyreFileError) as raised:
+                doc.with_values(edits)
+            assert str(raised.value) == str(err)
+            return
+        fast = edit_in_place(doc, edits)
+        if fast is not None:
+            assert_same_document(fast, full)
+        edited = doc.with_values(edits)
+        assert_same_document(edited, full)
+        doc = edited
+
+
+def test_in_place_path_is_taken_for_values_and_not_for_new_keys_or_units():
+    from models.tir.writer import edit_in_place
+
+    doc = read_tir(MANUAL_TYRE)
+    assert edit_in_place(doc, {"LMUY": 0.9, "FNOMIN": 4100.0}) is not None
+    assert edit_in_place(doc, {"FITTYP": 6.0}) is None  # FITITYP, a warned line
+    doc = read_tir(MM_DEG_FILE)
+    assert edit_in_place(doc, {"ALPMIN": -0.2}) is not None
+    assert edit_in_place(doc, {"PKY1": -10.0}) is None  # not in the file: a new line
+    assert edit_in_place(doc, {"UNITS.LENGTH": "meter"}) is None
+    # A right-aligned file keeps the last column of its values either way.
+    aligned = "[MODEL]\n" + "".join(f"K{i} = {' ' * (6 - len(v))}{v}  $ c\n" for i, v in
+                                    enumerate(["1", "22", "333", "1", "22", "4444"]))
+    doc = read_tir(aligned)
+    edits = {"K1": 123456.0, "K4": 7.0}
+    assert_same_document(edit_in_place(doc, edits), whole_reread(doc, edits))

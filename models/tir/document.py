@@ -92,6 +92,9 @@ class TirDocument:
     _tables: dict[str, Table] = field(repr=False)
     _encoding: str = field(default="utf-8", repr=False)
     _bytes: bytes | None = field(default=None, repr=False)
+    # The writer's count of key-value spans, kept so a chain of edits never rescans
+    # every line (models.tir.writer.value_spans); None until first needed.
+    _spans: object = field(default=None, repr=False)
 
     # --- structure -----------------------------------------------------------------
     def sections(self) -> list[str]:
@@ -181,10 +184,15 @@ class TirDocument:
         keys the file lacks are added to their section. Raises TyreFileError naming a key
         that is neither in the file nor in the schema, or a value of the wrong kind."""
         from models.tir.reader import parse_text
-        from models.tir.writer import apply_edits
+        from models.tir.writer import apply_edits, edit_in_place
 
         if not edits:
             return self
+        # Edits of existing values re-read only their lines; anything else (a new key, a
+        # [UNITS] edit, a line the reader warned about) re-reads the whole edited text.
+        edited = edit_in_place(self, edits)
+        if edited is not None:
+            return edited
         text = apply_edits(self, edits)
         return parse_text(text, name=self.name, encoding=self._encoding)
 

@@ -110,40 +110,42 @@ def _unrecognised(number: int, text: str, file: str) -> TyreFileError:
 
 def lex(text: str, file: str) -> list[Line]:
     """Classify every line of ``text``; raises :class:`TyreFileError` on the first bad one."""
-    lines: list[Line] = []
-    for number, (content, ending) in enumerate(split_lines(text), start=1):
-        s = content.strip()
-        if not s:
-            lines.append(Line(number, content, ending, Kind.BLANK))
-        elif s[0] in COMMENT_CHARS:
-            lines.append(Line(number, content, ending, Kind.COMMENT))
-        elif s[0] == "\\" and s[1:2] in ("$", "!"):
-            # "\$-----structural": the manual's printed example escapes one comment's $
-            # (a typesetting artefact, kept in the preset as printed). The reader warns.
-            lines.append(Line(number, content, ending, Kind.COMMENT, name="\\"))
-        elif s[0] == "[":
-            m = _SECTION_RE.fullmatch(content)
-            if m is None:
-                raise TyreFileError(
-                    f"malformed section header {s[:40]!r} (expected [SECTION_NAME])",
-                    file=file, line=number,
-                )
-            name = re.sub(r"[\s\-]+", "_", m.group(1)).upper()
-            lines.append(Line(number, content, ending, Kind.SECTION, name))
-        elif (m := _KEY_RE.match(content)) is not None:
-            lines.append(_key_line(number, content, ending, m, file))
-        elif s[0] == "{":
-            m = _TABLE_HEADER_RE.fullmatch(content)
-            if m is None:
-                raise TyreFileError(
-                    f"malformed table header {s[:40]!r} (expected {{column names}})",
-                    file=file, line=number,
-                )
-            cells = tuple(m.group(1).split())
-            lines.append(Line(number, content, ending, Kind.TABLE_HEADER, cells=cells))
-        elif (m := _ROW_RE.fullmatch(content)) is not None:
-            cells = tuple(_ROW_SPLIT_RE.split(m.group(1)))
-            lines.append(Line(number, content, ending, Kind.TABLE_ROW, cells=cells))
-        else:
-            raise _unrecognised(number, content, file)
-    return lines
+    return [lex_line(number, content, ending, file)
+            for number, (content, ending) in enumerate(split_lines(text), start=1)]
+
+
+def lex_line(number: int, content: str, ending: str, file: str) -> Line:
+    """Classify one line (``content`` without its ``ending``); the writer re-lexes an
+    edited key line with this alone."""
+    s = content.strip()
+    if not s:
+        return Line(number, content, ending, Kind.BLANK)
+    if s[0] in COMMENT_CHARS:
+        return Line(number, content, ending, Kind.COMMENT)
+    if s[0] == "\\" and s[1:2] in ("$", "!"):
+        # "\$-----structural": the manual's printed example escapes one comment's $
+        # (a typesetting artefact, kept in the preset as printed). The reader warns.
+        return Line(number, content, ending, Kind.COMMENT, name="\\")
+    if s[0] == "[":
+        m = _SECTION_RE.fullmatch(content)
+        if m is None:
+            raise TyreFileError(
+                f"malformed section header {s[:40]!r} (expected [SECTION_NAME])",
+                file=file, line=number,
+            )
+        name = re.sub(r"[\s\-]+", "_", m.group(1)).upper()
+        return Line(number, content, ending, Kind.SECTION, name)
+    if (m := _KEY_RE.match(content)) is not None:
+        return _key_line(number, content, ending, m, file)
+    if s[0] == "{":
+        m = _TABLE_HEADER_RE.fullmatch(content)
+        if m is None:
+            raise TyreFileError(
+                f"malformed table header {s[:40]!r} (expected {{column names}})",
+                file=file, line=number,
+            )
+        return Line(number, content, ending, Kind.TABLE_HEADER, cells=tuple(m.group(1).split()))
+    if (m := _ROW_RE.fullmatch(content)) is not None:
+        cells = tuple(_ROW_SPLIT_RE.split(m.group(1)))
+        return Line(number, content, ending, Kind.TABLE_ROW, cells=cells)
+    raise _unrecognised(number, content, file)

@@ -100,6 +100,16 @@ def parse_text(text: str, *, name: str, encoding: str = "utf-8",
     return _Builder(name, lines).build(encoding, original if keep_bytes else None)
 
 
+def reread_key_line(doc: TirDocument, section: str, line: Line
+                    ) -> tuple[Entry, list[TirWarning]]:
+    """The entry that reading ``line`` (a key line of ``section``, not [UNITS]) in ``doc``
+    gives, and the warnings reading it raises: the writer's in-place edits re-read only
+    the edited lines, with exactly the rules of a whole read."""
+    builder = _Builder(doc.name, [])
+    builder.unit_names = doc.unit_names
+    return builder.make_entry(section, line), builder.warnings
+
+
 # --- the schema's view of a key ----------------------------------------------------------
 
 @functools.lru_cache(maxsize=4096)

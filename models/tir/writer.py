@@ -20,10 +20,10 @@ from collections.abc import Mapping
 
 from models import schema
 from models.errors import TyreFileError
-from models.tir.document import TirDocument, split_key
-from models.tir.lexer import Kind, Line
+from models.tir.document import Entry, TirDocument, split_key
+from models.tir.lexer import Kind, Line, lex_line
 from models.tir.numbers import is_number, number_text
-from models.tir.reader import conversion_of, expects_number, spec_for
+from models.tir.reader import conversion_of, expects_number, reread_key_line, spec_for
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY
 
 # The manual's section order (Tables 5-12 and 53, the property file example): where a
@@ -37,12 +37,11 @@ SECTION_ORDER = (
 )
 
 
-
 def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
     """The text of ``doc`` with ``edits`` (SI values) applied."""
     lines = list(doc.lines)
     texts = [line.text for line in lines]
-    right_columns = _right_aligned_columns(lines)
+    right_columns = _right_columns(value_spans(doc))
     appended: dict[str, dict[str, str]] = {}  # section -> {key: token}, in edit order
     for spec_key, value in edits.items():
         section, key = split_key(spec_key)
@@ -63,6 +62,80 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
     for at, new_texts in sorted(insertions, key=lambda item: item[0], reverse=True):
         edited = _insert(edited, at, new_texts, doc.line_ending)
     return "".join(line.text + line.ending for line in edited)
+
+
+def edit_in_place(doc: TirDocument, edits: Mapping[str, float | str]) -> TirDocument | None:
+    """``doc`` with ``edits`` (SI values) applied by re-reading only the edited lines, or
+    None when an edit needs the whole text re-read.
+
+    The result equals reading the text of :func:`apply_edits` (lines, entries, warnings;
+    tests/test_tir_write.py compares the two), and costs a few lines' work instead of
+    the whole file's. It applies when every edit replaces the value of a key the file
+    has, outside [UNITS] (whose names convert every other value), on a line that reads
+    with no warning before and after the edit (a repeated key, a misspelling, text
+    after the value: the whole read decides those).
+    """
+    spans = value_spans(doc)
+    right_columns = _right_columns(spans)
+    warned = {w.line for w in doc.warnings}
+    changed: dict[int, tuple[Entry, Line, Entry]] = {}  # line index -> old, new line, new
+    for spec_key, value in edits.items():
+        section, key = split_key(spec_key)
+        entry = doc.entry(key, section)
+        if entry is None or entry.section == "UNITS" or entry.line in warned:
+            return None
+        index = entry.line - 1
+        if index in changed:
+            return None  # one line named twice (KEY and SECTION.KEY)
+        line = doc.lines[index]
+        token = _token(doc, entry.section, key, value, line)  # TyreFileError as in full
+        try:
+            new_line = lex_line(line.number, _replace_value(line, token, right_columns),
+                                line.ending, doc.name)
+        except TyreFileError:
+            return None  # the whole read reports it
+        if new_line.kind is not Kind.KEY or new_line.name != line.name:
+            return None
+        new_entry, warnings = reread_key_line(doc, entry.section, new_line)
+        if warnings:
+            return None
+        changed[index] = (entry, new_line, new_entry)
+    lines = list(doc.lines)
+    entries = dict(doc._entries)
+    flat = dict(doc._flat)
+    new_spans = Counter(spans)
+    copied: set[str] = set()
+    for index, (old, new_line, new_entry) in changed.items():
+        new_spans[_span(lines[index])] -= 1
+        new_spans[_span(new_line)] += 1
+        lines[index] = new_line
+        if old.section not in copied:
+            entries[old.section] = dict(entries[old.section])
+            copied.add(old.section)
+        entries[old.section][old.key] = new_entry
+        if flat.get(old.key) is old:
+            flat[old.key] = new_entry
+    return TirDocument(
+        name=doc.name, lines=tuple(lines), warnings=list(doc.warnings), units=doc.units,
+        unit_names=doc.unit_names, _sections=doc._sections, _entries=entries, _flat=flat,
+        _tables=doc._tables, _encoding=doc._encoding, _bytes=None,
+        _spans=+new_spans,  # unary plus drops the spans no line has any more
+    )
+
+
+def value_spans(doc: TirDocument) -> Counter[tuple[int, int]]:
+    """How many key lines have their value at each ``(end, start)`` column span (empty
+    values not counted); computed once per document, then carried along by the edits."""
+    spans = doc._spans
+    if spans is None:
+        spans = Counter(_span(line) for line in doc.lines
+                        if line.kind is Kind.KEY and line.value_end > line.value_start)
+        object.__setattr__(doc, "_spans", spans)  # a cache: the document stays immutable
+    return spans  # type: ignore[return-value]
+
+
+def _span(line: Line) -> tuple[int, int]:
+    return line.value_end, line.value_start
 
 
 def _new_key_section(doc: TirDocument, section: str | None, key: str) -> str:
@@ -120,16 +193,17 @@ def _with_text(line: Line, text: str) -> Line:
     return Line(line.number, text, line.ending, line.kind, line.name)
 
 
-def _right_aligned_columns(lines: list[Line]) -> frozenset[int]:
-    """Columns where values are right-aligned (MF-Tool exports: ``KEY  =   0.007  $…``):
-    at least five values end there, starting in at least three different columns. (In a
-    left-aligned file values ending together also start together.)"""
-    starts: dict[int, set[int]] = {}
+def _right_columns(spans: Counter[tuple[int, int]]) -> frozenset[int]:
+    """Columns where values are right-aligned (MF-Tool exports: ``KEY  =   0.007  $…``),
+    from the key lines' value spans (:func:`value_spans`): at least five values
+    end there, starting in at least three different columns. (In a left-aligned file
+    values ending together also start together.)"""
     counts: Counter[int] = Counter()
-    for line in lines:
-        if line.kind is Kind.KEY and line.value_end > line.value_start:
-            counts[line.value_end] += 1
-            starts.setdefault(line.value_end, set()).add(line.value_start)
+    starts: dict[int, set[int]] = {}
+    for (end, start), n in spans.items():
+        if n > 0:
+            counts[end] += n
+            starts.setdefault(end, set()).add(start)
     return frozenset(c for c, n in counts.items() if n >= 5 and len(starts[c]) >= 3)
 
 
