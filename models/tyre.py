@@ -1,9 +1,12 @@
 """The tyre: a `.tir` document, its model, its SI parameters and a fast ``evaluate``.
 
 A :class:`Tyre` is immutable. ``with_params`` edits the document (through the `.tir`
-writer) and rebuilds the parameters from the edited document, so the values the model
-evaluates are exactly the values ``to_tir`` exports. The parameter set of the model is
-built once per Tyre; ``evaluate`` is one vectorised pass.
+writer) and takes the parameters from the edited document, so the values the model
+evaluates are exactly the values ``to_tir`` exports. An edit that only changes values
+the file has keeps the rest of the tyre as it was (parameter defaults, the notes on the
+file) and updates just those values: a slider's edit costs a fraction of a millisecond.
+The parameter set of the model is built once per Tyre; ``evaluate`` is one vectorised
+pass.
 
 Dispatch on the model (one place):
 - MF-Tyre 5.2 and SWIFT-Tyre 1.0 (whose steady state is MF-Tyre 5.2) → ``models.mf52``;
@@ -14,6 +17,7 @@ Dispatch on the model (one place):
 
 from __future__ import annotations
 
+import functools
 import importlib
 import math
 import os
@@ -68,7 +72,14 @@ def _located(err: TyreFileError, document: Any) -> TyreFileError:
 
 
 def _default_params(model: ModelKind) -> dict[str, float]:
-    return {k: float(v) for k, v in defaults(model).items() if not isinstance(v, str)}
+    return dict(_schema_defaults(model))
+
+
+@functools.cache
+def _schema_defaults(model: ModelKind) -> MappingProxyType:
+    """The schema's numeric defaults of ``model`` (fixed: computed once per model)."""
+    return MappingProxyType(
+        {k: float(v) for k, v in defaults(model).items() if not isinstance(v, str)})
 
 
 class Tyre:
@@ -77,6 +88,7 @@ class Tyre:
     __slots__ = (
         "_asked",
         "_backend",
+        "_file_notes",
         "_loaded",
         "_notes",
         "_prepared",
@@ -95,13 +107,24 @@ class Tyre:
         asked: bool = False,
         notes: list[str] | tuple[str, ...] = (),
         loaded: Mapping[str, float] | None = None,
+        _edited_from: Tyre | None = None,
     ) -> None:
         model = ModelKind(model)
-        params = _default_params(model)
-        params.update(document.numeric_params())
-        warnings = [str(w) for w in document.warnings]
-        warnings += [str(w) for w in document.default_warnings(model)]
-        warnings += list(notes)
+        numeric = document.numeric_params()
+        base = _edited_from
+        if (base is not None and base.model == model
+                and numeric.keys() == base.document.numeric_params().keys()
+                and document.warnings == base.document.warnings):
+            # Only values changed: the keys that take defaults and the notes on the file
+            # are the base tyre's (the same numeric keys, the same reader warnings).
+            params = dict(base.params)
+            file_notes = base._file_notes
+        else:
+            params = _default_params(model)
+            file_notes = tuple([str(w) for w in document.warnings]
+                               + [str(w) for w in document.default_warnings(model)])
+        params.update(numeric)
+        warnings = [*file_notes, *notes]
 
         use_mode_value = params.get("USE_MODE", 4.0)
         try:
@@ -123,6 +146,7 @@ class Tyre:
         set_(self, "use_mode", use_mode)
         set_(self, "_asked", asked)
         set_(self, "_notes", tuple(notes))
+        set_(self, "_file_notes", file_notes)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
         set_(self, "_backend", None)
         set_(self, "_prepared", None)
@@ -233,7 +257,7 @@ class Tyre:
             clean[name] = number
         document = self.document.with_values(clean)
         return Tyre(document, self.model, asked=self._asked, notes=self._notes,
-                    loaded=self._loaded)
+                    loaded=self._loaded, _edited_from=self)
 
     def to_tir(self) -> bytes:
         """The `.tir` bytes: the loaded file with only the edited values changed."""

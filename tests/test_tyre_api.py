@@ -297,3 +297,37 @@ def test_mirrored_result_satisfies_76_in_its_own_intermediates(path) -> None:
     if tyre.model == ModelKind.MC11:  # (143): M_z0 = −t_0·F_y0,γ=0 + M_zr0
         np.testing.assert_allclose(r["Mz0"], -r["t0"] * r["Fy0_gamma0"] + r["Mzr0"],
                                    rtol=1e-12, atol=1e-9)
+
+
+PRESET_TYRES = sorted(MANUAL_TYRE.parent.glob("*.tir"))
+
+
+@pytest.mark.parametrize("path", PRESET_TYRES, ids=lambda p: p.stem)
+def test_an_edit_of_values_equals_the_tyre_built_from_scratch(path) -> None:
+    """with_params keeps defaults and file notes of the tyre it edits (when only values
+    changed): the result must equal a Tyre made from the edited document alone."""
+    rng = np.random.default_rng(7)
+    tyre = load_tyre(path)
+    numeric = sorted(k for k in tyre.document.numeric_params()
+                     if k not in ("FNOMIN", "UNLOADED_RADIUS", "LFZO", "USE_MODE"))
+    edited = tyre
+    for _ in range(20):  # a chain of edits, each from the previous tyre
+        keys = rng.choice(numeric, size=3, replace=False)
+        edits = {k: float(edited.params[k] * rng.uniform(0.5, 1.5) + rng.normal(0, 1e-3))
+                 for k in keys}
+        edited = edited.with_params(**edits)
+        fresh = Tyre(edited.document, edited.model, asked=False,
+                     notes=tyre._notes, loaded=tyre.params)
+        assert dict(edited.params) == dict(fresh.params)
+        assert list(edited.params) == list(fresh.params)
+        assert edited.warnings == fresh.warnings
+        assert edited.edits == fresh.edits
+        assert edited._file_notes is tyre._file_notes  # the fast path was the one tested
+        for key, value in edits.items():
+            assert edited.params[key] == value
+    # A new key (not in the file) changes which keys take defaults: built from scratch.
+    lean = load_tyre(MANUAL_TYRE.read_text(encoding="utf-8")
+                     .replace("LGAX                      = 1\n", "").encode(), name="lean.tir")
+    assert any("LGAX" in w for w in lean.warnings)
+    added = lean.with_params(LGAX=0.5)
+    assert added.params["LGAX"] == 0.5 and not any("LGAX" in w for w in added.warnings)
