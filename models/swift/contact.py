@@ -25,11 +25,19 @@ from models.swift.parameters import SwiftParameters
 CONTACT_ROOT_BLEND = 0.25
 
 
-def _root(fz):
-    """√fz above CONTACT_ROOT_BLEND, the C¹ parabola below (see the comment above)."""
-    xr = CONTACT_ROOT_BLEND
-    u = np.asarray(fz, dtype=float) / xr
-    return np.where(u >= 1.0, np.sqrt(np.maximum(fz, 0.0)), math.sqrt(xr) * u * (1.5 - 0.5 * u))
+_SQRT_BLEND = math.sqrt(CONTACT_ROOT_BLEND)
+
+
+def _blended_root(fz):
+    """The C¹ parabola that stands in for √fz below CONTACT_ROOT_BLEND (floats or arrays)."""
+    u = fz / CONTACT_ROOT_BLEND
+    return _SQRT_BLEND * u * (1.5 - 0.5 * u)
+
+
+def _half_length(fz, root, R0: float, q_a1: float, q_a2: float):
+    """(231) from the normalised load fz = Fz/Fz0 and its (blended) root: the one place
+    of the formula, for floats and arrays alike."""
+    return R0 * (q_a2 * fz + q_a1 * root)
 
 
 def half_contact_length(Fz, R0: float, Fz0: float, q_a1: float, q_a2: float):
@@ -41,16 +49,16 @@ def half_contact_length(Fz, R0: float, Fz0: float, q_a1: float, q_a2: float):
     gives a = 0.
     """
     fz = np.maximum(np.asarray(Fz, dtype=float), 0.0) / Fz0
-    return R0 * (q_a2 * fz + q_a1 * _root(fz))
+    root = np.where(fz >= CONTACT_ROOT_BLEND, np.sqrt(fz), _blended_root(fz))
+    return _half_length(fz, root, R0, q_a1, q_a2)
 
 
 def half_contact_length_scalar(Fz: float, R0: float, Fz0: float, q_a1: float,
                                q_a2: float) -> float:
-    """:func:`half_contact_length` for one float."""
+    """:func:`half_contact_length` for one float (no numpy: it runs inside the integration)."""
     fz = Fz / Fz0 if Fz > 0.0 else 0.0
-    xr = CONTACT_ROOT_BLEND
-    root = math.sqrt(fz) if fz >= xr else math.sqrt(xr) * (fz / xr) * (1.5 - 0.5 * fz / xr)
-    return R0 * (q_a2 * fz + q_a1 * root)
+    root = math.sqrt(fz) if fz >= CONTACT_ROOT_BLEND else _blended_root(fz)
+    return _half_length(fz, root, R0, q_a1, q_a2)
 
 
 # FLT_A filters the contact length against load changes. The manual only calls it a

@@ -55,7 +55,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.swift.contact import CONTACT_ROOT_BLEND, contact_damping_time
+from models.swift.contact import contact_damping_time, half_contact_length_scalar
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
 from models.swift.road import BasicCurveGrid
@@ -222,14 +222,12 @@ def _make_rhs(model: SwiftModel):
     m_ax, ks, cs = model.axle_mass, rig.suspension_stiffness, rig.suspension_damping
     preload, c_grv = model.preload, p.c_grv
     I_rim, T_drive = model.rim_inertia, rig.drive_torque
-    F0, J, H, K = slip.F0, slip.J, slip.H, slip.K
+    slip_output = slip.output  # SlipForces.output: index i of slip.OUTPUTS
     probe = model.probe
     zeros11 = [0.0] * 11
     inv_lag = 1.0 / BELT_STIFFNESS_LAG
     max_ratio = MAX_SERIES_STIFFNESS_RATIO
     rates_only = SLIP_FROM_DEFLECTION_RATES
-    root_blend = CONTACT_ROOT_BLEND
-    root_scale = math.sqrt(CONTACT_ROOT_BLEND)
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -304,10 +302,9 @@ def _make_rhs(model: SwiftModel):
         # -- contact length (231) and its filter (FLT_A) ---------------------------------
         # the contact length follows the deflection: (231) at the load this deflection
         # would carry at standstill, Fn/s (CONTACT_LENGTH_AT_STANDSTILL_LOAD)
-        fz = Fn / (s * Fz0) if s > 0.0 else 0.0
-        root = sqrt(fz) if fz >= root_blend else (
-            root_scale * (fz / root_blend) * (1.5 - 0.5 * fz / root_blend))
-        da = flt_a * (R0 * (q_a2 * fz + q_a1 * root) - af)
+        # (Fn against the reference load s·Fz0 is Fn/s against Fz0)
+        a_target = half_contact_length_scalar(Fn, R0, s * Fz0, q_a1, q_a2) if s > 0.0 else 0.0
+        da = flt_a * (a_target - af)
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
@@ -331,26 +328,14 @@ def _make_rhs(model: SwiftModel):
             dzy = (Vsy - absVx * zy) / sigma
         alpha = atan(zy)
         probe[0], probe[1], probe[2], probe[3] = Fn, kappa, alpha, sigma
-        # -- slip forces: MF-Tyre 5.2 expansion, SlipForces.forces ------------------------
+        # -- slip forces: MF-Tyre 5.2 expansion (zero at lift-off) ----------------------
         if Fn > 0.0:
             pt = slip.point
             d0, d1, d2 = Fn - pt[0], kappa - pt[1], alpha - pt[2]
-            j, h, c = J[0], H[0], K[0]
-            Fx = F0[0] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
-                j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
-            j, h, c = J[3], H[3], K[3]
-            My = F0[3] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
-                j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+            Fx, My = slip_output(0, d0, d1, d2), slip_output(3, d0, d1, d2)
             if lateral:
-                j, h, c = J[1], H[1], K[1]
-                Fy = F0[1] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
-                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
-                j, h, c = J[2], H[2], K[2]
-                Mz = F0[2] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
-                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
-                j, h, c = J[4], H[4], K[4]
-                Mx = F0[4] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0 + (
-                    j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
+                Fy, Mz = slip_output(1, d0, d1, d2), slip_output(2, d0, d1, d2)
+                Mx = slip_output(4, d0, d1, d2)
             else:
                 Fy = Mz = Mx = 0.0
         else:

@@ -86,6 +86,14 @@ def unit_basic_function(xi, up):
 
 
 # --- parameters ------------------------------------------------------------------------
+# The .tir key of each field of EnvelopingParameters (a subset of SwiftParameters).
+ENVELOPING_KEYS = {
+    "R0": "UNLOADED_RADIUS", "Fz0": "FNOMIN", "q_a1": "Q_A1", "q_a2": "Q_A2",
+    "q_lbf": "Q_LBF", "q_los1": "Q_LOS1", "q_los2": "Q_LOS2", "q_limp1": "Q_LIMP1",
+    "q_limp2": "Q_LIMP2", "road_increment": "ROAD_INCREMENT",
+}
+
+
 @dataclass(frozen=True)
 class EnvelopingParameters:
     """The parameters of the effective road input (SI)."""
@@ -106,17 +114,11 @@ class EnvelopingParameters:
         """From a :class:`models.Tyre`, a flat SI mapping or :class:`SwiftParameters`."""
         if isinstance(tyre_or_params, EnvelopingParameters):
             return tyre_or_params
-        if isinstance(tyre_or_params, SwiftParameters):
-            p = tyre_or_params
-            return cls(p.R0, p.Fz0, p.q_a1, p.q_a2, p.q_lbf, p.q_los1, p.q_los2, p.q_limp1,
-                       p.q_limp2, p.road_increment)
+        if isinstance(tyre_or_params, SwiftParameters):  # the same fields by name
+            return cls(**{name: getattr(tyre_or_params, name) for name in ENVELOPING_KEYS})
         params, source = as_params(tyre_or_params)
-
-        def g(key: str) -> float:
-            return require(params, key, source)
-
-        return cls(g("UNLOADED_RADIUS"), g("FNOMIN"), g("Q_A1"), g("Q_A2"), g("Q_LBF"),
-                   g("Q_LOS1"), g("Q_LOS2"), g("Q_LIMP1"), g("Q_LIMP2"), g("ROAD_INCREMENT"))
+        return cls(**{name: require(params, key, source)
+                      for name, key in ENVELOPING_KEYS.items()})
 
     def half_contact_length(self, Fz):
         """(231), vectorised: the half contact length a [m] at load Fz [N]."""

@@ -108,9 +108,14 @@ class SlipForces:
             return [0.0] * len(OUTPUTS)
         p = self.point
         d0, d1, d2 = Fz - p[0], kappa - p[1], alpha - p[2]
-        return [f + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0
-                + (j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2
-                for f, j, h, c in zip(self.F0, self.J, self.H, self.K, strict=True)]
+        return [self.output(i, d0, d1, d2) for i in range(len(OUTPUTS))]
+
+    def output(self, i: int, d0: float, d1: float, d2: float) -> float:
+        """Output ``i`` (of OUTPUTS) at the offsets (ΔFz, Δκ, Δα) from the point: the
+        second-order expansion, the one place it is written (the integration calls it)."""
+        j, h, c = self.J[i], self.H[i], self.K[i]
+        return (self.F0[i] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0
+                + (j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2)
 
     def exact(self, Fz, kappa, alpha):
         """The Magic Formula itself at (Fz, κ, α) (vectorised), as a dict of OUTPUTS."""
