@@ -52,6 +52,12 @@ def add_road(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", required=True, metavar="ROAD.rdf", help="road property file")
 
 
+def add_swift_tyre_and_road(parser: argparse.ArgumentParser) -> None:
+    """The SWIFT commands' inputs: the tyre file and ``--road`` (see :func:`read_tyre_and_road`)."""
+    add_tyre(parser, "SWIFT-Tyre property file")
+    add_road(parser)
+
+
 def add_output(parser: argparse.ArgumentParser, metavar: str = "OUT.csv") -> None:
     """``--output/-o``, standard output by default."""
     parser.add_argument("--output", "-o", default="-", metavar=metavar,
@@ -146,6 +152,15 @@ def positive_arg(text: str) -> float:
     if not (value > 0.0 and math.isfinite(value)):
         raise argparse.ArgumentTypeError(f"{text!r} must be positive")
     return value
+
+
+# --- reading the inputs ---------------------------------------------------------------
+def read_tyre_and_road(args: argparse.Namespace):
+    """(Tyre, Road) from ``args.tyre`` and ``args.road``; bad files raise TyreFileError."""
+    from models import load_tyre  # the models load when a command runs, not for --help
+    from models.rdf import read_rdf
+
+    return load_tyre(args.tyre), read_rdf(args.road)
 
 
 # --- output ----------------------------------------------------------------------------

@@ -16,9 +16,9 @@ from explorer.commands.common import (
     add_command,
     add_increment,
     add_output,
-    add_road,
+    add_swift_tyre_and_road,
     add_track,
-    add_tyre,
+    read_tyre_and_road,
     say,
     write_output,
 )
@@ -29,8 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_command(
         subparsers, "envelope",
         "SWIFT effective road input (basic curve, w, beta) along a road, as CSV", __doc__)
-    add_tyre(parser, "SWIFT-Tyre property file")
-    add_road(parser)
+    add_swift_tyre_and_road(parser)
     parser.add_argument("--fz", type=float, default=None, metavar="N",
                         help="vertical load for the contact length [N] (default: FNOMIN)")
     add_output(parser, metavar="CSV")
@@ -46,12 +45,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from models import load_tyre
-    from models.rdf import read_rdf
     from models.swift.road import EffectiveRoad
 
-    tyre = load_tyre(args.tyre)
-    road = read_rdf(args.road)
+    tyre, road = read_tyre_and_road(args)
     try:
         effective = EffectiveRoad(road, tyre, args.increment, track=args.track)
     except TyreFileError:

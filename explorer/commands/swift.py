@@ -16,9 +16,9 @@ import math
 from explorer.commands.common import (
     add_command,
     add_increment,
-    add_road,
+    add_swift_tyre_and_road,
     add_track,
-    add_tyre,
+    read_tyre_and_road,
     say,
 )
 from models.errors import TyreFileError
@@ -28,8 +28,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = add_command(
         subparsers, "swift",
         "simulate a SWIFT-Tyre rolling over a road (cleat test) and write CSV", __doc__)
-    add_tyre(parser, "SWIFT-Tyre property file")
-    add_road(parser)
+    add_swift_tyre_and_road(parser)
     parser.add_argument("--speed", type=float, required=True, metavar="M/S",
                         help="forward speed of the axle [m/s]")
     parser.add_argument("--output", "-o", required=True, metavar="CSV", help="output file")
@@ -64,12 +63,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from models import load_tyre
-    from models.rdf import read_rdf
     from models.swift.simulate import DEFAULT_WHEEL_INERTIA, simulate
 
-    tyre = load_tyre(args.tyre)
-    road = read_rdf(args.road)
+    tyre, road = read_tyre_and_road(args)
     if args.x0 is None:
         feature = road.feature_range
         x0 = feature[0] - 0.5 if feature else 0.0
