@@ -443,9 +443,8 @@ def _build(parsed: _Parsed, text: str, file: str) -> Road:
 
     comments = tuple(" ".join(cells).strip("'\"") for _, cells in
                      parsed.blocks.get("COMMENTS", []))
-    name = file
     return Road(
-        name=name,
+        name=file,
         road_type=road_type,
         x=x,
         z_left=z_left,
