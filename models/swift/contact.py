@@ -1,6 +1,7 @@
 """The contact patch of SWIFT-Tyre: contact length (231), contact relaxation (232)–(235),
-residual springs (228)–(230), effective rolling radius (222)–(224) and the relaxation
-lengths of USE_MODE 1x (236)–(237).
+effective rolling radius (222)–(224) and the relaxation lengths of USE_MODE 1x
+(236)–(237). The residual springs (228)–(230) are written once, inline in the right-hand
+side of :mod:`models.swift.model`.
 
 Functions with a ``_scalar`` suffix take and return plain floats (they run inside the
 time integration, where numpy's per-call overhead would dominate); the others broadcast
@@ -120,21 +121,6 @@ def effective_rolling_radius(R_omega, rho_z, p: SwiftParameters):
     rho_fz0 = p.Fz0 / p.Cz  # (223)
     rho_d = np.maximum(np.asarray(rho_z, dtype=float), 0.0) / rho_fz0  # (224)
     return R_omega - rho_fz0 * (p.dreff * np.arctan(p.breff * rho_d) + p.freff * rho_d)
-
-
-# --- residual springs (228)–(230) ------------------------------------------------------
-def residual_forces(p: SwiftParameters, rho_rx: float, rho_ry: float, rho_rpsi: float,
-                    v_rx: float, v_ry: float, v_rpsi: float) -> tuple[float, float, float]:
-    """(228)–(230): (F_rx, F_ry, M_rz) the contact patch transmits to the belt.
-
-    Written with physical stiffnesses and the mode dampings of the note:
-    c̄·ρ̄·Fz0 = c·ρ and 2κ·k_t0·ρ̄̇ → k·ρ̇ (k = 2κ√(m_r·c)).
-    """
-    return (
-        p.c_rx * rho_rx + p.k_rx * v_rx,  # (228)
-        p.c_ry * rho_ry + p.k_ry * v_ry,  # (229)
-        p.c_rp * rho_rpsi + p.k_rp * v_rpsi,  # (230)
-    )
 
 
 # --- relaxation lengths without the rigid ring: USE_MODE 1x (236)–(237) ----------------

@@ -55,7 +55,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.swift.contact import contact_damping_time, half_contact_length_scalar
+from models.swift.contact import (
+    contact_damping_time,
+    contact_length_rate,
+    half_contact_length_scalar,
+)
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
 from models.swift.road import BasicCurveGrid
@@ -73,7 +77,6 @@ STATES = (
     "rho_ry", "rho_rpsi", "v_ry", "v_rpsi", "zeta_y",
 )  # fmt: skip
 INDEX = {name: i for i, name in enumerate(STATES)}
-IN_PLANE = tuple(INDEX[n] for n in STATES[:15])
 OUT_OF_PLANE = tuple(INDEX[n] for n in STATES[15:])
 
 # Quantities the right-hand side reports besides the derivatives, in this order.
@@ -304,7 +307,7 @@ def _make_rhs(model: SwiftModel):
         # would carry at standstill, Fn/s (CONTACT_LENGTH_AT_STANDSTILL_LOAD)
         # (Fn against the reference load s·Fz0 is Fn/s against Fz0)
         a_target = half_contact_length_scalar(Fn, R0, s * Fz0, q_a1, q_a2) if s > 0.0 else 0.0
-        da = flt_a * (a_target - af)
+        da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)

@@ -16,15 +16,6 @@ from dataclasses import dataclass, fields, replace
 
 from models.errors import TyreFileError
 
-# Keys the rigid-ring model cannot do without (the MF keys are checked by the MF backend).
-REQUIRED_KEYS = (
-    "UNLOADED_RADIUS", "FNOMIN", "LONGVL", "VERTICAL_STIFFNESS",
-    "MASS", "I_AY", "I_AXZ", "I_BY", "I_BXZ", "I_R", "M_A", "M_B", "M_R",
-    "Q_A1", "Q_A2", "Q_FZ2",
-    "C_BX0", "C_RX", "C_BT0", "C_BY", "C_RY", "C_BGAM", "C_RP",
-    "K_BX", "K_RX", "K_BT", "K_BY", "K_RY", "K_BGAM", "K_RP",
-)  # fmt: skip
-
 # Keys with a neutral value when a file leaves them out (the manual's example has them all).
 OPTIONAL_DEFAULTS = {
     "C_GRV": -9.81, "ROAD_INCREMENT": 0.1, "ROAD_DIRECTION": 1.0,

@@ -1,5 +1,6 @@
-"""The rigid ring: belt stiffness corrections (208)–(210), the forces and torques the belt
-transmits to the rim (211)–(216), and gravity (207).
+"""The rigid ring: belt stiffness corrections (208)–(210) and gravity (207). The belt
+forces and torques on the rim (211)–(216) are written once, inline in the right-hand side
+of :mod:`models.swift.model`.
 
 Plain-float functions: they run inside the time integration. Stiffnesses and dampings are
 the physical ones of :class:`~models.swift.parameters.SwiftParameters` (c̄·ρ̄·Fz0 = c·ρ;
@@ -34,35 +35,6 @@ def belt_stiffness(Omega: float, rho_q: float, p: SwiftParameters) -> tuple[floa
     fx = max(1.0 - p.q_bvx * root, BELT_STIFFNESS_FLOOR)  # (209)
     ft = max(1.0 - p.q_bvt * root, BELT_STIFFNESS_FLOOR)  # (210)
     return p.c_bx0 * fx, p.c_bt0 * ft
-
-
-def static_belt_load_deflection(F_belt: float, Omega: float,
-                                p: SwiftParameters) -> tuple[float, float]:
-    """(ρq, c_bx) in a steady state with belt spring force ``F_belt``: ρq = |F_belt|/c_bx0."""
-    rho_q = abs(F_belt) / p.c_bx0
-    return rho_q, belt_stiffness(Omega, rho_q, p)[0]
-
-
-def in_plane_belt_forces(c_bx: float, c_bt: float, rho_bx: float, rho_bz: float,
-                         rho_bt: float, v_bx: float, v_bz: float, v_bt: float,
-                         p: SwiftParameters) -> tuple[float, float, float]:
-    """(211)–(213): (F_bx, F_bz, M_by) on the rim; the vertical spring is c_bx as printed."""
-    return (
-        c_bx * rho_bx + p.k_bx * v_bx,  # (211)
-        c_bx * rho_bz + p.k_bx * v_bz,  # (212)
-        c_bt * rho_bt + p.k_bt * v_bt,  # (213)
-    )
-
-
-def out_of_plane_belt_forces(rho_by: float, rho_bg: float, rho_bp: float, v_by: float,
-                             v_bg: float, v_bp: float,
-                             p: SwiftParameters) -> tuple[float, float, float]:
-    """(214)–(216): (F_by, M_bx, M_bz) on the rim; yaw uses the camber stiffness as printed."""
-    return (
-        p.c_by * rho_by + p.k_by * v_by,  # (214)
-        p.c_bg * rho_bg + p.k_bg * v_bg,  # (215)
-        p.c_bg * rho_bp + p.k_bg * v_bp,  # (216)
-    )
 
 
 def gravity_force(p: SwiftParameters) -> float:
