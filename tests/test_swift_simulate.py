@@ -11,7 +11,7 @@ from models import load_tyre, rdf
 from models.errors import TyreFileError
 from models.swift.integrate import numerical_jacobian
 from models.swift.model import INDEX
-from models.swift.simulate import FIELDS, make_model, rigid_ring_mode, simulate
+from models.swift.simulate import FIELD_DOC, FIELDS, make_model, rigid_ring_mode, simulate
 from tests.conftest import MANUAL_TYRE, PRESETS
 
 CONTRACT = ("t", "x", "road_z", "w", "beta", "Fz", "Fx", "Fy", "My", "Mz", "omega", "rho_bx",
@@ -39,6 +39,13 @@ def test_fields_and_metadata(cleat_run):
     assert cleat_run.speed == 10.0 and cleat_run.use_mode == 21 and cleat_run.mode == "height"
     assert cleat_run.increment == 0.01
     assert cleat_run.road_name.startswith("cleat_10x50mm")
+
+
+def test_every_field_is_documented_with_its_unit():
+    # FIELD_DOC is the reference of the CSV columns: one entry per field, each with a unit
+    assert tuple(FIELD_DOC) == FIELDS
+    for name, text in FIELD_DOC.items():
+        assert text.endswith("]") and "[" in text, name
 
 
 def check_mf_steady_state(tyre, run, gamma=0.0):
