@@ -62,7 +62,7 @@ from models.swift.contact import (
 )
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
-from models.swift.road import BasicCurveGrid
+from models.swift.road import BasicCurveGrid, follower_spacing
 from models.swift.slip import SlipForces
 from models.swift.vertical import MAX_SERIES_STIFFNESS_RATIO, with_bottoming
 
@@ -249,7 +249,7 @@ def _make_rhs(model: SwiftModel):
          rby, rbg, rbp, vby, vbg, vbp, rry, rrp, vry, vrp, zy) = y
         # -- effective road under the belt centre: two-point follower (notes 6–7, (227)) ---
         xb = x0 + V * t + rbx
-        spacing = 2.0 * (q_limp1 * af + q_limp2 * af * af)
+        spacing = follower_spacing(af, q_limp1, q_limp2)
         zr, sr = basic(xb - 0.5 * spacing)
         zf, sf = basic(xb + 0.5 * spacing)
         w = 0.5 * (zr + zf)

@@ -69,8 +69,12 @@ def basic_function_offset(h, R0: float, q_los1: float, q_los2: float):
 
 
 def follower_spacing(a, q_limp1: float, q_limp2: float):
-    """(227): λ_imp = 2·(q_limp1·a + q_limp2·a²), the distance between the follower points."""
-    a = np.asarray(a, dtype=float)
+    """(227): λ_imp = 2·(q_limp1·a + q_limp2·a²), the distance between the follower points.
+
+    Floats (the rig's right-hand side calls it) or arrays; a list is read as an array.
+    """
+    if isinstance(a, list | tuple):
+        a = np.asarray(a, dtype=float)
     return 2.0 * (q_limp1 * a + q_limp2 * a * a)
 
 
