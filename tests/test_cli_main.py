@@ -50,3 +50,20 @@ def test_bad_input_exits_2_with_the_file_named(capsys, tmp_path) -> None:
     assert cli.main(["eval", str(missing), "--input", "-"]) == 2
     err = capsys.readouterr().err
     assert "absent.tir" in err and "Traceback" not in err
+
+
+def test_swift_commands_warn_when_sampling_misses_a_cleat(tmp_path, capsys) -> None:
+    """A 50 mm cleat sampled every 0.1 m (the manual tyre's ROAD_INCREMENT) is flagged."""
+    from explorer.cli import main
+    from tests.conftest import MANUAL_TYRE, PRESETS
+
+    cleat = PRESETS / "roads" / "cleat_10x50mm.rdf"
+    out = tmp_path / "env.csv"
+    assert main(["envelope", str(MANUAL_TYRE), "--road", str(cleat), "-o", str(out)]) == 0
+    assert "shorter than the sampling interval" in capsys.readouterr().err
+    assert main(["envelope", str(MANUAL_TYRE), "--road", str(cleat), "-o", str(out),
+                 "--increment", "0.01"]) == 0
+    assert "shorter than the sampling interval" not in capsys.readouterr().err
+    polyline = PRESETS / "roads" / "manual_polyline.rdf"  # 0.1 m data at 0.1 m: resolved
+    assert main(["envelope", str(MANUAL_TYRE), "--road", str(polyline), "-o", str(out)]) == 0
+    assert "shorter than the sampling interval" not in capsys.readouterr().err

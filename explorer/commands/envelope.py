@@ -18,6 +18,7 @@ from explorer.commands.common import (
     add_output,
     add_swift_tyre_and_road,
     add_track,
+    coarse_sampling_note,
     read_tyre_and_road,
     say,
     write_output,
@@ -54,6 +55,9 @@ def run(args: argparse.Namespace) -> int:
         raise
     except ValueError as err:
         raise TyreFileError(str(err), file=args.road) from None
+    note = coarse_sampling_note(road, effective.increment, args.track)
+    if note:
+        say(f"{args.road}: warning: {note}")
     p = effective.params
     fz = p.Fz0 if args.fz is None else args.fz
     if not fz >= 0.0:

@@ -18,6 +18,7 @@ from explorer.commands.common import (
     add_increment,
     add_swift_tyre_and_road,
     add_track,
+    coarse_sampling_note,
     read_tyre_and_road,
     say,
 )
@@ -85,6 +86,9 @@ def run(args: argparse.Namespace) -> int:
         raise
     except (ValueError, FloatingPointError) as err:
         raise TyreFileError(str(err), file=args.tyre) from None
+    note = coarse_sampling_note(road, result.increment, args.track)
+    if note:
+        say(f"{args.road}: warning: {note}")
     result.to_csv(args.output)
     d = result.data
     stats = result.stats
