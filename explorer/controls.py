@@ -89,7 +89,7 @@ class TyreControls:
                             spec.key, min=lo, max=hi, step=0.01, initial_value=value,
                             hint=f"{spec.symbol}: {spec.explanation}")
                         handle.on_update(self.view.guard(
-                            functools.partial(self._on_lambda, spec.key)))
+                            functools.partial(self._on_lambda, spec.key), on_loop=True))
                         self.lambdas[spec.key] = handle
                     button = gui.add_button(f"Reset {group} λ")
                     button.on_click(self.view.guard(functools.partial(

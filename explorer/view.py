@@ -7,10 +7,22 @@ Combined | Teaching | File | SWIFT 3-D.
 Every callback goes through :meth:`TabView.guard`: events that Python itself caused
 (``event.client is None``: a value set from here) are ignored, and whatever a callback
 raises becomes a notification in that tab, never a traceback in the log.
+
+Where the redraw runs (one place: :meth:`TabView.request_redraw`): on viser's event
+loop, the thread that reads the browser's messages and writes the plot data. The slider
+callbacks run there too (``guard(..., on_loop=True)``: cheap state changes), so a slider
+event is drawn and sent without passing through viser's thread pool; other callbacks
+(uploads, model switches: slow) stay in the pool and only schedule the redraw. A redraw
+requested while one is already scheduled is not scheduled again, so however many events
+arrive, the next redraw draws the newest state once (no backlog). Measured with
+tests/bench/gui_latency.py: handing each event to the pool and the data back to the
+loop cost as much as the redraw itself on this 2-core machine (GIL hand-offs, thread
+wake-ups).
 """
 
 from __future__ import annotations
 
+import asyncio
 import functools
 import importlib.util
 import logging
@@ -56,6 +68,13 @@ SLIDERS = (  # name, label, unit, hint
 ANGLES = ("alpha", "gamma")
 
 
+def _running_loop() -> asyncio.AbstractEventLoop | None:
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 class Timings:
     """Server-side timestamps per redraw, for the latency benchmark (perf_counter s)."""
 
@@ -88,6 +107,11 @@ class TabView:
         self.timings = timings
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
+        # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
+        # redraw runs in the calling thread, as before)
+        self._loop: asyncio.AbstractEventLoop | None = getattr(client.gui, "_event_loop", None)
+        self._redraw_lock = threading.Lock()
+        self._redraw_pending = False
         self._last_tyre = None
         self._last_teaching = ""
         self._swift_panel = None
@@ -109,11 +133,15 @@ class TabView:
         self.request_redraw()
 
     # -- callbacks -----------------------------------------------------------------------
-    def guard(self, fn: Callable, *, user_only: bool = True) -> Callable:
-        """Run a callback safely: notify instead of raising (see module docstring)."""
+    def guard(self, fn: Callable, *, user_only: bool = True, on_loop: bool = False
+              ) -> Callable:
+        """Run a callback safely: notify instead of raising (see module docstring).
 
-        @functools.wraps(fn)
-        def wrapper(event) -> None:
+        ``on_loop``: run it on viser's event loop (an ``async`` callback for viser), for
+        quick callbacks whose redraw should not wait for a thread hand-off.
+        """
+
+        def run(event) -> None:
             if user_only and getattr(event, "client", None) is None:
                 return  # a value set from Python, not by the user
             self._event_time = time.perf_counter()
@@ -124,10 +152,17 @@ class TabView:
             except (ValueError, TypeError, OverflowError) as err:
                 self.notify("Not applied", str(err), error=True)
             except Exception as err:  # keep the server alive and the log clean
-                log.error("%s failed: %s: %s", fn.__name__, type(err).__name__, err)
+                log.error("%s failed: %s: %s", getattr(fn, "__name__", "callback"),
+                          type(err).__name__, err)
                 self.notify("Something went wrong", f"{type(err).__name__}: {err}", error=True)
 
-        return wrapper
+        if on_loop and self._loop is not None:
+            @functools.wraps(fn)
+            async def on_loop_wrapper(event) -> None:
+                run(event)
+
+            return on_loop_wrapper
+        return functools.wraps(fn)(run)
 
     def notify(self, title: str, body: str, *, error: bool = False) -> None:
         try:
@@ -138,7 +173,27 @@ class TabView:
             log.debug("notification failed: %s", err)
 
     def request_redraw(self) -> None:
-        """Recompute and send every plot; coalesced (see Session.redraw)."""
+        """Recompute and send every plot, on viser's event loop (see module docstring)."""
+        loop = self._loop
+        if loop is None:
+            self.session.redraw.submit(self._render)
+            return
+        with self._redraw_lock:
+            if self._redraw_pending:
+                return  # the scheduled redraw will draw this change too
+            self._redraw_pending = True
+        try:
+            if _running_loop() is loop:
+                loop.call_soon(self._scheduled_redraw)
+            else:
+                loop.call_soon_threadsafe(self._scheduled_redraw)
+        except RuntimeError:  # the loop is closed: the server is stopping
+            with self._redraw_lock:
+                self._redraw_pending = False
+
+    def _scheduled_redraw(self) -> None:
+        with self._redraw_lock:
+            self._redraw_pending = False  # before the snapshot: later changes reschedule
         self.session.redraw.submit(self._render)
 
     # -- layout: controls ----------------------------------------------------------------
@@ -161,7 +216,8 @@ class TabView:
                 value = r.clamp(self._point_value(name))
                 handle = gui.add_slider(label, min=r.lo, max=r.hi, step=r.step,
                                         initial_value=value, hint=hint)
-                handle.on_update(self.guard(functools.partial(self._on_slider, name)))
+                handle.on_update(self.guard(functools.partial(self._on_slider, name),
+                                            on_loop=True))
                 self.sliders[name] = handle
             self.beyond = gui.add_checkbox(
                 "Beyond validity", initial_value=False,

@@ -6,6 +6,10 @@ Over 50 slider changes each (arrow key on a focused slider thumb, one change at 
   own as in use;
   the wall time includes waiting for a core and the GIL, so the CPU time of the redraw
   thread is printed too (what the redraw costs on an idle machine);
+- viser's hand-offs on either side of that span, from probes in the app's process: from
+  the event loop starting on the browser's message to the callback running, and from
+  the data flushed to its message window written to the socket (``send`` returned; it
+  includes viser's encoding and compression and any wait for the socket to drain);
 - end to end: from the key press (a capturing ``keydown`` listener in the page) to the
   first animation frame in which every chart of the visible tab draws new data (a
   ``requestAnimationFrame`` loop in the page watches each uPlot chart's data).
@@ -71,7 +75,25 @@ WATCH_JS = """
 # benchmark's own Playwright client would compete with it for the GIL). It answers on
 # stdin: "charts" → {plot key: chart uuid} of the first tab, "timings" → its records.
 SERVER = """
-import json, sys
+import json, sys, time
+import viser._gui_api
+import websockets.asyncio.server
+
+# Probes of viser's own hand-offs (benchmark only): when the event loop starts handling a
+# GUI update from the browser, and when it has written a message window to the socket.
+received, written = [], []
+_handle = viser._gui_api.GuiApi._handle_gui_updates
+async def _probe_handle(self, client_id, message):
+    received.append(time.perf_counter())
+    return await _handle(self, client_id, message)
+viser._gui_api.GuiApi._handle_gui_updates = _probe_handle
+_send = websockets.asyncio.server.ServerConnection.send
+async def _probe_send(self, message, *args, **kwargs):
+    result = await _send(self, message, *args, **kwargs)
+    written.append(time.perf_counter())
+    return result
+websockets.asyncio.server.ServerConnection.send = _probe_send
+
 from explorer.app import ExplorerApp
 app = ExplorerApp(port=0, verbose=False)
 print(json.dumps({"url": app.url}), flush=True)
@@ -82,6 +104,9 @@ for line in sys.stdin:
         print(json.dumps({k: c.uuid for k, c in view.charts.charts.items()}), flush=True)
     elif command == "timings":
         print(json.dumps(app.timings.snapshot()), flush=True)
+    elif command == "probes":
+        print(json.dumps([received, written]), flush=True)
+
     elif command == "quit":
         break
 app.stop()
@@ -143,10 +168,19 @@ def _measure(page, server, label: str, charts: list[str], *, key: str = "ArrowRi
     event, begin, computed, sent, cpu = records.T
     parts = {"waiting for the redraw": begin - event, "curves computed": computed - begin,
              "sending to viser": sent - computed, "CPU time of the redraw": cpu}
-    return sent - event, e2e, parts
+    received, written = (np.asarray(p) * 1e3 for p in server.ask("probes"))
+    # viser's hand-offs around the measured span: browser message handled on the event
+    # loop → callback running in the thread pool; data flushed → written to the socket.
+    inbound = [e - received[received <= e].max() for e in event if (received <= e).any()]
+    outbound = [written[written >= t].min() - t for t in sent if (written >= t).any()]
+    handled = [s - received[received <= e].max() for e, s in zip(event, sent, strict=True)
+               if (received <= e).any()]
+    handoffs = {"event loop → callback": inbound, "flush → socket written": outbound,
+                "browser message handled → data sent": handled}
+    return sent - event, e2e, parts, handoffs
 
 
-def _report(name: str, server, e2e, parts) -> None:
+def _report(name: str, server, e2e, parts, handoffs) -> None:
     s50, s95 = _percentiles(server)
     e50, e95 = _percentiles(e2e)
     print(f"{name}")
@@ -156,6 +190,9 @@ def _report(name: str, server, e2e, parts) -> None:
     print("    of which " + ", ".join(
         f"{k} p50 {_percentiles(v)[0]:.2f} / p95 {_percentiles(v)[1]:.2f} ms"
         for k, v in parts.items()))
+    print("    viser's hand-offs outside it: " + ", ".join(
+        f"{k} p50 {_percentiles(v)[0]:.2f} / p95 {_percentiles(v)[1]:.2f} ms"
+        for k, v in handoffs.items() if v))
     print(f"  browser key → redrawn    : p50 {e50:6.1f} ms  p95 {e95:6.1f} ms  "
           f"(target ≤ {E2E_TARGET_MS:.0f} ms p95: {e95 / E2E_TARGET_MS:.2f}× target, "
           f"{len(e2e)} changes)")
