@@ -218,6 +218,24 @@ def _with_point(grid: np.ndarray, x_now: float) -> tuple[np.ndarray, int]:
     return np.insert(grid, i, x_now), i
 
 
+@functools.lru_cache(maxsize=256)
+def _swept(r: InputRange, n: int, x_now: float, dense_near_zero: bool = False
+           ) -> tuple[np.ndarray, int]:
+    """:func:`_grid` with the point inserted (cached: a slider moves one input at a
+    time, so the other sweeps are the same as last time)."""
+    grid, i = _with_point(_grid(r, n, dense_near_zero=dense_near_zero), x_now)
+    grid.flags.writeable = False
+    return grid, i
+
+
+@functools.lru_cache(maxsize=256)
+def _swept_from_zero(hi: float, n: int, x_now: float) -> tuple[np.ndarray, int]:
+    """0 … hi in n steps with the point inserted (speed and load sweeps; cached)."""
+    grid, i = _with_point(np.linspace(0.0, hi, n), x_now)
+    grid.flags.writeable = False
+    return grid, i
+
+
 def camber_family(r: InputRange) -> tuple[float, ...]:
     """The camber angles (deg) of the camber family, within the γ slider range."""
     family = CAMBER_FAMILY_WIDE_DEG if min(-r.lo, r.hi) >= 30.0 else CAMBER_FAMILY_DEG
@@ -246,14 +264,11 @@ class _Sweeps:
 
 def _sweeps(point: OperatingPoint, ranges: dict[str, InputRange]) -> _Sweeps:
     a_now, g_now = point.alpha / DEG, point.gamma / DEG
-    alpha, i_alpha = _with_point(_grid(ranges["alpha"], N_ALPHA), a_now)
-    kappa, i_kappa = _with_point(_grid(ranges["kappa"], N_KAPPA, dense_near_zero=True),
-                                 point.kappa)
-    gamma, i_gamma = _with_point(_grid(ranges["gamma"], N_GAMMA), g_now)
-    speed_r = ranges["Vx"]
-    speed, i_speed = _with_point(np.linspace(0.0, max(speed_r.hi, point.Vx), N_SPEED), point.Vx)
-    load_hi = max(ranges["Fz"].hi, point.Fz)
-    load, i_load = _with_point(np.linspace(0.0, load_hi, N_LOAD), point.Fz)
+    alpha, i_alpha = _swept(ranges["alpha"], N_ALPHA, a_now)
+    kappa, i_kappa = _swept(ranges["kappa"], N_KAPPA, point.kappa, dense_near_zero=True)
+    gamma, i_gamma = _swept(ranges["gamma"], N_GAMMA, g_now)
+    speed, i_speed = _swept_from_zero(max(ranges["Vx"].hi, point.Vx), N_SPEED, point.Vx)
+    load, i_load = _swept_from_zero(max(ranges["Fz"].hi, point.Fz), N_LOAD, point.Fz)
     ek = _grid(ranges["kappa"], N_ELLIPSE, dense_near_zero=True)
     return _Sweeps(
         alpha, i_alpha, kappa, i_kappa, gamma, i_gamma, speed, i_speed, load, i_load,

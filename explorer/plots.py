@@ -159,7 +159,8 @@ class Chart:
 def _same(a: tuple[np.ndarray, ...], b: tuple[np.ndarray, ...]) -> bool:
     """Bit-identical data (NaN included): a plain byte comparison, cheaper than ==."""
     return len(a) == len(b) and all(
-        x.shape == y.shape and x.tobytes() == y.tobytes() for x, y in zip(a, b, strict=True))
+        x is y or (x.shape == y.shape and x.tobytes() == y.tobytes())  # grids are shared
+        for x, y in zip(a, b, strict=True))
 
 
 def send_data(handle, data: tuple[np.ndarray, ...]) -> None:

@@ -88,6 +88,7 @@ class Tyre:
     __slots__ = (
         "_asked",
         "_backend",
+        "_edits",
         "_file_notes",
         "_loaded",
         "_notes",
@@ -149,6 +150,7 @@ class Tyre:
         set_(self, "_file_notes", file_notes)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
         set_(self, "_backend", None)
+        set_(self, "_edits", None)
         set_(self, "_prepared", None)
         if model == ModelKind.MF6X and not asked:
             warnings.append(f"{document.name}: {MF6X_NOTE}")
@@ -266,12 +268,14 @@ class Tyre:
     @property
     def edits(self) -> dict[str, tuple[float, float]]:
         """``KEY -> (as loaded, now)`` for every parameter whose value changed."""
-        changed: dict[str, tuple[float, float]] = {}
-        for key in sorted(set(self._loaded) | set(self.params)):
-            before, now = self._loaded.get(key, math.nan), self.params.get(key, math.nan)
-            if before != now and not (math.isnan(before) and math.isnan(now)):
-                changed[key] = (before, now)
-        return changed
+        if self._edits is None:  # computed once: the tyre is immutable
+            changed: dict[str, tuple[float, float]] = {}
+            for key in sorted(set(self._loaded) | set(self.params)):
+                before, now = self._loaded.get(key, math.nan), self.params.get(key, math.nan)
+                if before != now and not (math.isnan(before) and math.isnan(now)):
+                    changed[key] = (before, now)
+            object.__setattr__(self, "_edits", MappingProxyType(changed))
+        return dict(self._edits)
 
 
 def load_tyre(
