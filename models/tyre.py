@@ -92,6 +92,7 @@ class Tyre:
         "_file_notes",
         "_loaded",
         "_notes",
+        "_numeric_keys",
         "_prepared",
         "_warnings",
         "document",
@@ -114,7 +115,7 @@ class Tyre:
         numeric = document.numeric_params()
         base = _edited_from
         if (base is not None and base.model == model
-                and numeric.keys() == base.document.numeric_params().keys()
+                and numeric.keys() == base._numeric_keys
                 and document.warnings == base.document.warnings):
             # Only values changed: the keys that take defaults and the notes on the file
             # are the base tyre's (the same numeric keys, the same reader warnings).
@@ -148,6 +149,7 @@ class Tyre:
         set_(self, "_asked", asked)
         set_(self, "_notes", tuple(notes))
         set_(self, "_file_notes", file_notes)
+        set_(self, "_numeric_keys", frozenset(numeric))
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
         set_(self, "_backend", None)
         set_(self, "_edits", None)

@@ -283,11 +283,13 @@ def test_number_styles(value, style, text):
 # --- the in-place edit path equals a whole re-read ----------------------------------------
 
 def whole_reread(doc, edits):
-    """What ``with_values`` gave before it had an in-place path: the edited text, re-read."""
+    """What ``with_values`` gave before it had an in-place path: the edited text, re-read
+    (from a fresh read of ``doc``'s text, so nothing cached on ``doc`` is used)."""
     from models.tir.reader import parse_text
     from models.tir.writer import apply_edits
 
-    return parse_text(apply_edits(doc, edits), name=doc.name, encoding=doc._encoding)
+    fresh = parse_text(doc.text(), name=doc.name, encoding=doc._encoding)
+    return parse_text(apply_edits(fresh, edits), name=doc.name, encoding=doc._encoding)
 
 
 def assert_same_document(a, b):
@@ -347,3 +349,8 @@ def test_in_place_path_is_taken_for_values_and_not_for_new_keys_or_units():
     doc = read_tir(aligned)
     edits = {"K1": 123456.0, "K4": 7.0}
     assert_same_document(edit_in_place(doc, edits), whole_reread(doc, edits))
+    # A chain whose first edit moves a value's start: the next edit sees the new layout.
+    for edits in ({"K2": 1.0}, {"K5": 987654321.0}, {"K0": 55.0, "K3": 0.5}):
+        edited = doc.with_values(edits)
+        assert_same_document(edited, whole_reread(doc, edits))
+        doc = edited

@@ -95,6 +95,7 @@ class TirDocument:
     # The writer's count of key-value spans, kept so a chain of edits never rescans
     # every line (models.tir.writer.value_spans); None until first needed.
     _spans: object = field(default=None, repr=False)
+    _right_columns: frozenset[int] | None = field(default=None, repr=False)  # from them
 
     # --- structure -----------------------------------------------------------------
     def sections(self) -> list[str]:

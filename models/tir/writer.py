@@ -41,7 +41,7 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
     """The text of ``doc`` with ``edits`` (SI values) applied."""
     lines = list(doc.lines)
     texts = [line.text for line in lines]
-    right_columns = _right_columns(value_spans(doc))
+    right_columns = right_aligned_columns(doc)
     appended: dict[str, dict[str, str]] = {}  # section -> {key: token}, in edit order
     for spec_key, value in edits.items():
         section, key = split_key(spec_key)
@@ -76,7 +76,7 @@ def edit_in_place(doc: TirDocument, edits: Mapping[str, float | str]) -> TirDocu
     after the value: the whole read decides those).
     """
     spans = value_spans(doc)
-    right_columns = _right_columns(spans)
+    right_columns = right_aligned_columns(doc)
     warned = {w.line for w in doc.warnings}
     changed: dict[int, tuple[Entry, Line, Entry]] = {}  # line index -> old, new line, new
     for spec_key, value in edits.items():
@@ -103,7 +103,7 @@ def edit_in_place(doc: TirDocument, edits: Mapping[str, float | str]) -> TirDocu
     lines = list(doc.lines)
     entries = dict(doc._entries)
     flat = dict(doc._flat)
-    new_spans = Counter(spans)
+    new_spans = Counter(spans)  # the edited lines' spans moved; the others stay
     copied: set[str] = set()
     for index, (old, new_line, new_entry) in changed.items():
         new_spans[_span(lines[index])] -= 1
@@ -120,6 +120,7 @@ def edit_in_place(doc: TirDocument, edits: Mapping[str, float | str]) -> TirDocu
         unit_names=doc.unit_names, _sections=doc._sections, _entries=entries, _flat=flat,
         _tables=doc._tables, _encoding=doc._encoding, _bytes=None,
         _spans=+new_spans,  # unary plus drops the spans no line has any more
+        _right_columns=right_columns if +new_spans == spans else None,
     )
 
 
@@ -132,6 +133,15 @@ def value_spans(doc: TirDocument) -> Counter[tuple[int, int]]:
                         if line.kind is Kind.KEY and line.value_end > line.value_start)
         object.__setattr__(doc, "_spans", spans)  # a cache: the document stays immutable
     return spans  # type: ignore[return-value]
+
+
+def right_aligned_columns(doc: TirDocument) -> frozenset[int]:
+    """:func:`_right_columns` of ``doc``'s value spans, computed once per document."""
+    found = doc._right_columns
+    if found is None:
+        found = _right_columns(value_spans(doc))
+        object.__setattr__(doc, "_right_columns", found)  # a cache, like the spans
+    return found
 
 
 def _span(line: Line) -> tuple[int, int]:
