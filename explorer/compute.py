@@ -103,16 +103,21 @@ class Plot:
         raise KeyError(label)
 
     def y_extent(self) -> tuple[float, float]:
-        """Min and max over every series but the guides, NaN ignored; (0, 0) if none."""
-        lo, hi = math.inf, -math.inf
-        for s in self.series:
-            if s.role == "guide" or not len(s.y):
-                continue
-            s_lo, s_hi = float(np.fmin.reduce(s.y)), float(np.fmax.reduce(s.y))  # skip NaN
-            if math.isfinite(s_lo):
-                lo = min(lo, s_lo)
-            if math.isfinite(s_hi):
-                hi = max(hi, s_hi)
+        """Min and max over every series but the guides, NaN ignored; (0, 0) if none.
+
+        A series without a finite minimum (maximum) does not count for it."""
+        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]
+        if not ys:
+            return (0.0, 0.0)
+        if all(len(y) == len(ys[0]) for y in ys):  # as every plot here: x's length
+            rows = np.vstack(ys)  # one reduction per bound for all the series
+            lows, highs = np.fmin.reduce(rows, axis=1), np.fmax.reduce(rows, axis=1)
+        else:
+            lows = np.array([np.fmin.reduce(y) for y in ys])  # fmin/fmax skip NaN
+            highs = np.array([np.fmax.reduce(y) for y in ys])
+        lows, highs = lows[np.isfinite(lows)], highs[np.isfinite(highs)]
+        lo = float(lows.min()) if lows.size else math.inf
+        hi = float(highs.max()) if highs.size else -math.inf
         return (lo, hi) if lo <= hi else (0.0, 0.0)
 
 
