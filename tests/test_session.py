@@ -459,3 +459,26 @@ def test_any_point_in_the_beyond_ranges_gives_consistent_plots(
         assert math.isfinite(curves.point[key])
     if Fz == 0.0:  # lift-off: no force (magic-formula.md, validity ranges)
         assert curves.point["Fy"] == 0.0 and curves.point["Fx"] == 0.0
+
+
+def test_y_extent_skips_nan_guides_and_series_without_a_finite_bound():
+    from explorer.compute import Plot, Series
+
+    x = np.arange(5.0)
+
+    def extent(*series):
+        return Plot("k", "t", "x", "y", x, tuple(series)).y_extent()
+
+    nan = np.full(5, np.nan)
+    assert extent(Series("a", "current", np.array([1.0, np.nan, 3.0, -2.0, 5.0])),
+                  Series("m", "marker", nan)) == (-2.0, 5.0)
+    # guides (the teaching construction) never widen the range
+    assert extent(Series("a", "current", np.ones(5) * 2.0),
+                  Series("g", "guide", np.ones(5) * 1e6)) == (2.0, 2.0)
+    # a series running to −∞ gives no lower bound; the others still do
+    assert extent(Series("a", "current", np.full(5, -np.inf)),
+                  Series("b", "baseline", np.array([2.0, 3.0, 4.0, 5.0, 6.0]))) == (2.0, 6.0)
+    assert extent(Series("m", "marker", nan)) == (0.0, 0.0)
+    # series of unequal lengths are reduced one by one
+    assert extent(Series("a", "current", np.array([1.0, 9.0])),
+                  Series("b", "baseline", np.array([-3.0, np.nan, 4.0]))) == (-3.0, 9.0)
