@@ -25,9 +25,10 @@ PRESET_ROADS = ROOT / "presets" / "roads"
 DEFAULT_TYRE = PRESET_TYRES / "swift_205_60R15_manual.tir"
 DEFAULT_ROAD = PRESET_ROADS / "cleat_10x50mm.rdf"
 
-# A redraw hands its messages to viser's event-loop thread and then waits for the GIL;
-# with CPython's default 5 ms switch interval that wait alone would exceed the 5 ms
-# budget of a redraw, so the explorer's process switches threads every 0.5 ms.
+# Redraws run on viser's event-loop thread (explorer.view); a callback busy in the thread
+# pool (an upload being read, a model switch) holds the GIL meanwhile, and with CPython's
+# default 5 ms switch interval the loop's wait alone would exceed the 5 ms budget of a
+# redraw, so the explorer's process switches threads every 0.5 ms.
 GIL_SWITCH_INTERVAL = 5e-4
 
 
