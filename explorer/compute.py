@@ -144,7 +144,7 @@ class Batch:
         """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
         if name in self.slices:
             raise ValueError(f"block {name!r} added twice")
-        shape = np.broadcast_shapes(*(np.shape(inputs[k]) for k in _INPUTS))
+        shape = np.broadcast_shapes(*(getattr(inputs[k], "shape", ()) for k in _INPUTS))
         n = math.prod(shape)
         sl = slice(self._n, self._n + n)
         self._blocks.append((sl, shape, {k: inputs[k] for k in _INPUTS}))
@@ -220,7 +220,11 @@ def _make_grid(r: InputRange, n: int, dense_near_zero: bool) -> np.ndarray:
 def _with_point(grid: np.ndarray, x_now: float) -> tuple[np.ndarray, int]:
     """The grid with the operating point's x inserted (sorted) and its index."""
     i = int(np.searchsorted(grid, x_now))
-    return np.insert(grid, i, x_now), i
+    out = np.empty(len(grid) + 1)  # np.insert does the same with much more Python around it
+    out[:i] = grid[:i]
+    out[i] = x_now
+    out[i + 1:] = grid[i:]
+    return out, i
 
 
 @functools.lru_cache(maxsize=256)
@@ -236,9 +240,16 @@ def _swept(r: InputRange, n: int, x_now: float, dense_near_zero: bool = False
 @functools.lru_cache(maxsize=256)
 def _swept_from_zero(hi: float, n: int, x_now: float) -> tuple[np.ndarray, int]:
     """0 … hi in n steps with the point inserted (speed and load sweeps; cached)."""
-    grid, i = _with_point(np.linspace(0.0, hi, n), x_now)
+    grid, i = _with_point(_from_zero(hi, n), x_now)
     grid.flags.writeable = False
     return grid, i
+
+
+@functools.lru_cache(maxsize=64)
+def _from_zero(hi: float, n: int) -> np.ndarray:
+    grid = np.linspace(0.0, hi, n)
+    grid.flags.writeable = False
+    return grid
 
 
 def camber_family(r: InputRange) -> tuple[float, ...]:
