@@ -109,6 +109,13 @@ class Plot:
         ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]
         if not ys:
             return (0.0, 0.0)
+        # Fast path, same result: if the NaN-skipping min and max over all the series
+        # together are finite, no series holds ±inf, and each bound is attained by a
+        # series whose own bound is then that finite value.
+        values = np.concatenate(ys)
+        lo, hi = float(np.fmin.reduce(values)), float(np.fmax.reduce(values))
+        if math.isfinite(lo) and math.isfinite(hi):
+            return (lo, hi)
         if all(len(y) == len(ys[0]) for y in ys):  # as every plot here: x's length
             rows = np.vstack(ys)  # one reduction per bound for all the series
             lows, highs = np.fmin.reduce(rows, axis=1), np.fmax.reduce(rows, axis=1)
@@ -180,8 +187,8 @@ class Batch:
         if point is None:
             return out, {}, {}
         i = self.slices[point[0]].start + point[1]
-        at = {q: float(result[q][i]) for q in POINT_QUANTITIES if q in result}
-        flags = {k: bool(np.asarray(v)[i]) for k, v in result.clipped.as_dict().items()}
+        at = result.values_at(i, POINT_QUANTITIES)
+        flags = {k: bool(np.asarray(v).item(i)) for k, v in result.clipped.as_dict().items()}
         return out, at, flags
 
 

@@ -11,7 +11,7 @@ shape of the evaluation, so callers always see arrays of ``result.shape``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -151,6 +151,20 @@ class MFResult(Mapping[str, np.ndarray]):
     def names(self) -> list[str]:
         """Names of the intermediates (the six outputs excluded), in computation order."""
         return list(self._names)
+
+    def values_at(self, index: int, names: Iterable[str]) -> dict[str, float]:
+        """The named quantities this result has, as floats at one point (``index`` into
+        the flattened ``shape``): ``float(result[name].flat[index])`` without building
+        a full-shape view per name (the GUI reads fifty of them per redraw)."""
+        out: dict[str, float] = {}
+        for name in names:
+            value = self._values.get(name)
+            if value is None or np.shape(value) != self.shape:
+                if name not in self:
+                    continue
+                value = self[name]
+            out[name] = float(value.item(index)) if np.ndim(value) else float(value)
+        return out
 
     def as_dict(self) -> dict[str, np.ndarray]:
         """Outputs then intermediates, each a full-shape array."""
