@@ -351,10 +351,12 @@ def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
 
 def _simple_plot(key, title, x_label, y_label, x, i, cur, base, block, q, *,
                  families: list[Series] = (), scale: float = 1.0) -> Plot:
-    y = cur[block][q] * scale
+    if scale != 1.0:  # else the curves stay views into the evaluation (x·1.0 = x)
+        families = [replace(s, y=s.y * scale) for s in families]
+    y = cur[block][q] if scale == 1.0 else cur[block][q] * scale
+    base_y = base[block][q] if scale == 1.0 else base[block][q] * scale
     # Drawing order: baseline and families under the current curve, the marker on top.
-    series = [Series("as loaded", "baseline", base[block][q] * scale)]
-    series.extend(replace(s, y=s.y * scale) for s in families)
+    series = [Series("as loaded", "baseline", base_y), *families]
     series.append(Series(y_label.split(" ")[0], "current", y))
     series.append(Series("operating point", "marker", _marker(len(x), i, y)))
     return Plot(key, title, x_label, y_label, x, tuple(series))

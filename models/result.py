@@ -89,10 +89,13 @@ class MFResult(Mapping[str, np.ndarray]):
         self_set = object.__setattr__
         self_set(self, "_values", values)
         self._merge(intermediates)
-        all_names = list(names) if names is not None else [n for n in values if n not in OUTPUTS]
-        clash = set(all_names) & set(OUTPUTS)
-        if clash:
-            raise ValueError(f"intermediates {sorted(clash)} clash with outputs")
+        if names is None:  # the intermediates given (checked against the outputs above)
+            all_names = [n for n in values if n not in _OUTPUT_SET]
+        else:
+            all_names = list(names)
+            clash = _OUTPUT_SET.intersection(all_names)
+            if clash:
+                raise ValueError(f"intermediates {sorted(clash)} clash with outputs")
         self_set(self, "_names", all_names)
         self_set(self, "_rest", compute_rest)
         self_set(self, "shape", tuple(shape))
@@ -157,13 +160,19 @@ class MFResult(Mapping[str, np.ndarray]):
         the flattened ``shape``): ``float(result[name].flat[index])`` without building
         a full-shape view per name (the GUI reads fifty of them per redraw)."""
         out: dict[str, float] = {}
+        values, shape = self._values, self.shape
         for name in names:
-            value = self._values.get(name)
-            if value is None or np.shape(value) != self.shape:
+            value = values.get(name)
+            if value is None:
                 if name not in self:
                     continue
-                value = self[name]
-            out[name] = float(value.item(index)) if np.ndim(value) else float(value)
+                value = self[name]  # computed on first access, full shape
+            elif getattr(value, "shape", ()) != shape:  # parameter- or load-only
+                if np.ndim(value) == 0:
+                    out[name] = float(value)
+                    continue
+                value = np.broadcast_to(value, shape)
+            out[name] = float(value.item(index))
         return out
 
     def as_dict(self) -> dict[str, np.ndarray]:

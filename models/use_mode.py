@@ -16,6 +16,7 @@ Shared by MF-Tyre 5.2 and MF-MCTyre 1.1.
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,6 +75,13 @@ def parse_use_mode(use_mode: int | float | str) -> UseMode:
 
     Raises ``ValueError`` for values outside Table 18 (e.g. 5, 7, 2.5).
     """
+    parsed = _PARSED_INTS.get(use_mode) if type(use_mode) is int else None
+    if parsed is not None:  # every evaluation parses its mode: the valid ints are kept
+        return parsed
+    return _parse(use_mode)
+
+
+def _parse(use_mode: int | float | str) -> UseMode:
     try:
         as_float = float(use_mode)
     except (TypeError, ValueError):
@@ -87,6 +95,17 @@ def parse_use_mode(use_mode: int | float | str) -> UseMode:
     if abs(steady) not in STEADY_MODES:
         raise ValueError(f"USE_MODE {value}: steady-state part {abs(steady)} is not in 0–4")
     return UseMode(mode=abs(steady), mirrored=value < 0)
+
+
+def _valid_ints() -> dict[int, UseMode]:
+    parsed = {}
+    for value in range(-29, 30):
+        with contextlib.suppress(ValueError):  # not in Table 18
+            parsed[value] = _parse(value)
+    return parsed
+
+
+_PARSED_INTS = _valid_ints()  # the same UseMode objects parse_use_mode gives (frozen)
 
 
 def mirror_inputs(mode: UseMode, alpha: np.ndarray, gamma: np.ndarray):
