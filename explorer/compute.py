@@ -25,6 +25,7 @@ import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from types import MappingProxyType
 
 import numpy as np
 
@@ -285,7 +286,7 @@ class _Sweeps:
     i_teach: int
 
 
-def _sweeps(point: OperatingPoint, ranges: dict[str, InputRange]) -> _Sweeps:
+def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
     a_now, g_now = point.alpha / DEG, point.gamma / DEG
     alpha, i_alpha = _swept(ranges["alpha"], N_ALPHA, a_now)
     kappa, i_kappa = _swept(ranges["kappa"], N_KAPPA, point.kappa, dense_near_zero=True)
@@ -300,7 +301,7 @@ def _sweeps(point: OperatingPoint, ranges: dict[str, InputRange]) -> _Sweeps:
 
 
 def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Settings,
-                fz0: float, ranges: dict[str, InputRange], *, families: bool) -> None:
+                fz0: float, ranges: Mapping[str, InputRange], *, families: bool) -> None:
     p = point
     a, g = sw.alpha * DEG, sw.gamma * DEG
     batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
@@ -371,29 +372,32 @@ def _ellipse_plot(sw: _Sweeps, cur, base, families: bool) -> Plot:
     base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
     point_x = float(cur["alpha"]["Fx"][sw.i_alpha])
     point_y = float(cur["alpha"]["Fy"][sw.i_alpha])
-    blocks_x = [*rows_x, base_x, np.array([point_x])]
-    total = sum(len(b) for b in blocks_x)
-    xs = np.concatenate(blocks_x)
+    # x: [pad] rows of the κ sweeps, the baseline row, the point [pad]; each series is
+    # NaN but for its own block (one row of a NaN-filled array).
+    rows = len(rows_x)
+    total = (rows + 1) * n + 1
+    x = np.empty(total + 2)
+    xs = x[1:-1]
+    xs[:rows * n] = rows_x.reshape(-1)
+    xs[rows * n:-1] = base_x
+    xs[-1] = point_x
     finite = xs[np.isfinite(xs)]
     lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
     pad = 0.005 * max(hi - lo, 1.0)
-    x = np.concatenate([[lo - pad], xs, [hi + pad]])
-
-    def block_series(k: int, values: np.ndarray) -> np.ndarray:
-        y = np.full(total + 2, np.nan)
-        start = 1 + sum(len(b) for b in blocks_x[:k])
-        y[start:start + len(values)] = values
-        return y
+    x[0], x[-1] = lo - pad, hi + pad
+    ys = np.full((rows + 2, total + 2), np.nan)  # family rows…, current, baseline, point
+    for k in range(rows):
+        ys[k, 1 + k * n:1 + (k + 1) * n] = rows_y[k]
+    ys[rows, 1 + rows * n:1 + (rows + 1) * n] = base_y
+    ys[rows + 1, total] = point_y
 
     series: list[Series] = []
     labels = [f"α = {a:+.0f}°" for a in sw.ellipse_alphas[:-1]] if families else []
     for k, label in enumerate(labels):
-        series.append(Series(label, "family", block_series(k, rows_y[k])))
-    k_cur = len(rows_x) - 1
-    series.append(Series("as loaded", "baseline", block_series(k_cur + 1, base_y)))
-    series.append(Series("Fy at current α", "current", block_series(k_cur, rows_y[k_cur])))
-    series.append(Series("operating point", "marker", block_series(k_cur + 2,
-                                                                   np.array([point_y]))))
+        series.append(Series(label, "family", ys[k]))
+    series.append(Series("as loaded", "baseline", ys[rows]))
+    series.append(Series("Fy at current α", "current", ys[rows - 1]))
+    series.append(Series("operating point", "marker", ys[rows + 1]))
     return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
                 "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
 
@@ -457,6 +461,13 @@ def camber_phase(pt: Mapping[str, float]) -> float:
     return pt["Cgam"] * math.atan(bg - pt["Egam"] * (bg - math.atan(bg)))
 
 
+@functools.lru_cache(maxsize=16)
+def ranges_of(baseline, beyond: bool) -> Mapping[str, InputRange]:
+    """The slider ranges of an (immutable) baseline tyre, read-only: built once per tyre
+    and "beyond" setting rather than once per redraw."""
+    return MappingProxyType(slider_ranges(baseline.params, beyond=beyond))
+
+
 def baseline_key(point: OperatingPoint, settings: Settings, baseline) -> tuple:
     """What the baseline samples depend on (the session caches them by this key)."""
     s = settings
@@ -478,7 +489,7 @@ def compute_curves(
     ``baseline_samples`` (from an earlier set at the same point and settings) is given
     or the tyre is the baseline itself.
     """
-    ranges = slider_ranges(baseline.params, beyond=settings.beyond)
+    ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
     batch = Batch()

@@ -33,7 +33,14 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from explorer.compute import CurveSet, OperatingPoint, Settings, baseline_key, compute_curves
+from explorer.compute import (
+    CurveSet,
+    OperatingPoint,
+    Settings,
+    baseline_key,
+    compute_curves,
+    ranges_of,
+)
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 from models.errors import TyreFileError
 from models.schema import ModelKind, find
@@ -187,7 +194,7 @@ class Session:
 
     def ranges(self) -> dict[str, InputRange]:
         """Slider ranges of the operating point (degrees for angles)."""
-        return slider_ranges(self._baseline.params, beyond=self._settings.beyond)
+        return dict(ranges_of(self._baseline, self._settings.beyond))
 
     def edits(self) -> list[tuple[str, float, float]]:
         """``(KEY, as loaded, now)`` for every edited parameter, sorted by key."""
