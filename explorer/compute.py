@@ -152,10 +152,11 @@ class Batch:
         """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
         if name in self.slices:
             raise ValueError(f"block {name!r} added twice")
-        shape = np.broadcast_shapes(*(getattr(inputs[k], "shape", ()) for k in _INPUTS))
-        n = math.prod(shape)
+        values = {k: inputs[k] for k in _INPUTS}
+        together = np.broadcast(*values.values())  # the broadcast shape, nothing copied
+        shape, n = together.shape, together.size
         sl = slice(self._n, self._n + n)
-        self._blocks.append((sl, shape, {k: inputs[k] for k in _INPUTS}))
+        self._blocks.append((sl, shape, values))
         self.slices[name] = sl
         self._n += n
 
