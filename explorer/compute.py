@@ -421,23 +421,23 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     asym_left = D * math.sin(-C * math.pi / 2.0 + phi)
     V0 = SV + D * math.sin(phi)
 
-    def side(values: np.ndarray, keep: np.ndarray) -> np.ndarray:
-        return np.where(keep, values, np.nan)
+    def side(level: float, keep: np.ndarray) -> np.ndarray:
+        return np.where(keep, level, np.nan)  # a horizontal guide on one side
 
     slope = V0 + K * math.cos(phi) * (x * DEG + SH)  # K = BCD, the slope at the origin (36)
     slope = np.where(np.abs(slope - V0) <= 1.15 * abs(D), slope, np.nan)
     origin = np.full(len(x), np.nan)
     origin[int(np.argmin(np.abs(x - x0)))] = V0
-    level = np.ones(len(x))
+    left = ~right
     series = (
         Series("as loaded", "baseline", fy_base),
         Series("Fy0 (κ = 0)", "current", fy),
-        Series("peak D", "guide", side((SV + D) * level, right)),
-        Series("peak −D", "guide", side((SV - D) * level, ~right)),
-        Series("asymptote D·sin(Cπ/2)", "guide", side((SV + asym_right) * level, right)),
-        Series("asymptote −D·sin(Cπ/2)", "guide", side((SV + asym_left) * level, ~right)),
+        Series("peak D", "guide", side(SV + D, right)),
+        Series("peak −D", "guide", side(SV - D, left)),
+        Series("asymptote D·sin(Cπ/2)", "guide", side(SV + asym_right, right)),
+        Series("asymptote −D·sin(Cπ/2)", "guide", side(SV + asym_left, left)),
         Series("slope K = BCD", "guide", slope),
-        Series("SV level", "guide", SV * level),
+        Series("SV level", "guide", np.full(len(x), SV)),
         Series("shifted origin (α_y = 0)", "origin", origin),
         Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach, fy)),
     )
