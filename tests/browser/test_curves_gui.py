@@ -7,6 +7,7 @@ not share state). Plot values are read from the page's own uPlot charts.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -46,6 +47,12 @@ def _open_tab(page, name: str) -> None:
         page.locator(".mantine-Notification-root").first.wait_for(state="detached",
                                                                   timeout=15_000)
         tab.click()
+
+
+def _wait_until(condition, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.05)
 
 
 def _set_number(page, label: str, value: str) -> None:
@@ -196,8 +203,10 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     page.get_by_text("Load family").first.click()
     _open_tab(page, "Scaling λ")
     _set_number(page, "LMUY", "0.85")
-    page.wait_for_timeout(800)
     session = page.view.session
+    # The server applies the edits on its own event loop: wait for them, not a fixed time.
+    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.85)])
+    page.wait_for_timeout(800)
     assert math.degrees(session.point.alpha) == pytest.approx(4.0)
     assert session.settings.load_family and session.edits() == [("LMUY", 1.0, 0.85)]
     page.screenshot(path=artifacts_dir / "gui_scaling.png")

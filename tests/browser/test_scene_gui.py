@@ -8,6 +8,7 @@ Screenshots go to tests/artifacts/ (swift_*.png).
 from __future__ import annotations
 
 import io
+import threading
 import time
 
 import numpy as np
@@ -117,11 +118,28 @@ def test_scrubbing_puts_the_wheel_on_the_cleat(swift_page, artifacts_dir):
 def test_changing_speed_resimulates_without_freezing(swift_page):
     page, panel = swift_page
     first = panel._prepared
-    box = number_box(page, "Speed [m/s]")
-    box.fill("15")
-    box.press("Enter")
-    # The progress bar shows while the run goes on in the background ...
-    page.wait_for_selector(".mantine-Progress-root", state="attached", timeout=10_000)
+    # Hold the background run until the browser has shown the indicator: a real run
+    # can finish before the browser paints, which would make this test a race.
+    release = threading.Event()
+    real_run = panel._run
+
+    def held_run(*args):
+        release.wait(timeout=30)
+        real_run(*args)
+
+    panel._run = held_run
+    try:
+        box = number_box(page, "Speed [m/s]")
+        box.fill("15")
+        box.press("Enter")
+        # The progress bar shows while the run goes on in the background ...
+        page.wait_for_selector(".mantine-Progress-root", state="attached", timeout=10_000)
+        # ... and the GUI stays live meanwhile: the server still answers the browser.
+        assert panel._prepared is first
+        assert page.evaluate("() => 1 + 1") == 2
+    finally:
+        release.set()
+        panel._run = real_run
     deadline = time.monotonic() + 60
     while "15 m/s" not in panel.status.content and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -130,6 +148,7 @@ def test_changing_speed_resimulates_without_freezing(swift_page):
     assert panel._prepared.inputs.speed == 15.0
     assert panel._prepared.anim.duration == pytest.approx(2.0 / 15.0, abs=2e-3)
     assert not panel.progress.visible
+    page.wait_for_selector(".mantine-Progress-root", state="detached", timeout=10_000)
     assert page.errors == []
 
 
