@@ -1,10 +1,11 @@
 """Everything the explorer plots, as plain arrays, from one vectorised evaluation per tyre.
 
-:func:`compute_curves` lays every curve, marker and family of every plot end to end in one
-input array (a :class:`Batch` of named blocks), evaluates the tyre once on it and slices
-the result back into plots. The baseline (the file as loaded) is evaluated the same way,
-on the main curves only, and can be passed in again when only the edits changed (the
-session caches it), so an edit costs exactly one ``Tyre.evaluate`` call.
+:func:`compute_curves` lays the curves, markers and families of the plots asked for (the
+GUI asks for the plots on screen) end to end in one input array (a :class:`Batch` of
+named blocks, always led by the operating point itself), evaluates the tyre once on it
+and slices the result back into plots. The baseline (the file as loaded) is evaluated
+the same way, on the main curves only, and can be passed in again when only the edits
+changed (the session caches it), so an edit costs exactly one ``Tyre.evaluate`` call.
 
 Conventions of the plots (one place):
 - every curve is a cut through the current operating point: Fy–α runs at the current κ,
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 
@@ -46,6 +47,18 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
+
+# The blocks of the batch each plot is drawn from, and the plots that show the families
+# (each family block is a copy of its plot's block at another load or camber). Only the
+# blocks of the plots asked for are evaluated: the GUI asks for the plots on screen.
+PLOT_BLOCKS: Mapping[str, str] = MappingProxyType({
+    "Fy_alpha": "alpha", "Mz_alpha": "alpha", "Mx_alpha": "alpha", "Gxa_alpha": "alpha",
+    "Fx_kappa": "kappa", "Gyk_kappa": "kappa",
+    "My_Vx": "speed", "Fy_gamma": "gamma", "Re_Fz": "load", "Fy_Fx": "ellipse",
+    "teach_Fy": "teach", "teach_t": "teach",
+})
+PLOT_KEYS = tuple(PLOT_BLOCKS)
+FAMILY_PLOTS = frozenset({"Fy_alpha", "Mz_alpha", "Mx_alpha", "Fx_kappa", "Fy_gamma"})
 
 
 @dataclass(frozen=True, slots=True)
@@ -302,35 +315,62 @@ def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
 
 
 def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Settings,
-                fz0: float, ranges: Mapping[str, InputRange], *, families: bool) -> None:
+                fz0: float, ranges: Mapping[str, InputRange], blocks: frozenset[str],
+                family_blocks: frozenset[str], *, all_ellipse_rows: bool) -> None:
+    """The operating point itself (one point, block "point"), then the sweeps in
+    ``blocks`` and the load and camber families of ``family_blocks``."""
     p = point
+    batch.add("point", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
     a, g = sw.alpha * DEG, sw.gamma * DEG
-    batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
-    batch.add("kappa", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
-    batch.add("gamma", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
-    batch.add("speed", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=sw.speed)
-    batch.add("load", Fz=sw.load, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
-    # Friction circle: κ sweeps at constant α (rows), the current α last.
-    ea = np.asarray(sw.ellipse_alphas if families else sw.ellipse_alphas[-1:]) * DEG
-    batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :], alpha=ea[:, None],
-              gamma=p.gamma, Vx=p.Vx)
-    if p.kappa != 0.0:  # the teaching curve is pure slip (κ = 0)
+    if "alpha" in blocks:
+        batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    if "kappa" in blocks:
+        batch.add("kappa", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    if "gamma" in blocks:
+        batch.add("gamma", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
+    if "speed" in blocks:
+        batch.add("speed", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=sw.speed)
+    if "load" in blocks:
+        batch.add("load", Fz=sw.load, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    if "ellipse" in blocks:
+        # Friction circle: κ sweeps at constant α (rows), the current α last.
+        ea = np.asarray(sw.ellipse_alphas if all_ellipse_rows else sw.ellipse_alphas[-1:])
+        batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
+                  alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
+    if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
-    if not families:
-        return
     if settings.load_family:
         for j, f in enumerate(LOAD_FAMILY):
             fz = f * fz0
-            batch.add(f"alpha.load{j}", Fz=fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
-            batch.add(f"kappa.load{j}", Fz=fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma,
-                      Vx=p.Vx)
-            batch.add(f"gamma.load{j}", Fz=fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
+            if "alpha" in family_blocks:
+                batch.add(f"alpha.load{j}", Fz=fz, kappa=p.kappa, alpha=a, gamma=p.gamma,
+                          Vx=p.Vx)
+            if "kappa" in family_blocks:
+                batch.add(f"kappa.load{j}", Fz=fz, kappa=sw.kappa, alpha=p.alpha,
+                          gamma=p.gamma, Vx=p.Vx)
+            if "gamma" in family_blocks:
+                batch.add(f"gamma.load{j}", Fz=fz, kappa=p.kappa, alpha=p.alpha, gamma=g,
+                          Vx=p.Vx)
     if settings.camber_family:
         for j, gd in enumerate(camber_family(ranges["gamma"])):
             gr = gd * DEG
-            batch.add(f"alpha.camber{j}", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=gr, Vx=p.Vx)
-            batch.add(f"kappa.camber{j}", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=gr,
-                      Vx=p.Vx)
+            if "alpha" in family_blocks:
+                batch.add(f"alpha.camber{j}", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=gr,
+                          Vx=p.Vx)
+            if "kappa" in family_blocks:
+                batch.add(f"kappa.camber{j}", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha,
+                          gamma=gr, Vx=p.Vx)
+
+
+def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
+    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ."""
+    unknown = plots - PLOT_BLOCKS.keys()
+    if unknown:
+        raise KeyError(f"no plot {sorted(unknown)[0]!r}")
+    blocks = {PLOT_BLOCKS[k] for k in plots}
+    if "teach" in blocks and kappa == 0.0:
+        blocks.add("alpha")  # at κ = 0 the α sweep is the pure-slip curve
+    return frozenset(blocks), frozenset(PLOT_BLOCKS[k] for k in plots & FAMILY_PLOTS)
 
 
 def _marker(n: int, i: int, y: np.ndarray) -> np.ndarray:
@@ -364,15 +404,14 @@ def _simple_plot(key, title, x_label, y_label, x, i, cur, base, block, q, *,
     return Plot(key, title, x_label, y_label, x, tuple(series))
 
 
-def _ellipse_plot(sw: _Sweeps, cur, base, families: bool) -> Plot:
+def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool) -> Plot:
     """Fy–Fx: constant-α curves while κ sweeps, each a NaN-separated block (see module)."""
     n = len(sw.ellipse_kappa)
     rows_x = cur["ellipse"]["Fx"].reshape(-1, n)
     rows_y = cur["ellipse"]["Fy"].reshape(-1, n)
     base_x = base["ellipse"]["Fx"].reshape(-1, n)[-1]
     base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
-    point_x = float(cur["alpha"]["Fx"][sw.i_alpha])
-    point_y = float(cur["alpha"]["Fy"][sw.i_alpha])
+    point_x, point_y = pt["Fx"], pt["Fy"]
     # x: [pad] rows of the κ sweeps, the baseline row, the point [pad]; each series is
     # NaN but for its own block (one row of a NaN-filled array).
     rows = len(rows_x)
@@ -469,11 +508,12 @@ def ranges_of(baseline, beyond: bool) -> Mapping[str, InputRange]:
     return MappingProxyType(slider_ranges(baseline.params, beyond=beyond))
 
 
-def baseline_key(point: OperatingPoint, settings: Settings, baseline) -> tuple:
+def baseline_key(point: OperatingPoint, settings: Settings, baseline,
+                 plots: frozenset[str] = frozenset(PLOT_KEYS)) -> tuple:
     """What the baseline samples depend on (the session caches them by this key)."""
     s = settings
     return (id(baseline), point, s.use_mode, s.limits, s.beyond, s.load_family,
-            s.camber_family)
+            s.camber_family, plots)
 
 
 def compute_curves(
@@ -482,28 +522,33 @@ def compute_curves(
     point: OperatingPoint,
     settings: Settings,
     *,
+    plots: Collection[str] | None = None,
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] | None = None,
 ) -> CurveSet:
-    """Every plot of the explorer for ``tyre`` at ``point``, against ``baseline``.
+    """The plots ``plots`` (plot keys; default every plot) for ``tyre`` at ``point``,
+    against ``baseline``, and the numbers of the operating point.
 
-    One ``tyre.evaluate`` call for the tyre; a second for the baseline unless
-    ``baseline_samples`` (from an earlier set at the same point and settings) is given
-    or the tyre is the baseline itself.
+    One ``tyre.evaluate`` call for the tyre, over the blocks those plots need; a second
+    for the baseline unless ``baseline_samples`` (from an earlier set at the same point,
+    settings and plots) is given or the tyre is the baseline itself.
     """
+    wanted = frozenset(PLOT_KEYS if plots is None else plots)
+    blocks, family_blocks = blocks_of(wanted, point.kappa)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
     batch = Batch()
-    _add_blocks(batch, sw, point, settings, fz0, ranges, families=True)
-    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES,
-                                      point=("alpha", sw.i_alpha))
+    _add_blocks(batch, sw, point, settings, fz0, ranges, blocks, family_blocks,
+                all_ellipse_rows=True)
+    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES, point=("point", 0))
     evaluations = 1
     if baseline_samples is None:
         if tyre is baseline:
             baseline_samples = cur
         else:
             base_batch = Batch()
-            _add_blocks(base_batch, sw, point, settings, fz0, ranges, families=False)
+            _add_blocks(base_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
+                        all_ellipse_rows=False)
             baseline_samples = base_batch.evaluate(baseline, settings, CURVE_QUANTITIES)[0]
             evaluations = 2
     base = baseline_samples
@@ -512,31 +557,42 @@ def compute_curves(
     gr = ranges["gamma"]
     fam = lambda block, q, camber=True: _family_series(  # noqa: E731
         cur, block, q, settings, fz0, gr, camber=camber)
-    plots = [
-        _simple_plot("Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, ia,
-                     cur, base, "alpha", "Fy", families=fam("alpha", "Fy")),
-        _simple_plot("Fx_kappa", "Longitudinal force Fx–κ", "κ (–)", "Fx (N)", sw.kappa,
-                     sw.i_kappa, cur, base, "kappa", "Fx", families=fam("kappa", "Fx")),
-        _simple_plot("Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, ia,
-                     cur, base, "alpha", "Mz", families=fam("alpha", "Mz")),
-        _simple_plot("Mx_alpha", "Overturning moment Mx–α", "α (deg)", "Mx (N·m)", sw.alpha,
-                     ia, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
-        _simple_plot("My_Vx", "Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
-                     sw.speed, sw.i_speed, cur, base, "speed", "My"),
-        _simple_plot("Fy_gamma", "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", sw.gamma,
-                     sw.i_gamma, cur, base, "gamma", "Fy",
-                     families=fam("gamma", "Fy", camber=False)),
-        _simple_plot("Re_Fz", "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)",
-                     sw.load, sw.i_load, cur, base, "load", "Re", scale=1000.0),
-        _simple_plot("Gxa_alpha", "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
-                     sw.alpha, ia, cur, base, "alpha", "Gxa"),
-        _simple_plot("Gyk_kappa", "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)",
-                     "Gyκ (–)", sw.kappa, sw.i_kappa, cur, base, "kappa", "Gyk"),
-        _ellipse_plot(sw, cur, base, families=True),
-        *_teaching_plot(sw, cur, base, pt),
-    ]
+    builders: dict[str, Callable[[], Plot]] = {
+        "Fy_alpha": lambda: _simple_plot(
+            "Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, ia,
+            cur, base, "alpha", "Fy", families=fam("alpha", "Fy")),
+        "Fx_kappa": lambda: _simple_plot(
+            "Fx_kappa", "Longitudinal force Fx–κ", "κ (–)", "Fx (N)", sw.kappa,
+            sw.i_kappa, cur, base, "kappa", "Fx", families=fam("kappa", "Fx")),
+        "Mz_alpha": lambda: _simple_plot(
+            "Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, ia,
+            cur, base, "alpha", "Mz", families=fam("alpha", "Mz")),
+        "Mx_alpha": lambda: _simple_plot(
+            "Mx_alpha", "Overturning moment Mx–α", "α (deg)", "Mx (N·m)", sw.alpha,
+            ia, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
+        "My_Vx": lambda: _simple_plot(
+            "My_Vx", "Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
+            sw.speed, sw.i_speed, cur, base, "speed", "My"),
+        "Fy_gamma": lambda: _simple_plot(
+            "Fy_gamma", "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", sw.gamma,
+            sw.i_gamma, cur, base, "gamma", "Fy", families=fam("gamma", "Fy", camber=False)),
+        "Re_Fz": lambda: _simple_plot(
+            "Re_Fz", "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)",
+            sw.load, sw.i_load, cur, base, "load", "Re", scale=1000.0),
+        "Gxa_alpha": lambda: _simple_plot(
+            "Gxa_alpha", "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
+            sw.alpha, ia, cur, base, "alpha", "Gxa"),
+        "Gyk_kappa": lambda: _simple_plot(
+            "Gyk_kappa", "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)",
+            "Gyκ (–)", sw.kappa, sw.i_kappa, cur, base, "kappa", "Gyk"),
+        "Fy_Fx": lambda: _ellipse_plot(sw, cur, base, pt, families=True),
+    }
+    out = {key: builders[key]() for key in PLOT_KEYS if key in wanted and key in builders}
+    if wanted & {"teach_Fy", "teach_t"}:
+        teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
+        out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
     return CurveSet(
-        plots={p.key: p for p in plots},
+        plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,
         clipped=clipped,
         evaluations=evaluations,

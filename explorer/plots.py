@@ -98,7 +98,8 @@ def _scales(y_range: tuple[float, float], x_range: tuple[float, float] | None) -
 class Chart:
     """One uPlot chart in the current GUI container, fed with :class:`Plot` objects."""
 
-    def __init__(self, gui, plot: Plot, *, aspect: float = 2.2, height: int | None = None):
+    def __init__(self, gui, plot: Plot, *, aspect: float = 2.2, height: int | None = None,
+                 visible: bool = True):
         self.key = plot.key
         self._layout = plot.layout
         self._y_range: tuple[float, float] | None = None
@@ -115,6 +116,7 @@ class Chart:
             legend={"live": not plot.parametric},
             padding=(14, 24, 0, 4),
             cursor={"drag": {"x": True, "y": False}},
+            visible=visible,
         )
 
     def _ranges(self, plot: Plot):

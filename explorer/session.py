@@ -29,11 +29,12 @@ from __future__ import annotations
 import logging
 import math
 import threading
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Collection, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from explorer.compute import (
+    PLOT_KEYS,
     CurveSet,
     OperatingPoint,
     Settings,
@@ -211,13 +212,17 @@ class Session:
         return float(self._baseline.params[key.strip().upper()])
 
     # -- curves ------------------------------------------------------------------------
-    def curves(self, state: SessionState | None = None) -> CurveSet:
-        """Every plot for ``state`` (default: now). The baseline part is cached."""
+    def curves(self, state: SessionState | None = None,
+               plots: Collection[str] | None = None) -> CurveSet:
+        """The plots ``plots`` (keys; default every plot) for ``state`` (default: now).
+
+        The baseline part is cached (for the last point, settings and plots)."""
         s = state or self.snapshot()
-        key = baseline_key(s.point, s.settings, s.baseline)
+        wanted = frozenset(PLOT_KEYS if plots is None else plots)
+        key = baseline_key(s.point, s.settings, s.baseline, wanted)
         cache = self._baseline_cache
         cached = cache[1] if cache is not None and cache[0] == key else None
-        result = compute_curves(s.tyre, s.baseline, s.point, s.settings,
+        result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
                                 baseline_samples=cached)
         self._baseline_cache = (key, result.baseline_samples)
         return result

@@ -1,8 +1,10 @@
 """The GUI of one browser tab: controls on the left, plots on the right, one Session.
 
 Layout (1400×900 and up): the control panel is docked left (operating point, model,
-scaling factors, parameter editor); a plot panel docked right holds the tabs Curves |
-Combined | Teaching | File | SWIFT 3-D.
+scaling factors, parameter editor); a plot panel docked right holds the tabs Plots |
+File | SWIFT 3-D. The Plots tab chooses its view (Forces, Moments, Combined, Camber &
+load, Teaching) with buttons the server hears (explorer.plot_views), so each redraw
+computes and sends the charts on screen only.
 
 Every callback goes through :meth:`TabView.guard`: events that Python itself caused
 (``event.client is None``: a value set from here) are ignored, and whatever a callback
@@ -34,6 +36,7 @@ from pathlib import Path
 
 from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
 from explorer.controls import TyreControls
+from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.session import MAX_UPLOAD_BYTES, Session
 from explorer.teaching import fmt, teaching_markdown
@@ -47,6 +50,13 @@ PLOT_WIDTH = 950  # px, the docked plot panel (the rest of a 1400 px window)
 PLOT_WIDTH_WITH_SCENE = 560  # px, when the SWIFT 3-D scene needs the canvas
 PAIR_ASPECT = 2.65  # two charts of this aspect fill the plot panel at 900 px height
 TRIPLE_ASPECT = 4.2
+CHART_ASPECTS = {  # width / height of each chart, by the view it is in (plot_views.VIEWS)
+    "Fy_alpha": PAIR_ASPECT, "Fx_kappa": PAIR_ASPECT,
+    "Mz_alpha": 3.3, "Mx_alpha": 4.6, "My_Vx": 4.6,
+    "Fy_Fx": 1.3, "Gxa_alpha": TRIPLE_ASPECT, "Gyk_kappa": TRIPLE_ASPECT,
+    "Fy_gamma": PAIR_ASPECT, "Re_Fz": PAIR_ASPECT,
+    "teach_Fy": 2.1, "teach_t": TRIPLE_ASPECT,
+}
 
 USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
     "4: combined slip": 4,
@@ -271,24 +281,21 @@ class TabView:
         panel = gui.add_panel()
         self.plot_panel = panel
         # Tabs of two or three plots each, so a tab's curves are seen at once at 1400×900.
-        with panel.add_tab("Forces"):
-            self.charts.add(gui, plots["Fy_alpha"], aspect=PAIR_ASPECT)
-            self.charts.add(gui, plots["Fx_kappa"], aspect=PAIR_ASPECT)
-        with panel.add_tab("Moments"):
-            self.charts.add(gui, plots["Mz_alpha"], aspect=3.0)
-            self.charts.add(gui, plots["Mx_alpha"], aspect=TRIPLE_ASPECT)
-            self.charts.add(gui, plots["My_Vx"], aspect=TRIPLE_ASPECT)
-        with panel.add_tab("Combined"):
-            self.charts.add(gui, plots["Fy_Fx"], aspect=1.3)
-            self.charts.add(gui, plots["Gxa_alpha"], aspect=TRIPLE_ASPECT)
-            self.charts.add(gui, plots["Gyk_kappa"], aspect=TRIPLE_ASPECT)
-        with panel.add_tab("Camber & load"):
-            self.charts.add(gui, plots["Fy_gamma"], aspect=PAIR_ASPECT)
-            self.charts.add(gui, plots["Re_Fz"], aspect=PAIR_ASPECT)
-        with panel.add_tab("Teaching"):
-            self.teaching = gui.add_markdown("")
-            self.charts.add(gui, plots["teach_Fy"], aspect=2.1)
-            self.charts.add(gui, plots["teach_t"], aspect=TRIPLE_ASPECT)
+        # One tab of plots whose view the server chooses (see explorer.plot_views); views
+        # of two or three plots each, so a view's curves are seen at once at 1400×900.
+        with panel.add_tab("Plots"):
+            self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
+            self.view_buttons.on_click(self.guard(self._on_view, on_loop=True))
+            self.teaching = gui.add_markdown("", visible=False)
+            members: dict[str, list] = {name: [] for name in VIEWS}
+            members["Teaching"].append(self.teaching)
+            for name, keys in VIEWS.items():
+                for key in keys:
+                    chart = self.charts.add(gui, plots[key], aspect=CHART_ASPECTS[key],
+                                            visible=name == DEFAULT_VIEW)
+                    members[name].append(chart.handle)
+            self.views = PlotViews(members, DEFAULT_VIEW)
+            self.views.apply()
         with panel.add_tab("File"):
             self._build_file_tab(gui)
         self.swift_tab = panel.add_tab("SWIFT 3-D")
@@ -417,6 +424,10 @@ class TabView:
         self.session.set_settings(use_mode=USE_MODES.get(event.target.value))
         self.request_redraw()
 
+    def _on_view(self, event) -> None:
+        if self.views.select(str(event.target.value)):
+            self.request_redraw()  # the redraw shows the view with its new data
+
     def _on_family(self, _event) -> None:
         self.session.set_settings(load_family=bool(self.load_family.value),
                                   camber_family=bool(self.camber_family.value))
@@ -501,15 +512,20 @@ class TabView:
         start, cpu_start = time.perf_counter(), time.thread_time()
         event_time = self._event_time or start
         state = self.session.snapshot()
-        curves = self.session.curves(state)
+        views = self.views
+        curves = self.session.curves(state, plots=views.plots)
         computed = time.perf_counter()
         with self.gui_lock, self.client.atomic():
             self.charts.update(curves.plots)
+            if views.pending:  # a new view: shown together with its fresh data
+                views.apply()
+                self.view_buttons.options = button_labels(views.current)
             self.readout.content = self._readout(state, curves)
-            text = teaching_markdown(curves.point, self._point_text(state))
-            if text != self._last_teaching:
-                self.teaching.content = text
-                self._last_teaching = text
+            if views.current == "Teaching":
+                text = teaching_markdown(curves.point, self._point_text(state))
+                if text != self._last_teaching:
+                    self.teaching.content = text
+                    self._last_teaching = text
             if state.tyre is not self._last_tyre:
                 self._last_tyre = state.tyre
                 self.header.content = self._header(state)

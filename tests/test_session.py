@@ -110,13 +110,69 @@ def test_one_vectorised_call_per_tyre():
     point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
     curves = compute_curves(tyre, tyre, point, settings)
     assert len(calls) == 1 and curves.evaluations == 1
-    # Every curve, family and marker in that one call: each sweep has the point's own x
-    # inserted (+1); the friction circle is 7 constant-α rows; κ ≠ 0 adds the κ = 0
-    # teaching sweep; 3 loads × (α, κ, γ sweeps) and 5 cambers × (α, κ sweeps).
+    # Every curve, family and marker in that one call: the operating point itself (1);
+    # each sweep has the point's own x inserted (+1); the friction circle is 7
+    # constant-α rows; κ ≠ 0 adds the κ = 0 teaching sweep; 3 loads × (α, κ, γ sweeps)
+    # and 5 cambers × (α, κ sweeps).
     na, nk, ng = N_ALPHA + 1, N_KAPPA + 1, N_GAMMA + 1
-    main = na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na
+    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na
     families = 3 * (na + nk + ng) + 5 * (na + nk)
     assert calls[0] == (main + families,)
+
+
+def test_only_the_plots_asked_for_are_evaluated():
+    """The GUI asks for the plots on screen: only their sweeps enter the one call."""
+    calls = []
+
+    class Counting:
+        def __init__(self, tyre):
+            self._tyre, self.params = tyre, tyre.params
+
+        def evaluate(self, *args, **kwargs):
+            calls.append(np.shape(args[0]))
+            return self._tyre.evaluate(*args, **kwargs)
+
+    tyre = Counting(load_tyre(MANUAL_TYRE))
+    point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
+    na, nk = N_ALPHA + 1, N_KAPPA + 1
+    curves = compute_curves(tyre, tyre, point, Settings(), plots=("Fy_alpha", "Fx_kappa"))
+    assert set(curves.plots) == {"Fy_alpha", "Fx_kappa"}
+    assert calls[-1] == (1 + na + nk,)
+    # Families only of the plots that draw them: Gxα–α and Gyκ–κ (Combined) draw none.
+    families = Settings(load_family=True, camber_family=True)
+    compute_curves(tyre, tyre, point, families, plots=("Gxa_alpha", "Gyk_kappa"))
+    assert calls[-1] == (1 + na + nk,)
+    compute_curves(tyre, tyre, point, families, plots=("Fy_alpha",))
+    assert calls[-1] == (1 + na * (1 + 3 + 5),)
+    # The teaching plot at κ = 0 is the α sweep itself; no plots: the point alone.
+    at_zero = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.0)
+    assert set(compute_curves(tyre, tyre, at_zero, Settings(), plots=("teach_t",)).plots) \
+        == {"teach_t"}
+    assert calls[-1] == (1 + na,)
+    nothing = compute_curves(tyre, tyre, point, Settings(), plots=())
+    assert nothing.plots == {} and calls[-1] == (1,)
+    assert nothing.point["Fy"] == pytest.approx(
+        float(tyre._tyre.evaluate(3000.0, 0.05, math.radians(3.0), 0.0, 20.0).Fy), rel=1e-12)
+    with pytest.raises(KeyError, match="Fz_t"):
+        compute_curves(tyre, tyre, point, Settings(), plots=("Fz_t",))
+
+
+def test_a_subset_of_plots_equals_the_same_plots_of_the_full_set(session):
+    session.set_point(Fz=4100.0, alpha=math.radians(-2.5), kappa=0.03, gamma=math.radians(1.0))
+    session.set_settings(load_family=True, camber_family=True)
+    session.edit("LMUY", 0.9)
+    full = session.curves()
+    for keys in (("Fy_alpha", "Fx_kappa"), ("Mz_alpha", "Mx_alpha", "My_Vx"),
+                 ("Fy_Fx", "Gxa_alpha", "Gyk_kappa"), ("Fy_gamma", "Re_Fz"),
+                 ("teach_Fy", "teach_t")):
+        part = session.curves(plots=keys)
+        assert set(part.plots) == set(keys)
+        for key in keys:
+            a, b = part.plots[key], full.plots[key]
+            assert a.layout == b.layout
+            np.testing.assert_allclose(a.x, b.x, rtol=1e-12)
+            for sa, sb in zip(a.series, b.series, strict=True):
+                np.testing.assert_allclose(sa.y, sb.y, rtol=1e-9, atol=1e-9)
 
 
 def test_every_marker_is_the_operating_point_on_its_curve(session, manual_tyre):

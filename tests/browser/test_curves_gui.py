@@ -7,6 +7,7 @@ not share state). Plot values are read from the page's own uPlot charts.
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -47,6 +48,17 @@ def _open_tab(page, name: str) -> None:
         page.locator(".mantine-Notification-root").first.wait_for(state="detached",
                                                                   timeout=15_000)
         tab.click()
+
+
+def _view_button(page, name: str):
+    return page.get_by_role("button", name=re.compile(rf"^[●○] {re.escape(name)}$")).first
+
+
+def _open_view(page, name: str) -> None:
+    """Choose a plot view in the Plots tab; wait until the server has shown it."""
+    _open_tab(page, "Plots")
+    _view_button(page, name).click()
+    expect(_view_button(page, name)).to_have_text(f"● {name}", timeout=10_000)
 
 
 def _wait_until(condition, timeout: float = 30.0) -> None:
@@ -114,6 +126,40 @@ def test_lmuy_changes_the_peak_by_its_ratio(open_page):
     assert page.errors == []
 
 
+def test_plot_views_compute_and_send_only_the_charts_on_screen(open_page, artifacts_dir):
+    page = open_page()
+    view = page.view
+    fy_chart = view.charts.charts["Fy_alpha"]
+    fy = fy_chart.uuid
+    fy_before = uplot_data(page, fy)
+    _open_view(page, "Moments")
+    assert view.views.current == "Moments"
+    expect(page.locator(".uplot").filter(has_text="Aligning moment Mz–α")).to_be_visible()
+    # A hidden view's charts leave the page (viser draws only the visible ones).
+    expect(page.locator(".uplot").filter(has_text="Lateral force Fy–α")).to_have_count(0)
+    page.screenshot(path=artifacts_dir / "gui_view_moments.png")
+    mz = _chart(page, "Mz_alpha")
+    mz_before = uplot_data(page, mz)
+    sent_fy = fy_chart._sent
+    _set_number(page, "Fz (N)", "5000")
+    mz_after = wait_for_uplot_change(page, mz, mz_before)
+    expected = view.session.curves(plots=("Mz_alpha",)).plots["Mz_alpha"].current.y
+    np.testing.assert_allclose(np.asarray(mz_after[CURRENT], dtype=float), expected,
+                               rtol=1e-12)
+    # The hidden Fy–α chart was neither computed nor sent ...
+    assert fy_chart._sent is sent_fy
+    # ... and catches up, at the new load, when its view is shown again.
+    _open_view(page, "Forces")
+    page.wait_for_function("(id) => window.__viserTestpoints.uplots[id] !== undefined",
+                           arg=fy, timeout=10_000)
+    fy_after = wait_for_uplot_change(page, fy, fy_before)
+    expected = view.session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].current.y
+    np.testing.assert_allclose(np.asarray(fy_after[CURRENT], dtype=float), expected,
+                               rtol=1e-12)
+    expect(_view_button(page, "Moments")).to_have_text("○ Moments")
+    assert page.errors == []
+
+
 def test_tabs_have_their_own_sessions(open_page):
     first = open_page()
     second = open_page()
@@ -139,7 +185,7 @@ def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
     session = page.view.session
     assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
     assert page.get_by_text("mfmc_120_70R17_front.tir").first.is_visible()
-    _open_tab(page, "Forces")  # charts of a hidden tab are not drawn
+    _open_tab(page, "Plots")  # charts of a hidden tab are not drawn
     after = wait_for_uplot_change(page, uuid, before)
     expected = session.curves().plots["Fy_alpha"].current.y
     np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
@@ -155,7 +201,7 @@ def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
     assert "malformed section header" in notice.first.inner_text()
     # The tyre, and therefore the plot, stay as they were.
     assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
-    _open_tab(page, "Forces")
+    _open_tab(page, "Plots")
     page.wait_for_timeout(500)
     np.testing.assert_array_equal(uplot_data(page, uuid), after)
     assert page.errors == []
@@ -213,10 +259,13 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     _open_tab(page, "Inputs")
     page.wait_for_timeout(800)
     page.screenshot(path=artifacts_dir / "gui_forces.png")
-    for tab in ("Moments", "Combined", "Camber & load", "Teaching", "File"):
-        _open_tab(page, tab)
+    for view in ("Moments", "Combined", "Camber & load", "Teaching"):
+        _open_view(page, view)
         page.wait_for_timeout(700)
-        page.screenshot(path=artifacts_dir / f"gui_{tab.split()[0].lower()}.png")
+        page.screenshot(path=artifacts_dir / f"gui_{view.split()[0].lower()}.png")
+    _open_tab(page, "File")
+    page.wait_for_timeout(700)
+    page.screenshot(path=artifacts_dir / "gui_file.png")
     _open_tab(page, "Parameters")
     page.wait_for_timeout(500)
     page.screenshot(path=artifacts_dir / "gui_parameters.png")
