@@ -185,12 +185,13 @@ class Batch:
         return out
 
     def evaluate(self, tyre, settings: Settings, quantities: Sequence[str],
-                 point: tuple[str, int] | None = None):
+                 point: tuple[str, int] | None = None,
+                 point_names: Sequence[str] | None = None):
         """One ``tyre.evaluate`` over every block.
 
         Returns ``{block: {quantity: array}}`` for ``quantities`` and, when ``point`` =
         (block, index) is given, every output and intermediate there as floats plus
-        the point's clipping flags.
+        the point's clipping flags (``point_names``: which of them).
         """
         x = self.inputs()
         result = tyre.evaluate(
@@ -202,7 +203,7 @@ class Batch:
         if point is None:
             return out, {}, {}
         i = self.slices[point[0]].start + point[1]
-        at = result.values_at(i, POINT_QUANTITIES)
+        at = result.values_at(i, POINT_QUANTITIES if point_names is None else point_names)
         flags = {k: bool(np.asarray(v).item(i)) for k, v in result.clipped.as_dict().items()}
         return out, at, flags
 
@@ -219,6 +220,9 @@ POINT_QUANTITIES = (
     "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
 )
+# What the readout of every view shows; the Teaching view shows them all.
+OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
+TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t"})
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
 
 
@@ -280,38 +284,60 @@ def camber_family(r: InputRange) -> tuple[float, ...]:
     return tuple(g for g in family if r.lo - 1e-9 <= g <= r.hi + 1e-9)
 
 
-@dataclass(frozen=True)
 class _Sweeps:
-    """The x grids (plot units) and the index of the operating point in each."""
+    """The x grids (plot units) and the index of the operating point in each, each made
+    when first asked for (a redraw asks only for those of the plots on screen)."""
 
-    alpha: np.ndarray  # deg
-    i_alpha: int
-    kappa: np.ndarray
-    i_kappa: int
-    gamma: np.ndarray  # deg
-    i_gamma: int
-    speed: np.ndarray  # m/s
-    i_speed: int
-    load: np.ndarray  # N
-    i_load: int
-    ellipse_kappa: np.ndarray
-    ellipse_alphas: tuple[float, ...]  # deg, the current α last
-    teach_alpha: np.ndarray  # deg: the α grid of the teaching plot (κ = 0)
-    i_teach: int
+    def __init__(self, point: OperatingPoint, ranges: Mapping[str, InputRange]) -> None:
+        self._point, self._ranges = point, ranges
+
+    @functools.cached_property
+    def _alpha(self) -> tuple[np.ndarray, int]:
+        return _swept(self._ranges["alpha"], N_ALPHA, self._point.alpha / DEG)
+
+    @functools.cached_property
+    def _kappa(self) -> tuple[np.ndarray, int]:
+        return _swept(self._ranges["kappa"], N_KAPPA, self._point.kappa, dense_near_zero=True)
+
+    @functools.cached_property
+    def _gamma(self) -> tuple[np.ndarray, int]:
+        return _swept(self._ranges["gamma"], N_GAMMA, self._point.gamma / DEG)
+
+    @functools.cached_property
+    def _speed(self) -> tuple[np.ndarray, int]:
+        vx = self._point.Vx
+        return _swept_from_zero(max(self._ranges["Vx"].hi, vx), N_SPEED, vx)
+
+    @functools.cached_property
+    def _load(self) -> tuple[np.ndarray, int]:
+        fz = self._point.Fz
+        return _swept_from_zero(max(self._ranges["Fz"].hi, fz), N_LOAD, fz)
+
+    alpha = property(lambda self: self._alpha[0])  # deg
+    i_alpha = property(lambda self: self._alpha[1])
+    kappa = property(lambda self: self._kappa[0])
+    i_kappa = property(lambda self: self._kappa[1])
+    gamma = property(lambda self: self._gamma[0])  # deg
+    i_gamma = property(lambda self: self._gamma[1])
+    speed = property(lambda self: self._speed[0])  # m/s
+    i_speed = property(lambda self: self._speed[1])
+    load = property(lambda self: self._load[0])  # N
+    i_load = property(lambda self: self._load[1])
+    teach_alpha = alpha  # deg: the α grid of the teaching plot (κ = 0)
+    i_teach = i_alpha
+
+    @property
+    def ellipse_kappa(self) -> np.ndarray:
+        return _grid(self._ranges["kappa"], N_ELLIPSE, dense_near_zero=True)
+
+    @property
+    def ellipse_alphas(self) -> tuple[float, ...]:
+        """deg, the current α last."""
+        return (*ELLIPSE_ALPHAS_DEG, self._point.alpha / DEG)
 
 
 def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
-    a_now, g_now = point.alpha / DEG, point.gamma / DEG
-    alpha, i_alpha = _swept(ranges["alpha"], N_ALPHA, a_now)
-    kappa, i_kappa = _swept(ranges["kappa"], N_KAPPA, point.kappa, dense_near_zero=True)
-    gamma, i_gamma = _swept(ranges["gamma"], N_GAMMA, g_now)
-    speed, i_speed = _swept_from_zero(max(ranges["Vx"].hi, point.Vx), N_SPEED, point.Vx)
-    load, i_load = _swept_from_zero(max(ranges["Fz"].hi, point.Fz), N_LOAD, point.Fz)
-    ek = _grid(ranges["kappa"], N_ELLIPSE, dense_near_zero=True)
-    return _Sweeps(
-        alpha, i_alpha, kappa, i_kappa, gamma, i_gamma, speed, i_speed, load, i_load,
-        ek, (*ELLIPSE_ALPHAS_DEG, a_now), alpha, i_alpha,
-    )
+    return _Sweeps(point, ranges)
 
 
 def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Settings,
@@ -321,7 +347,8 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
     ``blocks`` and the load and camber families of ``family_blocks``."""
     p = point
     batch.add("point", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
-    a, g = sw.alpha * DEG, sw.gamma * DEG
+    a = sw.alpha * DEG if blocks & {"alpha", "teach"} or family_blocks else None
+    g = sw.gamma * DEG if "gamma" in blocks else None
     if "alpha" in blocks:
         batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
     if "kappa" in blocks:
@@ -540,7 +567,11 @@ def compute_curves(
     batch = Batch()
     _add_blocks(batch, sw, point, settings, fz0, ranges, blocks, family_blocks,
                 all_ellipse_rows=True)
-    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES, point=("point", 0))
+    # The point's intermediates are read only for the teaching view (or all plots).
+    point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
+        else OUTPUT_QUANTITIES
+    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES, point=("point", 0),
+                                      point_names=point_names)
     evaluations = 1
     if baseline_samples is None:
         if tyre is baseline:
@@ -553,23 +584,22 @@ def compute_curves(
             evaluations = 2
     base = baseline_samples
 
-    ia = sw.i_alpha
     gr = ranges["gamma"]
     fam = lambda block, q, camber=True: _family_series(  # noqa: E731
         cur, block, q, settings, fz0, gr, camber=camber)
     builders: dict[str, Callable[[], Plot]] = {
         "Fy_alpha": lambda: _simple_plot(
-            "Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, ia,
+            "Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, sw.i_alpha,
             cur, base, "alpha", "Fy", families=fam("alpha", "Fy")),
         "Fx_kappa": lambda: _simple_plot(
             "Fx_kappa", "Longitudinal force Fx–κ", "κ (–)", "Fx (N)", sw.kappa,
             sw.i_kappa, cur, base, "kappa", "Fx", families=fam("kappa", "Fx")),
         "Mz_alpha": lambda: _simple_plot(
-            "Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, ia,
+            "Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, sw.i_alpha,
             cur, base, "alpha", "Mz", families=fam("alpha", "Mz")),
         "Mx_alpha": lambda: _simple_plot(
             "Mx_alpha", "Overturning moment Mx–α", "α (deg)", "Mx (N·m)", sw.alpha,
-            ia, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
+            sw.i_alpha, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
         "My_Vx": lambda: _simple_plot(
             "My_Vx", "Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
             sw.speed, sw.i_speed, cur, base, "speed", "My"),
@@ -581,14 +611,14 @@ def compute_curves(
             sw.load, sw.i_load, cur, base, "load", "Re", scale=1000.0),
         "Gxa_alpha": lambda: _simple_plot(
             "Gxa_alpha", "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
-            sw.alpha, ia, cur, base, "alpha", "Gxa"),
+            sw.alpha, sw.i_alpha, cur, base, "alpha", "Gxa"),
         "Gyk_kappa": lambda: _simple_plot(
             "Gyk_kappa", "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)",
             "Gyκ (–)", sw.kappa, sw.i_kappa, cur, base, "kappa", "Gyk"),
         "Fy_Fx": lambda: _ellipse_plot(sw, cur, base, pt, families=True),
     }
     out = {key: builders[key]() for key in PLOT_KEYS if key in wanted and key in builders}
-    if wanted & {"teach_Fy", "teach_t"}:
+    if wanted & TEACHING_PLOTS:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
     return CurveSet(

@@ -509,7 +509,8 @@ class TabView:
             self.notify("Plots not updated", f"{type(err).__name__}: {err}", error=True)
 
     def _draw(self) -> None:
-        start, cpu_start = time.perf_counter(), time.thread_time()
+        cpu_start = time.thread_time()  # a slow clock here (~50 µs): read outside the span
+        start = time.perf_counter()
         event_time = self._event_time or start
         state = self.session.snapshot()
         views = self.views

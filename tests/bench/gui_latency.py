@@ -11,8 +11,9 @@ Over 50 slider changes each (arrow key on a focused slider thumb, one change at 
   the data flushed to its message window written to the socket (``send`` returned; it
   includes viser's encoding and compression and any wait for the socket to drain);
 - end to end: from the key press (a capturing ``keydown`` listener in the page) to the
-  first animation frame in which every chart of the visible tab draws new data (a
-  ``requestAnimationFrame`` loop in the page watches each uPlot chart's data).
+  first animation frame in which every chart of the visible view draws new data (a
+  ``requestAnimationFrame`` loop in the page, started by the key press and stopped by
+  the redraw, watches each uPlot chart's data).
 
 Targets on this machine (issue 4): server ≤ 5 ms at p95, end to end ≤ 150 ms at p95,
 for the operating-point slider (Fz) with the default curves. The λ slider (LMUY) and the
@@ -48,25 +49,23 @@ E2E_TARGET_MS = 150.0
 
 WATCH_JS = """
 (ids) => {
+  // From each key press on, a requestAnimationFrame loop watches each uPlot chart's data
+  // until every chart draws new data, then stops: no loop runs between changes (a loop
+  // of its own would keep the browser producing frames, taking CPU from the server).
   const w = window;
   w.__bench = {keyTimes: [], drawTimes: []};
-  document.addEventListener('keydown', () => w.__bench.keyTimes.push(performance.now()),
-                            true);
   const charts = () => ids.map(id => w.__viserTestpoints.uplots[id]?.chart);
-  let last = charts().map(c => c && c.data);
-  let pending = new Set();
-  const frame = (t) => {
-    const now = charts();
-    now.forEach((c, i) => {
-      if (c && c.data !== last[i]) { pending.add(i); last[i] = c.data; }
-    });
-    if (pending.size === ids.length) {
-      w.__bench.drawTimes.push(performance.now());
-      pending = new Set();
-    }
+  document.addEventListener('keydown', () => {
+    w.__bench.keyTimes.push(performance.now());
+    const last = charts().map(c => c && c.data);
+    const changed = new Set();
+    const frame = () => {
+      charts().forEach((c, i) => { if (c && c.data !== last[i]) changed.add(i); });
+      if (changed.size === ids.length) w.__bench.drawTimes.push(performance.now());
+      else requestAnimationFrame(frame);
+    };
     requestAnimationFrame(frame);
-  };
-  requestAnimationFrame(frame);
+  }, true);
 }
 """
 
@@ -219,7 +218,7 @@ def main() -> int:
             dismiss_notifications(page)
             forces = ["Fy_alpha", "Fx_kappa"]
             print(f"GUI latency, {CHANGES} slider changes each, headless Chromium "
-                  "(software WebGL), tab 'Forces' (Fy–α and Fx–κ on screen); load average "
+                  "(software WebGL), view 'Forces' (Fy–α and Fx–κ on screen); load average "
                   f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
             _report("Fz slider (operating point), default curves",
                     *_measure(page, server, "Fz (N)", forces))
