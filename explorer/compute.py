@@ -177,11 +177,25 @@ class Batch:
         return self._n
 
     def inputs(self) -> dict[str, np.ndarray]:
-        """The concatenated inputs, each block filled in place by broadcasting."""
-        out = {k: np.empty(self._n) for k in _INPUTS}
-        for sl, shape, values in self._blocks:
-            for k, v in values.items():
-                out[k][sl].reshape(shape)[...] = v
+        """The concatenated inputs, each block filled in place by broadcasting.
+
+        An input that is one and the same number in every block stays that number (a 0-d
+        array): the model then does the work that depends on it alone once, not once
+        per point (models.mf52.evaluate: load-only work keeps the load's shape). The
+        curves of one view are mostly at one load, camber and speed."""
+        out: dict[str, np.ndarray] = {}
+        for k in _INPUTS:
+            first = self._blocks[0][2][k] if self._blocks else None
+            if first is not None and np.ndim(first) == 0 and all(
+                    np.ndim(v[k]) == 0 and v[k] == first for _, _, v in self._blocks):
+                out[k] = np.asarray(float(first))
+                continue
+            column = np.empty(self._n)
+            for sl, shape, values in self._blocks:
+                column[sl].reshape(shape)[...] = values[k]
+            out[k] = column
+        if all(v.ndim == 0 for v in out.values()):  # the result must have the batch's length
+            out["Fz"] = np.full(self._n, out["Fz"])
         return out
 
     def evaluate(self, tyre, settings: Settings, quantities: Sequence[str],

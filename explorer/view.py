@@ -16,7 +16,9 @@ callbacks run there too (``guard(..., on_loop=True)``: cheap state changes), so 
 event is drawn and sent without passing through viser's thread pool; other callbacks
 (uploads, model switches: slow) stay in the pool and only schedule the redraw. A redraw
 requested while one is already scheduled is not scheduled again, so however many events
-arrive, the next redraw draws the newest state once (no backlog). Measured with
+arrive, the next redraw draws the newest state once (no backlog). A redraw sends the
+plot data first and leaves the text (readout, teaching, file info) to the loop's next
+turn, so the socket gets the curves before the text is built. Measured with
 tests/bench/gui_latency.py: handing each event to the pool and the data back to the
 loop cost as much as the redraw itself on this 2-core machine (GIL hand-offs, thread
 wake-ups).
@@ -509,6 +511,7 @@ class TabView:
             self.notify("Plots not updated", f"{type(err).__name__}: {err}", error=True)
 
     def _draw(self) -> None:
+        """Compute the view's curves and send them; the text follows (see _draw_text)."""
         cpu_start = time.thread_time()  # a slow clock here (~50 µs): read outside the span
         start = time.perf_counter()
         event_time = self._event_time or start
@@ -521,8 +524,28 @@ class TabView:
             if views.pending:  # a new view: shown together with its fresh data
                 views.apply()
                 self.view_buttons.options = button_labels(views.current)
+        self.client.flush()
+        if self.timings is not None:
+            self.timings.add(event_time, start, computed, time.perf_counter(),
+                             time.thread_time() - cpu_start)
+        # On the event loop, the text waits for the loop's next turn, so that the plot
+        # data just flushed is written to the socket first.
+        if self._loop is not None and _running_loop() is self._loop:
+            self._loop.call_soon(self._render_text, state, curves)
+        else:
+            self._render_text(state, curves)
+
+    def _render_text(self, state, curves) -> None:
+        try:
+            self._draw_text(state, curves)
+        except Exception as err:  # e.g. the tab closed meanwhile
+            log.error("text update failed: %s: %s", type(err).__name__, err)
+
+    def _draw_text(self, state, curves) -> None:
+        """The readout, the teaching text and, for a new tyre, the header and file info."""
+        with self.gui_lock, self.client.atomic():
             self.readout.content = self._readout(state, curves)
-            if views.current == "Teaching":
+            if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
                 text = teaching_markdown(curves.point, self._point_text(state))
                 if text != self._last_teaching:
                     self.teaching.content = text
@@ -533,9 +556,6 @@ class TabView:
                 self.file_info.content = self._file_info(state)
                 self.edits_md.content = self._edits_table()
         self.client.flush()
-        if self.timings is not None:
-            self.timings.add(event_time, start, computed, time.perf_counter(),
-                             time.thread_time() - cpu_start)
 
     def _point_text(self, state) -> str:
         p = state.point

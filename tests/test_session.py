@@ -26,6 +26,7 @@ from explorer.compute import (
     N_KAPPA,
     N_LOAD,
     N_SPEED,
+    Batch,
     OperatingPoint,
     Settings,
     compute_curves,
@@ -102,7 +103,7 @@ def test_one_vectorised_call_per_tyre():
             self._tyre, self.params = tyre, tyre.params
 
         def evaluate(self, *args, **kwargs):
-            calls.append(np.shape(args[0]))
+            calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
             return self._tyre.evaluate(*args, **kwargs)
 
     tyre = Counting(load_tyre(MANUAL_TYRE))
@@ -129,7 +130,7 @@ def test_only_the_plots_asked_for_are_evaluated():
             self._tyre, self.params = tyre, tyre.params
 
         def evaluate(self, *args, **kwargs):
-            calls.append(np.shape(args[0]))
+            calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
             return self._tyre.evaluate(*args, **kwargs)
 
     tyre = Counting(load_tyre(MANUAL_TYRE))
@@ -155,6 +156,22 @@ def test_only_the_plots_asked_for_are_evaluated():
         float(tyre._tyre.evaluate(3000.0, 0.05, math.radians(3.0), 0.0, 20.0).Fy), rel=1e-12)
     with pytest.raises(KeyError, match="Fz_t"):
         compute_curves(tyre, tyre, point, Settings(), plots=("Fz_t",))
+
+
+def test_batch_passes_an_input_that_is_constant_over_all_blocks_as_one_number():
+    batch = Batch()
+    batch.add("a", Fz=4000.0, kappa=0.0, alpha=np.linspace(-0.1, 0.1, 5), gamma=0.0, Vx=10.0)
+    batch.add("b", Fz=4000.0, kappa=np.array([0.1, 0.2]), alpha=0.0, gamma=0.0, Vx=10.0)
+    x = batch.inputs()
+    assert x["Fz"].shape == () and float(x["Fz"]) == 4000.0
+    assert x["gamma"].shape == () and x["Vx"].shape == ()
+    np.testing.assert_array_equal(x["kappa"], [0, 0, 0, 0, 0, 0.1, 0.2])
+    np.testing.assert_array_equal(x["alpha"], [*np.linspace(-0.1, 0.1, 5), 0, 0])
+    batch.add("c", Fz=np.array([1000.0, 2000.0]), kappa=0.0, alpha=0.0, gamma=0.0, Vx=10.0)
+    np.testing.assert_array_equal(batch.inputs()["Fz"], [4000.0] * 7 + [1000.0, 2000.0])
+    only = Batch()
+    only.add("point", Fz=3000.0, kappa=0.0, alpha=0.0, gamma=0.0, Vx=10.0)
+    assert only.inputs()["Fz"].shape == (1,)  # the result keeps the batch's length
 
 
 def test_a_subset_of_plots_equals_the_same_plots_of_the_full_set(session):
