@@ -165,7 +165,9 @@ class Batch:
         """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
         if name in self.slices:
             raise ValueError(f"block {name!r} added twice")
-        values = {k: inputs[k] for k in _INPUTS}
+        # Numbers stay Python floats (so inputs() tells them from arrays by type alone).
+        values = {k: float(v) if np.ndim(v) == 0 else v
+                  for k, v in ((k, inputs[k]) for k in _INPUTS)}
         together = np.broadcast(*values.values())  # the broadcast shape, nothing copied
         shape, n = together.shape, together.size
         sl = slice(self._n, self._n + n)
@@ -186,13 +188,17 @@ class Batch:
         out: dict[str, np.ndarray] = {}
         for k in _INPUTS:
             first = self._blocks[0][2][k] if self._blocks else None
-            if first is not None and np.ndim(first) == 0 and all(
-                    np.ndim(v[k]) == 0 and v[k] == first for _, _, v in self._blocks):
-                out[k] = np.asarray(float(first))
+            if type(first) is float and all(type(v[k]) is float and v[k] == first
+                                            for _, _, v in self._blocks):
+                out[k] = np.asarray(first)
                 continue
             column = np.empty(self._n)
             for sl, shape, values in self._blocks:
-                column[sl].reshape(shape)[...] = values[k]
+                v = values[k]
+                if type(v) is float:
+                    column[sl] = v
+                else:
+                    column[sl].reshape(shape)[...] = v
             out[k] = column
         if all(v.ndim == 0 for v in out.values()):  # the result must have the batch's length
             out["Fz"] = np.full(self._n, out["Fz"])
