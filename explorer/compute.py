@@ -24,12 +24,13 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Callable, Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 
 import numpy as np
 
+from explorer.batch import Batch
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
@@ -153,82 +154,6 @@ class CurveSet:
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
 
 
-class Batch:
-    """Named blocks of inputs laid end to end, for one vectorised ``evaluate`` call."""
-
-    def __init__(self) -> None:
-        self._blocks: list[tuple[slice, tuple[int, ...], dict[str, object]]] = []
-        self.slices: dict[str, slice] = {}
-        self._n = 0
-
-    def add(self, name: str, **inputs) -> None:
-        """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together."""
-        if name in self.slices:
-            raise ValueError(f"block {name!r} added twice")
-        # Numbers stay Python floats (so inputs() tells them from arrays by type alone).
-        values = {k: float(v) if np.ndim(v) == 0 else v
-                  for k, v in ((k, inputs[k]) for k in _INPUTS)}
-        together = np.broadcast(*values.values())  # the broadcast shape, nothing copied
-        shape, n = together.shape, together.size
-        sl = slice(self._n, self._n + n)
-        self._blocks.append((sl, shape, values))
-        self.slices[name] = sl
-        self._n += n
-
-    def __len__(self) -> int:
-        return self._n
-
-    def inputs(self) -> dict[str, np.ndarray]:
-        """The concatenated inputs, each block filled in place by broadcasting.
-
-        An input that is one and the same number in every block stays that number (a 0-d
-        array): the model then does the work that depends on it alone once, not once
-        per point (models.mf52.evaluate: load-only work keeps the load's shape). The
-        curves of one view are mostly at one load, camber and speed."""
-        out: dict[str, np.ndarray] = {}
-        for k in _INPUTS:
-            first = self._blocks[0][2][k] if self._blocks else None
-            if type(first) is float and all(type(v[k]) is float and v[k] == first
-                                            for _, _, v in self._blocks):
-                out[k] = np.asarray(first)
-                continue
-            column = np.empty(self._n)
-            for sl, shape, values in self._blocks:
-                v = values[k]
-                if type(v) is float:
-                    column[sl] = v
-                else:
-                    column[sl].reshape(shape)[...] = v
-            out[k] = column
-        if all(v.ndim == 0 for v in out.values()):  # the result must have the batch's length
-            out["Fz"] = np.full(self._n, out["Fz"])
-        return out
-
-    def evaluate(self, tyre, settings: Settings, quantities: Sequence[str],
-                 point: tuple[str, int] | None = None,
-                 point_names: Sequence[str] | None = None):
-        """One ``tyre.evaluate`` over every block.
-
-        Returns ``{block: {quantity: array}}`` for ``quantities`` and, when ``point`` =
-        (block, index) is given, every output and intermediate there as floats plus
-        the point's clipping flags (``point_names``: which of them).
-        """
-        x = self.inputs()
-        result = tyre.evaluate(
-            x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
-            use_mode=settings.use_mode, limits=settings.limits,
-        )
-        values = {q: result[q] for q in quantities if q in result}
-        out = {name: {q: v[sl] for q, v in values.items()} for name, sl in self.slices.items()}
-        if point is None:
-            return out, {}, {}
-        i = self.slices[point[0]].start + point[1]
-        at = result.values_at(i, POINT_QUANTITIES if point_names is None else point_names)
-        flags = {k: bool(np.asarray(v).item(i)) for k, v in result.clipped.as_dict().items()}
-        return out, at, flags
-
-
-_INPUTS = ("Fz", "kappa", "alpha", "gamma", "Vx")
 
 # Quantities read back from an evaluation (the intermediates of the teaching view too).
 POINT_QUANTITIES = (
@@ -386,27 +311,21 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                   alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    # Each family curve is its plot's sweep at another load or camber (like= its block).
+    sweeps = {"alpha": dict(kappa=p.kappa, alpha=a), "kappa": dict(kappa=sw.kappa, alpha=p.alpha),
+              "gamma": dict(kappa=p.kappa, alpha=p.alpha)}
     if settings.load_family:
         for j, f in enumerate(LOAD_FAMILY):
-            fz = f * fz0
-            if "alpha" in family_blocks:
-                batch.add(f"alpha.load{j}", Fz=fz, kappa=p.kappa, alpha=a, gamma=p.gamma,
-                          Vx=p.Vx)
-            if "kappa" in family_blocks:
-                batch.add(f"kappa.load{j}", Fz=fz, kappa=sw.kappa, alpha=p.alpha,
-                          gamma=p.gamma, Vx=p.Vx)
-            if "gamma" in family_blocks:
-                batch.add(f"gamma.load{j}", Fz=fz, kappa=p.kappa, alpha=p.alpha, gamma=g,
-                          Vx=p.Vx)
+            for block in ("alpha", "kappa", "gamma"):
+                if block in family_blocks:
+                    batch.add(f"{block}.load{j}", like=block, Fz=f * fz0, Vx=p.Vx,
+                              gamma=g if block == "gamma" else p.gamma, **sweeps[block])
     if settings.camber_family:
         for j, gd in enumerate(camber_family(ranges["gamma"])):
-            gr = gd * DEG
-            if "alpha" in family_blocks:
-                batch.add(f"alpha.camber{j}", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=gr,
-                          Vx=p.Vx)
-            if "kappa" in family_blocks:
-                batch.add(f"kappa.camber{j}", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha,
-                          gamma=gr, Vx=p.Vx)
+            for block in ("alpha", "kappa"):  # (a camber family of Fy–γ makes no sense)
+                if block in family_blocks:
+                    batch.add(f"{block}.camber{j}", like=block, Fz=p.Fz, gamma=gd * DEG,
+                              Vx=p.Vx, **sweeps[block])
 
 
 def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
@@ -590,7 +509,8 @@ def compute_curves(
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
         else OUTPUT_QUANTITIES
-    cur, pt, clipped = batch.evaluate(tyre, settings, CURVE_QUANTITIES, point=("point", 0),
+    cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
+                                      CURVE_QUANTITIES, point=("point", 0),
                                       point_names=point_names)
     evaluations = 1
     if baseline_samples is None:
@@ -600,7 +520,8 @@ def compute_curves(
             base_batch = Batch()
             _add_blocks(base_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
                         all_ellipse_rows=False)
-            baseline_samples = base_batch.evaluate(baseline, settings, CURVE_QUANTITIES)[0]
+            baseline_samples = base_batch.evaluate(baseline, settings.use_mode,
+                                                   settings.limits, CURVE_QUANTITIES)[0]
             evaluations = 2
     base = baseline_samples
 

@@ -17,6 +17,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from explorer.batch import Batch
 from explorer.compute import (
     CAMBER_FAMILY_DEG,
     LOAD_FAMILY,
@@ -26,7 +27,6 @@ from explorer.compute import (
     N_KAPPA,
     N_LOAD,
     N_SPEED,
-    Batch,
     OperatingPoint,
     Settings,
     compute_curves,
@@ -143,8 +143,11 @@ def test_only_the_plots_asked_for_are_evaluated():
     families = Settings(load_family=True, camber_family=True)
     compute_curves(tyre, tyre, point, families, plots=("Gxa_alpha", "Gyk_kappa"))
     assert calls[-1] == (1 + na + nk,)
+    # Fy–α with its families is a grid: one row per distinct (Fz, γ) — the point's, 3
+    # loads, 5 cambers of which γ = 0 is the point's row again — over the point and the
+    # α sweep.
     compute_curves(tyre, tyre, point, families, plots=("Fy_alpha",))
-    assert calls[-1] == (1 + na * (1 + 3 + 5),)
+    assert calls[-1] == (1 + 3 + 4, 1 + na)
     # The teaching plot at κ = 0 is the α sweep itself; no plots: the point alone.
     at_zero = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.0)
     assert set(compute_curves(tyre, tyre, at_zero, Settings(), plots=("teach_t",)).plots) \
@@ -162,16 +165,79 @@ def test_batch_passes_an_input_that_is_constant_over_all_blocks_as_one_number():
     batch = Batch()
     batch.add("a", Fz=4000.0, kappa=0.0, alpha=np.linspace(-0.1, 0.1, 5), gamma=0.0, Vx=10.0)
     batch.add("b", Fz=4000.0, kappa=np.array([0.1, 0.2]), alpha=0.0, gamma=0.0, Vx=10.0)
-    x = batch.inputs()
+    x = batch.layout().inputs
     assert x["Fz"].shape == () and float(x["Fz"]) == 4000.0
     assert x["gamma"].shape == () and x["Vx"].shape == ()
     np.testing.assert_array_equal(x["kappa"], [0, 0, 0, 0, 0, 0.1, 0.2])
     np.testing.assert_array_equal(x["alpha"], [*np.linspace(-0.1, 0.1, 5), 0, 0])
     batch.add("c", Fz=np.array([1000.0, 2000.0]), kappa=0.0, alpha=0.0, gamma=0.0, Vx=10.0)
-    np.testing.assert_array_equal(batch.inputs()["Fz"], [4000.0] * 7 + [1000.0, 2000.0])
+    np.testing.assert_array_equal(batch.layout().inputs["Fz"], [4000.0] * 7 + [1000.0, 2000.0])
     only = Batch()
     only.add("point", Fz=3000.0, kappa=0.0, alpha=0.0, gamma=0.0, Vx=10.0)
-    assert only.inputs()["Fz"].shape == (1,)  # the result keeps the batch's length
+    assert only.layout().columns == 1  # the result keeps the batch's length
+    assert max(np.ndim(v) for v in only.layout().inputs.values()) == 1
+
+
+def _grid_and_flat(tyre, batch, quantities=("Fx", "Fy", "Mz", "Re", "Gyk")):
+    grid = batch.evaluate(tyre, None, True, quantities, point=("point", 0),
+                          point_names=("Fx", "Fy", "Dy"))
+    flat_batch = Batch()
+    for name, block in batch._blocks.items():  # the same blocks, not declared alike
+        flat_batch.add(name, **block.values)
+    assert not flat_batch.layout().grid
+    flat = flat_batch.evaluate(tyre, None, True, quantities, point=("point", 0),
+                               point_names=("Fx", "Fy", "Dy"))
+    return grid, flat
+
+
+def test_family_blocks_on_a_grid_give_what_the_flat_batch_gives(manual_tyre):
+    """Rows of (Fz, γ) over shared κ, α columns: the same numbers as end to end."""
+    alpha, kappa = np.linspace(-0.3, 0.3, 41), np.linspace(-0.5, 0.5, 31)
+    batch = Batch()
+    batch.add("point", Fz=3500.0, kappa=0.02, alpha=0.05, gamma=0.01, Vx=15.0)
+    batch.add("alpha", Fz=3500.0, kappa=0.02, alpha=alpha, gamma=0.01, Vx=15.0)
+    batch.add("kappa", Fz=3500.0, kappa=kappa, alpha=0.05, gamma=0.01, Vx=15.0)
+    for j, fz in enumerate((2000.0, 3500.0, 6000.0)):  # 3500: the point's row again
+        batch.add(f"alpha.load{j}", like="alpha", Fz=fz, kappa=0.02, alpha=alpha, gamma=0.01,
+                  Vx=15.0)
+        batch.add(f"kappa.load{j}", like="kappa", Fz=fz, kappa=kappa, alpha=0.05, gamma=0.01,
+                  Vx=15.0)
+    batch.add("alpha.camber0", like="alpha", Fz=3500.0, kappa=0.02, alpha=alpha, gamma=0.1,
+              Vx=15.0)
+    lay = batch.layout()
+    assert lay.grid and lay.inputs["Fz"].shape == (4, 1) and lay.columns == 1 + 41 + 31
+    assert lay.inputs["Vx"].shape == ()  # one speed everywhere: one number
+    (g_out, g_pt, g_flags), (f_out, f_pt, f_flags) = _grid_and_flat(manual_tyre, batch)
+    assert g_out.keys() == f_out.keys()
+    for name in f_out:
+        for q in f_out[name]:
+            np.testing.assert_allclose(g_out[name][q], f_out[name][q], rtol=1e-12, atol=1e-9,
+                                       err_msg=f"{name} {q}")
+    assert g_pt == pytest.approx(f_pt, rel=1e-12) and g_flags == f_flags
+    # The families really are other loads: Fz = 6000 N has the larger peak.
+    assert np.abs(g_out["alpha.load2"]["Fy"]).max() > np.abs(g_out["alpha"]["Fy"]).max()
+
+
+def test_batch_falls_back_to_end_to_end_blocks(manual_tyre):
+    alpha = np.linspace(-0.3, 0.3, 41)
+    sweeping_load = Batch()  # a block sweeping Fz cannot be a row
+    sweeping_load.add("point", Fz=3500.0, kappa=0.0, alpha=0.05, gamma=0.0, Vx=15.0)
+    sweeping_load.add("load", Fz=np.linspace(500.0, 8000.0, 20), kappa=0.0, alpha=0.05,
+                      gamma=0.0, Vx=15.0)
+    assert not sweeping_load.layout().grid
+    sparse = Batch()  # rows that would need few of many columns: more waste than points
+    sparse.add("point", Fz=3500.0, kappa=0.0, alpha=0.05, gamma=0.0, Vx=15.0)
+    sparse.add("alpha", Fz=3500.0, kappa=0.0, alpha=alpha, gamma=0.0, Vx=15.0)
+    sparse.add("speed", Fz=3500.0, kappa=0.0, alpha=0.05, gamma=0.0,
+               Vx=np.linspace(0.0, 40.0, 200))
+    sparse.add("alpha.load0", like="alpha", Fz=2000.0, kappa=0.0, alpha=alpha, gamma=0.0,
+               Vx=15.0)
+    assert not sparse.layout().grid
+    (g_out, *_), (f_out, *_) = _grid_and_flat(manual_tyre, sparse)
+    np.testing.assert_array_equal(g_out["alpha.load0"]["Fy"], f_out["alpha.load0"]["Fy"])
+    with pytest.raises(ValueError, match="not in the batch"):
+        sparse.add("kappa.load0", like="kappa", Fz=2000.0, kappa=0.1, alpha=0.0, gamma=0.0,
+                   Vx=15.0)
 
 
 def test_a_subset_of_plots_equals_the_same_plots_of_the_full_set(session):
