@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Callable, Collection, Mapping
+from collections.abc import Collection, Mapping
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 
@@ -49,17 +49,51 @@ CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
 
+
+
+@dataclass(frozen=True, slots=True)
+class CurvePlot:
+    """A plot of one quantity along one sweep (the block of that name; see _Sweeps)."""
+
+    title: str
+    x_label: str
+    y_label: str
+    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load"
+    quantity: str
+    families: str = ""  # "load+camber", "load" (no camber family of Fy–γ), "": none
+    scale: float = 1.0  # plot units per SI unit
+
+
+CURVE_PLOTS: Mapping[str, CurvePlot] = MappingProxyType({
+    "Fy_alpha": CurvePlot("Lateral force Fy–α", "α (deg)", "Fy (N)", "alpha", "Fy",
+                          "load+camber"),
+    "Fx_kappa": CurvePlot("Longitudinal force Fx–κ", "κ (–)", "Fx (N)", "kappa", "Fx",
+                          "load+camber"),
+    "Mz_alpha": CurvePlot("Aligning moment Mz–α", "α (deg)", "Mz (N·m)", "alpha", "Mz",
+                          "load+camber"),
+    "Mx_alpha": CurvePlot("Overturning moment Mx–α", "α (deg)", "Mx (N·m)", "alpha", "Mx",
+                          "load+camber"),
+    "My_Vx": CurvePlot("Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
+                       "speed", "My"),
+    "Fy_gamma": CurvePlot("Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "gamma", "Fy",
+                          "load"),
+    "Re_Fz": CurvePlot("Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", "load",
+                       "Re", scale=1000.0),
+    "Gxa_alpha": CurvePlot("Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
+                           "alpha", "Gxa"),
+    "Gyk_kappa": CurvePlot("Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)",
+                           "kappa", "Gyk"),
+})
+
 # The blocks of the batch each plot is drawn from, and the plots that show the families
 # (each family block is a copy of its plot's block at another load or camber). Only the
 # blocks of the plots asked for are evaluated: the GUI asks for the plots on screen.
 PLOT_BLOCKS: Mapping[str, str] = MappingProxyType({
-    "Fy_alpha": "alpha", "Mz_alpha": "alpha", "Mx_alpha": "alpha", "Gxa_alpha": "alpha",
-    "Fx_kappa": "kappa", "Gyk_kappa": "kappa",
-    "My_Vx": "speed", "Fy_gamma": "gamma", "Re_Fz": "load", "Fy_Fx": "ellipse",
-    "teach_Fy": "teach", "teach_t": "teach",
+    **{key: c.block for key, c in CURVE_PLOTS.items()},
+    "Fy_Fx": "ellipse", "teach_Fy": "teach", "teach_t": "teach",
 })
 PLOT_KEYS = tuple(PLOT_BLOCKS)
-FAMILY_PLOTS = frozenset({"Fy_alpha", "Mz_alpha", "Mx_alpha", "Fx_kappa", "Fy_gamma"})
+FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 
 
 @dataclass(frozen=True, slots=True)
@@ -357,17 +391,18 @@ def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
     return out
 
 
-def _simple_plot(key, title, x_label, y_label, x, i, cur, base, block, q, *,
-                 families: list[Series] = (), scale: float = 1.0) -> Plot:
-    if scale != 1.0:  # else the curves stay views into the evaluation (x·1.0 = x)
-        families = [replace(s, y=s.y * scale) for s in families]
-    y = cur[block][q] if scale == 1.0 else cur[block][q] * scale
-    base_y = base[block][q] if scale == 1.0 else base[block][q] * scale
+def _curve_plot(key: str, c: CurvePlot, sw: _Sweeps, cur, base,
+                families: list[Series]) -> Plot:
+    x, i = getattr(sw, c.block), getattr(sw, f"i_{c.block}")
+    y, base_y = cur[c.block][c.quantity], base[c.block][c.quantity]
+    if c.scale != 1.0:  # else the curves stay views into the evaluation
+        y, base_y = y * c.scale, base_y * c.scale
+        families = [replace(s, y=s.y * c.scale) for s in families]
     # Drawing order: baseline and families under the current curve, the marker on top.
     series = [Series("as loaded", "baseline", base_y), *families]
-    series.append(Series(y_label.split(" ")[0], "current", y))
+    series.append(Series(c.y_label.split(" ")[0], "current", y))
     series.append(Series("operating point", "marker", _marker(len(x), i, y)))
-    return Plot(key, title, x_label, y_label, x, tuple(series))
+    return Plot(key, c.title, c.x_label, c.y_label, x, tuple(series))
 
 
 def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool) -> Plot:
@@ -525,40 +560,14 @@ def compute_curves(
             evaluations = 2
     base = baseline_samples
 
-    gr = ranges["gamma"]
-    fam = lambda block, q, camber=True: _family_series(  # noqa: E731
-        cur, block, q, settings, fz0, gr, camber=camber)
-    builders: dict[str, Callable[[], Plot]] = {
-        "Fy_alpha": lambda: _simple_plot(
-            "Fy_alpha", "Lateral force Fy–α", "α (deg)", "Fy (N)", sw.alpha, sw.i_alpha,
-            cur, base, "alpha", "Fy", families=fam("alpha", "Fy")),
-        "Fx_kappa": lambda: _simple_plot(
-            "Fx_kappa", "Longitudinal force Fx–κ", "κ (–)", "Fx (N)", sw.kappa,
-            sw.i_kappa, cur, base, "kappa", "Fx", families=fam("kappa", "Fx")),
-        "Mz_alpha": lambda: _simple_plot(
-            "Mz_alpha", "Aligning moment Mz–α", "α (deg)", "Mz (N·m)", sw.alpha, sw.i_alpha,
-            cur, base, "alpha", "Mz", families=fam("alpha", "Mz")),
-        "Mx_alpha": lambda: _simple_plot(
-            "Mx_alpha", "Overturning moment Mx–α", "α (deg)", "Mx (N·m)", sw.alpha,
-            sw.i_alpha, cur, base, "alpha", "Mx", families=fam("alpha", "Mx")),
-        "My_Vx": lambda: _simple_plot(
-            "My_Vx", "Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
-            sw.speed, sw.i_speed, cur, base, "speed", "My"),
-        "Fy_gamma": lambda: _simple_plot(
-            "Fy_gamma", "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", sw.gamma,
-            sw.i_gamma, cur, base, "gamma", "Fy", families=fam("gamma", "Fy", camber=False)),
-        "Re_Fz": lambda: _simple_plot(
-            "Re_Fz", "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)",
-            sw.load, sw.i_load, cur, base, "load", "Re", scale=1000.0),
-        "Gxa_alpha": lambda: _simple_plot(
-            "Gxa_alpha", "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
-            sw.alpha, sw.i_alpha, cur, base, "alpha", "Gxa"),
-        "Gyk_kappa": lambda: _simple_plot(
-            "Gyk_kappa", "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)",
-            "Gyκ (–)", sw.kappa, sw.i_kappa, cur, base, "kappa", "Gyk"),
-        "Fy_Fx": lambda: _ellipse_plot(sw, cur, base, pt, families=True),
-    }
-    out = {key: builders[key]() for key in PLOT_KEYS if key in wanted and key in builders}
+    out: dict[str, Plot] = {}
+    for key in wanted & CURVE_PLOTS.keys():
+        c = CURVE_PLOTS[key]
+        families = _family_series(cur, c.block, c.quantity, settings, fz0, ranges["gamma"],
+                                  camber="camber" in c.families) if c.families else []
+        out[key] = _curve_plot(key, c, sw, cur, base, families)
+    if "Fy_Fx" in wanted:
+        out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)
     if wanted & TEACHING_PLOTS:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})

@@ -95,18 +95,20 @@ def test_an_edit_costs_one_evaluation_and_a_point_change_two(session):
     assert session.curves().evaluations == 1  # unedited: the tyre is its own baseline
 
 
+class CountingTyre:
+    """A tyre that records the broadcast shape of the inputs of each evaluate call."""
+
+    def __init__(self, tyre):
+        self._tyre, self.params, self.calls = tyre, tyre.params, []
+
+    def evaluate(self, *args, **kwargs):
+        self.calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
+        return self._tyre.evaluate(*args, **kwargs)
+
+
 def test_one_vectorised_call_per_tyre():
-    calls = []
-
-    class Counting:
-        def __init__(self, tyre):
-            self._tyre, self.params = tyre, tyre.params
-
-        def evaluate(self, *args, **kwargs):
-            calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
-            return self._tyre.evaluate(*args, **kwargs)
-
-    tyre = Counting(load_tyre(MANUAL_TYRE))
+    tyre = CountingTyre(load_tyre(MANUAL_TYRE))
+    calls = tyre.calls
     settings = Settings(load_family=True, camber_family=True)
     point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
     curves = compute_curves(tyre, tyre, point, settings)
@@ -123,17 +125,8 @@ def test_one_vectorised_call_per_tyre():
 
 def test_only_the_plots_asked_for_are_evaluated():
     """The GUI asks for the plots on screen: only their sweeps enter the one call."""
-    calls = []
-
-    class Counting:
-        def __init__(self, tyre):
-            self._tyre, self.params = tyre, tyre.params
-
-        def evaluate(self, *args, **kwargs):
-            calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
-            return self._tyre.evaluate(*args, **kwargs)
-
-    tyre = Counting(load_tyre(MANUAL_TYRE))
+    tyre = CountingTyre(load_tyre(MANUAL_TYRE))
+    calls = tyre.calls
     point = OperatingPoint(Fz=3000.0, alpha=math.radians(3.0), kappa=0.05, Vx=20.0)
     na, nk = N_ALPHA + 1, N_KAPPA + 1
     curves = compute_curves(tyre, tyre, point, Settings(), plots=("Fy_alpha", "Fx_kappa"))
