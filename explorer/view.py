@@ -519,15 +519,19 @@ class TabView:
         views = self.views
         curves = self.session.curves(state, plots=views.plots)
         computed = time.perf_counter()
+        switched = views.pending
         with self.gui_lock, self.client.atomic():
             self.charts.update(curves.plots)
-            if views.pending:  # a new view: shown together with its fresh data
+            if switched:  # a new view: shown together with its fresh data and text
                 views.apply()
                 self.view_buttons.options = button_labels(views.current)
+                self._draw_text(state, curves)
         self.client.flush()
         if self.timings is not None:
             self.timings.add(event_time, start, computed, time.perf_counter(),
                              time.thread_time() - cpu_start)
+        if switched:
+            return
         # On the event loop, the text waits for the loop's next turn, so that the plot
         # data just flushed is written to the socket first.
         if self._loop is not None and _running_loop() is self._loop:
@@ -537,25 +541,26 @@ class TabView:
 
     def _render_text(self, state, curves) -> None:
         try:
-            self._draw_text(state, curves)
+            with self.gui_lock, self.client.atomic():
+                self._draw_text(state, curves)
+            self.client.flush()
         except Exception as err:  # e.g. the tab closed meanwhile
             log.error("text update failed: %s: %s", type(err).__name__, err)
 
     def _draw_text(self, state, curves) -> None:
-        """The readout, the teaching text and, for a new tyre, the header and file info."""
-        with self.gui_lock, self.client.atomic():
-            self.readout.content = self._readout(state, curves)
-            if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
-                text = teaching_markdown(curves.point, self._point_text(state))
-                if text != self._last_teaching:
-                    self.teaching.content = text
-                    self._last_teaching = text
-            if state.tyre is not self._last_tyre:
-                self._last_tyre = state.tyre
-                self.header.content = self._header(state)
-                self.file_info.content = self._file_info(state)
-                self.edits_md.content = self._edits_table()
-        self.client.flush()
+        """The readout, the teaching text and, for a new tyre, the header and file info
+        (the caller holds the GUI lock and batches the messages)."""
+        self.readout.content = self._readout(state, curves)
+        if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
+            text = teaching_markdown(curves.point, self._point_text(state))
+            if text != self._last_teaching:
+                self.teaching.content = text
+                self._last_teaching = text
+        if state.tyre is not self._last_tyre:
+            self._last_tyre = state.tyre
+            self.header.content = self._header(state)
+            self.file_info.content = self._file_info(state)
+            self.edits_md.content = self._edits_table()
 
     def _point_text(self, state) -> str:
         p = state.point

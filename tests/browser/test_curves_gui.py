@@ -157,6 +157,9 @@ def test_plot_views_compute_and_send_only_the_charts_on_screen(open_page, artifa
     np.testing.assert_allclose(np.asarray(fy_after[CURRENT], dtype=float), expected,
                                rtol=1e-12)
     expect(_view_button(page, "Moments")).to_have_text("○ Moments")
+    # The teaching text comes with its view, for the point as it is now (Fz = 5000 N).
+    _open_view(page, "Teaching")
+    expect(page.get_by_text("Magic Formula at α").first).to_contain_text("Fz = 5000 N")
     assert page.errors == []
 
 
