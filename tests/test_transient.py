@@ -134,13 +134,32 @@ def test_gyroscopic_couple_during_the_step_and_zero_in_steady_state(tyre):
     i = int(np.searchsorted(run.t, 0.1))  # the step instant: v = 0, dv/dt = V_sy
     dv_dt = speed * math.tan(alpha)
     expected = 0.3 * 1.5 * 5.0 * speed * dv_dt  # (95)–(96), V_r = V_x at κ = 0
-    if t.model == ModelKind.MC11:  # (196): × cos[arctan(B_r·α_r,eq)], α' = 0 here
-        Br_ar = float(run.result["Br"][i]) * float(run.result["alpha_r_eq"][i])
-        expected /= math.sqrt(1 + Br_ar**2)
+    # × cos[arctan(B_r·α_r,eq)] (95), (196): 1 here, where α' = 0 (the step instant)
+    Br_ar = float(run.result["Br"][i]) * float(run.result["alpha_r_eq"][i])
+    expected /= math.sqrt(1 + Br_ar**2)
     assert run.Mz_gyr[i] == pytest.approx(expected, rel=1e-9)
     assert np.all(run.Mz_gyr[:i] == 0.0)
     assert abs(run.Mz_gyr[-1]) < 1e-6 * abs(expected)
     np.testing.assert_allclose(run.Mz - run.Mz_gyr, run.result.Mz, rtol=1e-14)
+
+
+def test_gyroscopic_factor_is_one_only_for_pure_cornering_in_mf52(tyre):
+    """(97): cos[arctan(B_r·α_r,eq)] = 1 "for pure cornering conditions" (USE_MODE 13, no
+    combined slip); (95) keeps it in USE_MODE 14, and MF-MCTyre (196) always. At κ = 0
+    both modes give the same forces and deflection v, so their couples differ by the
+    factor alone."""
+    t = tyre.with_params(QTZ1=0.3, MBELT=5.0, LGYR=1.5)
+    runs = {mode: tr.step_alpha(t, math.radians(3.0), speed=20.0, duration=0.2, at=0.05,
+                                use_mode=mode) for mode in (13, 14)}
+    np.testing.assert_allclose(runs[13].v, runs[14].v, rtol=1e-12, atol=1e-15)
+    i = int(np.searchsorted(runs[14].t, 0.07))  # α' has built up: B_r·α_r,eq ≠ 0
+    Br_ar = float(runs[14].result["Br"][i]) * float(runs[14].result["alpha_r_eq"][i])
+    factor = 1.0 / math.sqrt(1.0 + Br_ar**2)
+    assert factor < 0.999  # a factor the test can see
+    if t.model == ModelKind.MC11:
+        assert runs[13].Mz_gyr[i] == pytest.approx(runs[14].Mz_gyr[i], rel=1e-9)
+    else:
+        assert runs[14].Mz_gyr[i] == pytest.approx(factor * runs[13].Mz_gyr[i], rel=1e-9)
 
 
 @pytest.mark.parametrize("case", ["rest", "ramp_from_rest", "slip_speeds", "lift_off"])

@@ -44,19 +44,28 @@ def relaxation_lengths(tyre, Fz, gamma, Vx, *, use_mode: int, limits: bool = Tru
     return np.maximum(sigma_kappa, SIGMA_MIN), np.maximum(sigma_alpha, SIGMA_MIN), notes
 
 
+# (97) holds "for pure cornering conditions": MF-Tyre 5.2 takes the factor as 1 where
+# there is no combined slip (see gyroscopic_couple).
+GYROSCOPIC_FACTOR_IS_ONE_WITHOUT_COMBINED_SLIP = True
+
+
 def gyroscopic_couple(tyre, result, Vr, dv_dt):
     """(95)–(96) / (196)–(197): M_z,gyr = c_gyr·m_belt·V_r·dv/dt·cos[arctan(B_r·α_r,eq)].
 
     c_gyr = q_Tz1·λ_gyr, m_belt = MBELT, V_r = R_e·Ω = V_x − V_sx (106), (110).
-    Reading: MF-Tyre 5.2 states (97) that the cosine factor is 1 and has no other case, so
-    it is 1 there; MF-MCTyre 1.1 (196) has no (97) and keeps the factor, with B_r and
-    α_r,eq of the transient evaluation (α_r itself in the uncombined modes, where κ plays
-    no part). In steady state dv/dt = 0 and the couple vanishes.
+    Reading (GYROSCOPIC_FACTOR_IS_ONE_WITHOUT_COMBINED_SLIP): MF-Tyre 5.2 sets the cosine
+    factor to 1 "for pure cornering conditions" (97), so it is 1 in the modes without
+    combined slip (USE_MODE 11–13) and (95) as printed, with α_r,eq (81), in USE_MODE 14;
+    MF-MCTyre 1.1 (196) has no (97) and keeps the factor in every mode (α_r itself where
+    κ plays no part). In steady state dv/dt = 0 and the couple vanishes.
     """
     p = tyre.params
     c_gyr = p.get("QTZ1", 0.0) * p.get("LGYR", 1.0)  # (96)/(197)
     couple = c_gyr * p.get("MBELT", 0.0) * Vr * dv_dt
-    if tyre.model == ModelKind.MC11:
+    combined = abs(result.use_mode) % 10 == 4  # the steady part of USE_MODE 14 (Table 18)
+    factor_is_one = (tyre.model != ModelKind.MC11 and not combined
+                     and GYROSCOPIC_FACTOR_IS_ONE_WITHOUT_COMBINED_SLIP)
+    if not factor_is_one:
         alpha_r = result["alpha_r_eq"] if "alpha_r_eq" in result else result["alpha_r"]
         Br_alpha = result["Br"] * alpha_r
         couple = couple / np.sqrt(1.0 + Br_alpha * Br_alpha)  # cos(arctan x) = 1/√(1 + x²)
