@@ -11,7 +11,7 @@ import pytest
 
 from explorer.cli import main
 from models import load_tyre
-from tests.conftest import MANUAL_TYRE
+from tests.conftest import MANUAL_TYRE, PRESETS
 
 TYRE = str(MANUAL_TYRE)
 
@@ -55,6 +55,29 @@ def test_all_adds_every_intermediate_and_the_flags(tmp_path) -> None:
     assert row["label"] == "first"
     assert row["clipped_kappa"] == "1" and row["clipped_alpha"] == "0"
     assert float(row["Kx"]) == pytest.approx(86048.0)
+
+
+def test_motorcycle_tyre_outputs_and_camber_intermediates(tmp_path, capsys) -> None:
+    """MF-MCTyre 1.1 through the same command: its model values, its camber terms."""
+    mc_tyre = PRESETS / "tyres" / "mfmc_120_70R17_front.tir"
+    src = write(tmp_path, "Fz,kappa,alpha,gamma,Vx\n1500,0.02,0.03,0.6,20\n"
+                          "1200,0,-0.05,-0.9,10\n")
+    out = tmp_path / "out.csv"
+    assert main(["eval", str(mc_tyre), "-i", str(src), "-o", str(out), "--all"]) == 0
+    header, rows = read_csv(out)
+    for name in ("Bgam", "Cgam", "Egam", "Kgam"):
+        assert name in header, name
+    values = {h: np.array([float(r[i]) for r in rows]) for i, h in enumerate(header)
+              if h not in ("Fz",)}
+    tyre = load_tyre(mc_tyre)
+    assert tyre.model.value == "MF-MCTyre 1.1"
+    r = tyre.evaluate([1500.0, 1200.0], [0.02, 0.0], [0.03, -0.05], [0.6, -0.9], [20.0, 10.0])
+    for name in ("Fx", "Fy", "Mx", "My", "Mz", "Kgam"):
+        np.testing.assert_array_equal(values[name], r[name])
+    bad = write(tmp_path, "Fz,kappa,alpha,gamma\n1500,abc,0,0\n", "bad.csv")
+    assert main(["eval", str(mc_tyre), "-i", str(bad), "-o", str(tmp_path / "o.csv")]) == 2
+    err = capsys.readouterr().err
+    assert f"{bad}:2:" in err and "kappa" in err and "Traceback" not in err
 
 
 def test_use_mode_and_limits_switches(tmp_path) -> None:

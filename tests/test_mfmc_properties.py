@@ -374,3 +374,71 @@ def test_mc_specific_terms_of_the_shared_5_2_functions():
     v = Vx / 20.0
     expected = -q["UNLOADED_RADIUS"] * Fz * (0.01 * v + 0.002 * v**4) * q.get("LMY", 1.0)
     assert float(mc.evaluate(q, Fz, 0.02, 0.0, 0.0, Vx).My) == pytest.approx(expected, rel=1e-13)
+
+
+# -- what the review asked for: mode-independent intermediates, curve-level scaling -------
+
+
+def test_intermediates_are_the_same_in_every_mode():
+    """`eval --all` and the teaching view get the same quantities whatever the mode; in
+    modes 0–3 the combined-moment intermediates are those of mode 4, t and M_zr the pure
+    ones (as MF-Tyre 5.2 gives them)."""
+    args = (1700.0, 0.06, 0.08, 0.3)
+    r4 = mc.evaluate(DOCUMENTED, *args, use_mode=4)
+    for mode in (1, 2, 3):
+        r = mc.evaluate(DOCUMENTED, *args, use_mode=mode)
+        assert set(r.names()) == set(r4.names()), mode
+        for name in ("alpha_t_eq", "alpha_r_eq", "s", "Fy_prime"):
+            assert float(r[name]) == pytest.approx(float(r4[name]), rel=1e-12), name
+        assert float(r["t"]) == pytest.approx(float(r["t0"]), rel=1e-12)
+
+
+def _fy0_curve(params, alpha):
+    return np.asarray(mc.evaluate(params, 1600.0, 0.0, alpha, 0.0, use_mode=2).Fy)
+
+
+def test_lmuy_scales_the_peak_and_lky_the_slope_of_the_curve():
+    """(132)–(133): λμy multiplies D_y, not K_y (135); λKy multiplies K_y, not D_y. On the
+    curve: the peak |F_y0| follows λμy, the slope at α = 0 follows λKy."""
+    # No ply-steer shift (the origin at α = 0) and C_y > 1, so the curve reaches its peak
+    # D_y inside the sweep (with C_y ≤ 1 the sweep ends below the asymptote, at a level
+    # that depends on B_y too).
+    base = {**no_limits(DOCUMENTED), "PHY1": 0.0, "PCY1": 1.4}
+    alpha = np.linspace(-0.6, 0.6, 24001)
+    h = 1e-6
+    slope = lambda p: (_fy0_curve(p, h) - _fy0_curve(p, -h)) / (2 * h)  # noqa: E731
+    peak = lambda p: np.abs(_fy0_curve(p, alpha)).max()  # noqa: E731
+    p0, pmu, pky = base, {**base, "LMUY": 0.8}, {**base, "LKY": 1.3}
+    assert peak(pmu) / peak(p0) == pytest.approx(0.8, rel=1e-6)
+    assert slope(pmu) == pytest.approx(slope(p0), rel=1e-6)
+    assert slope(pky) / slope(p0) == pytest.approx(1.3, rel=1e-6)
+    assert peak(pky) == pytest.approx(peak(p0), rel=1e-6)
+
+
+def test_nominal_load_scaling_scales_the_cornering_stiffness_with_the_load():
+    """(135): K_y(λFz0·F_z; λFz0) = λFz0·K_y(F_z; 1): the stiffness curve stretches with
+    the scaled nominal load (the sine's argument sees F_z/(…·F_z0·λFz0))."""
+    lam = 1.25
+    for Fz in (600.0, 1600.0, 3000.0):
+        plain = float(mc.evaluate(DOCUMENTED, Fz, 0.0, 0.0, 0.2)["Ky"])
+        scaled = float(mc.evaluate({**DOCUMENTED, "LFZO": lam}, lam * Fz, 0.0, 0.0, 0.2)["Ky"])
+        assert scaled == pytest.approx(lam * plain, rel=1e-9)
+
+
+def test_a_million_random_points_are_finite(params):
+    """As for MF-Tyre 5.2: 10⁶ points from three times the fitted ranges (standstill,
+    lift-off and α = ±π/2 included), limits on and off."""
+    rng = np.random.default_rng(11)
+    n = 1_000_000
+    Fz = rng.uniform(0.0, 3 * 4000.0, n)
+    Fz[:1000] = 0.0
+    kappa = rng.uniform(-3.0, 3.0, n)
+    alpha = rng.uniform(-math.pi / 2, math.pi / 2, n)
+    alpha[1000:1010] = math.pi / 2
+    gamma = rng.uniform(-1.5, 1.5, n)
+    Vx = rng.uniform(0.0, 90.0, n)
+    Vx[:2000] = 0.0
+    for p in (params, no_limits(params)):
+        r = mc.evaluate(p, Fz, kappa, alpha, gamma, Vx=Vx)
+        for name in ("Fx", "Fy", "Mx", "My", "Mz"):
+            assert np.isfinite(getattr(r, name)).all(), name

@@ -98,8 +98,7 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
                                    COMBINED)  # (158)–(166)
         cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e, lat["muy"],
                               lat["Fy0"], COMBINED)  # (167)–(177)
-    if is_combined:
-        Fx, Fy = cx["Fx_combined"], cy["Fy_combined"]  # (158), (167)
+    if full or is_combined:
         # (180): F'_y = F_y − S_Vyκ at γ = 0, i.e. F_y0,γ=0·G_yκ,γ=0 (r_By4 term gone).
         Gyk0 = cy["Gyk"]
         if p.RBY4 != 0.0:
@@ -107,13 +106,16 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
         # (178) with (179), (181)–(184). Reading: K_y in (183)–(184) is the K_y of (135)
         # with camber (as printed), not the γ = 0 one of the trail's force.
         cm = aligning_torque(
-            p, dfz, kappa_e, gamma_e, cos_alpha, coef, lon["Kx"], lat["Ky"], Fx, Fy,
-            cy["SVyk"], Fy_prime=lat0["Fy0"] * Gyk0,
+            p, dfz, kappa_e, gamma_e, cos_alpha, coef, lon["Kx"], lat["Ky"],
+            cx["Fx_combined"], cy["Fy_combined"], cy["SVyk"], Fy_prime=lat0["Fy0"] * Gyk0,
         )
-        Mz = cm.pop("Mz_combined")
-    else:  # modes 0–3: each output from its own pure-slip formula
+        Mz_combined = cm.pop("Mz_combined")
+    if is_combined:
+        Fx, Fy, Mz = cx["Fx_combined"], cy["Fy_combined"], Mz_combined  # (158), (167), (178)
+    else:  # modes 0–3: each output from its own pure-slip formula; the combined
+        # intermediates (as MF-Tyre 5.2 gives them) stay, t and M_zr are the pure ones
         Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
-        cm = {"t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
+        cm = {**(cm if full else {}), "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
     Mx = overturning(p, Fz_e, gamma_e, Fy)  # (185)
     # (186) is (84) without the (85) fallback: S_Hx (125) already carries the resistance.
     My = rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"],
