@@ -122,6 +122,18 @@ def test_edit_in_file_units(capsys, tmp_path):
     assert "[SCALING_COEFFICIENTS] LMUX: (absent) -> 0.95" in report
 
 
+def test_edit_adds_a_key_and_a_section_each_where_it_belongs(capsys, tmp_path):
+    path, out = tmp_path / "t.tir", tmp_path / "out.tir"
+    path.write_text("[MODEL]\nFITTYP = 6\n[DIMENSION]\nUNLOADED_RADIUS = 0.3135\n")
+    assert cli("edit", path, "WIDTH=0.205", "LMUY=0.9", "-o", out) == 0
+    assert out.read_text() == ("[MODEL]\nFITTYP = 6\n[DIMENSION]\nUNLOADED_RADIUS = 0.3135\n"
+                               "WIDTH           = 0.205\n"
+                               "[SCALING_COEFFICIENTS]\nLMUY            = 0.9\n")
+    report = capsys.readouterr().out.splitlines()
+    assert report == ["[DIMENSION] WIDTH: (absent) -> 0.205",
+                      "[SCALING_COEFFICIENTS] LMUY: (absent) -> 0.9"]
+
+
 def test_edit_without_assignments_rewrites_unchanged(tmp_path, shared_tir_dir):
     source = shared_tir_dir / "chrono_mf05_truck_goodyear_335_65R22_5_60psi_dup_section.tir"
     out = tmp_path / "same.tir"

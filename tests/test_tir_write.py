@@ -135,7 +135,8 @@ def test_new_key_at_end_of_file_without_final_newline():
     data = "[MODEL]\nUSE_MODE = 4\n[SCALING_COEFFICIENTS]\nLMUY = 1"
     out = read_tir(data).with_values({"LMUX": 0.9, "FNOMIN": 4000.0}).text()
     assert out.endswith("LMUY = 1\nLMUX = 0.9")  # still no final newline
-    assert "[VERTICAL]\nFNOMIN = 4000\n[SCALING_COEFFICIENTS]" in out
+    # the new section's key is laid out like the key line above it (USE_MODE's "=")
+    assert "[MODEL]\nUSE_MODE = 4\n[VERTICAL]\nFNOMIN   = 4000\n[SCALING_COEFFICIENTS]" in out
 
 
 def test_empty_value_is_filled_in_place(shared_tir_dir):

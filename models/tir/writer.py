@@ -6,7 +6,9 @@
   last column is kept instead.
 * A key the file lacks: a new line at the end of the section's keys (before a table, if
   the section has one), laid out like the key line above it. A section the file lacks is
-  created at its place in the manual's section order.
+  created as its own block (a ``$-----name`` banner where the file's sections have one,
+  the header, its keys) at its place in the manual's section order, after the whole of
+  the section before it, so that section's own new keys stay above it.
 * Numbers are written in the file's own units with the shortest text that re-reads to
   exactly the edited SI value (:func:`models.tir.numbers.number_text`); strings in quotes
   unless the old value was an unquoted word.
@@ -15,8 +17,10 @@
 from __future__ import annotations
 
 import math
+import re
 from collections import Counter
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 from models import schema
 from models.errors import TyreFileError
@@ -54,13 +58,12 @@ def apply_edits(doc: TirDocument, edits: Mapping[str, float | str]) -> str:
         target = _new_key_section(doc, section, key)
         appended.setdefault(target, {})[key] = _token(doc, target, key, value, None)
     edited = [_with_text(line, text) for line, text in zip(lines, texts, strict=True)]
-    insertions = [
-        _insertion(lines, section, list(new.items()), right_columns)
-        for section, new in appended.items()
-    ]
-    # From the end backwards, so the positions found in the original lines stay valid.
-    for at, new_texts in sorted(insertions, key=lambda item: item[0], reverse=True):
-        edited = _insert(edited, at, new_texts, doc.line_ending)
+    insertions = [_insertion(lines, section, list(new.items()), right_columns)
+                  for section, new in appended.items()]
+    # From the end backwards, so the positions found in the original lines stay valid;
+    # at one position the highest order first, so that the lowest ends up on top.
+    for insertion in sorted(insertions, key=_Insertion.place, reverse=True):
+        edited = _insert(edited, insertion.at, insertion.texts, doc.line_ending)
     return "".join(line.text + line.ending for line in edited)
 
 
@@ -255,24 +258,49 @@ def _new_line(key: str, token: str, template: Line | None, right_columns: frozen
     return f"{head}{' ' * gap}{token}"
 
 
+@dataclass(frozen=True, slots=True)
+class _Insertion:
+    """Lines to insert before index ``at`` of the original lines.
+
+    Several insertions can fall on one index: a key appended to section S goes after S's
+    last key, and a section the file lacks goes after S's last line (before the next
+    section's banner), which is the same index when S ends with a key. ``order`` decides
+    then, whatever the order of the edits: S's keys first (they belong to S), then the
+    new sections in the manual's order.
+    """
+
+    at: int
+    order: int  # 0: keys of an existing section; 1 + rank: a new section
+    texts: list[str]
+
+    def place(self) -> tuple[int, int]:
+        return self.at, self.order
+
+
 def _insertion(lines: list[Line], section: str, new: list[tuple[str, str]],
-               right_columns: frozenset[int]) -> tuple[int, list[str]]:
+               right_columns: frozenset[int]) -> _Insertion:
     """Where and what to insert for keys ``new`` of ``section``: at the end of the section's
-    keys (before its table), or a new section at its place in the manual's order."""
+    keys (before its table), or a new section as its own block at its place in the
+    manual's order."""
     blocks = _blocks(lines)
-    template = _last_key(lines, *blocks[section][-1]) if section in blocks else None
-    template = template or _last_key(lines, 0, len(lines))
-    texts = [_new_line(key, token, template, right_columns) for key, token in new]
     if section in blocks:
         start, stop = blocks[section][-1]
+        template = _last_key(lines, start, stop) or _last_key(lines, 0, len(lines))
         at = start + 1
         for i in range(start + 1, stop):
             if lines[i].kind is Kind.KEY:
                 at = i + 1
             elif lines[i].kind in (Kind.TABLE_HEADER, Kind.TABLE_ROW):
                 break
-        return at, texts
-    return _new_section_position(lines, blocks, section), [f"[{section}]", *texts]
+        return _Insertion(at, 0, [_new_line(k, t, template, right_columns) for k, t in new])
+    at, banner = _new_section_position(lines, blocks, section)
+    # Laid out like the key lines just above (the section before), else like any.
+    template = _last_key(lines, 0, at) or _last_key(lines, 0, len(lines))
+    texts = [_new_line(k, t, template, right_columns) for k, t in new]
+    heading = [f"[{section}]"]
+    if banner is not None:
+        heading.insert(0, _banner_like(banner, section, lines))
+    return _Insertion(at, 1 + _rank(section), heading + texts)
 
 
 def _insert(lines: list[Line], at: int, texts: list[str], ending: str) -> list[Line]:
@@ -307,17 +335,70 @@ def _last_key(lines: list[Line], start: int, stop: int) -> Line | None:
     return None
 
 
+def _rank(section: str) -> int:
+    return SECTION_ORDER.index(section) if section in SECTION_ORDER else len(SECTION_ORDER)
+
+
+# "$-----vertical", "$------------------------------------------units": the comment line
+# MF-Tool and ADAMS files put above each section header (groups: "$", dashes, name).
+_BANNER_RE = re.compile(r"(\s*\$)(-{3,})([A-Za-z_ ]*?)\s*")
+
+
+def _named_banner(line: Line) -> re.Match[str] | None:
+    """A "$-----units" line (not a plain "$-----" rule)."""
+    if line.kind is not Kind.COMMENT:
+        return None
+    m = _BANNER_RE.fullmatch(line.text)
+    return m if m is not None and m.group(3).strip() else None
+
+
+def _banner_like(banner: re.Match[str], section: str, lines: list[Line]) -> str:
+    """A banner for ``section`` in the style of ``banner``: where most of the file's
+    banners have one width (ADAMS files fill the dashes up to a right-aligned name), that
+    width; else (MF-Tool: a fixed run of dashes) as many dashes as ``banner``."""
+    dollar, dashes, _ = banner.groups()
+    name = section.lower()
+    widths = Counter(len(m.group(0).rstrip()) for line in lines if (m := _named_banner(line)))
+    width, count = widths.most_common(1)[0]
+    if count >= 3 and 2 * count > widths.total():
+        dashes = "-" * max(3, width - len(dollar) - len(name))
+    return dollar + dashes + name
+
+
 def _new_section_position(lines: list[Line], blocks: dict[str, list[tuple[int, int]]],
-                          section: str) -> int:
-    """Before the first later section of the manual's order (and its ``$`` banner), or at
-    the end of the file."""
-    rank = SECTION_ORDER.index(section) if section in SECTION_ORDER else len(SECTION_ORDER)
-    later = [blocks[s][0][0] for s in blocks
-             if s in SECTION_ORDER and SECTION_ORDER.index(s) > rank]
+                          section: str) -> tuple[int, re.Match[str] | None]:
+    """Where a section the file lacks goes: before the first later section of the
+    manual's order and its ``$`` banner (so right after the last line of the section
+    before), or at the end of the file; and the banner of that later section (at the end:
+    of the last section), which the new section copies, or None where sections have none.
+
+    Above the file's first section only blank lines and one banner are stepped over: the
+    ``$`` comments before them are the file's header, which stays first."""
+    rank = _rank(section)
+    later = [blocks[s][0][0] for s in blocks if _rank(s) > rank and s in SECTION_ORDER]
     if not later:
-        return len(lines)
-    at = min(later)
-    while at > 0 and (lines[at - 1].kind is Kind.BLANK or (
-            lines[at - 1].kind is Kind.COMMENT and lines[at - 1].text.lstrip().startswith("$"))):
+        last = max(b[-1][0] for b in blocks.values())
+        return len(lines), _banner_above(lines, last)
+    header = min(later)
+    first = header == min(b[0][0] for b in blocks.values())
+    at, banner = header, None
+    while at > 0:
+        above = lines[at - 1]
+        if above.kind is Kind.COMMENT and above.text.lstrip().startswith("$"):
+            if banner is None and (m := _named_banner(above)):
+                banner = m
+            elif first:
+                break  # the file's header comments
+        elif above.kind is not Kind.BLANK:
+            break
         at -= 1
-    return at
+    return at, banner
+
+
+def _banner_above(lines: list[Line], header: int) -> re.Match[str] | None:
+    """The named banner right above the section header at index ``header`` (blank lines
+    between allowed), or None."""
+    at = header
+    while at > 0 and lines[at - 1].kind is Kind.BLANK:
+        at -= 1
+    return _named_banner(lines[at - 1]) if at > 0 else None
