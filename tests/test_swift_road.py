@@ -199,3 +199,19 @@ def test_construction_draws_a_cleat_with_vertical_edges() -> None:
     np.testing.assert_allclose(sorted(at_edge), [0.0, 0.01], atol=1e-12)
     at_end = c.road_z[np.isclose(c.road_x, 1.05)]
     np.testing.assert_allclose(sorted(at_end), [0.0, 0.01], atol=1e-12)
+
+
+def test_zero_contact_length_reads_the_basic_curve_and_its_slope(tyre):
+    """a = 0 (after lift-off): the follower points meet (MIN_FOLLOWER_SPACING apart), so w is
+    the basic curve and β its slope. The 10 mm up-step at 1.0 m: its quarter sine runs from
+    1.0 − λ_os − λ_bf = 0.895351 m over λ_bf = 0.078550 m; half way, ξ = ½:
+    z = 10 mm·sin(π/4) = 7.07107 mm, dz/dx = 10 mm·π/(2·λ_bf)·cos(π/4) = 0.141410."""
+    env = EffectiveRoad(rdf.step(0.01, start=1.0), tyre, 0.01)
+    x = 1.0 - OFFSET_10MM - LAMBDA_10MM / 2
+    w, beta = env.evaluate_at_length(x, 0.0)
+    assert float(w) == pytest.approx(0.00707107, abs=1e-7)
+    assert float(beta) == pytest.approx(math.atan(0.141410), abs=2e-5)
+    grid = env.grid(0.8, 1.1, 0.0005)  # the simulation's table: the same, to its grid
+    w_grid, tan_beta, _ = grid.follower(x, 0.0)
+    assert w_grid == pytest.approx(0.00707107, abs=2e-6)
+    assert tan_beta == pytest.approx(0.141410, abs=1e-3)

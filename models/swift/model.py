@@ -34,8 +34,11 @@ Modelling choices that the manual leaves open (each one named here, once):
   (9), and the compliances in series are those of (236);
 - :data:`BELT_STIFFNESS_LAG`: (208)–(210) evaluated at the belt's load (its deflection at
   the nominal stiffness), low-passed;
-- :data:`CONTACT_LENGTH_AT_STANDSTILL_LOAD`: (231) at the load the present deflection
-  carries at standstill; :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
+- :data:`CONTACT_LENGTH_LOAD`: the contact length (231) at the current load (normalised
+  by Fz0, note step 7), read as the normal force of the present deflection once the belt
+  has settled — F_n itself in any steady state — through the FLT_A filter
+  (:func:`models.swift.contact.contact_length_rate`), with
+  :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
 - :data:`models.swift.vertical.MAX_SERIES_STIFFNESS_RATIO`: where (220) is stiffer than a
   belt in series can follow;
 - the adhesion level m of (232)–(233): :func:`models.swift.contact.adhesion_level`;
@@ -100,13 +103,23 @@ SIGMA_MIN = 1.0e-3
 # belt modes keep their frequency through a cleat. In a steady state rho_bq = |F_b|/c_bx0.
 # The stiffness then falls monotonically with speed and load. Inference, ours.
 BELT_STIFFNESS_LAG = 0.1
-# The contact length (231) is a function of the load measured at (near) standstill. At
-# speed the bracket s of (220) (Q_V2 ≈ 2.5 in the example: 2.5× stiffer at 10 m/s) makes
-# the same deflection carry s times the load; we take the contact length to follow the
-# deflection — (231) at Fn/s: at speed the stiffer tyre has the shorter contact of its
-# smaller deflection — which also keeps the gain of the enveloping loop (see
-# contact.CONTACT_ROOT_BLEND) independent of Q_V2. Inference, ours.
-CONTACT_LENGTH_AT_STANDSTILL_LOAD = True
+# The load of the contact length (231) (issue 5: "at the current load"; note step 7: Fz/Fz0).
+# "settled": the normal force the present total deflection carries with the belt in
+# equilibrium on its spring, s·P(ρ̄z − F_grv·cos β/(c_bz·R0))·Fz0 of (220) with the factor s
+# of F_n (gravity: the belt's weight is not carried by the patch). In any steady state this
+# is F_n exactly; it leaves out the belt's own vibration. "normal force": F_n as it is.
+# Why not F_n: at speed the residual spring that reproduces (220) in series with the belt is
+# up to 1/(1/MAX_SERIES_STIFFNESS_RATIO − 1) = 4 times stiffer than the belt (Q_V2 ≈ 2.5),
+# and the loop a → λ_imp → w → F_n → a, faster than the belt at FLT_A = 2000 rad/s, gains
+# more than 1 where the front follower climbs a basic function: from ≈ 15 m/s over the
+# 10 mm cleat (10 m/s over the 20 mm one) the follower snaps ahead and the load peaks before
+# the tyre reaches the cleat. Through the settled load the loop's stiffness is that of
+# (220), at most MAX_SERIES_STIFFNESS_RATIO·c_bz, and its gain stays below 1 on the presets
+# at 1–40 m/s. The settled load vanishes continuously once the rim is lifted beyond the free
+# radius, not when the belt bounces off the road (F_n = 0): cutting the length there would
+# put a jump in the loop. The bottoming spring, which bypasses the tread, does not lengthen
+# the contact. Inference, ours.
+CONTACT_LENGTH_LOAD = "settled"  # or "normal force"
 
 
 @dataclass(frozen=True)
@@ -231,6 +244,9 @@ def _make_rhs(model: SwiftModel):
     inv_lag = 1.0 / BELT_STIFFNESS_LAG
     max_ratio = MAX_SERIES_STIFFNESS_RATIO
     rates_only = SLIP_FROM_DEFLECTION_RATES
+    if CONTACT_LENGTH_LOAD not in ("settled", "normal force"):
+        raise ValueError(f"CONTACT_LENGTH_LOAD {CONTACT_LENGTH_LOAD!r}")
+    settled_load = CONTACT_LENGTH_LOAD == "settled"
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -253,7 +269,7 @@ def _make_rhs(model: SwiftModel):
         zr, sr = basic(xb - 0.5 * spacing)
         zf, sf = basic(xb + 0.5 * spacing)
         w = 0.5 * (zr + zf)
-        tb = (zf - zr) / spacing if spacing > 0.0 else 0.5 * (sr + sf)
+        tb = (zf - zr) / spacing  # spacing ≥ road.MIN_FOLLOWER_SPACING
         dwdx = 0.5 * (sr + sf)
         cb = 1.0 / sqrt(1.0 + tb * tb)
         sb = tb * cb
@@ -303,10 +319,13 @@ def _make_rhs(model: SwiftModel):
         Fn_total = with_bottoming(Fn, Rl, p) if bottoming else Fn  # acts on the rim
         F_bot = Fn_total - Fn
         # -- contact length (231) and its filter (FLT_A) ---------------------------------
-        # the contact length follows the deflection: (231) at the load this deflection
-        # would carry at standstill, Fn/s (CONTACT_LENGTH_AT_STANDSTILL_LOAD)
-        # (Fn against the reference load s·Fz0 is Fn/s against Fz0)
-        a_target = half_contact_length_scalar(Fn, R0, s * Fz0, q_a1, q_a2) if s > 0.0 else 0.0
+        # (231) at the current load (CONTACT_LENGTH_LOAD)
+        if settled_load:  # s·P(ρ̄) of (220) at the deflection with the belt settled
+            r = (rho_z - F_grv * cb / c_bx) / R0
+            F_a = s * (q_fz2 * r * r + q_fz1 * r) * Fz0 if r > 0.0 and s > 0.0 else 0.0
+        else:
+            F_a = Fn
+        a_target = half_contact_length_scalar(F_a, R0, Fz0, q_a1, q_a2)
         da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0

@@ -20,10 +20,11 @@ READINGS: dict[str, str] = {
         f"zero-order hold every ROAD_INCREMENT, at least {road.MIN_ROAD_INCREMENT} m "
         "(manual)"),
     "contact length": (
-        "(231) with Fz/Fz0, half length; root blended below "
-        f"{contact.CONTACT_ROOT_BLEND}·FNOMIN (contact.CONTACT_ROOT_BLEND); at speed taken "
-        "at the standstill load of the present deflection "
-        "(model.CONTACT_LENGTH_AT_STANDSTILL_LOAD)"),
+        "(231) at the current load, Fz/Fz0, half length: the normal force of the present "
+        "deflection with the belt settled (Fn itself in steady rolling; the belt's fast "
+        "vibration left out so the follower cannot run away at speed; "
+        "model.CONTACT_LENGTH_LOAD); root blended below "
+        f"{contact.CONTACT_ROOT_BLEND}·FNOMIN (contact.CONTACT_ROOT_BLEND)"),
     "contact length filter": "FLT_A as the bandwidth [rad/s] of a first-order lag",
     "vertical force": (
         "(220) with its bracket; Q_FZ1 from (221); residual spring in series with the belt "

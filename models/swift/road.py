@@ -43,6 +43,9 @@ OFFSET_DIRECTION = -1.0
 # Note step 3: an up-step's quarter sine ends at the step (steep start, flat top, like a
 # rigid wheel climbing an edge); a down-step's is its mirror image and starts at the step.
 BASIC_FUNCTION_PLACEMENT = "up: ends at the step; down: starts at the step (mirror image)"
+# The two follower points stay at least this far apart [m], so that β is the slope of the
+# basic curve when the contact length vanishes (a = 0 after lift-off), not 0/0 (ours).
+MIN_FOLLOWER_SPACING = 1.0e-6
 
 
 # --- the formulas ----------------------------------------------------------------------
@@ -69,13 +72,15 @@ def basic_function_offset(h, R0: float, q_los1: float, q_los2: float):
 
 
 def follower_spacing(a, q_limp1: float, q_limp2: float):
-    """(227): λ_imp = 2·(q_limp1·a + q_limp2·a²), the distance between the follower points.
+    """(227): λ_imp = 2·(q_limp1·a + q_limp2·a²), the distance between the follower points,
+    at least MIN_FOLLOWER_SPACING.
 
     Floats (the rig's right-hand side calls it) or arrays; a list is read as an array.
     """
-    if isinstance(a, list | tuple):
-        a = np.asarray(a, dtype=float)
-    return 2.0 * (q_limp1 * a + q_limp2 * a * a)
+    if isinstance(a, float | int):
+        return max(2.0 * (q_limp1 * a + q_limp2 * a * a), MIN_FOLLOWER_SPACING)
+    a = np.asarray(a, dtype=float)
+    return np.maximum(2.0 * (q_limp1 * a + q_limp2 * a * a), MIN_FOLLOWER_SPACING)
 
 
 def unit_basic_function(xi, up):
@@ -225,11 +230,13 @@ class BasicCurveGrid:
         return z0 + (u - i) * (z[i + 1] - z0), slope
 
     def follower(self, x: float, spacing: float) -> tuple[float, float, float]:
-        """(w, tan β, dw/dx) of the two-point follower at ``x`` (note step 6)."""
+        """(w, tan β, dw/dx) of the two-point follower at ``x`` (note step 6); ``spacing``
+        is held at least MIN_FOLLOWER_SPACING."""
+        spacing = max(spacing, MIN_FOLLOWER_SPACING)
         half = 0.5 * spacing
         zr, sr = self.height(x - half)
         zf, sf = self.height(x + half)
-        tan_beta = (zf - zr) / spacing if spacing > 0.0 else 0.5 * (sr + sf)
+        tan_beta = (zf - zr) / spacing
         return 0.5 * (zr + zf), tan_beta, 0.5 * (sr + sf)
 
 
@@ -350,20 +357,15 @@ class EffectiveRoad:
     def evaluate_at_length(self, x, a) -> tuple[np.ndarray, np.ndarray]:
         """w and β [rad] at ``x`` for the half contact length ``a`` [m] (broadcast).
 
-        For redrawing a simulated instant: the rig's ``a`` (FLT_A-filtered, at speed the
-        standstill-equivalent load) is in ``SwiftRun.data["a"]``.
+        For redrawing a simulated instant: the rig's ``a`` ((231) at its load,
+        FLT_A-filtered) is in ``SwiftRun.data["a"]``, and ``x`` is the belt centre,
+        ``x + rho_bx``.
         """
         x = np.asarray(x, dtype=float)
         half = 0.5 * follower_spacing(a, self.params.q_limp1, self.params.q_limp2)
         xr, xf = np.broadcast_arrays(x - half, x + half)
         zr, zf = self.basic_curve(xr), self.basic_curve(xf)
-        spacing = xf - xr
-        w = 0.5 * (zr + zf)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            beta = np.where(spacing > 0.0, np.arctan((zf - zr) / np.where(spacing > 0.0,
-                                                                             spacing, 1.0)),
-                            0.0)
-        return w, beta
+        return 0.5 * (zr + zf), np.arctan((zf - zr) / (xf - xr))
 
     def grid(self, x_lo: float, x_hi: float, dx: float = 0.001) -> BasicCurveGrid:
         """The basic curve tabulated on [x_lo, x_hi] every ``dx`` (for the simulation)."""
