@@ -72,3 +72,35 @@ def test_rhs_matches_the_equation_functions():
         assert value == pytest.approx(float(exact[name]), rel=1e-3, abs=1e-3), name
     model.slip.refresh(Fz, kappa, alpha)  # at the point itself: exact
     assert model.slip.forces(Fz, kappa, alpha)[0] == float(exact["Fx"])
+
+
+def test_distances_to_an_inclined_effective_plane_are_exact():
+    """A frozen state over the plane z = 0.1·x (tan β = 0.1, √(1 + 0.1²) = 1.00498756):
+    the follower, under the belt centre x + ρbx = 1.003 m, reads w = 0.1003 m, β = atan 0.1.
+    Distances to that plane, (z − 0.1·x)/1.00498756:
+    - rim centre (1.000, 0.400): 0.3/1.00498756 = 0.2985112 m (the loaded radius R_l)
+    - belt centre (1.003, 0.402): 0.3017/1.00498756 = 0.3002028 m (R_Ω − ρ_rz)
+    (Measuring from the rim at the belt's x, (z_axle − w)·cos β, drops ρbx·sin β = 0.3 mm.)
+    """
+    from models.swift.model import SwiftModel
+    from models.swift.road import BasicCurveGrid
+    from models.swift.slip import SlipForces
+
+    tyre = load_tyre(MANUAL_TYRE)
+    p = SwiftParameters.from_params(tyre)
+    dx = 0.001
+    grid = BasicCurveGrid(x0=0.0, dx=dx, z=tuple(0.1 * dx * np.arange(3001)))
+    rig = Rig(speed=10.0, x0=1.0, height=0.4)
+    model = SwiftModel(p, rig, grid, SlipForces(tyre, 1, 0.0, rig.Vx, p.q_amin))
+    model.slip.refresh(4000.0, 0.0, 0.0)
+    y = np.zeros(len(STATES))
+    for name, value in {"omega": 32.0, "rho_bx": 0.003, "rho_bz": 0.002, "a": 0.05,
+                        "rho_bq": 3e-3}.items():
+        y[INDEX[name]] = value
+    out = [0.0] * len(OUTPUTS)
+    model.rhs(0.0, y.tolist(), out)
+    o = dict(zip(OUTPUTS, out, strict=True))
+    assert o["w"] == pytest.approx(0.1003, abs=1e-12)
+    assert o["beta"] == pytest.approx(math.atan(0.1), abs=1e-12)
+    assert o["Rl"] == pytest.approx(0.2985112, abs=1e-7)
+    assert float(free_radius(32.0, p)) - o["rho_rz"] == pytest.approx(0.3002028, abs=1e-7)

@@ -273,8 +273,13 @@ def _make_rhs(model: SwiftModel):
         dwdx = 0.5 * (sr + sf)
         cb = 1.0 / sqrt(1.0 + tb * tb)
         sb = tb * cb
+        # distances to the effective plane, the line through (xb, w) at angle β (unit
+        # normal (−sin β, cos β)): the belt centre (xb, z_axle + ρbz) and the rim centre
+        # (xb − ρbx, z_axle), whose offset from the belt centre along the normal is rbn
         z_axle = z_ref + za
-        Rl = (z_axle - w) * cb  # rim centre to the effective plane
+        rbn = rbz * cb - rbx * sb  # belt displacement along the plane normal
+        Rlb = (z_axle + rbz - w) * cb  # belt centre to the plane
+        Rl = Rlb - rbn  # rim centre to the plane: (z_axle − w)·cos β + ρbx·sin β
         om = Om / Omega0  # Ω̄
         R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218)
         rho_z = R_om - Rl  # (219)
@@ -293,8 +298,7 @@ def _make_rhs(model: SwiftModel):
         Fry = c_ry * rry + k_ry * vry
         Mrz = c_rp * rrp + k_rp * vrp
         # -- normal force: residual spring in series with the belt, vertical.py (220) ----
-        rbn = rbz * cb - rbx * sb  # belt displacement along the plane normal
-        rho_r = rho_z - rbn
+        rho_r = R_om - Rlb  # = ρz − rbn
         gx, gy = q_fcx * Frx / Fz0, q_fcy * Fry / Fz0
         s = 1.0 + q_v2 * abs(om) - gx * gx - gy * gy  # vertical.load_factor
         if rho_r > 0.0 and s > 0.0:  # vertical.residual_vertical_force
@@ -309,8 +313,9 @@ def _make_rhs(model: SwiftModel):
             disc = qb * qb - 4.0 * qa * qc
             denom = -qb + (sqrt(disc) if disc > 0.0 else 0.0)
             Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
-            if Kz:
-                rate = (vza - dwdx * (V + vbx)) * cb + vbz * cb - vbx * sb
+            if Kz:  # d(Rlb)/dt at the present plane angle (β̇ left out: on the tabulated
+                # basic curve it is a train of spikes at the grid nodes)
+                rate = (vza + vbz - dwdx * (V + vbx)) * cb
                 Fn -= Kz * rate
                 if Fn < 0.0:
                     Fn = 0.0
@@ -331,9 +336,8 @@ def _make_rhs(model: SwiftModel):
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
         Om_b = Om + vbt
-        Rlb = Rl + rbn  # belt centre to the plane: the lever of the contact forces,
-        if Rlb > R_om:  # at most the free radius (a lifted tyre's patch stays on the belt)
-            Rlb = R_om
+        if Rlb > R_om:  # the lever of the contact forces: at most the free radius (a
+            Rlb = R_om  # lifted tyre's patch stays on the belt)
         # the patch hangs on the belt point at the bottom (belt translation and wind-up);
         # the rim's rotation is the rolling: V_c,sx = v_patch − Re·Ω
         Vsx = (Vx + vbx) * cb + (vza + vbz) * sb - Rlb * vbt + vrx - Re * Om
