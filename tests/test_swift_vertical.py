@@ -116,6 +116,9 @@ def test_static_vertical_stiffness_of_the_rig_is_cz(tyre):
 def test_free_radius_and_belt_stiffness_with_speed(p):
     assert free_radius(0.0, p) == pytest.approx(0.997448166 * 0.3135)
     assert free_radius(p.Omega0, p) == pytest.approx((0.997448166 + 7.15073791e-5) * 0.3135)
+    # the same one formula on arrays (the 3-D view, the CSV) as on floats (the rig)
+    np.testing.assert_allclose(free_radius(np.array([0.0, p.Omega0]), p),
+                               [0.997448166 * 0.3135, (0.997448166 + 7.15073791e-5) * 0.3135])
     # (209)–(210): no correction at standstill, 1 − q·√(Ω̄·ρ/R0) when rolling
     assert belt_stiffness(0.0, 0.003, p) == pytest.approx((p.c_bx0, p.c_bt0))
     c_bx, _ = belt_stiffness(p.Omega0, 0.3135 * 0.01, p)  # Ω̄ = 1, ρ̄ = 0.01

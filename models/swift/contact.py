@@ -106,14 +106,10 @@ def contact_damping_time(Vx: float, q_kc1: float, q_kc2: float) -> float:
 
 
 # --- effective rolling radius (222)–(224) ---------------------------------------------
-def free_radius(Omega, p: SwiftParameters):
-    """(217)–(218): R_Ω = (q_re0 + q_V1·Ω̄²)·R0, Ω̄ = Ω/Ω0. Broadcasts."""
-    om = np.asarray(Omega, dtype=float) / p.Omega0
-    return (p.q_re0 + p.q_v1 * om * om) * p.R0
-
-
 def effective_rolling_radius(R_omega, rho_z, p: SwiftParameters):
     """(222)–(224): Re = R_Ω − ρFz0·(D·arctan(B·ρd) + F·ρd), ρFz0 = Fz0/Cz, ρd = ρz/ρFz0.
+
+    ``R_omega`` is the free radius (217)–(218), :func:`models.swift.vertical.free_radius`.
 
     ``rho_z`` is the total radial deflection R_Ω − R_l to the effective plane (note,
     step 8); a negative deflection (no contact) counts as zero. Broadcasts.

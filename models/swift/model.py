@@ -67,7 +67,11 @@ from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
 from models.swift.road import BasicCurveGrid, follower_spacing
 from models.swift.slip import SlipForces
-from models.swift.vertical import MAX_SERIES_STIFFNESS_RATIO, with_bottoming
+from models.swift.vertical import (
+    MAX_SERIES_STIFFNESS_RATIO,
+    free_radius_of_spin,
+    with_bottoming,
+)
 
 # See the module docstring. False adds the kinematic slip angle of the yawed belt and patch,
 # −Vx·(ρbψ + ρrψ), to the lateral slip velocity (steady rolling then differs from the MF).
@@ -281,7 +285,7 @@ def _make_rhs(model: SwiftModel):
         Rlb = (z_axle + rbz - w) * cb  # belt centre to the plane
         Rl = Rlb - rbn  # rim centre to the plane: (z_axle − w)·cos β + ρbx·sin β
         om = Om / Omega0  # Ω̄
-        R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218)
+        R_om = free_radius_of_spin(om, q_re0, q_v1, R0)  # (217)–(218)
         rho_z = R_om - Rl  # (219)
         # -- belt springs (208)–(213), ring.belt_stiffness at the belt-load deflection ----
         rho_b = sqrt(rbx * rbx + rbz * rbz)

@@ -33,15 +33,20 @@ from models.swift.parameters import SwiftParameters
 MAX_SERIES_STIFFNESS_RATIO = 0.8
 
 
-def normalised_spin(Omega: float, p: SwiftParameters) -> float:
+def normalised_spin(Omega, p: SwiftParameters):
     """Ω̄ = Ω/Ω0 with Ω0 = V0/R0 (200): the normalisation of (208), (217), (220)."""
     return Omega / p.Omega0
 
 
-def free_radius(Omega: float, p: SwiftParameters) -> float:
-    """(217)–(218): R_Ω = (q_re0 + q_V1·Ω̄²)·R0."""
-    om = normalised_spin(Omega, p)
-    return (p.q_re0 + p.q_v1 * om * om) * p.R0
+def free_radius_of_spin(om, q_re0: float, q_v1: float, R0: float):
+    """(217)–(218): R_Ω = (q_re0 + q_V1·Ω̄²)·R0 at the normalised spin Ω̄ — the one place of
+    the formula; plain floats (the right-hand side calls it) or numpy arrays."""
+    return (q_re0 + q_v1 * om * om) * R0
+
+
+def free_radius(Omega, p: SwiftParameters):
+    """(217)–(218) at the spin Ω [rad/s]: floats or numpy arrays."""
+    return free_radius_of_spin(normalised_spin(Omega, p), p.q_re0, p.q_v1, p.R0)
 
 
 def load_factor(Omega: float, Fx: float, Fy: float, p: SwiftParameters) -> float:
