@@ -150,6 +150,20 @@ def test_edit_text_value(tmp_path):
     assert "TYPE                      = 'MOTORCYCLE'" in out.read_text()
 
 
+def test_edit_text_keys_take_numbers_as_text(capsys, tmp_path):
+    car = MANUAL_TYRE.parent / "mf52_205_60R15_car.tir"
+    out = tmp_path / "out.tir"
+    assert cli("edit", car, "PROPERTY_FILE_FORMAT=61", "-o", out) == 0
+    assert "PROPERTY_FILE_FORMAT      = '61'\n" in out.read_text()
+    assert read_tir(out).value("PROPERTY_FILE_FORMAT") == "61"
+    assert "[MODEL] PROPERTY_FILE_FORMAT: 'MF_05' -> '61'" in capsys.readouterr().out
+    # a key the schema does not know keeps the kind its value has in the file
+    vendor = tmp_path / "vendor.tir"
+    vendor.write_text("[VENDOR]\nTEST_NUMBER = 'X12'\nRUNS = 3\n")
+    assert cli("edit", vendor, "TEST_NUMBER=123", "RUNS=4", "-o", out) == 0
+    assert out.read_text() == "[VENDOR]\nTEST_NUMBER = '123'\nRUNS = 4\n"
+
+
 def test_edit_to_stdout(capsysbinary, tmp_path):
     path = tmp_path / "mm.tir"
     path.write_text(MM_FILE)

@@ -163,6 +163,35 @@ def test_strings_keep_their_quotes_and_words_stay_words():
                           "TYPE                 = 'CAR'\n")  # aligned like the line above
 
 
+def test_text_parameters_stay_text():
+    # PROPERTY_FILE_FORMAT, TYPE and TYRESIDE have no default: their value_type says text.
+    doc = read_tir("[MODEL]\nPROPERTY_FILE_FORMAT = \"PAC2002\"\nTYRESIDE = LEFT\nTYPE = 2\n")
+    assert doc.value("TYPE") == "2"  # an unquoted number in a text key is read as text
+    assert "TYPE" not in doc.numeric_params()
+    out = doc.with_values({"PROPERTY_FILE_FORMAT": "61", "TYRESIDE": "2", "TYPE": "CAR"})
+    # quoted as the file quotes it; a word-valued key gets quotes for a number-like text
+    assert out.text() == "[MODEL]\nPROPERTY_FILE_FORMAT = \"61\"\nTYRESIDE = '2'\nTYPE = CAR\n"
+    assert (out.value("PROPERTY_FILE_FORMAT"), out.value("TYRESIDE")) == ("61", "2")
+
+
+@pytest.mark.parametrize(("key", "line", "message"), [
+    ("PROPERTY_FILE_FORMAT", 2, "expects text, got the number 61.0 (to write it as text, "
+                                "give the string '61')"),
+    ("MODEL.TYRESIDE", None, "expects text, got the number 1.0"),  # a key the file lacks
+    ("UNITS.LENGTH", 4, "expects a unit name, got the number 1.0"),
+])
+def test_a_number_for_a_text_key_is_refused_naming_file_line_and_key(key, line, message):
+    doc = read_tir("[MODEL]\nPROPERTY_FILE_FORMAT = 'MF_05'\n[UNITS]\nLENGTH = 'meter'\n",
+                   name="car.tir")
+    with pytest.raises(TyreFileError) as info:
+        doc.with_values({key: 61.0 if line == 2 else 1.0})
+    err = info.value
+    assert (err.file, err.line, err.key) == ("car.tir", line, key.rpartition(".")[2])
+    assert err.message.startswith(message)
+    where = f"car.tir:{line}" if line else "car.tir"
+    assert str(err).startswith(f"{where}: [{err.section}] {err.key}: expects")
+
+
 def test_lowercase_and_repeated_keys_edit_the_effective_line():
     doc = read_tir("[VERTICAL]\nfnomin = 4000 $ first\nFNOMIN = 4100 $ second\n")
     out = doc.with_values({"vertical.FnoMin": 4200.0})

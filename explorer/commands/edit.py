@@ -2,8 +2,10 @@
 
 Values are in the file's own units (as its [UNITS] section says); keys are
 case-insensitive and may be qualified as SECTION.KEY. Only the edited values' text
-changes; a known key the file lacks is added to its section. A key neither in the file
-nor in the parameter schema, or a word for a numeric key, is an error (exit 2). With no
+changes; a known key the file lacks is added to its section. A value for a text key
+(PROPERTY_FILE_FORMAT, TYPE, TYRESIDE, a [UNITS] name) is written as text, quoted as
+the file quotes it, even when it looks like a number. A key neither in the file nor in
+the parameter schema, or a word for a numeric key, is an error (exit 2). With no
 KEY=VALUE the file is written out unchanged.
 """
 
@@ -18,7 +20,7 @@ from models.errors import TyreFileError
 from models.tir import TirDocument, read_tir
 from models.tir.document import split_key
 from models.tir.numbers import is_number, to_si
-from models.tir.reader import expects_number, spec_for
+from models.tir.reader import expects_number, expects_text, spec_for
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -49,8 +51,11 @@ def parse_assignment(doc: TirDocument, text: str) -> tuple[str, float | str]:
             f"unknown parameter{where}: neither in the file nor in the parameter schema",
             file=doc.name, section=section, key=key,
         )
-    text_key = (spec is not None and isinstance(spec.default, str)) or (
-        entry is not None and entry.section == "UNITS")
+    # Text stays text: a text parameter of the schema (PROPERTY_FILE_FORMAT=61 writes
+    # '61', quoted as the file quotes it), a [UNITS] name, or a key the schema does not
+    # know whose value in the file is text.
+    text_key = expects_text(spec) or (entry is not None and (
+        entry.section == "UNITS" or (spec is None and isinstance(entry.value, str))))
     numeric = not text_key and (
         expects_number(spec)
         or (entry is not None and entry.is_number)

@@ -50,9 +50,6 @@ TABLE_COLUMN_DIMENSIONS: dict[str, Dimension] = {
 
 MISSPELT_KEYS = {"FITITYP": "FITTYP"}  # the manual's own example writes FITITYP
 
-# Numbers the schema gives no default (they describe the file): a word there is warned about.
-NUMERIC_WITHOUT_DEFAULT = frozenset({"FITTYP", "FITITYP", "MFSAFE1", "MFSAFE2", "MFSAFE3"})
-
 
 def read_tir(path_or_text: str | bytes | os.PathLike[str], *, name: str | None = None
              ) -> TirDocument:
@@ -127,12 +124,15 @@ def spec_for(section: str, key: str) -> schema.ParamSpec | None:
 
 
 def expects_number(spec: schema.ParamSpec | None) -> bool:
-    """Whether the schema's key holds a number (its default is one, it has a dimension, or
-    it is one of the numbers without a default)."""
-    if spec is None or isinstance(spec.default, str):
-        return False
-    return (isinstance(spec.default, int | float) or not spec.dimension.is_dimensionless
-            or spec.key in NUMERIC_WITHOUT_DEFAULT)
+    """Whether the schema's key holds a number (``value_type`` "number"; FITTYP and FZMAX
+    too, which have no default)."""
+    return spec is not None and spec.value_type == "number"
+
+
+def expects_text(spec: schema.ParamSpec | None) -> bool:
+    """Whether the schema's key holds text (``value_type`` "text": PROPERTY_FILE_FORMAT,
+    TYPE, TYRESIDE, FILE_TYPE, …): its value is text even where it reads as a number."""
+    return spec is not None and spec.value_type == "text"
 
 
 class _Builder:
@@ -298,14 +298,14 @@ class _Builder:
                 value = None
                 self.warn(f"{raw} is not a number{_default_note(spec)}", line.number,
                           section, key)
-        elif is_number(raw):
+        elif is_number(raw) and not expects_text(spec):
             value = self.number(raw, conversion, line, section)
         elif numeric:
             value = None
             self.warn(f"{raw!r} is not a number{_default_note(spec)}", line.number, section,
                       key)
         else:
-            value = raw  # an unquoted word, e.g. TYRESIDE = LEFT
+            value = raw  # an unquoted word (TYRESIDE = LEFT), or text written unquoted
         return Entry(section, key, raw, line.number, value, conversion, spec is not None)
 
     def conversion(self, dimension: Dimension) -> Conversion:

@@ -27,7 +27,13 @@ from models.errors import TyreFileError
 from models.tir.document import Entry, TirDocument, split_key
 from models.tir.lexer import Kind, Line, lex_line
 from models.tir.numbers import is_number, number_text
-from models.tir.reader import conversion_of, expects_number, reread_key_line, spec_for
+from models.tir.reader import (
+    conversion_of,
+    expects_number,
+    expects_text,
+    reread_key_line,
+    spec_for,
+)
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY
 
 # The manual's section order (Tables 5-12 and 53, the property file example): where a
@@ -172,32 +178,43 @@ def _new_key_section(doc: TirDocument, section: str | None, key: str) -> str:
 
 def _token(doc: TirDocument, section: str, key: str, value: float | str,
            line: Line | None) -> str:
-    """The text to write for ``value`` (SI) as the value of ``key``."""
+    """The text to write for ``value`` (SI) as the value of ``key``; errors name the file,
+    the line (when the key has one) and the key."""
     old = line.raw_value if line is not None else ""
     spec = spec_for(section, key)
+
+    def error(message: str) -> TyreFileError:
+        return TyreFileError(message, file=doc.name, section=section, key=key,
+                             line=line.number if line is not None else None)
+
     if isinstance(value, bool) or not isinstance(value, int | float | str):
-        raise TyreFileError(f"value {value!r} is neither a number nor text", file=doc.name,
-                            section=section, key=key)
+        raise error(f"value {value!r} is neither a number nor text")
     if isinstance(value, str):
         if expects_number(spec):
-            raise TyreFileError(f"expects a number, got text {value!r}", file=doc.name,
-                                section=section, key=key)
+            raise error(f"expects a number, got text {value!r}")
         if line is not None and not line.quote and old and value.isidentifier():
             return value
         quote = line.quote if line is not None and line.quote else "'"
         if quote in value or "\n" in value or "\r" in value:
-            raise TyreFileError(f"text {value!r} cannot be written as a quoted value",
-                                file=doc.name, section=section, key=key)
+            raise error(f"text {value!r} cannot be written as a quoted value")
         return f"{quote}{value}{quote}"
-    if section == "UNITS" or (spec is not None and isinstance(spec.default, str)):
-        raise TyreFileError(f"expects text, got the number {value!r}", file=doc.name,
-                            section=section, key=key)
+    if section == "UNITS":
+        raise error(f"expects a unit name, got the number {value!r}")
+    if expects_text(spec):
+        # A text parameter (PROPERTY_FILE_FORMAT, TYPE, TYRESIDE, ...): a number here is a
+        # mistake (61 for FITTYP's MF 6.1?), so it is refused, never written unquoted.
+        raise error(f"expects text, got the number {value!r} (to write it as text, give "
+                    f"the string {_text_of(value)!r})")
     if not math.isfinite(value):
-        raise TyreFileError(f"not a finite number: {value!r}", file=doc.name,
-                            section=section, key=key)
+        raise error(f"not a finite number: {value!r}")
     conversion = conversion_of(doc, key, section)
     style = old if is_number(old) else ""
     return number_text(float(value), conversion.factor, style=style)
+
+
+def _text_of(number: float) -> str:
+    """61.0 -> "61": how a number meant as text is shown in an error."""
+    return f"{number:g}" if math.isfinite(number) else repr(number)
 
 
 def _with_text(line: Line, text: str) -> Line:
