@@ -191,6 +191,15 @@ def test_edit_errors_exit_2_naming_the_key(capsys, tmp_path, assignment, message
     assert not out.exists()
 
 
+def test_edit_cli_reports_an_unwritable_character(capsys, tmp_path):
+    path, out = tmp_path / "latin.tir", tmp_path / "out.tir"
+    path.write_bytes(b"[MODEL]\nTYRESIDE = 'L\xe9FT'\nTYPE = 'CAR'\n")
+    assert cli("edit", path, "TYPE=\u010cAR", "-o", out) == 2
+    assert capsys.readouterr().err.startswith(
+        "latin.tir:3: [MODEL] TYPE: text '\u010c' cannot be written in the file's encoding")
+    assert not out.exists()
+
+
 def test_edit_of_a_malformed_file(capsys, tmp_path, shared_tir_dir):
     assert cli("edit", shared_tir_dir / NEGATIVE, "LMUY=1", "-o", tmp_path / "x.tir") == 2
     assert capsys.readouterr().err.startswith(f"{NEGATIVE}:1: ")

@@ -120,3 +120,17 @@ def test_undecodable_bytes_still_load():
     doc = read_tir(b"[MODEL]\nTYRESIDE = '\xff\xfe'\n")
     assert doc.value("TYRESIDE") == "\xff\xfe"
     assert doc.to_bytes() == b"[MODEL]\nTYRESIDE = '\xff\xfe'\n"
+
+
+def test_text_the_files_encoding_cannot_hold_names_line_and_key():
+    data = b"[MODEL]\nTYRESIDE = 'L\xe9FT'\nTYPE = 'CAR'\n[VERTICAL]\nFNOMIN = 4000\n"
+    doc = read_tir(data, name="latin.tir")  # not UTF-8: read (and written) as Latin-1
+    assert doc.with_values({"TYPE": "CAR \xe9"}).to_bytes() == data.replace(
+        b"'CAR'", b"'CAR \xe9'")  # é is Latin-1
+    edited = doc.with_values({"TYPE": "\u010cAR"})  # Č is not
+    with pytest.raises(TyreFileError) as info:
+        edited.to_bytes()
+    err = info.value
+    assert (err.file, err.line, err.section, err.key) == ("latin.tir", 3, "MODEL", "TYPE")
+    assert err.message == "text '\u010c' cannot be written in the file's encoding (latin-1)"
+

@@ -9,7 +9,7 @@ schema knows are in SI; :attr:`Entry.conversion` says how they were converted.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from models.tir.lexer import Line
@@ -204,7 +204,7 @@ class TirDocument:
         """The file's bytes: identical to what was read when nothing was edited."""
         if self._bytes is not None:
             return self._bytes
-        return encode(self.text(), self._encoding, self.name)
+        return encode(self.lines, self._encoding, self.name)
 
 
 def _is_unit_key(key: str) -> bool:
@@ -228,13 +228,27 @@ def split_key(key: str, section: str | None = None) -> tuple[str | None, str]:
     return section, key.strip().upper()
 
 
-def encode(text: str, encoding: str, name: str) -> bytes:
+def encode(lines: Sequence[Line], encoding: str, name: str) -> bytes:
+    """The bytes of ``lines`` in ``encoding``; a character the encoding lacks (an edit
+    writing "č" into a Latin-1 file) raises TyreFileError naming its line and key."""
     from models.errors import TyreFileError
+    from models.tir.lexer import Kind
 
     try:
-        return text.encode(encoding)
-    except UnicodeEncodeError as err:
-        raise TyreFileError(
-            f"text {text[err.start:err.end]!r} cannot be written in the file's encoding "
-            f"({encoding})", file=name,
-        ) from None
+        return "".join(line.text + line.ending for line in lines).encode(encoding)
+    except UnicodeEncodeError:
+        pass
+    section = None
+    for line in lines:  # find the line, for the error
+        if line.kind is Kind.SECTION:
+            section = line.name
+        try:
+            line.text.encode(encoding)
+        except UnicodeEncodeError as err:
+            key = line.name if line.kind is Kind.KEY else None
+            raise TyreFileError(
+                f"text {err.object[err.start:err.end]!r} cannot be written in the file's "
+                f"encoding ({encoding})", file=name, line=line.number,
+                section=section if key else None, key=key,
+            ) from None
+    raise AssertionError("unreachable: line endings are ASCII")
