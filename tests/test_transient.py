@@ -162,6 +162,22 @@ def test_gyroscopic_factor_is_one_only_for_pure_cornering_in_mf52(tyre):
         assert runs[14].Mz_gyr[i] == pytest.approx(factor * runs[13].Mz_gyr[i], rel=1e-9)
 
 
+def test_the_run_reports_the_slips_it_was_given(tyre):
+    """At standstill a slip angle gives no slip speed (10) and so no force, but the run
+    (and its CSV) still says which slip angle was asked for; slips given as slip speeds
+    are reported through (9), (10)."""
+    run = tr.simulate(tyre, tr.time_grid(0.5, 1e-2), Vx=tr.Ramp(20.0, start=0.2),
+                      alpha=math.radians(2.0), kappa=0.03)
+    np.testing.assert_allclose(run.alpha, math.radians(2.0), rtol=1e-15)
+    np.testing.assert_allclose(run.kappa, 0.03, rtol=1e-15)
+    resting = run.Vx == 0.0
+    assert resting.sum() > 3 and np.all(run.Fy[resting] == 0.0)
+    assert np.all(run.steady().Fy[resting] == 0.0)  # the steady state sees no slip there
+    speeds = tr.simulate(tyre, tr.time_grid(0.2, 1e-2), Vx=10.0, Vsx=-0.3, Vsy=0.5)
+    np.testing.assert_allclose(speeds.kappa, 0.03, rtol=1e-12)  # κ = −V_sx/V_x (9)
+    np.testing.assert_allclose(speeds.alpha, math.atan(0.05), rtol=1e-12)  # tan α = V_sy/|V_x|
+
+
 @pytest.mark.parametrize("case", ["rest", "ramp_from_rest", "slip_speeds", "lift_off"])
 def test_standstill_gives_no_nan(tyre, case):
     t = tr.time_grid(1.0, 1e-3)

@@ -42,7 +42,8 @@ CSV_COLUMNS = (
 class TransientRun:
     """A simulated time history; every array has the shape of ``t`` (time along axis 0).
 
-    Inputs (values at each instant): ``Vx, Vsx, Vsy, kappa, alpha, gamma, Fz``; states
+    Inputs (values at each instant): ``Vx, Vsx, Vsy, kappa, alpha, gamma, Fz`` (``kappa``
+    and ``alpha`` as given, or from the slip speeds by (9), (10) when those were); states
     ``u, v`` [m]; deformation slips ``kappa_prime, alpha_prime``; relaxation lengths
     ``sigma_kappa, sigma_alpha`` [m]; outputs ``Fx, Fy, Mz, Mx, My`` (Mz including
     ``Mz_gyr``). ``result`` is the steady-state model at (κ', α') with every intermediate.
@@ -79,9 +80,13 @@ class TransientRun:
         return {name: np.broadcast_to(getattr(self, name), self.t.shape) for name in CSV_COLUMNS}
 
     def steady(self) -> MFResult:
-        """The steady-state model at the same inputs: what the transient one tends to."""
+        """The steady-state model at the same slip speeds: what the transient one tends to
+        (at standstill no slip speed, so no slip, whatever slip angle was given)."""
+        moving = np.abs(self.Vx) > 0.0
+        kappa = np.where(moving, -self.Vsx / np.where(moving, self.Vx, 1.0), 0.0)  # (9)
+        alpha = np.arctan2(self.Vsy, np.abs(self.Vx))  # (10)
         return self.tyre.evaluate(
-            self.Fz, self.kappa, self.alpha, self.gamma, self.Vx,
+            self.Fz, kappa, alpha, self.gamma, self.Vx,
             use_mode=self.use_mode, limits=self.limits,
         )  # fmt: skip
 
@@ -165,13 +170,18 @@ def simulate(
     Fz_in = tyre.params["FNOMIN"] if Fz is None else Fz
     Fz_r, Fz_l = sample(Fz_in, t, "Fz")
     gamma_r, gamma_l = sample(gamma, t, "gamma")
+    # The slips reported with the run are the ones given (at standstill a slip angle
+    # gives no slip speed, but it is still the input); from slip speeds, (9) and (10).
     if Vsx is not None:
         Vsx_r, Vsx_l = sample(Vsx, t, "Vsx")
+        moving = np.abs(Vx_r) > 0.0
+        k_r = np.where(moving, -Vsx_r / np.where(moving, Vx_r, 1.0), 0.0)  # (9), 0 at rest
     else:
         k_r, k_l = sample(0.0 if kappa is None else kappa, t, "kappa")
         Vsx_r, Vsx_l = -k_r * Vx_r, -k_l * Vx_l  # (9)/(108)
     if Vsy is not None:
         Vsy_r, Vsy_l = sample(Vsy, t, "Vsy")
+        a_r = np.arctan2(Vsy_r, np.abs(Vx_r))  # (10)
     else:
         a_r, a_l = sample(0.0 if alpha is None else alpha, t, "alpha")
         Vsy_r, Vsy_l = np.abs(Vx_r) * np.tan(a_r), np.abs(Vx_l) * np.tan(a_l)  # (10)/(109)
@@ -225,15 +235,13 @@ def simulate(
         Mz_gyr = np.broadcast_to(gyroscopic_couple(tyre, result, Vx_r - Vsx_r, dv_dt), t.shape)
 
     full = np.broadcast_to
-    rolling = speed_r > 0.0
-    safe_speed = np.where(rolling, Vx_r, 1.0)
     return TransientRun(
         t=t,
         Vx=full(Vx_r, t.shape),
         Vsx=full(Vsx_r, t.shape),
         Vsy=full(Vsy_r, t.shape),
-        kappa=full(np.where(rolling, -Vsx_r / safe_speed, 0.0), t.shape),  # (9), 0 at rest
-        alpha=full(np.arctan2(Vsy_r, speed_r), t.shape),  # (10)
+        kappa=full(k_r, t.shape),
+        alpha=full(a_r, t.shape),
         gamma=full(gamma_r, t.shape),
         Fz=full(Fz_r, t.shape),
         u=u,
