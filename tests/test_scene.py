@@ -283,14 +283,69 @@ def test_poses_follow_the_run(prepared):
         p.quat_axis(2, 7.0 * data["rho_bpsi"][i]),
         p.quat_mul(p.quat_axis(0, 7.0 * data["rho_bgamma"][i]),
                    p.quat_axis(1, data["theta"][i] + 7.0 * data["rho_btheta"][i]))))
-    # The follower points are EffectiveRoad.construction_at's at x(t), Fz(t).
-    c = prepared.effective_road.construction_at(data["x"][i], data["Fz"][i])
+    # The follower points are the simulation's: under the belt centre x + ρbx, with the
+    # run's own contact length a (EffectiveRoad.construction_at with a=).
+    c = prepared.effective_road.construction_at(data["x"][i] + data["rho_bx"][i],
+                                                data["Fz"][i], a=data["a"][i])
     y = -(prepared.dims.width / 2 + p.OVERLAY_GAP)
     assert state.poses[p.FOLLOWER_REAR].position == pytest.approx([c.rear[0], y, c.rear[1]])
     assert state.poses[p.FOLLOWER_FRONT].position == pytest.approx(
         [c.front[0], y, c.front[1]])
     assert construction.w == pytest.approx(c.w)
     assert anim.duration == pytest.approx(0.1)
+
+
+def test_the_drawn_construction_is_the_simulated_one(prepared):
+    """Plane, follower points, labels and the 2-D side view show the w and β the run
+    used (its 0.5 mm table of the basic curve is the only difference), also on the cleat."""
+    from explorer.scene import plots
+
+    data = prepared.run.data
+    on_cleat = data["w"] > 1e-4
+    picks = {int(np.argmax(data["w"])), int(np.argmax(data["beta"])),
+             int(np.argmin(data["beta"])), int(np.flatnonzero(on_cleat)[0]) + 2,
+             len(data) // 4}
+    assert on_cleat[sorted(picks)[1:]].all()  # all but the level-road one are on the cleat
+    y = -(prepared.dims.width / 2 + p.OVERLAY_GAP)
+    for i in sorted(picks):
+        w, beta, a = data["w"][i], data["beta"][i], data["a"][i]
+        sample, c, state = prepared.frame(float(data["t"][i]), exaggeration=5.0)
+        assert c.w == pytest.approx(w, abs=5e-6) and c.beta == pytest.approx(beta, abs=2e-4)
+        assert c.a == pytest.approx(a, rel=1e-12)
+        # followers (227) λ_imp = 2·Q_LIMP1·a apart (Q_LIMP1 = 0.8, Q_LIMP2 = 0), centred
+        # on the belt centre, and through (x, w) at angle β
+        xb = data["x"][i] + data["rho_bx"][i]
+        rear, front = (state.poses[n].position for n in (p.FOLLOWER_REAR, p.FOLLOWER_FRONT))
+        assert front[0] - rear[0] == pytest.approx(1.6 * a, rel=1e-9)
+        assert 0.5 * (rear[0] + front[0]) == pytest.approx(xb, abs=1e-12)
+        assert rear[1] == front[1] == pytest.approx(y)
+        assert 0.5 * (rear[2] + front[2]) == pytest.approx(w, abs=5e-6)
+        assert np.arctan2(front[2] - rear[2], front[0] - rear[0]) == pytest.approx(beta,
+                                                                                   abs=2e-4)
+        # the translucent plane: through (x_b, w), its +x turned up by β
+        normal = np.array([-np.sin(c.beta), 0.0, np.cos(c.beta)])
+        plane = state.poses[p.PLANE]
+        assert plane.position - p.PLANE_LIFT * normal == pytest.approx([xb, 0.0, c.w],
+                                                                        abs=1e-12)
+        assert p.rotate(plane.wxyz, np.array([1.0, 0, 0]))[2] == pytest.approx(np.sin(beta),
+                                                                                abs=2e-4)
+        # the label
+        text = state.labels[p.LABEL_STATE][0]
+        assert f"w = {w * 1000:.1f} mm" in text and f"β = {np.degrees(beta):+.1f}°" in text
+        # the 2-D side view: its effective-plane series is the line through (x_b, w) at β
+        belt = (xb, sample.axle_z + sample["rho_bz"])
+        side = plots.side_view(c, belt, prepared.dims.unloaded_radius, origin=sample["x"])
+        x_side, plane_mm = side[0] + sample["x"], side[4]
+        drawn = np.isfinite(plane_mm)
+        assert np.count_nonzero(drawn) == 2
+        np.testing.assert_allclose(plane_mm[drawn] / 1000.0,
+                                   w + (x_side[drawn] - xb) * np.tan(beta), atol=2e-5)
+
+
+def test_the_drawn_plane_is_as_long_as_the_runs_widest_follower(prepared):
+    # (227) at the run's longest contact: λ_imp = 1.6·a_max, drawn at least 0.15 m, + 6 cm
+    a_max = float(np.max(prepared.run.data["a"]))
+    assert prepared.plane_length == pytest.approx(max(3.2 * a_max, 0.15) + 0.06)
 
 
 def test_scene_nodes_are_built_and_updated():

@@ -105,7 +105,9 @@ class Prepared:
         if hit is not None:
             return hit
         s = self.anim.sample(t)
-        c = self.effective_road.construction_at(s["x"], s["Fz"])
+        # The follower the simulation used: under the belt centre, with the run's own
+        # (FLT_A-filtered) contact length, so w and β are the simulated ones.
+        c = self.effective_road.construction_at(s["x"] + s["rho_bx"], s["Fz"], a=s["a"])
         # The road as drawn: the polyline itself, whose vertical edges are two points
         # at one x (Construction.road_z samples Road.height there, which is
         # right-continuous, so both points of an edge get the upper height).
@@ -152,7 +154,7 @@ def axle_heights(run) -> np.ndarray | float:
 
 def prepare(tyre, road, inputs: RunInputs) -> Prepared:
     """Simulate and set up the drawing of one run."""
-    from models.swift.road import EffectiveRoad
+    from models.swift.road import EffectiveRoad, follower_spacing
 
     run = simulate(tyre, road, inputs)
     anim = p.Animation(run.data, axle_z=axle_heights(run))
@@ -164,7 +166,9 @@ def prepare(tyre, road, inputs: RunInputs) -> Prepared:
                               x_range=(lo, hi))
     z = np.asarray(road.z_left, dtype=float) + float(getattr(road, "offset", 0.0))
     road_x, road_z = g.road_window(np.asarray(road.x, dtype=float), z, lo, hi)
-    spacing = float(np.max(effective.spacing(np.max(run.data["Fz"]))))
+    # long enough for the widest follower of the run (227) at its own contact length
+    spacing = float(follower_spacing(float(np.max(run.data["a"])), effective.params.q_limp1,
+                                     effective.params.q_limp2))
     plane_length = max(2.0 * spacing, 0.15) + 0.06
     return Prepared(run=run, anim=anim, effective_road=effective, dims=dims,
                     fz0=nominal_load(tyre.params), road_x=road_x, road_z=road_z,
