@@ -91,6 +91,33 @@ def test_check_json(capsys, tmp_path):
     assert any("LMUX" in w for w in data["warnings"])
 
 
+def test_check_json_gives_keys_unknown_to_the_schema_as_written(capsys, tmp_path):
+    path = tmp_path / "mm.tir"
+    path.write_text(MM_FILE + "[DIMENSION]\nBOTTOMING_RADIUS = 150   $ mm, but who knows\n")
+    assert cli("check", "--json", path) == 0
+    data = json.loads(capsys.readouterr().out)
+    dimension = next(s for s in data["sections"] if s["name"] == "DIMENSION")
+    bottoming = dimension["parameters"][-1]
+    # 150, not 0.15 m: with no dimension in the schema, [UNITS] LENGTH is not applied
+    assert bottoming == {"key": "BOTTOMING_RADIUS", "line": 14, "text": "150",
+                         "value": 150.0, "known": False, "unit": None,
+                         "note": "unit unknown, value as written"}
+    assert data["unknown_parameters"] == {"BOTTOMING_RADIUS": 150.0}
+    assert "BOTTOMING_RADIUS" not in data["parameters"]
+    assert data["parameters"]["UNLOADED_RADIUS"] == 0.3135
+
+
+def test_check_json_of_the_citybus_inflation_pressure(capsys, shared_tir_dir):
+    path = shared_tir_dir / "chrono_pac2002_citybus_tire_conditions.tir"
+    assert cli("check", "--json", path) == 0
+    data = json.loads(capsys.readouterr().out)
+    conditions = next(s for s in data["sections"] if s["name"] == "TIRE_CONDITIONS")
+    pressure = next(p for p in conditions["parameters"] if p["key"] == "IP")
+    assert (pressure["value"], pressure["unit"]) == (800000.0, None)  # pascal, not "1"
+    assert {"IP", "IP_NOM", "BOTTOMING_RADIUS"} <= set(data["unknown_parameters"])
+    assert not {"IP", "IP_NOM", "BOTTOMING_RADIUS"} & set(data["parameters"])
+
+
 def test_check_json_of_the_manual_tyre_has_its_table(capsys):
     assert cli("check", "--json", MANUAL_TYRE) == 0
     data = json.loads(capsys.readouterr().out)

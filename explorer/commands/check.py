@@ -4,7 +4,9 @@ One line per file: the model, how many parameters the file gives and how many ta
 defaults, the unit conversions applied, and the warnings. A file that cannot be read
 prints ``FILE:LINE: message`` and makes the exit status 2 (the other files are still
 checked). ``--json`` prints the parsed file instead, for scripts: every parameter in SI
-with its conversion, the tables, the model and all warnings.
+with its conversion, the tables, the model and all warnings. Numbers of keys the
+parameter schema does not know are given as written, with ``"unit": null`` (their
+dimension, so their unit, is unknown), and listed apart in ``unknown_parameters``.
 """
 
 from __future__ import annotations
@@ -22,6 +24,10 @@ from models.tir import TirDocument, detect_model, read_tir
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
 
 _SHOWN_WARNINGS = 2
+
+# A number of a key the parameter schema does not know (IP, BOTTOMING_RADIUS, ...): its
+# dimension is unknown, so [UNITS] is not applied and the value is not SI.
+UNKNOWN_UNIT = "unit unknown, value as written"
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -105,7 +111,11 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
                 "value": entry.value,
                 "known": entry.known,
             }
-            if entry.is_number:
+            if entry.is_number and not entry.known:
+                # Not in the schema: no dimension, so no conversion; not an SI value.
+                item["unit"] = None
+                item["note"] = UNKNOWN_UNIT
+            elif entry.is_number:
                 conversion = entry.conversion
                 item["unit"] = conversion.si_unit or "1"
                 if conversion.file_unit and conversion.file_unit != conversion.si_unit:
@@ -121,12 +131,15 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
                 "rows": [list(r) for r in table.rows],
             }
         sections.append(section)
+    numbers = doc.numeric_params()
+    known = {key: doc.entry(key).known for key in numbers}  # type: ignore[union-attr]
     return {
         "file": doc.name,
         "model": str(model),
         "notes": notes,
         "units": doc.units,
-        "parameters": doc.numeric_params(),
+        "parameters": {k: v for k, v in numbers.items() if known[k]},
+        "unknown_parameters": {k: v for k, v in numbers.items() if not known[k]},
         "defaults": {s.key: s.default for s in doc.missing_keys(defaults_model(model))},
         "sections": sections,
         "warnings": all_warnings(doc, model),
