@@ -53,7 +53,25 @@ def test_check_one_line_per_file(capsys, shared_tir_dir):
     assert "units SI" in lines[0]
     assert f"{warnings} warning{'s' if warnings > 1 else ''}: line 54: [MODEL] FITITYP" in lines[0]
     assert lines[1].startswith("teasit_mf61_fsae_obfuscated_empty_values.tir: MF-Tyre 6.x |")
-    assert "1 note" in lines[1]
+    # the model note in words, so the line says a 6.x file is evaluated only on request
+    assert " | 1 note: MF 6.x file: loaded for viewing, evaluated only if you choose that " \
+        "model (--model mf6x), then with the MF-Tyre 5.2 equations" in lines[1]
+    assert lines[1].index("note:") < lines[1].index(" warnings: ")
+
+
+def test_check_line_shortens_long_notes_and_shows_two(capsys, tmp_path):
+    path = tmp_path / "odd.tir"
+    # FITTYP 5 against a 5.2 format (a long note), TYPE against the format (a short one)
+    path.write_text("[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\nFITTYP = 5\n"
+                    "TYPE = 'MOTORCYCLE'\n")
+    assert cli("check", path) == 0
+    notes = capsys.readouterr().out.strip().split(" | ")[3]
+    long_note, short_note = notes.removeprefix("2 notes: ").split("; ")
+    assert long_note.startswith("FITTYP = 5 is MF-Tyre 5.0/5.1 while PROPERTY_FILE_FORMAT "
+                                "'PAC2002' is a 5.2-level format (they disagree)")
+    assert len(long_note) == 150 and long_note.endswith("...")
+    assert short_note == ("TYPE 'MOTORCYCLE' suggests MF-MCTyre 1.1, but "
+                          "PROPERTY_FILE_FORMAT 'PAC2002' says MF-Tyre 5.2: read as MF-Tyre 5.2")
 
 
 def test_check_reports_unit_conversions(capsys, tmp_path):

@@ -44,7 +44,9 @@ def test_real_file_reads_and_detects(shared_tir_dir, name):
     assert doc.value("FNOMIN") > 500.0  # FSAE tyres: 800 N
     assert 0.2 < doc.value("UNLOADED_RADIUS") < 0.6
     if kind is ModelKind.MF6X:
-        assert any("MF 6.x" in n and "MF-Tyre 5.2 equations only if" in n for n in notes)
+        assert any(n.startswith("MF 6.x file: loaded for viewing, evaluated only if you "
+                                "choose that model") and "MF-Tyre 5.2 equations" in n
+                   for n in notes)
 
 
 def test_every_shared_file_is_covered(shared_tir_dir):

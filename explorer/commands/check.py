@@ -1,7 +1,8 @@
 """`tyre-explorer check FILE...`: read `.tir` files and say what they hold.
 
 One line per file: the model, how many parameters the file gives and how many take
-defaults, the unit conversions applied, and the warnings. A file that cannot be read
+defaults, the unit conversions applied, the notes on the model (an MF 6.x file is
+evaluated only on request) and the warnings. A file that cannot be read
 prints ``FILE:LINE: message`` and makes the exit status 2 (the other files are still
 checked). ``--json`` prints the parsed file instead, for scripts: every parameter in SI
 with its conversion, the tables, the model and all warnings. Numbers of keys the
@@ -23,7 +24,8 @@ from models.schema import ModelKind
 from models.tir import TirDocument, detect_model, read_tir
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
 
-_SHOWN_WARNINGS = 2
+_SHOWN_ITEMS = 2  # notes and warnings written out in the one-line summary
+_NOTE_LENGTH = 150  # a model note's length there (the MF 6.x note's point fits)
 
 # A number of a key the parameter schema does not know (IP, BOTTOMING_RADIUS, ...): its
 # dimension is unknown, so [UNITS] is not applied and the value is not SI.
@@ -66,6 +68,8 @@ def all_warnings(doc: TirDocument, model: ModelKind) -> list[str]:
 
 
 def summary_line(doc: TirDocument, model: ModelKind, notes: list[str]) -> str:
+    """``FILE: model | parameters | units | notes | warnings``: the model notes in words
+    (an MF 6.x file is evaluated only on request), the first warnings shortened."""
     missing = doc.missing_keys(defaults_model(model))
     warnings = all_warnings(doc, model)
     parts = [
@@ -73,15 +77,20 @@ def summary_line(doc: TirDocument, model: ModelKind, notes: list[str]) -> str:
         f"{len(doc.numeric_params())} parameters, {len(missing)} from defaults",
         f"units {unit_summary(doc)}",
     ]
-    issues = f"{len(warnings)} warning{'s' if len(warnings) != 1 else ''}"
     if notes:
-        issues = f"{len(notes)} note{'s' if len(notes) != 1 else ''}, {issues}"
-    shown = [_shorten(_strip_file(w, doc.name)) for w in warnings[:_SHOWN_WARNINGS]]
-    if shown:
-        more = " ..." if len(warnings) > _SHOWN_WARNINGS else ""
-        issues += ": " + "; ".join(shown) + more
-    parts.append(issues)
+        parts.append(_counted(notes, "note", [_shorten(n, _NOTE_LENGTH) for n in notes]))
+    parts.append(_counted(warnings, "warning",
+                          [_shorten(_strip_file(w, doc.name)) for w in warnings]))
     return " | ".join(parts)
+
+
+def _counted(items: list[str], what: str, shown: list[str]) -> str:
+    """"2 notes: first; second ..." (the first _SHOWN_ITEMS of ``shown``), "0 warnings"."""
+    text = f"{len(items)} {what}{'s' if len(items) != 1 else ''}"
+    if shown:
+        more = " ..." if len(shown) > _SHOWN_ITEMS else ""
+        text += ": " + "; ".join(shown[:_SHOWN_ITEMS]) + more
+    return text
 
 
 def _shorten(text: str, limit: int = 100) -> str:

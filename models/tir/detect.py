@@ -42,10 +42,11 @@ SWIFT_RING_KEYS = {
                       "Q_KC1", "Q_KC2", "Q_AMIN", "FLT_A"),
 }
 
+# The point first: `check` shows the note shortened on its one-line summary.
 MF6X_NOTE = (
-    "MF 6.x file: loaded for viewing. The explorer implements MF-Tyre 5.2, not MF 6.x; "
-    "it evaluates this file with the MF-Tyre 5.2 equations only if you choose that model "
-    "(MF 6.x-only parameters are then ignored)"
+    "MF 6.x file: loaded for viewing, evaluated only if you choose that model (--model "
+    "mf6x), then with the MF-Tyre 5.2 equations, MF 6.x-only parameters ignored (the "
+    "explorer implements MF-Tyre 5.2, not MF 6.x)"
 )
 
 _TIRE_VERSION_RE = re.compile(r"TIRE_VERSION\s*:\s*(.+)", re.IGNORECASE)
