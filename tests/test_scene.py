@@ -225,6 +225,30 @@ def test_spring_spans_patch_to_ring():
     assert z.max() == pytest.approx(0.29 + 0.0025 - DIMS.ring_radius)
 
 
+def test_spring_shows_the_simulated_residual_deflections():
+    """Coils: the drawn tread band R0 − ring radius = 0.3·(0.3135 − 0.19) = 37.05 mm,
+    shortened by ρ_rz = 15 mm true to scale: 22.05 mm. Gap to the ring, exaggeration 5:
+    0.29 + 5·0.0025 − (0.3135 − 0.03705) = 26.05 mm, so a 4 mm straight lead below the
+    coils. The patch sits 5·ρrx = 2 mm ahead on the plane; the spring's top 2 mm back,
+    under the belt centre."""
+    values = {"x": 0.0, "rho_bz": 0.0025, "rho_rz": 0.015, "rho_rx": 0.0004, "Fz": 4000.0}
+    s = p.Sample(t=0.0, values=values, spin=0.0, axle_z=0.29)
+    state = p.frame_state(s, flat_construction(0.0), DIMS, exaggeration=5.0, fz0=4000.0)
+    assert state.poses[p.CONTACT].position == pytest.approx([0.002, 0.0, 0.0], abs=1e-12)
+    assert state.poses[p.FORCES].position[0] == pytest.approx(0.002, abs=1e-12)
+    points = np.concatenate([state.segments[p.SPRING][:, 0], state.segments[p.SPRING][-1:, 1]])
+    z, x = points[:, 2], points[:, 0]
+    assert z[0] == 0.0 and z[-1] == pytest.approx(0.02605, abs=1e-9)
+    assert z[1] == pytest.approx(0.004, abs=1e-9)  # the straight lead
+    assert z[-1] - z[1] == pytest.approx(0.03705 - 0.015, abs=1e-9)  # the coils
+    assert x[0] == 0.0 and x[-1] == pytest.approx(-0.002, abs=1e-12)  # leaning back by ρrx
+    # a residual deflection beyond the band: coils fully compressed, still drawn
+    s = p.Sample(t=0.0, values={**values, "rho_rz": 0.05}, spin=0.0, axle_z=0.29)
+    z = p.frame_state(s, flat_construction(0.0), DIMS, exaggeration=5.0,
+                      fz0=4000.0).segments[p.SPRING][:, :, 2]
+    assert z.max() - z[1:].min() == pytest.approx(p.SPRING_MIN_COILS)
+
+
 # --- plots ------------------------------------------------------------------------------
 def test_cursor_is_a_vertical_line_inserted_at_x():
     from explorer.scene import plots

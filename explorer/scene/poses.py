@@ -232,17 +232,42 @@ def _polyline(points: np.ndarray) -> np.ndarray:
     return np.stack([points[:-1], points[1:]], axis=1)
 
 
-def spring_points(length: float, *, y: float, coils: int = 5,
-                  amplitude: float = 0.01) -> np.ndarray:
-    """A zigzag up the local z axis from 0 to ``length``, swinging along x, at y."""
+def spring_points(length: float, *, y: float, coils: int = 5, amplitude: float = 0.01,
+                  lead: float = 0.0, lean: float = 0.0) -> np.ndarray:
+    """A spring up the local z axis at y: a straight ``lead`` from 0, then a zigzag
+    ``length`` long swinging along x; the top is moved ``lean`` along x (a sheared spring:
+    x grows in proportion to z)."""
     n = 2 * coils + 1
     s = np.concatenate([[0.0], 0.1 + 0.8 * np.linspace(0.0, 1.0, n), [1.0]])
     swing = np.concatenate([[0.0], amplitude * np.where(np.arange(n) % 2 == 0, 1.0, -1.0),
                             [0.0]])  # straight lead-ins at both ends, as a drawn spring has
-    return np.stack([swing, np.full(n + 2, y), s * length], axis=-1)
+    z = np.concatenate([[0.0], lead + s * length]) if lead > 0.0 else s * length
+    x = np.concatenate([[0.0], swing]) if lead > 0.0 else swing
+    top = float(z[-1])
+    if top > 0.0:
+        x = x + lean * z / top
+    return np.stack([x, np.full(z.shape, y), z], axis=-1)
 
 
 IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+
+# Shortest drawn coil length [m]: fully compressed coils still read as a spring.
+SPRING_MIN_COILS = 0.004
+
+
+def residual_spring(gap: float, rho_rz: float, dims: TyreDimensions) -> tuple[float, float]:
+    """(coil length, straight lead) of the drawn residual vertical spring across ``gap``,
+    the drawn distance from the patch up to the ring.
+
+    The coils show the spring as simulated: its free length is the drawn tread band
+    (unloaded radius − ring radius) and it is shortened by the residual deflection ρ_rz
+    true to scale — ρ_rz is most of the tyre's deflection (≈ 19 mm of 22 at FNOMIN
+    standstill), so exaggerated it would not fit the band. A straight lead below the coils
+    takes up the rest of the gap: what the exaggerated belt offset adds to the drawing.
+    """
+    free = dims.unloaded_radius - dims.ring_radius
+    coils = min(max(free - rho_rz, SPRING_MIN_COILS), gap)
+    return coils, gap - coils
 
 
 def basic_segments(construction: ConstructionView, y: float) -> tuple[np.ndarray, np.ndarray]:
@@ -293,17 +318,22 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     # Drawn a hair above the road, so that on level road it is not hidden in it.
     state.poses[PLANE] = Pose(on_plane + PLANE_LIFT * normal, plane_q)
 
-    # Contact patch under the belt centre (its foot on the effective plane).
+    # Contact patch on the effective plane, under the belt centre and moved along the plane
+    # by the residual longitudinal deflection ρrx (exaggerated like the belt).
     foot = belt_centre - float(np.dot(belt_centre - on_plane, normal)) * normal
     foot[1] = 0.0
-    state.poses[CONTACT] = Pose(foot, plane_q)
+    tangent = np.array([np.cos(beta), 0.0, np.sin(beta)])
+    shift = exaggeration * sample["rho_rx"]
+    patch = foot + shift * tangent
+    state.poses[CONTACT] = Pose(patch, plane_q)
 
-    # Residual spring from the patch up to the rigid ring (contact frame: z = normal),
-    # drawn in front of the tyre.
-    ring_bottom = belt_centre - dims.ring_radius * normal
-    length = float(np.dot(ring_bottom - foot, normal))
-    min_length = 0.004  # fully compressed coils still read as a spring
-    state.segments[SPRING] = _polyline(spring_points(max(length, min_length), y=y_overlay))
+    # Residual spring (contact frame: x along the plane, z along its normal), drawn in
+    # front of the tyre, from the patch up to the ring's bottom under the belt centre.
+    gap = max(float(np.dot(belt_centre - dims.ring_radius * normal - foot, normal)),
+              SPRING_MIN_COILS)
+    coils, lead = residual_spring(gap, sample["rho_rz"], dims)
+    state.segments[SPRING] = _polyline(spring_points(coils, y=y_overlay, lead=lead,
+                                                     lean=-shift))
 
     # The two follower points and the line between them.
     followers = _at_overlay(construction.followers, y_overlay)
@@ -311,9 +341,9 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     state.poses[FOLLOWER_FRONT] = Pose(followers[1], IDENTITY.copy())
     state.segments[FOLLOWER_LINE] = np.stack([np.zeros(3), followers[1] - followers[0]])[None]
 
-    # Forces on the tyre at the contact point, in road axes.
+    # Forces on the tyre at the contact patch, in road axes.
     scale = FORCE_ARROW_PER_FZ0 * dims.unloaded_radius / fz0
-    origin = foot.copy()
+    origin = patch.copy()
     origin[1] = y_overlay - 0.01
     state.poses[FORCES] = Pose(origin, IDENTITY.copy())
     forces = [("Fz", 2, sample["Fz"], FORCE_FZ, LABEL_FZ),
