@@ -288,3 +288,13 @@ def test_escaped_comment_of_the_extracted_manual_text():
     (warning,) = [w for w in doc.warnings if w.line is not None]
     assert warning.line == 3 and "backslash" in warning.message
     assert any("no [UNITS] section" in w.message for w in doc.warnings)
+
+
+def test_the_manual_preset_says_how_it_differs_from_the_manuals_text():
+    # The preset writes the banner unescaped, and its header says so (presets/README.md
+    # lists every change): no warning when it is read.
+    text = MANUAL_TYRE.read_text()
+    assert "\n$-----structural\n[STRUCTURAL]\n" in text and "\n\\$" not in text
+    header = " ".join(line[1:].strip() for line in text.splitlines()[:6])
+    assert "'\\$-----structural' written as '$-----structural'" in header
+    assert not [w for w in read_tir(MANUAL_TYRE).warnings if "backslash" in w.message]

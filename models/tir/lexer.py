@@ -123,8 +123,10 @@ def lex_line(number: int, content: str, ending: str, file: str) -> Line:
     if s[0] in COMMENT_CHARS:
         return Line(number, content, ending, Kind.COMMENT)
     if s[0] == "\\" and s[1:2] in ("$", "!"):
-        # "\$-----structural": the manual's printed example escapes one comment's $
-        # (a typesetting artefact, kept in the preset as printed). The reader warns.
+        # "\$-----structural": the manual's text of its property file example escapes
+        # this one comment's $ (a typesetting artefact). The preset writes it without the
+        # backslash (presets/README.md); a file copied from the manual's text keeps it, so
+        # it is read as a comment, and the reader warns.
         return Line(number, content, ending, Kind.COMMENT, name="\\")
     if s[0] == "[":
         m = _SECTION_RE.fullmatch(content)

@@ -216,7 +216,8 @@ class _Builder:
             if kind is Kind.BLANK or kind is Kind.COMMENT:
                 if line.name == "\\":
                     self.warn("a backslash before the comment character (as in the "
-                              "manual's printed example): read as a comment", line.number)
+                              "manual's text of its example): read as a comment",
+                              line.number)
                 continue
             if kind is Kind.SECTION:
                 close_table()
