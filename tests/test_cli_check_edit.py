@@ -55,7 +55,7 @@ def test_check_one_line_per_file(capsys, shared_tir_dir):
     assert lines[1].startswith("teasit_mf61_fsae_obfuscated_empty_values.tir: MF-Tyre 6.x |")
     # the model note in words, so the line says a 6.x file is evaluated only on request
     assert " | 1 note: MF 6.x file: loaded for viewing, evaluated only if you choose that " \
-        "model (--model mf6x), then with the MF-Tyre 5.2 equations" in lines[1]
+        "model (CLI: --model mf6x), then with the MF-Tyre 5.2 equations" in lines[1]
     assert lines[1].index("note:") < lines[1].index(" warnings: ")
 
 

@@ -44,7 +44,7 @@ SWIFT_RING_KEYS = {
 
 # The point first: `check` shows the note shortened on its one-line summary.
 MF6X_NOTE = (
-    "MF 6.x file: loaded for viewing, evaluated only if you choose that model (--model "
+    "MF 6.x file: loaded for viewing, evaluated only if you choose that model (CLI: --model "
     "mf6x), then with the MF-Tyre 5.2 equations, MF 6.x-only parameters ignored (the "
     "explorer implements MF-Tyre 5.2, not MF 6.x)"
 )
