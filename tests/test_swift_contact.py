@@ -86,3 +86,105 @@ def test_the_enveloping_loop_stays_stable_at_speed(tyre, name, a_max):
     assert gains.max() < 0.9
     if a_max is not None:  # the run-away follower stretches a to ≈ 157 mm here
         assert run["a"].max() < a_max
+
+
+# --- the FLT_A filter ---------------------------------------------------------------------
+def test_contact_length_follows_a_load_step_with_the_flt_a_time_constant(tyre):
+    """The axle dropped by 5 mm at t = 0 (rim spin held, flat road): the load steps from
+    4000 N to ≈ 6330 N and a follows as a first-order lag of bandwidth FLT_A = 2000 rad/s
+    (time constant 0.5 ms): (a − a_∞)/(a_0 − a_∞) = exp(−2000·t), a_∞ = (231) at the new
+    load. The normal force itself jumps to ≈ 8 kN and rings with the belt meanwhile."""
+    from dataclasses import replace
+
+    from models.swift.model import OUTPUTS
+
+    free = simulate(tyre, rdf.flat(), speed=10.0, duration=0.001, spin="driven", use_mode=21)
+    lower = free.rig.height - 0.005
+    after = simulate(tyre, rdf.flat(), speed=10.0, duration=0.001, spin="driven",
+                     omega=free["omega"][0], height=lower, use_mode=21)
+    fz = after["Fn"][0] / 4000.0
+    a_end = 0.3135 * (0.0353429027 * fz + 0.135228475 * np.sqrt(fz))  # (231)
+    assert after["a"][0] == pytest.approx(a_end, abs=1e-9)
+    model = make_model(tyre, rdf.flat(), replace(free.rig, height=lower), use_mode=21,
+                       duration=0.01)
+    h = step_size(10.0, 5e-5)
+    t, states, out = Integrator(model, h).run(free.initial_state, 0.0, 101, round(5e-5 / h))
+    a = states[:, INDEX["a"]]
+    assert a[0] == pytest.approx(A_4000, abs=1e-7) and a_end > 1.3 * A_4000
+    np.testing.assert_allclose((a - a_end) / (a[0] - a_end), np.exp(-2000.0 * t), atol=3e-3)
+    Fn = out[:, OUTPUTS.index("Fn")]
+    assert Fn[0] > 1.2 * after["Fn"][0]  # the raw normal force is not what a follows
+
+
+# --- (234)–(235): the longitudinal contact damping -------------------------------------------
+def tau_235(V: float) -> float:
+    """(235): k_cx/c_cx = Q_KC1/(1 + Q_KC2·|Vx|), Q_KC1 = 0.106328549 s, Q_KC2 = 6.6668 s/m."""
+    return 0.106328549 / (1.0 + 6.6668 * V)
+
+
+def test_contact_damping_passes_a_slip_step_through_at_once(tyre):
+    """(234) with a step in the slip velocity V_c,sx: the damper k_cx moves κ at once by
+    τ·ΔV/(σc + τ·|Vx|) — of the final change ΔV/|Vx| the fraction τ·V/(σc + τ·V). The
+    rim driven 0.2 % faster from t = 0 steps V_c,sx by −Re·ΔΩ, and in the steady state
+    κ = (Re·Ω − V)/V (9), so the final change is Re·ΔΩ/V. At 1 m/s,
+    τ = 0.106328549/7.6668 = 13.8687 ms; σc = m·a (232) with m = 1 − Q_AMIN/2 = 0.85 at
+    zero slip (233): 0.85·53.4741 = 45.453 mm; fraction 13.8687/59.322 = 0.23379.
+    Without the damping (Q_KC1 = 0) κ starts where it was."""
+    from dataclasses import replace
+
+    from models.swift.model import OUTPUTS
+    from models.swift.parameters import SwiftParameters
+
+    assert tau_235(1.0) == pytest.approx(0.0138687, rel=1e-5)
+    base = SwiftParameters.from_params(tyre)
+    fractions = []
+    for params in (base, replace(base, q_kc1=0.0)):
+        free = simulate(tyre, rdf.flat(), speed=1.0, duration=0.001, spin="driven",
+                        use_mode=21, params=params)
+        y0 = free.initial_state.copy()
+        y0[INDEX["omega"]] *= 1.002  # the rim driven 0.2 % faster from t = 0
+        model = make_model(tyre, rdf.flat(), free.rig, use_mode=21, params=params)
+        h = step_size(1.0, 1e-3)
+        _, _, out = Integrator(model, h).run(y0, 0.0, 2, round(1e-3 / h))
+        kappa, Re = out[:, OUTPUTS.index("kappa")], out[:, OUTPUTS.index("Re")]
+        final = Re[0] * (y0[INDEX["omega"]] - free["omega"][0]) / 1.0
+        fractions.append((kappa[0] - free["kappa"][0]) / final)
+    assert fractions[0] == pytest.approx(0.23379, rel=0.01)
+    assert abs(fractions[1]) < 1e-9
+
+
+def lightest_in_plane_mode(tyre, speed: float, params) -> float:
+    """Damping ratio of the lowest in-plane vibration mode (rim spin against the tyre,
+    ≈ 25–30 Hz with the free rim) of the rig linearised in steady free rolling."""
+    from models.swift.integrate import numerical_jacobian
+
+    run = simulate(tyre, rdf.flat(), speed=speed, duration=0.001, use_mode=21, params=params)
+    model = make_model(tyre, rdf.flat(), run.rig, use_mode=21, params=params)
+    y = run.initial_state
+    model.rhs(0.0, y.tolist())
+    model.slip.refresh(*model.probe[:3])
+    ev = np.linalg.eigvals(numerical_jacobian(model.rhs, 0.0, y, frozen=model.frozen(),
+                                              central=True))
+    ev = ev[ev.imag > 2.0 * np.pi * 10.0]
+    lowest = ev[np.argmin(np.abs(ev))]
+    assert 20.0 < abs(lowest) / (2.0 * np.pi) < 35.0
+    return float(-lowest.real / abs(lowest))
+
+
+def test_contact_damping_matters_at_low_speed(tyre):
+    """The manual: (234)–(235) "increase damping at lower speeds". The relaxation alone
+    damps the wheel's spin mode less and less as V → 0 (σc/V grows); the damper k_cx does
+    not fade: at 1 m/s it more than doubles the damping ratio, at 10 m/s it adds little."""
+    from dataclasses import replace
+
+    from models.swift.parameters import SwiftParameters
+
+    base = SwiftParameters.from_params(tyre)
+    undamped = replace(base, q_kc1=0.0)
+    slow = lightest_in_plane_mode(tyre, 1.0, base), lightest_in_plane_mode(tyre, 1.0,
+                                                                            undamped)
+    fast = lightest_in_plane_mode(tyre, 10.0, base), lightest_in_plane_mode(tyre, 10.0,
+                                                                             undamped)
+    assert slow[0] > 2.0 * slow[1]
+    assert fast[0] < 1.25 * fast[1]
+    assert slow[1] < fast[1]  # without it the mode is least damped at low speed
