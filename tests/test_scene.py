@@ -395,6 +395,16 @@ def test_scene_nodes_are_built_and_updated():
         belt = server.scene.get_handle_by_name(p.BELT)
         assert belt.wxyz == pytest.approx(state.poses[p.BELT].wxyz)
         assert swift.handles[p.PATCH].scale == pytest.approx((0.1, 1.0, 1.0))  # 2a
+        assert swift.handles[p.PATCH].visible
+        # Lifted off (Fz = 0): no patch, though the filtered a has not reached 0 yet.
+        from explorer.scene.runs import patch_half_length
+
+        assert patch_half_length({"a": 0.03, "Fz": 0.0}) == 0.0
+        assert patch_half_length({"a": 0.03, "Fz": 10.0}) == 0.03
+        swift.update(state, half_length=0.0)
+        assert not swift.handles[p.PATCH].visible
+        swift.update(state, half_length=0.05)
+        assert swift.handles[p.PATCH].visible
         assert swift.handles[p.LABEL_STATE].text.startswith("w = 0.0 mm")
         swift.remove()
         assert server.scene.get_handle_by_name(p.WHEEL) is None

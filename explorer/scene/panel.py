@@ -25,7 +25,14 @@ from explorer.scene import plots
 from explorer.scene import poses as p
 from explorer.scene import recording as rec
 from explorer.scene import scene as sc
-from explorer.scene.runs import Prepared, RunInputs, make_road, prepare, slow_motion_factors
+from explorer.scene.runs import (
+    Prepared,
+    RunInputs,
+    make_road,
+    patch_half_length,
+    prepare,
+    slow_motion_factors,
+)
 from models.swift.readings import READINGS
 
 log = logging.getLogger(__name__)
@@ -445,7 +452,7 @@ class SwiftPanel:
             return
         sample, construction, state = prepared.frame(t, float(self.exaggeration.value))
         with self.client.atomic():
-            scene.update(state, half_length=sample["a"])
+            scene.update(state, half_length=patch_half_length(sample))
             self._follow(sample)
         self.frames_sent += 1
         now = time.perf_counter()

@@ -24,7 +24,7 @@ import numpy as np
 import viser
 
 from explorer.scene import scene as sc
-from explorer.scene.runs import Prepared
+from explorer.scene.runs import Prepared, patch_half_length
 
 RECORDING_FPS = 30.0
 VIEWER_NAME = "viewer.html"
@@ -66,14 +66,14 @@ def record(prepared: Prepared, *, exaggeration: float, rate: float,
                               plane_length=prepared.plane_length)
         scene.set_basic_curves(*prepared.overview())
         _, _, state = prepared.frame(t0, exaggeration)
-        scene.update(state, half_length=anim.sample(t0)["a"])
+        scene.update(state, half_length=patch_half_length(anim.sample(t0)))
         serializer = server.get_scene_serializer()
         n = max(math.ceil((t1 - t0) / rate * fps), 1)
         for i in range(1, n + 1):
             t = min(t0 + i * rate / fps, t1)
             serializer.insert_sleep(1.0 / fps)
             _, _, state = prepared.frame(t, exaggeration)
-            scene.update(state, half_length=anim.sample(t)["a"])
+            scene.update(state, half_length=patch_half_length(anim.sample(t)))
         serializer.insert_sleep(1.0)  # hold the last frame a moment before looping
         return serializer.serialize()
     finally:

@@ -144,6 +144,12 @@ class Prepared:
                                    camber=self.inputs.camber)
 
 
+def patch_half_length(sample) -> float:
+    """The contact patch drawn at an instant: the run's half length a (231) while the
+    tyre touches the road, none while it is off (a, filtered, lags the lift-off)."""
+    return float(sample["a"]) if sample["Fz"] > 0.0 else 0.0
+
+
 def axle_heights(run) -> np.ndarray | float:
     """The axle height of every sample (the data's ``z_axle``, else the rig's height)."""
     names = run.data.dtype.names

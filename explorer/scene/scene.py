@@ -176,6 +176,7 @@ class SwiftScene:
                 handle.position = pose.position
                 handle.wxyz = pose.wxyz
         h[p.PATCH].scale = (max(2.0 * half_length, 1e-3), 1.0, 1.0)
+        self._set_visible(p.PATCH, half_length > 0.0)  # no patch while lifted off
         for name, segments in state.segments.items():
             if len(segments):
                 h[name].points = segments.astype(np.float32)
