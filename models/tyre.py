@@ -110,22 +110,37 @@ class Tyre:
         notes: list[str] | tuple[str, ...] = (),
         loaded: Mapping[str, float] | None = None,
         _edited_from: Tyre | None = None,
+        _changed: Mapping[str, float] | None = None,
     ) -> None:
         model = ModelKind(model)
-        numeric = document.numeric_params()
         base = _edited_from
-        if (base is not None and base.model == model
-                and numeric.keys() == base._numeric_keys
-                and document.warnings == base.document.warnings):
-            # Only values changed: the keys that take defaults and the notes on the file
-            # are the base tyre's (the same numeric keys, the same reader warnings).
-            params = dict(base.params)
+        changed = _changed_values(base, document, model, _changed)
+        prepared = None
+        if changed is not None:
+            # Values of keys the file has changed, nothing else: the base tyre's
+            # parameters, notes and numeric keys with those values, and its prepared
+            # coefficients edited rather than rebuilt (the GUI's λ sliders land here).
+            params = {**base.params, **changed}
             file_notes = base._file_notes
+            numeric_keys = base._numeric_keys
+            edit = getattr(base._backend, "prepare_edit", None)
+            if edit is not None and base._prepared is not None:
+                prepared = edit(base._prepared, changed)
         else:
-            params = _default_params(model)
-            file_notes = tuple([str(w) for w in document.warnings]
-                               + [str(w) for w in document.default_warnings(model)])
-        params.update(numeric)
+            numeric = document.numeric_params()
+            if (base is not None and base.model == model
+                    and numeric.keys() == base._numeric_keys
+                    and document.warnings == base.document.warnings):
+                # Only values changed: the keys that take defaults and the notes on the
+                # file are the base tyre's (the same numeric keys, reader warnings).
+                params = dict(base.params)
+                file_notes = base._file_notes
+            else:
+                params = _default_params(model)
+                file_notes = tuple([str(w) for w in document.warnings]
+                                   + [str(w) for w in document.default_warnings(model)])
+            params.update(numeric)
+            numeric_keys = frozenset(numeric)
         warnings = [*file_notes, *notes]
 
         use_mode_value = params.get("USE_MODE", 4.0)
@@ -149,11 +164,11 @@ class Tyre:
         set_(self, "_asked", asked)
         set_(self, "_notes", tuple(notes))
         set_(self, "_file_notes", file_notes)
-        set_(self, "_numeric_keys", frozenset(numeric))
+        set_(self, "_numeric_keys", numeric_keys)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
-        set_(self, "_backend", None)
+        set_(self, "_backend", base._backend if prepared is not None else None)
         set_(self, "_edits", None)
-        set_(self, "_prepared", None)
+        set_(self, "_prepared", prepared)
         if model == ModelKind.MF6X and not asked:
             warnings.append(f"{document.name}: {MF6X_NOTE}")
         else:
@@ -261,7 +276,7 @@ class Tyre:
             clean[name] = number
         document = self.document.with_values(clean)
         return Tyre(document, self.model, asked=self._asked, notes=self._notes,
-                    loaded=self._loaded, _edited_from=self)
+                    loaded=self._loaded, _edited_from=self, _changed=clean)
 
     def to_tir(self) -> bytes:
         """The `.tir` bytes: the loaded file with only the edited values changed."""
@@ -278,6 +293,26 @@ class Tyre:
                     changed[key] = (before, now)
             object.__setattr__(self, "_edits", MappingProxyType(changed))
         return dict(self._edits)
+
+
+def _changed_values(base: Tyre | None, document: Any, model: ModelKind,
+                    changed: Mapping[str, float] | None) -> dict[str, float] | None:
+    """The SI values ``changed`` took in ``document``, when that is all that differs from
+    ``base`` (keys the file already has, numbers, the same model and reader warnings);
+    else None (the new tyre is built from the whole document)."""
+    if base is None or changed is None or base.model != model:
+        return None
+    if document.warnings != base.document.warnings:
+        return None
+    out: dict[str, float] = {}
+    for key in changed:
+        if key not in base._numeric_keys:
+            return None  # a key the writer added (or SECTION.KEY): the numeric keys change
+        value = document.value(key)
+        if not isinstance(value, float):
+            return None
+        out[key] = value  # as the file now reads it (the writer's text, read back)
+    return out
 
 
 def load_tyre(

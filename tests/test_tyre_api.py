@@ -300,12 +300,25 @@ def test_mirrored_result_satisfies_76_in_its_own_intermediates(path) -> None:
 
 
 PRESET_TYRES = sorted(MANUAL_TYRE.parent.glob("*.tir"))
+_POINTS = (np.array([800.0, 3000.0, 5200.0]), np.array([-0.1, 0.02, 0.3]),
+           np.array([0.05, -0.2, 0.01]), np.array([0.0, 0.03, -0.05]),
+           np.array([5.0, 20.0, 35.0]))
 
 
 @pytest.mark.parametrize("path", PRESET_TYRES, ids=lambda p: p.stem)
-def test_an_edit_of_values_equals_the_tyre_built_from_scratch(path) -> None:
+def test_an_edit_of_values_equals_the_tyre_built_from_scratch(path, monkeypatch) -> None:
     """with_params keeps defaults and file notes of the tyre it edits (when only values
     changed): the result must equal a Tyre made from the edited document alone."""
+    import models.mf52
+    import models.mfmc
+
+    full_builds: list[str] = []
+    for module in (models.mf52, models.mfmc):
+        def counting(params, *, source="<parameters>", _prepare=module.prepare):
+            full_builds.append(source)
+            return _prepare(params, source=source)
+
+        monkeypatch.setattr(module, "prepare", counting)
     rng = np.random.default_rng(7)
     tyre = load_tyre(path)
     numeric = sorted(k for k in tyre.document.numeric_params()
@@ -315,7 +328,9 @@ def test_an_edit_of_values_equals_the_tyre_built_from_scratch(path) -> None:
         keys = rng.choice(numeric, size=3, replace=False)
         edits = {k: float(edited.params[k] * rng.uniform(0.5, 1.5) + rng.normal(0, 1e-3))
                  for k in keys}
+        builds_before = len(full_builds)
         edited = edited.with_params(**edits)
+        rebuilt = len(full_builds) > builds_before
         fresh = Tyre(edited.document, edited.model, asked=False,
                      notes=tyre._notes, loaded=tyre.params)
         assert dict(edited.params) == dict(fresh.params)
@@ -325,6 +340,16 @@ def test_an_edit_of_values_equals_the_tyre_built_from_scratch(path) -> None:
         assert edited._file_notes is tyre._file_notes  # the fast path was the one tested
         for key, value in edits.items():
             assert edited.params[key] == value
+        # The prepared coefficients were edited in place of a rebuild where they could
+        # be (not for validity-range keys): the model gives exactly the fresh tyre's.
+        rebuild = {"KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX", "FZMIN",
+                   "FZMAX", "LONGVL"}
+        assert rebuilt == bool(rebuild & set(keys)), keys
+        a = edited.evaluate(*_POINTS)
+        b = fresh.evaluate(*_POINTS)
+        for name in ("Fx", "Fy", "Mz", "Mx", "My", "Kx", "Ky", "Bt", "Dr", "Re",
+                     "sigma_alpha"):
+            np.testing.assert_array_equal(a[name], b[name], err_msg=name)
     # A new key (not in the file) changes which keys take defaults: built from scratch.
     lean = load_tyre(MANUAL_TYRE.read_text(encoding="utf-8")
                      .replace("LGAX                      = 1\n", "").encode(), name="lean.tir")

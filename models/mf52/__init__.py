@@ -17,4 +17,10 @@ def prepare(params: Mapping[str, float], *, source: str = "<parameters>") -> MF5
     return MF52Parameters.from_mapping(params, source=source)
 
 
-__all__ = ["MODEL_NAME", "MF52Parameters", "evaluate", "prepare"]
+def prepare_edit(prepared: MF52Parameters, changed: Mapping[str, float]
+                 ) -> MF52Parameters | None:
+    """``prepared`` with the values ``changed`` (SI), or None: build it with prepare()."""
+    return prepared.edited(changed)
+
+
+__all__ = ["MODEL_NAME", "MF52Parameters", "evaluate", "prepare", "prepare_edit"]

@@ -67,6 +67,13 @@ DERIVED = (
 )  # fmt: skip
 
 
+_KEY_SET = frozenset(KEYS)
+# Keys whose edit goes through the full build: checked there, or read into `valid`.
+_REBUILD_KEYS = frozenset(REQUIRED) | {
+    "LFZO", "KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX", "FZMIN", "FZMAX",
+}
+
+
 def _guard(value: float) -> float:
     """A constant denominator pushed away from zero (the note's signed epsilon)."""
     return value + (EPS if value >= 0.0 else -EPS) if abs(value) < EPS else value
@@ -100,6 +107,13 @@ class MF52Parameters:
             raise TyreFileError(
                 "the unloaded radius must be positive", file=source, key="UNLOADED_RADIUS"
             )
+        object.__setattr__(self, "source", source)
+        # KPUMIN/MAX, ALPMIN/MAX, CAMMIN/MAX, FZMIN/MAX (models.limits)
+        object.__setattr__(self, "valid", ValidityRange.from_params(upper))
+        self._derive()
+
+    def _derive(self) -> None:
+        """The constants derived from the coefficients (see DERIVED)."""
         derived = {
             "Fz0": self.FNOMIN,
             "Fz0s": _guard(self.FNOMIN * self.LFZO),
@@ -108,12 +122,27 @@ class MF52Parameters:
             "Ty_load": _guard(self.PTY2 * self.FNOMIN * self.LFZO),
             "Ky_over_muy": self.LKY / _guard(self.LMUY),
             "inv_Vref": 1.0 / self.LONGVL if self.LONGVL > 0.0 else 0.0,
-            "source": source,
-            # KPUMIN/MAX, ALPMIN/MAX, CAMMIN/MAX, FZMIN/MAX (models.limits)
-            "valid": ValidityRange.from_params(upper),
         }
         for key, value in derived.items():
             object.__setattr__(self, key, value)
+
+    def edited(self, changed: Mapping[str, float]) -> MF52Parameters | None:
+        """A copy with the coefficients ``changed`` (SI) set, without re-reading every
+        key; None when an edit needs the full build (a required or validity-range key,
+        λFz0, or a value that is not a finite number)."""
+        if not changed.keys().isdisjoint(_REBUILD_KEYS):
+            return None
+        new = object.__new__(MF52Parameters)
+        for key in MF52Parameters.__slots__:
+            object.__setattr__(new, key, getattr(self, key))
+        for key, raw in changed.items():
+            if key not in _KEY_SET:
+                continue  # not a 5.2 coefficient (e.g. a SWIFT one): nothing here uses it
+            if isinstance(raw, str) or not math.isfinite(value := float(raw)):
+                return None
+            object.__setattr__(new, key, value)
+        new._derive()
+        return new
 
     @classmethod
     def from_mapping(

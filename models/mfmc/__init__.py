@@ -14,6 +14,12 @@ from models.mfmc.evaluate import MODEL_NAME, evaluate
 from models.mfmc.params import Prepared, prepare
 from models.mfmc.vertical import compression, effective_rolling_radius, normal_load
 
+
+def prepare_edit(prepared: Prepared, changed) -> Prepared | None:
+    """``prepared`` with the values ``changed`` (SI), or None: build it with prepare()."""
+    return prepared.edited(changed)
+
+
 __all__ = [
     "MODEL_NAME",
     "Prepared",
@@ -23,4 +29,5 @@ __all__ = [
     "evaluate",
     "normal_load",
     "prepare",
+    "prepare_edit",
 ]

@@ -58,6 +58,12 @@ REQUIRED = ("FNOMIN", "UNLOADED_RADIUS")
 OPTIONAL_POSITIVE = {"LONGVL": 16.7}  # a missing LONGVL falls back to the usual 16.7 m/s
 
 
+# Keys whose edit goes through the full prepare(): checked there, or read into `valid`.
+_REBUILD_KEYS = frozenset(REQUIRED) | frozenset(OPTIONAL_POSITIVE) | {
+    "LFZO", "KPUMIN", "KPUMAX", "ALPMIN", "ALPMAX", "CAMMIN", "CAMMAX", "FZMIN", "FZMAX",
+}
+
+
 class Prepared(Mapping[str, float]):
     """An immutable, complete MF-MCTyre coefficient set: ``p["PCY2"]`` or ``p.PCY2``, SI.
 
@@ -83,6 +89,18 @@ class Prepared(Mapping[str, float]):
         init(self, "Ky_over_muy", v.get("LKY", 1.0) / _guard(v.get("LMUY", 1.0)))  # (149), (154)
         init(self, "R0", v["UNLOADED_RADIUS"])
         init(self, "inv_Vref", 1.0 / v["LONGVL"])
+
+    def edited(self, changed: Mapping[str, float]) -> Prepared | None:
+        """A copy with the values ``changed`` (SI) set; None when an edit needs the full
+        :func:`prepare` (a required or validity-range key, λFz0, LONGVL, not a number)."""
+        if not changed.keys().isdisjoint(_REBUILD_KEYS):
+            return None
+        values = dict(self._values)
+        for key, raw in changed.items():
+            if isinstance(raw, str | bool) or not math.isfinite(value := float(raw)):
+                return None
+            values[key] = value
+        return Prepared(values, source=self.source)
 
     def __getitem__(self, key: str) -> float:
         return self._values[key]
