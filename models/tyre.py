@@ -35,7 +35,7 @@ _MF52_FAMILY = frozenset({ModelKind.MF52, ModelKind.SWIFT10, ModelKind.MF6X})
 
 MF6X_NOTE = (
     "MF-Tyre 6.x file: this explorer implements the 2002 models only; load it with "
-    "model=ModelKind.MF6X (CLI: --model 'MF-Tyre 6.x') to evaluate it with the MF-Tyre 5.2 "
+    "model=ModelKind.MF6X (CLI: --model mf6x) to evaluate it with the MF-Tyre 5.2 "
     "equations, which ignore every 6.x-only parameter"
 )
 
@@ -170,7 +170,8 @@ class Tyre:
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
         if model == ModelKind.MF6X and not asked:
-            warnings.append(f"{document.name}: {MF6X_NOTE}")
+            if not any("MF 6.x" in n for n in notes):  # (load_tyre passes the reader's)
+                warnings.append(f"{document.name}: {MF6X_NOTE}")
         else:
             # Built once, here, so a bad parameter fails at load with file and key.
             try:
