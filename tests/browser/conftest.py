@@ -162,6 +162,21 @@ def wait_for_uplot_change(page, uuid: str, before: list[list[float]], timeout=15
     return uplot_data(page, uuid)
 
 
+def click(page, locator, *, within: float = 30.0) -> None:
+    """Click ``locator`` even while a notification covers it: viser shows them over the
+    top-left of the panels (the software-WebGL notice can appear at any moment in the
+    first seconds), and a covered element waits out Playwright's whole timeout."""
+    deadline = time.monotonic() + within
+    while True:
+        dismiss_notifications(page)
+        try:
+            locator.click(timeout=2000)
+            return
+        except Exception:
+            if time.monotonic() > deadline:
+                raise
+
+
 def dismiss_notifications(page) -> None:
     """Close notifications (e.g. 'Software WebGL rendering detected') that cover controls."""
     for button in page.locator(".mantine-Notification-root button").all():

@@ -15,6 +15,7 @@ import pytest
 
 from models import load_tyre
 from tests.browser.conftest import (
+    click,
     dismiss_notifications,
     labelled,
     number_box,
@@ -40,14 +41,7 @@ def _chart(page, key: str) -> str:
 
 
 def _open_tab(page, name: str) -> None:
-    tab = page.get_by_role("tab", name=name, exact=True).first
-    dismiss_notifications(page)  # viser shows them over the top-left of the panels
-    try:
-        tab.click(timeout=3000)
-    except Exception:  # one without a close button (upload progress) closes by itself
-        page.locator(".mantine-Notification-root").first.wait_for(state="detached",
-                                                                  timeout=15_000)
-        tab.click()
+    click(page, page.get_by_role("tab", name=name, exact=True).first)
 
 
 def _view_button(page, name: str):
@@ -57,7 +51,7 @@ def _view_button(page, name: str):
 def _open_view(page, name: str) -> None:
     """Choose a plot view in the Plots tab; wait until the server has shown it."""
     _open_tab(page, "Plots")
-    _view_button(page, name).click()
+    click(page, _view_button(page, name))
     expect(_view_button(page, name)).to_have_text(f"● {name}", timeout=10_000)
 
 

@@ -15,15 +15,20 @@ import numpy as np
 import pytest
 
 from explorer.scene import poses as p
-from tests.browser.conftest import _wait_for_new_view, dismiss_notifications, number_box
+from tests.browser.conftest import (
+    _wait_for_new_view,
+    click,
+    dismiss_notifications,
+    number_box,
+)
 
 CLEAT_START, CLEAT_LENGTH = 1.0, 0.05  # presets/roads/cleat_10x50mm.rdf
 
 
 def _open_swift(page):
     """Open the SWIFT 3-D tab and its scene; returns the tab's SwiftPanel."""
-    page.get_by_role("tab", name="SWIFT 3-D", exact=True).first.click()
-    page.get_by_role("button", name="Open the 3-D view").click()
+    click(page, page.get_by_role("tab", name="SWIFT 3-D", exact=True).first)
+    click(page, page.get_by_role("button", name="Open the 3-D view"))
     deadline = time.monotonic() + 30
     while page.view._swift_panel is None and time.monotonic() < deadline:
         time.sleep(0.05)
