@@ -29,6 +29,7 @@ from __future__ import annotations
 import logging
 import math
 import threading
+from collections import OrderedDict
 from collections.abc import Callable, Collection, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -124,6 +125,9 @@ class LatestOnly:
                 log.debug("coalesced job failed", exc_info=True)
 
 
+BASELINE_CACHE = 64  # baseline sample sets kept per session (~30 kB each for a view)
+
+
 class Session:
     """The state of one browser tab: tyre, edits, operating point, settings, road."""
 
@@ -138,7 +142,11 @@ class Session:
         self._settings = Settings()
         self._road = road
         self._version = 0
-        self._baseline_cache: tuple[tuple, object] | None = None
+        # Baseline samples by what they depend on, newest last (a slider dragged back
+        # and forth revisits its steps); cleared when the baseline tyre changes, so a
+        # key's id(baseline) always names a live tyre.
+        self._baseline_cache: OrderedDict[tuple, object] = OrderedDict()
+        self._baseline_cache_of: object | None = None
         self.redraw = LatestOnly()
 
     # -- construction ------------------------------------------------------------------
@@ -216,15 +224,25 @@ class Session:
                plots: Collection[str] | None = None) -> CurveSet:
         """The plots ``plots`` (keys; default every plot) for ``state`` (default: now).
 
-        The baseline part is cached (for the last point, settings and plots)."""
+        The baseline part is cached (for the last BASELINE_CACHE points, settings and
+        plot sets of the same baseline tyre)."""
         s = state or self.snapshot()
         wanted = frozenset(PLOT_KEYS if plots is None else plots)
         key = baseline_key(s.point, s.settings, s.baseline, wanted)
         cache = self._baseline_cache
-        cached = cache[1] if cache is not None and cache[0] == key else None
+        with self._lock:
+            if self._baseline_cache_of is not s.baseline:
+                cache.clear()
+                self._baseline_cache_of = s.baseline
+            cached = cache.get(key)
         result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
                                 baseline_samples=cached)
-        self._baseline_cache = (key, result.baseline_samples)
+        with self._lock:
+            if self._baseline_cache_of is s.baseline:
+                cache[key] = result.baseline_samples
+                cache.move_to_end(key)
+                while len(cache) > BASELINE_CACHE:
+                    cache.popitem(last=False)
         return result
 
     # -- operating point and settings --------------------------------------------------

@@ -95,6 +95,36 @@ def test_an_edit_costs_one_evaluation_and_a_point_change_two(session):
     assert session.curves().evaluations == 1  # unedited: the tyre is its own baseline
 
 
+def test_baseline_samples_of_recent_points_are_kept(session):
+    """Dragging a slider back over its steps with an edited tyre: the baseline (the file
+    as loaded) at a revisited point comes from the cache; a new baseline tyre clears it."""
+    from explorer.session import BASELINE_CACHE
+
+    session.edit("LMUY", 0.9)
+    loads = [3000.0 + 10.0 * i for i in range(5)]
+    for fz in loads:
+        session.set_point(Fz=fz)
+        assert session.curves().evaluations == 2
+    for fz in reversed(loads):
+        session.set_point(Fz=fz)
+        again = session.curves()
+        assert again.evaluations == 1
+        # ... and they are the right samples: those of the file as loaded at that load.
+        fresh = compute_curves(session.baseline, session.baseline, session.point,
+                               session.settings)
+        np.testing.assert_array_equal(again.plots["Fy_alpha"].series_named("as loaded").y,
+                                      fresh.plots["Fy_alpha"].current.y)
+    for i in range(BASELINE_CACHE + 1):  # the oldest falls out
+        session.set_point(Fz=5000.0 + i)
+        session.curves()
+    session.set_point(Fz=loads[0])
+    assert session.curves().evaluations == 2
+    session.load(MANUAL_TYRE.read_bytes(), "again.tir")  # a new baseline tyre
+    session.edit("LMUY", 0.9)
+    session.set_point(Fz=loads[0])
+    assert session.curves().evaluations == 2
+
+
 class CountingTyre:
     """A tyre that records the broadcast shape of the inputs of each evaluate call."""
 
