@@ -90,8 +90,11 @@ class Batch:
         """
         lay = self.layout()
         x = lay.inputs
-        result = tyre.evaluate(x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
-                               use_mode=use_mode, limits=limits)
+        # An absurd edit (PKY1 = 1e308) gives inf and NaN, drawn as gaps and said in the
+        # readout; numpy's warnings about it would only fill the server's log.
+        with np.errstate(all="ignore"):
+            result = tyre.evaluate(x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
+                                   use_mode=use_mode, limits=limits)
         values = {q: result[q] for q in quantities if q in result}
         out = {name: {q: (v[cols] if row is None else v[row, cols])
                       for q, v in values.items()}

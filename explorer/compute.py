@@ -593,7 +593,8 @@ def nice_range(lo: float, hi: float, current: tuple[float, float] | None = None,
         lo, hi = hi, lo
     span = hi - lo
     if span <= 1e-12 * max(abs(lo), abs(hi), 1e-12):
-        half = max(abs(hi) * 0.1, 1e-3)
+        # A flat curve: ±10 % around it, or ±1 around zero (an output the USE_MODE masks)
+        half = abs(hi) * 0.1 if abs(hi) > 1e-9 else 1.0
         lo, hi, span = lo - half, hi + half, 2 * half
     if current is not None:
         c_lo, c_hi = current

@@ -32,7 +32,10 @@ CURRENT = "#1565c0"
 BASELINE = "#6b6b6b"
 MARKER = "#d32f2f"
 FAMILY = ("#ef6c00", "#2e7d32", "#6a1b9a", "#00838f", "#ad1457", "#827717", "#4e342e",
-          "#283593")
+          "#f9a825")  # none close to the current curve's blue
+# A family member keeps its colour whichever other family is on: loads take the first
+# three colours, cambers the next five (friction-circle α curves count from the first).
+FAMILY_OFFSET = {"Fz": 0, "γ": 3}
 GUIDES = {  # teaching construction: (colour, dash, width)
     "peak D": ("#2e7d32", [3, 3], 1.5),
     "peak −D": ("#2e7d32", [3, 3], 1.5),
@@ -73,11 +76,13 @@ def series_style(label: str, role: str, index: int) -> dict:
 def series_config(plot: Plot) -> tuple[dict, ...]:
     x_series = {"label": plot.x_label}
     styles = []
-    family_index = 0
+    counts: dict[str, int] = {}
     for s in plot.series:
-        styles.append(series_style(s.label, s.role, family_index))
+        family = s.label.split(" ", 1)[0]  # "Fz = 2000 N", "γ = +3°", "α = -8°"
+        index = FAMILY_OFFSET.get(family, 0) + counts.get(family, 0)
+        styles.append(series_style(s.label, s.role, index))
         if s.role == "family":
-            family_index += 1
+            counts[family] = counts.get(family, 0) + 1
     return (x_series, *styles)
 
 

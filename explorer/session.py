@@ -49,7 +49,7 @@ from models.schema import ModelKind, find
 
 log = logging.getLogger(__name__)
 
-MAX_UPLOAD_BYTES = 5 * 1024 * 1024  # 5 MB: larger uploads are refused (issue 4)
+MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB)
 
 # Models a file may be evaluated as, by the model detected in it (the first is the file's).
 # SWIFT-Tyre's steady state is MF-Tyre 5.2; MF-Tyre 5.2 and MF-MCTyre 1.1 parameters are
@@ -338,8 +338,8 @@ class Session:
         """
         if len(content) > MAX_UPLOAD_BYTES:
             raise TyreFileError(
-                f"file is {len(content) / 1e6:.1f} MB; uploads are limited to "
-                f"{MAX_UPLOAD_BYTES // (1024 * 1024)} MB", file=name)
+                f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
+                f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
         tyre = read_tyre(bytes(content), name, None)
         check_model(tyre)
         self._replace_tyre(tyre)

@@ -266,6 +266,8 @@ class TabView:
                      + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
                      + " when the file's camber range reaches ±30°: motorcycle tyres)")
             self.camber_family.on_update(self.guard(self._on_family))
+            gui.add_markdown("Drawn on Fy–α, Fx–κ, Mz–α, Mx–α and (loads) Fy–γ: the views "
+                             "Forces, Moments and Camber & load.")
         gui.add_markdown(
             "<small>Plots: **solid** the tyre with its edits, **dashed** the file as "
             "loaded, **red dot** this operating point; families in colour. Axes of "
@@ -314,7 +316,7 @@ class TabView:
         load.on_click(self.guard(self._on_load_preset))
         self.upload = gui.add_upload_button(
             "Upload .tir", mime_type="*/*",
-            hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // (1024 * 1024)} MB")
+            hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // 2**20} MiB")
         self.upload.on_upload(self.guard(self._on_upload))
         download = gui.add_button("Download edited .tir",
                                   hint="The loaded file with only the edited values changed")

@@ -427,7 +427,7 @@ def test_bad_upload_keeps_tyre_edits_and_point(session):
         session.load(broken, "broken.tir")
     assert str(err.value).startswith("broken.tir:")  # FILE:LINE: message
     assert str(err.value).split(":")[1].isdigit()
-    with pytest.raises(TyreFileError, match="5 MB"):
+    with pytest.raises(TyreFileError, match="limited to 5 MiB"):
         session.load(b"$" * (MAX_UPLOAD_BYTES + 1), "huge.tir")
     assert session.tyre is tyre and session.point == point
     assert session.edits() == [("LMUX", 1.0, 0.9)]
@@ -644,3 +644,42 @@ def test_y_extent_skips_nan_guides_and_series_without_a_finite_bound():
     # series of unequal lengths are reduced one by one
     assert extent(Series("a", "current", np.array([1.0, 9.0])),
                   Series("b", "baseline", np.array([-3.0, np.nan, 4.0]))) == (-3.0, 9.0)
+
+
+def test_a_flat_zero_curve_gets_a_readable_axis():
+    """USE_MODE 0 masks every force: the y axis is ±1-ish, not ±0.002 with repeats."""
+    lo, hi = nice_range(0.0, 0.0)
+    assert lo <= -1.0 and hi >= 1.0 and hi - lo <= 4.0
+    lo, hi = nice_range(-12.54, -12.54)  # a flat non-zero curve: ±10 % around it
+    assert lo < -12.54 < hi and hi - lo < 5.0
+
+
+def test_family_colours_do_not_depend_on_the_other_family(session):
+    from explorer.plots import FAMILY, series_config
+
+    def colours(**families):
+        session.set_settings(**families)
+        plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+        return {s["label"]: s["stroke"] for s in series_config(plot)[1:]}
+
+    camber_only = colours(load_family=False, camber_family=True)
+    both = colours(load_family=True, camber_family=True)
+    load_only = colours(load_family=True, camber_family=False)
+    for label, colour in camber_only.items():
+        if label.startswith("γ"):
+            assert both[label] == colour, label
+    for label, colour in load_only.items():
+        if label.startswith("Fz ="):
+            assert both[label] == colour, label
+    family = [c for label, c in both.items() if label.startswith(("Fz =", "γ ="))]
+    assert len(family) == len(set(family)) == 8 and set(family) <= set(FAMILY)
+
+
+def test_an_absurd_edit_draws_gaps_without_numpy_warnings(session):
+    import warnings
+
+    session.edit("PKY1", 1e308)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RuntimeWarning would fail here
+        curves = session.curves(plots=("Fy_alpha", "Fx_kappa"))
+    assert not np.isfinite(curves.plots["Fy_alpha"].current.y).all()

@@ -33,6 +33,7 @@ from explorer.scene.runs import (
     prepare,
     slow_motion_factors,
 )
+from models.errors import TyreFileError
 from models.swift.readings import READINGS
 
 log = logging.getLogger(__name__)
@@ -327,6 +328,13 @@ class SwiftPanel:
         try:
             road = make_road(inputs, road_file)
             prepared = prepare(tyre, road, inputs)
+        except TyreFileError as exc:  # e.g. a tyre without rigid-ring data: said in the tab
+            log.warning("SWIFT run not possible: %s", exc)
+            self.status.content = (f"**No SWIFT run:** {exc}. The scene below is the last "
+                                   "run's; load a SWIFT-Tyre file to run again.")
+            self.progress.visible = False
+            self.set_playing(False)
+            return
         except Exception as exc:  # shown to the user; the previous run stays on screen
             log.exception("SWIFT run failed")
             self.status.content = f"**Run failed:** {exc}"
