@@ -87,15 +87,22 @@ def test_fz_slider_changes_the_plotted_fy_peak(open_page):
         thumb.press("ArrowRight")
     page.wait_for_function("(t) => t.getAttribute('aria-valuenow') === '4200'",
                            arg=thumb.element_handle())
-    after = wait_for_uplot_change(page, uuid, before)
+    _wait_until(lambda: page.view.session.point.Fz == 4200.0)
     assert page.view.session.point.Fz == 4200.0
+    # What the page draws is what the session computes for that point (the page may
+    # first show an intermediate step of the 20: wait for the last one's curve).
+    expected = page.view.session.curves().plots["Fy_alpha"].current.y
+    after = wait_for_uplot_change(page, uuid, before)
+    deadline = time.monotonic() + 15
+    while (not np.allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
+           and time.monotonic() < deadline):
+        time.sleep(0.05)
+        after = uplot_data(page, uuid)
+    np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
     # The peak follows the load: D_y = μ_y·F_z (33) with μ_y falling with load (34),
     # PDY2 = 0.14522 > 0 with PDY1 < 0, so |D_y| grows less than F_z.
     ratio = _fy_peak(after) / _fy_peak(before)
     assert 1.0 < ratio < 4200.0 / 4000.0
-    # What the page draws is what the session computes for that point.
-    expected = page.view.session.curves().plots["Fy_alpha"].current.y
-    np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
     assert page.errors == []
 
 
