@@ -102,6 +102,12 @@ class LatestOnly:
         self.runs = 0
         self.dropped = 0
 
+    @property
+    def pending(self) -> bool:
+        """A job is waiting to run after the current one (a newer one is coming)."""
+        with self._lock:
+            return self._pending is not None
+
     def submit(self, job: Callable[[], None]) -> bool:
         """Queue ``job`` (replacing a waiting one); True if this call ran the jobs."""
         with self._lock:

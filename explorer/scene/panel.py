@@ -33,6 +33,7 @@ from explorer.scene.runs import (
     prepare,
     slow_motion_factors,
 )
+from explorer.session import LatestOnly
 from models.errors import TyreFileError
 from models.swift.readings import READINGS
 
@@ -113,7 +114,7 @@ class SwiftPanel:
         self._playing = autoplay
         self._stop = threading.Event()
         self._wake = threading.Event()
-        self._runs = _LatestOnly()
+        self._runs = LatestOnly()  # the newest inputs win; .pending: a newer run is due
         self._camera_set = False
         self._last_plot = 0.0
         self._last_slider = 0.0
@@ -635,38 +636,3 @@ class SwiftPanel:
 
 def sc_color(rgb: tuple[int, int, int]) -> str:
     return "#{:02x}{:02x}{:02x}".format(*rgb)
-
-
-class _LatestOnly:
-    """Run the newest submitted job; a job submitted while one runs replaces any waiting.
-
-    Like ``explorer.session.LatestOnly``, plus ``pending`` so the panel knows whether a
-    newer run is about to start (and keeps its progress indicator up).
-    """
-
-    def __init__(self) -> None:
-        self._lock = threading.Lock()
-        self._job = None
-        self._busy = False
-
-    @property
-    def pending(self) -> bool:
-        with self._lock:
-            return self._job is not None
-
-    def submit(self, job) -> None:
-        with self._lock:
-            self._job = job
-            if self._busy:
-                return
-            self._busy = True
-        while True:
-            with self._lock:
-                job, self._job = self._job, None
-                if job is None:
-                    self._busy = False
-                    return
-            try:
-                job()
-            except Exception:
-                log.exception("SWIFT run failed")

@@ -58,10 +58,9 @@ def bench_browser() -> None:
     from explorer.app import ExplorerApp
     from tests.browser.conftest import (
         CHROMIUM,
-        CHROMIUM_ARGS,
-        VIEWPORT,
         _wait_for_new_view,
         dismiss_notifications,
+        launch_chromium,
     )
 
     if not CHROMIUM.exists():
@@ -72,9 +71,7 @@ def bench_browser() -> None:
     app = ExplorerApp(host="127.0.0.1", port=0, verbose=False)
     try:
         with sync_playwright() as pw:
-            ctx = pw.chromium.launch_persistent_context(
-                tempfile.mkdtemp(prefix="dte-bench-"), executable_path=str(CHROMIUM),
-                headless=True, args=CHROMIUM_ARGS, viewport=VIEWPORT)
+            ctx = launch_chromium(pw, tempfile.mkdtemp(prefix="dte-bench-"))
             page = ctx.new_page()
             before = set(app.views)
             page.goto(app.url)

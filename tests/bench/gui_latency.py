@@ -37,9 +37,8 @@ sys.path.insert(0, str(ROOT))
 
 from tests.browser.conftest import (  # noqa: E402
     CHROMIUM,
-    CHROMIUM_ARGS,
-    VIEWPORT,
     dismiss_notifications,
+    launch_chromium,
     slider_thumb,
 )
 
@@ -206,9 +205,7 @@ def main() -> int:
     server = Server()
     try:
         with sync_playwright() as p:
-            context = p.chromium.launch_persistent_context(
-                tempfile.mkdtemp(prefix="dte-bench-"), executable_path=str(CHROMIUM),
-                headless=True, args=CHROMIUM_ARGS, viewport=VIEWPORT)
+            context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
             page = context.new_page()
             page.goto(server.url)
             page.wait_for_function(

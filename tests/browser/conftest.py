@@ -39,6 +39,13 @@ def pytest_collection_modifyitems(items):
             item.add_marker(pytest.mark.browser)
 
 
+def launch_chromium(playwright, profile: str, **options):
+    """Debian's Chromium, headless, with the project's flags and window (tests, benches)."""
+    return playwright.chromium.launch_persistent_context(
+        profile, executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS,
+        viewport=VIEWPORT, **options)
+
+
 @pytest.fixture(scope="session")
 def chromium():
     if not CHROMIUM.exists():
@@ -50,9 +57,7 @@ def chromium():
         pytest.skip("browser tests need playwright (pip install -e '.[test]')")
     profile = tempfile.mkdtemp(prefix="dte-chromium-")
     with sync_playwright() as p:
-        context = p.chromium.launch_persistent_context(
-            profile, executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS,
-            viewport=VIEWPORT, accept_downloads=True)
+        context = launch_chromium(p, profile, accept_downloads=True)
         try:
             yield context
         finally:
