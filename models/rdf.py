@@ -42,6 +42,8 @@ from pathlib import Path
 import numpy as np
 
 from models.errors import TyreFileError
+from models.tir.lexer import MAX_LINES, check_line_length, section_name, split_lines
+from models.tir.numbers import is_number, to_si
 from models.tir.unit_names import unit_factor
 
 Value = float | str
@@ -204,10 +206,10 @@ def _parametric_text(road_type: str, params: Mapping[str, float], mu: float,
 
 
 # --- reading ---------------------------------------------------------------------
-_SECTION_RE = re.compile(r"\[\s*([A-Za-z0-9_][A-Za-z0-9_ ]*?)\s*\]")
+# Lines, section headers, numbers and the limits on them are the `.tir` reader's
+# (models/tir/lexer.py, models/tir/numbers.py): one TeimOrbit reading, linear in the input.
 _BLOCK_RE = re.compile(r"\(\s*([A-Za-z0-9_]+)\s*\)")
-_KEY_RE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\s*=\s*(.*)")
-_NUMBER_RE = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eEdD][-+]?\d+)?")
+_KEY_RE = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)\s*=(.*)")
 
 
 @dataclass
@@ -279,42 +281,36 @@ def _value(raw: str, file: str, line: int, section: str, key: str) -> Value:
             raise TyreFileError(f"string value {raw!r} is not closed", file=file, line=line,
                                 section=section, key=key)
         return raw[1:-1]
-    if _NUMBER_RE.fullmatch(raw):
-        try:
-            return float(_exact(raw))
-        except ValueError as exc:
-            raise TyreFileError(str(exc), file=file, line=line, section=section,
-                                key=key) from None
+    if is_number(raw):
+        return _si(raw, Fraction(1), file=file, line=line, section=section, key=key)
     return raw  # an unquoted word
 
 
-_MAX_EXPONENT = 300  # beyond this a length is not a road; also keeps Fraction cheap
-
-
-def _exact(number: str) -> Fraction:
-    text = number.replace("d", "e").replace("D", "e")
-    _, _, exponent = text.lower().partition("e")
-    if exponent and abs(int(exponent)) > _MAX_EXPONENT:
-        raise ValueError(f"exponent of {number!r} out of range")
-    return Fraction(text)
-
-
-def _si(number: str, factor: Fraction) -> float:
+def _si(number: str, factor: Fraction, *, file: str, line: int, section: str | None = None,
+        key: str | None = None) -> float:
     """File text × unit factor, multiplied exactly and rounded once (1100 mm → 1.1 m)."""
-    return float(_exact(number) * factor)
+    try:
+        return to_si(number, factor)
+    except OverflowError:
+        raise TyreFileError(f"number {number[:30]!r} is out of range", file=file, line=line,
+                            section=section, key=key) from None
 
 
 def _parse(text: str, file: str) -> _Parsed:
     parsed = _Parsed()
     section: str | None = None
     block: str | None = None
-    for number, raw in enumerate(text.splitlines(), start=1):
+    for number, (raw, _) in enumerate(split_lines(text), start=1):
+        if number > MAX_LINES:
+            raise TyreFileError(f"more than {MAX_LINES} lines: not a road property file",
+                                file=file, line=number)
         stripped = raw.strip()
         if not stripped or stripped[0] in "$!":
             continue
+        check_line_length(number, raw, file)
         content = _strip_comment(raw).strip()
-        if (m := _SECTION_RE.fullmatch(content)) is not None:
-            section = re.sub(r"\s+", "_", m.group(1)).upper()
+        if (name := section_name(content)) is not None:
+            section = name
             block = None
             if section in parsed.sections:
                 parsed.warnings.append(
@@ -475,9 +471,11 @@ def _parameters(parsed: _Parsed, road_type: str, factors: Mapping[str, Fraction]
             continue
         value = _number(entry, file, "PARAMETERS", key)
         if key in _LENGTH_KEYS:
-            value = _si(entry.text, factors["length"])
+            value = _si(entry.text, factors["length"], file=file, line=entry.line,
+                        section="PARAMETERS", key=key)
         elif key in _ANGLE_KEYS:
-            value = _si(entry.text, factors["angle"])
+            value = _si(entry.text, factors["angle"], file=file, line=entry.line,
+                        section="PARAMETERS", key=key)
         params[key] = value
     line = parsed.section_lines.get("PARAMETERS") or parsed.section_lines.get("MODEL")
     for key in _REQUIRED.get(road_type, ()):
@@ -499,15 +497,12 @@ def _polyline(parsed: _Parsed, length_factor: Fraction, file: str
         )
     data = np.empty((len(rows), 3))
     for i, (line, cells) in enumerate(rows):
-        if len(cells) not in (2, 3) or not all(_NUMBER_RE.fullmatch(c) for c in cells):
+        if len(cells) not in (2, 3) or not all(is_number(c) for c in cells):
             raise TyreFileError(
                 f"(XZ_DATA) row {' '.join(cells)[:40]!r} is not 'x z_left z_right' "
                 "(two or three numbers)", file=file, line=line, key="XZ_DATA",
             )
-        try:
-            values = [_si(c, length_factor) for c in cells]
-        except ValueError as exc:
-            raise TyreFileError(str(exc), file=file, line=line, key="XZ_DATA") from None
+        values = [_si(c, length_factor, file=file, line=line, key="XZ_DATA") for c in cells]
         data[i] = values if len(values) == 3 else (values[0], values[1], values[1])
         if i and data[i, 0] < data[i - 1, 0]:
             raise TyreFileError(

@@ -357,25 +357,46 @@ def _rank(section: str) -> int:
 
 
 # "$-----vertical", "$------------------------------------------units": the comment line
-# MF-Tool and ADAMS files put above each section header (groups: "$", dashes, name).
-_BANNER_RE = re.compile(r"(\s*\$)(-{3,})([A-Za-z_ ]*?)\s*")
+# MF-Tool and ADAMS files put above each section header: leading blanks and "$", a run of
+# three or more dashes, then a name (letters, "_", spaces). Parsed with string operations,
+# linear in the line (a regex with a lazy name group followed by \s* was quadratic on a
+# "$---" comment with many spaces).
+_BANNER_NAME_RE = re.compile(r"[A-Za-z_ ]*")
 
 
-def _named_banner(line: Line) -> re.Match[str] | None:
+@dataclass(frozen=True, slots=True)
+class _Banner:
+    dollar: str  # leading blanks and "$"
+    dashes: str
+    name: str
+    width: int  # length of the line without trailing blanks
+
+
+def _named_banner(line: Line) -> _Banner | None:
     """A "$-----units" line (not a plain "$-----" rule)."""
     if line.kind is not Kind.COMMENT:
         return None
-    m = _BANNER_RE.fullmatch(line.text)
-    return m if m is not None and m.group(3).strip() else None
+    text = line.text
+    body = text.lstrip()
+    if not body.startswith("$"):
+        return None
+    dollar = text[: len(text) - len(body) + 1]
+    after = body[1:]
+    named = after.lstrip("-")
+    dashes = after[: len(after) - len(named)]
+    name = named.rstrip()
+    if len(dashes) < 3 or not name.strip() or _BANNER_NAME_RE.fullmatch(name) is None:
+        return None
+    return _Banner(dollar, dashes, name, len(text.rstrip()))
 
 
-def _banner_like(banner: re.Match[str], section: str, lines: list[Line]) -> str:
+def _banner_like(banner: _Banner, section: str, lines: list[Line]) -> str:
     """A banner for ``section`` in the style of ``banner``: where most of the file's
     banners have one width (ADAMS files fill the dashes up to a right-aligned name), that
     width; else (MF-Tool: a fixed run of dashes) as many dashes as ``banner``."""
-    dollar, dashes, _ = banner.groups()
+    dollar, dashes = banner.dollar, banner.dashes
     name = section.lower()
-    widths = Counter(len(m.group(0).rstrip()) for line in lines if (m := _named_banner(line)))
+    widths = Counter(b.width for line in lines if (b := _named_banner(line)))
     width, count = widths.most_common(1)[0]
     if count >= 3 and 2 * count > widths.total():
         dashes = "-" * max(3, width - len(dollar) - len(name))
@@ -383,7 +404,7 @@ def _banner_like(banner: re.Match[str], section: str, lines: list[Line]) -> str:
 
 
 def _new_section_position(lines: list[Line], blocks: dict[str, list[tuple[int, int]]],
-                          section: str) -> tuple[int, re.Match[str] | None]:
+                          section: str) -> tuple[int, _Banner | None]:
     """Where a section the file lacks goes: before the first later section of the
     manual's order and its ``$`` banner (so right after the last line of the section
     before), or at the end of the file; and the banner of that later section (at the end:
@@ -412,7 +433,7 @@ def _new_section_position(lines: list[Line], blocks: dict[str, list[tuple[int, i
     return at, banner
 
 
-def _banner_above(lines: list[Line], header: int) -> re.Match[str] | None:
+def _banner_above(lines: list[Line], header: int) -> _Banner | None:
     """The named banner right above the section header at index ``header`` (blank lines
     between allowed), or None."""
     at = header
