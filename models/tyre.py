@@ -321,11 +321,14 @@ def load_tyre(
     *,
     name: str | None = None,
     model: ModelKind | str | None = None,
+    strict: bool = True,
 ) -> Tyre:
     """Read a `.tir` file (path, or its bytes) and make the :class:`Tyre`.
 
     ``model`` overrides the detected model (e.g. to evaluate an MF-Tyre 6.x file with the
-    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file.
+    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file, and for a
+    parameter set that cannot be right (models.param_checks); ``strict=False`` loads the
+    latter anyway, each substitution listed in the warnings.
     """
     from models.tir import detect_model, read_tir
 
@@ -336,7 +339,7 @@ def load_tyre(
     document = read_tir(source, name=name)
     detected, notes = detect_model(document)
     if model is None:
-        return Tyre(document, detected, asked=False, notes=list(notes))
+        return _checked(document, detected, False, list(notes), strict)
     try:
         kind = ModelKind(model)
     except ValueError:
@@ -345,4 +348,15 @@ def load_tyre(
     notes = list(notes)
     if kind != detected:
         notes.append(f"{document.name}: detected {detected}, evaluated as {kind} as asked")
-    return Tyre(document, kind, asked=True, notes=notes)
+    return _checked(document, kind, True, notes, strict)
+
+
+def _checked(document: Any, model: ModelKind, asked: bool, notes: list[str],
+             strict: bool) -> Tyre:
+    """The Tyre, after the parameter-set checks (models.param_checks) before and after."""
+    from models import param_checks
+
+    notes = [*notes, *param_checks.check_file(document, model, strict=strict)]
+    tyre = Tyre(document, model, asked=asked, notes=notes)
+    extra = param_checks.check_outputs(tyre, strict=strict)
+    return Tyre(document, model, asked=asked, notes=notes + extra) if extra else tyre

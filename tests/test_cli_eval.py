@@ -33,7 +33,9 @@ def test_outputs_are_the_model_values(tmp_path) -> None:
     out = tmp_path / "out.csv"
     assert main(["eval", TYRE, "--input", str(src), "--output", str(out)]) == 0
     header, rows = read_csv(out)
-    assert header == ["Fz", "kappa", "alpha", "gamma", "Vx", "Fx", "Fy", "Fz", "Mx", "My", "Mz"]
+    assert header == ["Fz", "kappa", "alpha", "gamma", "Vx", "Fx", "Fy", "Fz_out", "Mx", "My",
+                      "Mz"]  # each column once: the output can be read back as an input
+    assert main(["eval", TYRE, "--input", str(out), "--output", str(tmp_path / "again.csv")]) == 0
     assert rows[0][:5] == ["4000", "0.05", "0.05", "0", "16.667"]  # input cells as written
     values = np.array([[float(c) for c in row] for row in rows])
     r = load_tyre(MANUAL_TYRE).evaluate(values[:, 0], values[:, 1], values[:, 2], values[:, 3],

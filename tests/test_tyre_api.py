@@ -186,6 +186,7 @@ def test_mc11_is_dispatched_to_models_mfmc(monkeypatch, tyre) -> None:
     fake.evaluate = evaluate  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "models.mfmc", fake)
     mc = load_tyre(MANUAL_TYRE, model=ModelKind.MC11)
+    calls.clear()  # the load's own check of the outputs (models.param_checks) evaluated once
     assert mc.evaluate(3000.0, 0.1, 0.2, 0.03, use_mode=-13, limits=False) == "result"
     assert mc.evaluate(3000.0, 0.1, 0.2, 0.03) == "result"
     assert calls[0] == (("prepared", MANUAL_TYRE.name, 4000.0), 3000.0, 0.1, 0.2, 0.03, None,

@@ -18,8 +18,9 @@ import os
 import sys
 from typing import Any
 
-from explorer.commands.common import add_command, add_model
+from explorer.commands.common import add_command, add_lenient, add_model
 from models.errors import TyreFileError
+from models.param_checks import check_document
 from models.schema import ModelKind
 from models.tir import TirDocument, detect_model, read_tir
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
@@ -40,6 +41,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--json", action="store_true",
                         help="print the parsed file(s) as JSON (SI values) instead")
     add_model(parser, verb="read")
+    add_lenient(parser)
     parser.add_argument("-v", "--verbose", action="store_true",
                         help="list every note and warning under each file's line")
     parser.set_defaults(func=run)
@@ -169,6 +171,13 @@ def run(args: argparse.Namespace) -> int:
         if args.model is not None and args.model is not model:
             notes = [*notes, f"read as {args.model} (--model); detected {model}"]
             model = args.model
+        try:  # the parameter-set checks of load_tyre (models.param_checks)
+            notes += check_document(doc, model, strict=not args.lenient,
+                                    asked=args.model is not None)
+        except TyreFileError as err:
+            print(err, file=sys.stderr)
+            status = 2
+            continue
         if args.json:
             documents.append(as_json(doc, model, notes))
             continue

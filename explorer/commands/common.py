@@ -48,6 +48,14 @@ def add_command(
 # --- arguments several commands take ---------------------------------------------------
 def add_tyre(parser: argparse.ArgumentParser, help: str = "tyre property file") -> None:
     parser.add_argument("tyre", metavar="TYRE.tir", help=help)
+    add_lenient(parser)
+
+
+def add_lenient(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--lenient", action="store_true",
+                        help="load a parameter set that would be refused (a value the model "
+                             "uses that is not a number, an inverted range, ...) anyway, "
+                             "each substitution listed as a warning")
 
 
 def add_road(parser: argparse.ArgumentParser) -> None:
@@ -162,7 +170,7 @@ def read_tyre_and_road(args: argparse.Namespace):
     from models import load_tyre  # the models load when a command runs, not for --help
     from models.rdf import read_rdf
 
-    return load_tyre(args.tyre), read_rdf(args.road)
+    return load_tyre(args.tyre, strict=not args.lenient), read_rdf(args.road)
 
 
 def coarse_sampling_note(road, increment: float, track: str = "left") -> str | None:

@@ -4,8 +4,9 @@ The input is a CSV file with a header row naming at least the columns ``Fz``, ``
 ``alpha`` and ``gamma`` (SI: N, -, rad, rad) and optionally ``Vx`` (m/s, default the file's
 LONGVL). Names match case-insensitively; other columns are passed through; blank lines
 and lines starting with ``#`` are skipped. The output repeats the input columns as written
-and adds ``Fx, Fy, Fz, Mx, My, Mz`` (with ``--all`` also every intermediate by name and
-the validity-range flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad
+and adds ``Fx, Fy, Fz_out, Mx, My, Mz`` (an output whose name is an input column's gets
+``_out``: each column once; with ``--all`` also every intermediate by name and the
+validity-range flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad
 cell or a missing column is reported as ``FILE:LINE: message`` (exit status 2).
 """
 
@@ -18,6 +19,7 @@ import math
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
+from fractions import Fraction
 from typing import TextIO
 
 import numpy as np
@@ -34,7 +36,10 @@ from explorer.commands.common import (
 )
 from models.errors import TyreFileError
 from models.result import OUTPUTS, MFResult
+from models.tir.numbers import is_number, to_si
+from models.tir.reader import not_a_number_hint
 
+_ONE = Fraction(1)
 REQUIRED = ("Fz", "kappa", "alpha", "gamma")
 OPTIONAL = ("Vx",)
 
@@ -110,11 +115,18 @@ def read_table(handle: TextIO, name: str) -> Table:
             )
         for key, column in columns.items():
             cell = row[column].strip()
+            # The .tir number reader's rule: ASCII digits, a point, an exponent; no "4_000",
+            # no Arabic-Indic digits, no "0x10" (float() would take some of them).
+            if cell.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+                raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
+                                    key=header[column])
+            if not is_number(cell):
+                raise TyreFileError(f"{cell[:30]!r} is not a number{not_a_number_hint(cell)}",
+                                    file=name, line=line, key=header[column])
             try:
-                number = float(cell)
-            except ValueError:
-                raise TyreFileError(f"{cell!r} is not a number", file=name, line=line,
-                                    key=header[column]) from None
+                number = to_si(cell, _ONE)
+            except OverflowError:
+                number = math.inf
             if not math.isfinite(number):
                 raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
                                     key=header[column])
@@ -138,14 +150,22 @@ def _csv_line(cells: list[str]) -> str:
     return ",".join(cells)
 
 
+def out_name(name: str, taken: set[str]) -> str:
+    """An output column's name: ``NAME_out`` where the input has a column ``name`` (the
+    output Fz is ``Fz_out`` beside the input Fz), so each column appears once and the
+    output can be read back as an input."""
+    return f"{name}_out" if name.lower() in taken else name
+
+
 def write_table(
     out: TextIO, header: list[str], rows: list[list[str]], result: MFResult, everything: bool
 ) -> None:
-    names = list(OUTPUTS)
-    columns = [result[name] for name in names]
+    taken = {name.lower() for name in header}
+    names = [out_name(name, taken) for name in OUTPUTS]
+    columns = [result[name] for name in OUTPUTS]
     if everything:
         for name in result.names():
-            names.append(name)
+            names.append(out_name(name, taken))
             columns.append(result[name])
         for flag, values in result.clipped.as_dict().items():
             names.append(f"clipped_{flag}")
@@ -161,7 +181,7 @@ def write_table(
 def run(args: argparse.Namespace) -> int:
     from models import load_tyre
 
-    tyre = load_tyre(args.tyre, model=args.model)
+    tyre = load_tyre(args.tyre, model=args.model, strict=not args.lenient)
     with _open_in(args.input) as (handle, name):
         header, rows, values = read_table(handle, name)
     result = tyre.evaluate(
@@ -170,8 +190,10 @@ def run(args: argparse.Namespace) -> int:
     )
     write_output(args.output, lambda out: write_table(out, header, rows, result, args.all))
     if tyre.warnings:
+        flags = " --lenient" if args.lenient else ""
+        flags += f" --model {args.model.value!r}" if args.model is not None else ""
         say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
-            f"(tyre-explorer check -v {args.tyre} lists them)")
+            f"(tyre-explorer check -v{flags} {args.tyre} lists them)")
     _report_clipping(args.tyre, result)
     return 0
 

@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     from models import load_tyre
     from models import transient as tr
 
-    tyre = load_tyre(args.tyre, model=args.model)
+    tyre = load_tyre(args.tyre, model=args.model, strict=not args.lenient)
     speed = args.speed if args.speed is not None else tyre.params.get("LONGVL", 0.0)
     if not speed and args.manoeuvre == "sweep":
         raise TyreFileError("a frequency sweep needs a speed: give --speed", file=args.tyre)

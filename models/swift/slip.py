@@ -57,6 +57,9 @@ class SlipForces:
         dF, dk, da = DIFF_STEPS
         Fz = max(float(Fz), 0.0)
         lo = max(Fz - dF, 0.0)
+        if not Fz + dF > lo:  # Fz so large (or inf/NaN) that the step dF vanishes in it
+            raise ValueError(f"vertical load Fz = {Fz:.3g} N is beyond any tyre (the road "
+                             "rises far into the wheel?): the run is stopped")
         fz = np.array([Fz, Fz + dF, lo, Fz, Fz, Fz, Fz, Fz + dF, Fz + dF, Fz])
         k = np.array([kappa, kappa, kappa, kappa + dk, kappa - dk, kappa, kappa, kappa + dk,
                       kappa, kappa + dk])

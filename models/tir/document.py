@@ -55,6 +55,11 @@ class Entry:
     value: Value
     conversion: Conversion = IDENTITY
     known: bool = False  # the parameter schema knows this key (in this or another section)
+    # A non-empty value the schema wants a number for that does not read as one ("1,3",
+    # "nan", "0x10", "four"): ``value`` is None; models.param_checks refuses it where the
+    # model uses the key (an empty value is not unread: it is absent, as the reader says).
+    unread: bool = False
+    trailing: str = ""  # text after the value, not a comment ("PDY1 = 1.3 1.4"), ignored
 
     @property
     def factor(self) -> float:

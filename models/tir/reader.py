@@ -282,6 +282,7 @@ class _Builder:
         spec = spec_for(section, key)
         numeric = expects_number(spec)
         value: Value
+        unread = False
         conversion = IDENTITY
         if spec is not None and numeric:
             conversion = self.conversion(spec.dimension)
@@ -296,18 +297,19 @@ class _Builder:
                 self.warn("a number in quotes: read as the number", line.number, section,
                           key)
             elif numeric:
-                value = None
+                value, unread = None, True
                 self.warn(f"{raw} is not a number{_default_note(spec)}", line.number,
                           section, key)
         elif is_number(raw) and not expects_text(spec):
             value = self.number(raw, conversion, line, section)
         elif numeric:
-            value = None
-            self.warn(f"{raw!r} is not a number{_default_note(spec)}", line.number, section,
-                      key)
+            value, unread = None, True
+            self.warn(f"{raw!r} is not a number{not_a_number_hint(raw)}"
+                      f"{_default_note(spec)}", line.number, section, key)
         else:
             value = raw  # an unquoted word (TYRESIDE = LEFT), or text written unquoted
-        return Entry(section, key, raw, line.number, value, conversion, spec is not None)
+        return Entry(section, key, raw, line.number, value, conversion, spec is not None,
+                     unread, line.trailing)
 
     def conversion(self, dimension: Dimension) -> Conversion:
         found = self._conversions.get(dimension)
@@ -340,6 +342,23 @@ class _Builder:
             ))
         line = header.number if header is not None else rows[0].number
         return Table(section, columns, tuple(values), line, conversions)
+
+
+def not_a_number_hint(raw: str) -> str:
+    """Why a value that looks numeric is not read as one (a .tir number is ASCII digits,
+    a point, an e/E/d/D exponent)."""
+    low = raw.lower().lstrip("+-")
+    if "," in raw and is_number(raw.replace(",", ".", 1)):
+        return " (a decimal comma? a .tir number has a point)"
+    if low in ("nan", "inf", "infinity"):
+        return " (only finite numbers are read)"
+    if low.startswith("0x"):
+        return " (hexadecimal is not read)"
+    if "_" in raw and is_number(raw.replace("_", "")):
+        return " (digit separators are not read)"
+    if raw.count(".") > 1:
+        return " (more than one decimal point)"
+    return ""
 
 
 def _default_note(spec: schema.ParamSpec | None) -> str:
