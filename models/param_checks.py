@@ -13,7 +13,7 @@ and :func:`check_outputs` run them all. ``load_tyre`` calls both, so the API, ``
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -202,13 +202,15 @@ def check_outputs(tyre: Any, *, strict: bool = True) -> list[str]:
 
 
 def check_document(document: Any, model: ModelKind, *, strict: bool = True,
-                   asked: bool = False) -> list[str]:
-    """Both checks on a document without keeping the Tyre (``tyre-explorer check``)."""
+                   asked: bool = False, notes: Sequence[str] = ()) -> list[str]:
+    """Both checks on a document without keeping the Tyre (``tyre-explorer check``);
+    ``notes`` are the detection's. Returns the warnings beyond the reader's and ``notes``."""
     from models.tyre import Tyre
 
     warnings = check_file(document, model, strict=strict)
-    tyre = Tyre(document, model, asked=asked, notes=warnings)
+    tyre = Tyre(document, model, asked=asked, notes=[*notes, *warnings])
     warnings += check_outputs(tyre, strict=strict)
     # and what the Tyre says beyond the reader (USE_MODE, LONGVL, the model's own checks)
     said = {str(w) for w in [*document.warnings, *document.default_warnings(model)]}
+    said.update(notes)
     return warnings + [w for w in tyre.warnings if w not in said and w not in warnings]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import subprocess
 import sys
 
 import numpy as np
@@ -166,3 +167,28 @@ def test_text_columns_pass_through_with_csv_quoting(tmp_path) -> None:
     assert [r[0] for r in rows] == ["left, front", "plain"]
     Fx = float(load_tyre(MANUAL_TYRE).evaluate(4000, 0.1, 0, 0).Fx)
     assert float(rows[0][5]) == Fx
+
+
+def _peak_rss_of_eval(tmp_path, rows: int) -> int:
+    """Peak resident memory (KiB) of `eval` on ``rows`` rows, in a process of its own."""
+    src = tmp_path / f"in{rows}.csv"
+    with src.open("w") as out:
+        out.write("Fz,kappa,alpha,gamma\n")
+        out.writelines(f"{3000 + i % 2000},{(i % 21 - 10) / 100},0.05,0\n" for i in range(rows))
+    args = ["eval", TYRE, "-i", str(src), "-o", str(tmp_path / "o.csv")]
+    script = ("import resource, sys; from explorer.cli import main; "
+              f"rc = main({args!r}); "
+              "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss); sys.exit(rc)")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                          check=True)
+    with (tmp_path / "o.csv").open() as result:
+        assert sum(1 for _ in result) == rows + 1
+    return int(done.stdout.split()[-1])
+
+
+def test_eval_streams_large_inputs_in_bounded_memory(tmp_path) -> None:
+    """200 000 rows need no more memory than 20 000 (blocks of BLOCK_ROWS); it was 1.1 KB
+    a row (200 MB more here) when the whole table was read first."""
+    small = _peak_rss_of_eval(tmp_path, 20_000)
+    large = _peak_rss_of_eval(tmp_path, 200_000)
+    assert large - small < 20 * 1024, f"{small} KiB -> {large} KiB"

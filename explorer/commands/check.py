@@ -173,7 +173,7 @@ def run(args: argparse.Namespace) -> int:
             model = args.model
         try:  # the parameter-set checks of load_tyre (models.param_checks)
             notes += check_document(doc, model, strict=not args.lenient,
-                                    asked=args.model is not None)
+                                    asked=args.model is not None, notes=notes)
         except TyreFileError as err:
             print(err, file=sys.stderr)
             status = 2

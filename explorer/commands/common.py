@@ -8,17 +8,18 @@ same in every command's ``--help``.
 from __future__ import annotations
 
 import argparse
-import io
 import math
 import os
 import re
 import sys
 from collections.abc import Callable
+from pathlib import Path
 from typing import TextIO
 
 import numpy as np
 
 from models.errors import TyreFileError
+from models.files import atomic_open
 from models.schema import ModelKind
 from models.use_mode import parse_use_mode
 
@@ -69,13 +70,15 @@ def add_swift_tyre_and_road(parser: argparse.ArgumentParser) -> None:
 
 
 def add_output(parser: argparse.ArgumentParser, metavar: str = "OUT.csv") -> None:
-    """``--output/-o``, standard output by default."""
+    """``--output/-o``, standard output by default, and ``--force``."""
     parser.add_argument("--output", "-o", default="-", metavar=metavar,
                         help="file to write (default: - for standard output)")
+    add_force(parser)
 
 
 def add_increment(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--increment", type=float, default=None, metavar="M",
+    parser.add_argument("--increment", type=in_range(1e-4, 10.0, "m"), default=None,
+                        metavar="M",
                         help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
 
 
@@ -164,6 +167,89 @@ def positive_arg(text: str) -> float:
     return value
 
 
+# --- ranges: every numeric option is checked before any work --------------------------
+DEFAULT_MEMORY_BUDGET_GIB = 2.0
+
+
+def in_range(low: float, high: float, unit: str = "", *, parse: Callable[[str], float] | None
+             = None, low_open: bool = False, integer: bool = False
+             ) -> Callable[[str], float]:
+    """An argparse ``type``: the option's value (by ``parse``, default a plain number) must
+    be finite and within [low, high] (``low_open``: above ``low``), else argparse refuses
+    it (exit 2, the option named) before the command runs. Ranges are sanity bounds
+    that no tyre test exceeds, so an absurd value (1e9, inf) never starts the work."""
+    def number(text: str) -> float:
+        if parse is not None:
+            value = parse(text)
+        else:
+            try:
+                value = int(text) if integer else float(text)
+            except ValueError:
+                raise argparse.ArgumentTypeError(f"{text!r} is not "
+                                                 f"{'an integer' if integer else 'a number'}"
+                                                 ) from None
+        ok = math.isfinite(value) and (value > low if low_open else value >= low)
+        if not (ok and value <= high):
+            bracket = "(" if low_open else "["
+            raise argparse.ArgumentTypeError(
+                f"{text!r} is outside {bracket}{low:g}, {high:g}]{' ' + unit if unit else ''}")
+        return value
+    return number
+
+
+def add_memory_budget(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--memory-budget", type=in_range(0.0, 1024.0, "GiB", low_open=True),
+                        default=DEFAULT_MEMORY_BUDGET_GIB, metavar="GIB",
+                        help="refuse work that would need more memory than this "
+                             f"(default {DEFAULT_MEMORY_BUDGET_GIB:g} GiB)")
+
+
+def check_memory(args: argparse.Namespace, rows: float, columns: int, what: str) -> None:
+    """Refuse up front work whose ``rows`` × ``columns`` float64 table (times 4 for the
+    arrays computed on the way) would pass ``--memory-budget``, saying what it needs."""
+    budget = float(getattr(args, "memory_budget", DEFAULT_MEMORY_BUDGET_GIB))
+    need = rows * columns * 8.0 * 4.0 / 2**30
+    if not need <= budget:
+        raise TyreFileError(
+            f"{rows:.3g} rows would need about {need:.3g} GiB, more than the memory budget "
+            f"of {budget:g} GiB (--memory-budget); use fewer rows", file=what)
+
+
+def add_force(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--force", action="store_true",
+                        help="write the output even where it is one of the inputs")
+
+
+def check_output(target: str, inputs: list[object], force: bool = False) -> None:
+    """Refuse, before any work, an output that cannot be written or that is one of the
+    ``inputs`` (unless ``force``); ``-`` (standard output) is always fine."""
+    if target == "-":
+        return
+    path = Path(target)
+    if path.is_dir():
+        raise TyreFileError("is a folder, not a file to write", file=target)
+    for source in inputs:
+        if source is None or str(source) == "-" or force:
+            continue
+        if _same_file(Path(str(source)), path):
+            raise TyreFileError(
+                f"is also the input {source}: writing would replace it (choose another "
+                "output, or give --force)", file=target)
+    folder = Path(os.path.realpath(path)).parent
+    if not folder.is_dir():
+        raise TyreFileError(f"cannot write: the folder {folder} does not exist", file=target)
+    if not os.access(folder, os.W_OK | os.X_OK) or (
+            path.exists() and not os.access(path, os.W_OK)):
+        raise TyreFileError("cannot write: permission denied", file=target)
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
 # --- reading the inputs ---------------------------------------------------------------
 def read_tyre_and_road(args: argparse.Namespace):
     """(Tyre, Road) from ``args.tyre`` and ``args.road``; bad files raise TyreFileError."""
@@ -210,11 +296,9 @@ def write_output(target: str, writer: Callable[[TextIO], object]) -> None:
         except BrokenPipeError:
             sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - no flush error at exit
         return
-    buffer = io.StringIO()
-    writer(buffer)
     try:
-        with open(target, "w", newline="", encoding="utf-8") as out:
-            out.write(buffer.getvalue())
+        with atomic_open(target) as out:  # replaces the target only once it is complete
+            writer(out)
     except OSError as err:
         raise TyreFileError(f"cannot write the file: {err.strerror}", file=target) from None
 

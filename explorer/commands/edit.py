@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
-from explorer.commands.common import add_command
+from explorer.commands.common import add_command, add_force, check_output
 from models.errors import TyreFileError
+from models.files import atomic_write
 from models.tir import TirDocument, read_tir
 from models.tir.document import split_key
 from models.tir.numbers import is_number, to_si
@@ -32,6 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="e.g. LMUY=0.9 or VERTICAL.FNOMIN=4500 (file units)")
     parser.add_argument("-o", "--output", required=True, metavar="OUT",
                         help="where to write the edited file ('-' for standard output)")
+    add_force(parser)
     parser.set_defaults(func=run)
 
 
@@ -78,6 +79,7 @@ def parse_assignment(doc: TirDocument, text: str) -> tuple[str, float | str]:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output(args.output, [args.file], args.force)
     doc = read_tir(args.file)
     edits: dict[str, float | str] = {}
     for assignment in args.assignments:
@@ -85,6 +87,15 @@ def run(args: argparse.Namespace) -> int:
         edits[key] = value
     edited = doc.with_values(edits)
     data = edited.to_bytes()
+    if args.output == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+    else:
+        try:
+            atomic_write(args.output, data)  # the old file stays until the new one is whole
+        except OSError as err:
+            raise TyreFileError(f"cannot write: {err.strerror}", file=args.output) from None
+    # said once the file is written, never before
     report = sys.stderr if args.output == "-" else sys.stdout
     for key in edits:
         section, bare = split_key(key)
@@ -93,12 +104,4 @@ def run(args: argparse.Namespace) -> int:
         new = after.raw if after is not None else "?"
         where = after.section if after is not None else section
         print(f"[{where}] {bare}: {old or '(empty)'} -> {new}", file=report)
-    if args.output == "-":
-        sys.stdout.buffer.write(data)
-        sys.stdout.flush()
-    else:
-        try:
-            Path(args.output).write_bytes(data)
-        except OSError as err:
-            raise TyreFileError(f"cannot write: {err.strerror}", file=args.output) from None
     return 0

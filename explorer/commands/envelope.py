@@ -15,10 +15,14 @@ import numpy as np
 from explorer.commands.common import (
     add_command,
     add_increment,
+    add_memory_budget,
     add_output,
     add_swift_tyre_and_road,
     add_track,
+    check_memory,
+    check_output,
     coarse_sampling_note,
+    in_range,
     read_tyre_and_road,
     say,
     write_output,
@@ -31,23 +35,27 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "envelope",
         "SWIFT effective road input (basic curve, w, beta) along a road, as CSV", __doc__)
     add_swift_tyre_and_road(parser)
-    parser.add_argument("--fz", type=float, default=None, metavar="N",
+    parser.add_argument("--fz", type=in_range(0.0, 1e6, "N"), default=None, metavar="N",
                         help="vertical load for the contact length [N] (default: FNOMIN)")
     add_output(parser, metavar="CSV")
     add_increment(parser)
-    parser.add_argument("--dx", type=float, default=0.001, metavar="M",
+    parser.add_argument("--dx", type=in_range(1e-6, 10.0, "m"), default=0.001, metavar="M",
                         help="spacing of the output rows [m] (default 0.001)")
-    parser.add_argument("--from", dest="x_from", type=float, default=None, metavar="X",
+    parser.add_argument("--from", dest="x_from", type=in_range(-1e5, 1e5, "m"),
+                        default=None, metavar="X",
                         help="first x [m] (default: a tyre diameter before the first feature)")
-    parser.add_argument("--to", dest="x_to", type=float, default=None, metavar="X",
+    parser.add_argument("--to", dest="x_to", type=in_range(-1e5, 1e5, "m"),
+                        default=None, metavar="X",
                         help="last x [m] (default: a tyre diameter after the last feature)")
     add_track(parser)
+    add_memory_budget(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from models.swift.road import EffectiveRoad
 
+    check_output(args.output, [args.tyre, args.road], args.force)
     tyre, road = read_tyre_and_road(args)
     try:
         effective = EffectiveRoad(road, tyre, args.increment, track=args.track)
@@ -69,6 +77,7 @@ def run(args: argparse.Namespace) -> int:
     x_to = feature[1] + 2.0 * p.R0 if args.x_to is None else args.x_to
     if not x_to > x_from:
         raise TyreFileError(f"--to ({x_to}) must lie beyond --from ({x_from})")
+    check_memory(args, (x_to - x_from) / args.dx, 8, "envelope")
     n = int(np.floor((x_to - x_from) / args.dx + 1e-9)) + 1
     x = x_from + args.dx * np.arange(n)
     w, beta = effective.evaluate(x, fz)

@@ -13,9 +13,12 @@ cell or a missing column is reported as ``FILE:LINE: message`` (exit status 2).
 from __future__ import annotations
 
 import argparse
+import collections
 import csv
 import io
+import itertools
 import math
+import re
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -30,13 +33,14 @@ from explorer.commands.common import (
     add_no_limits,
     add_output,
     add_tyre,
+    check_output,
     say,
     use_mode_arg,
     write_output,
 )
 from models.errors import TyreFileError
 from models.result import OUTPUTS, MFResult
-from models.tir.numbers import is_number, to_si
+from models.tir.numbers import NUMBER, is_number, to_si
 from models.tir.reader import not_a_number_hint
 
 _ONE = Fraction(1)
@@ -76,62 +80,111 @@ def _open_in(path: str) -> Iterator[tuple[TextIO, str]]:
         yield handle, path
 
 
-Table = tuple[list[str], list[list[str]], dict[str, np.ndarray]]
+# A column of a block that is all numbers (the .tir rule, blanks around them allowed):
+# one linear match instead of a check per cell.
+_COLUMN_RE = re.compile(rf"[ \t]*{NUMBER}[ \t]*(?:\n[ \t]*{NUMBER}[ \t]*)*")
+_FORTRAN_EXPONENT = str.maketrans("dD", "ee")
+# Rows evaluated and written at a time: memory stays bounded (a few MB) for any input.
+BLOCK_ROWS = 5_000
 
 
-def read_table(handle: TextIO, name: str) -> Table:
-    """Header, rows as written, and the numeric input columns (SI) of a CSV table."""
+class _Table:
+    """A CSV table read block by block: the header, then (rows as written, the numeric
+    input columns in SI, the line number of each row) per block."""
+
+    def __init__(self, handle: TextIO, name: str) -> None:
+        self.name = name
+        self._lines = self._data_lines(handle)
+        first = next(self._lines, None)
+        if first is None:
+            raise TyreFileError("no header row: expected columns " + ",".join(REQUIRED),
+                                file=name)
+        header_line, cells = first
+        self.header = [cell.strip() for cell in cells]
+        lower = [cell.lower() for cell in self.header]
+        self.columns: dict[str, int] = {}
+        for wanted in REQUIRED + OPTIONAL:
+            hits = [i for i, cell in enumerate(lower) if cell == wanted.lower()]
+            if len(hits) > 1:
+                raise TyreFileError(f"column {wanted!r} appears {len(hits)} times",
+                                    file=name, line=header_line)
+            if hits:
+                self.columns[wanted] = hits[0]
+            elif wanted in REQUIRED:
+                raise TyreFileError(
+                    f"missing column {wanted!r} (header has: "
+                    f"{', '.join(self.header) or 'nothing'}; needed: {', '.join(REQUIRED)}, "
+                    f"optional: {', '.join(OPTIONAL)})", file=name, line=header_line,
+                )
+
+    def _data_lines(self, handle: TextIO) -> Iterator[tuple[int, list[str]]]:
+        """(line number, cells) of the lines that are neither blank nor ``#`` comments."""
+        numbers: collections.deque[int] = collections.deque()
+
+        def texts() -> Iterator[str]:
+            for number, text in enumerate(handle, 1):
+                if text.strip() and not text.lstrip().startswith("#"):
+                    numbers.append(number)
+                    yield text
+
+        try:
+            for cells in csv.reader(texts()):
+                yield numbers.popleft(), cells
+        except UnicodeDecodeError as err:
+            raise TyreFileError(f"not UTF-8 text ({err.reason})", file=self.name) from None
+        except csv.Error as err:
+            raise TyreFileError(f"not CSV: {err}", file=self.name) from None
+
+    def blocks(self, size: int = BLOCK_ROWS
+               ) -> Iterator[tuple[list[list[str]], dict[str, np.ndarray], list[int]]]:
+        while True:
+            chunk = list(itertools.islice(self._lines, size))
+            if not chunk:
+                return
+            yield self._parse(chunk)
+
+    def _parse(self, chunk: list[tuple[int, list[str]]]
+               ) -> tuple[list[list[str]], dict[str, np.ndarray], list[int]]:
+        name, header = self.name, self.header
+        width = len(header)
+        for line, row in chunk:
+            if len(row) != width:
+                raise TyreFileError(f"{len(row)} cells, the header has {width}", file=name,
+                                    line=line)
+        values = {}
+        for key, column in self.columns.items():
+            cells = [row[column] for _, row in chunk]
+            joined = "\n".join(cells)
+            if _COLUMN_RE.fullmatch(joined):  # all numbers: one conversion for the block
+                with np.errstate(over="ignore"):
+                    array = np.array(joined.translate(_FORTRAN_EXPONENT).split("\n"),
+                                     dtype=float)
+                if np.isfinite(array).all():
+                    values[key] = array
+                    continue
+            values[key] = np.array([_cell_number(cell, name, line, header[column])
+                                    for cell, (line, _) in zip(cells, chunk, strict=True)])
+        return [row for _, row in chunk], values, [line for line, _ in chunk]
+
+
+def _cell_number(text: str, name: str, line: int, column: str) -> float:
+    cell = text.strip()
+    if cell.lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
+                            key=column)
+    # The .tir number reader's rule: ASCII digits, a point, an exponent; no "4_000", no
+    # Arabic-Indic digits, no "0x10" (float() would take some of them).
+    if not is_number(cell):
+        raise TyreFileError(f"{cell[:30]!r} is not a number{not_a_number_hint(cell)}",
+                            file=name, line=line, key=column)
     try:
-        lines = [(number, text) for number, text in enumerate(handle.read().splitlines(), 1)]
-    except UnicodeDecodeError as err:
-        raise TyreFileError(f"not UTF-8 text ({err.reason})", file=name) from None
-    lines = [(n, t) for n, t in lines if t.strip() and not t.lstrip().startswith("#")]
-    if not lines:
-        raise TyreFileError("no header row: expected columns " + ",".join(REQUIRED), file=name)
-    numbers = [n for n, _ in lines]
-    rows = list(csv.reader(t for _, t in lines))
-    header_line, header = numbers[0], [cell.strip() for cell in rows[0]]
-    lower = [cell.lower() for cell in header]
-    columns: dict[str, int] = {}
-    for wanted in REQUIRED + OPTIONAL:
-        hits = [i for i, cell in enumerate(lower) if cell == wanted.lower()]
-        if len(hits) > 1:
-            raise TyreFileError(f"column {wanted!r} appears {len(hits)} times",
-                                file=name, line=header_line)
-        if hits:
-            columns[wanted] = hits[0]
-        elif wanted in REQUIRED:
-            raise TyreFileError(
-                f"missing column {wanted!r} (header has: {', '.join(header) or 'nothing'}; "
-                f"needed: {', '.join(REQUIRED)}, optional: {', '.join(OPTIONAL)})",
-                file=name, line=header_line,
-            )
-    body, body_lines = rows[1:], numbers[1:]
-    values = {key: np.empty(len(body)) for key in columns}
-    for row_index, (row, line) in enumerate(zip(body, body_lines, strict=True)):
-        if len(row) != len(header):
-            raise TyreFileError(
-                f"{len(row)} cells, the header has {len(header)}", file=name, line=line
-            )
-        for key, column in columns.items():
-            cell = row[column].strip()
-            # The .tir number reader's rule: ASCII digits, a point, an exponent; no "4_000",
-            # no Arabic-Indic digits, no "0x10" (float() would take some of them).
-            if cell.lower().lstrip("+-") in ("nan", "inf", "infinity"):
-                raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
-                                    key=header[column])
-            if not is_number(cell):
-                raise TyreFileError(f"{cell[:30]!r} is not a number{not_a_number_hint(cell)}",
-                                    file=name, line=line, key=header[column])
-            try:
-                number = to_si(cell, _ONE)
-            except OverflowError:
-                number = math.inf
-            if not math.isfinite(number):
-                raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
-                                    key=header[column])
-            values[key][row_index] = number
-    return header, body, values
+        number = to_si(cell, _ONE)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number):
+        raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
+                            key=column)
+    return number
 
 
 def _format(values: np.ndarray) -> list[str]:
@@ -157,22 +210,26 @@ def out_name(name: str, taken: set[str]) -> str:
     return f"{name}_out" if name.lower() in taken else name
 
 
-def write_table(
-    out: TextIO, header: list[str], rows: list[list[str]], result: MFResult, everything: bool
-) -> None:
+def output_names(header: list[str], result: MFResult, everything: bool
+                 ) -> tuple[list[str], list[str]]:
+    """(column names written, the result's names they hold)."""
     taken = {name.lower() for name in header}
-    names = [out_name(name, taken) for name in OUTPUTS]
-    columns = [result[name] for name in OUTPUTS]
+    sources = list(OUTPUTS)
     if everything:
-        for name in result.names():
-            names.append(out_name(name, taken))
-            columns.append(result[name])
-        for flag, values in result.clipped.as_dict().items():
-            names.append(f"clipped_{flag}")
-            columns.append(values)
-    texts = [_format(np.asarray(c).reshape(-1)) for c in columns]
-    out.write(_csv_line([*header, *names]) + "\n")
-    plain = not any(c in cell for row in rows for cell in row for c in ',"\r\n')
+        sources += list(result.names())
+        sources += [f"clipped_{flag}" for flag in result.clipped.as_dict()]
+    return [out_name(name, taken) for name in sources], sources
+
+
+def write_rows(out: TextIO, rows: list[list[str]], result: MFResult, sources: list[str]
+               ) -> None:
+    flags = result.clipped.as_dict()
+    columns = [flags[name[len("clipped_"):]] if name.startswith("clipped_") else result[name]
+               for name in sources]
+    texts = [_format(np.broadcast_to(np.asarray(c), result.shape).reshape(-1))
+             for c in columns]
+    joined = "\x00".join(map("\x00".join, rows))
+    plain = not any(c in joined for c in ',"\r\n')
     line = ",".join if plain else _csv_line
     out.writelines(line(row) + "," + ",".join(cells) + "\n"
                    for row, cells in zip(rows, zip(*texts, strict=True), strict=True))
@@ -181,27 +238,57 @@ def write_table(
 def run(args: argparse.Namespace) -> int:
     from models import load_tyre
 
+    check_output(args.output, [args.tyre, args.input], args.force)
     tyre = load_tyre(args.tyre, model=args.model, strict=not args.lenient)
+    counts: dict[str, int] = {}
+    bad_lines: list[int] = []
     with _open_in(args.input) as (handle, name):
-        header, rows, values = read_table(handle, name)
-    result = tyre.evaluate(
-        values["Fz"], values["kappa"], values["alpha"], values["gamma"], values.get("Vx"),
-        use_mode=args.use_mode, limits=not args.no_limits,
-    )
-    write_output(args.output, lambda out: write_table(out, header, rows, result, args.all))
+        table = _Table(handle, name)
+
+        def evaluate_and_write(out: TextIO) -> None:
+            names: list[str] | None = None
+            sources: list[str] = []
+            for rows, values, lines in table.blocks():
+                with np.errstate(all="ignore"):
+                    result = tyre.evaluate(
+                        values["Fz"], values["kappa"], values["alpha"], values["gamma"],
+                        values.get("Vx"), use_mode=args.use_mode, limits=not args.no_limits,
+                    )
+                if names is None:
+                    names, sources = output_names(table.header, result, args.all)
+                    out.write(_csv_line([*table.header, *names]) + "\n")
+                finite = np.ones(result.shape, dtype=bool)
+                for key in OUTPUTS:
+                    finite &= np.isfinite(np.asarray(result[key], dtype=float))
+                bad_lines.extend(np.asarray(lines)[~finite.reshape(-1)].tolist())
+                for key, value in result.clipped.counts().items():
+                    counts[key] = counts.get(key, 0) + value
+                write_rows(out, rows, result, sources)
+            if names is None:  # a header and no rows: the header of the output alone
+                taken = {n.lower() for n in table.header}
+                out.write(_csv_line([*table.header,
+                                     *(out_name(n, taken) for n in OUTPUTS)]) + "\n")
+
+        write_output(args.output, evaluate_and_write)
     if tyre.warnings:
         flags = " --lenient" if args.lenient else ""
         flags += f" --model {args.model.value!r}" if args.model is not None else ""
         say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
             f"(tyre-explorer check -v{flags} {args.tyre} lists them)")
-    _report_clipping(args.tyre, result)
+    _report_clipping(args.tyre, counts)
+    if bad_lines:
+        shown = ", ".join(map(str, bad_lines[:10])) + (" ..." if len(bad_lines) > 10 else "")
+        why = ("inputs outside the file's validity range with --no-limits" if args.no_limits
+               else "the model overflows there")
+        say(f"{args.input}: {len(bad_lines)} row(s) give NaN or inf outputs (lines {shown}): "
+            f"{why}")
     return 0
 
 
-def _report_clipping(tyre_name: str, result: MFResult) -> None:
+def _report_clipping(tyre_name: str, counts: dict[str, int]) -> None:
     """One line on stderr when points were clipped or lifted off (stdout stays data)."""
-    counts = result.clipped.counts()
-    lifted = counts.pop("lift_off")
+    counts = dict(counts)
+    lifted = counts.pop("lift_off", 0)
     clipped = {k: v for k, v in counts.items() if v}
     notes = []
     if clipped:

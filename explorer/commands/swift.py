@@ -15,10 +15,15 @@ import math
 
 from explorer.commands.common import (
     add_command,
+    add_force,
     add_increment,
+    add_memory_budget,
     add_swift_tyre_and_road,
     add_track,
+    check_memory,
+    check_output,
     coarse_sampling_note,
+    in_range,
     read_tyre_and_road,
     say,
 )
@@ -30,42 +35,53 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         subparsers, "swift",
         "simulate a SWIFT-Tyre rolling over a road (cleat test) and write CSV", __doc__)
     add_swift_tyre_and_road(parser)
-    parser.add_argument("--speed", type=float, required=True, metavar="M/S",
+    parser.add_argument("--speed", type=in_range(0.0, 100.0, "m/s", low_open=True),
+                        required=True, metavar="M/S",
                         help="forward speed of the axle [m/s]")
     parser.add_argument("--output", "-o", required=True, metavar="CSV", help="output file")
+    add_force(parser)
     axle = parser.add_mutually_exclusive_group()
-    axle.add_argument("--height", type=float, default=None, metavar="M",
+    axle.add_argument("--height", type=in_range(0.0, 10.0, "m", low_open=True),
+                      default=None, metavar="M",
                       help="constant axle height [m] (default: the height carrying FNOMIN)")
-    axle.add_argument("--load", type=float, default=None, metavar="N",
+    axle.add_argument("--load", type=in_range(0.0, 1e6, "N", low_open=True),
+                      default=None, metavar="N",
                       help="constant vertical load through a soft suspension [N]")
-    parser.add_argument("--duration", type=float, default=1.0, metavar="S",
+    parser.add_argument("--duration", type=in_range(0.0, 600.0, "s", low_open=True),
+                        default=1.0, metavar="S",
                         help="simulated time [s] (default 1)")
-    parser.add_argument("--x0", type=float, default=None, metavar="M",
+    parser.add_argument("--x0", type=in_range(-1e5, 1e5, "m"), default=None, metavar="M",
                         help="start position [m] (default: 0.5 m before the first feature)")
     add_increment(parser)
     parser.add_argument("--use-mode", type=int, default=None, metavar="N",
                         help="USE_MODE 21–24 (default: the file's)")
-    parser.add_argument("--slip-angle", type=float, default=0.0, metavar="DEG",
+    parser.add_argument("--slip-angle", type=in_range(-90.0, 90.0, "deg"),
+                        default=0.0, metavar="DEG",
                         help="slip angle [deg]")
-    parser.add_argument("--camber", type=float, default=0.0, metavar="DEG",
+    parser.add_argument("--camber", type=in_range(-90.0, 90.0, "deg"), default=0.0, metavar="DEG",
                         help="camber angle [deg]")
-    parser.add_argument("--drive-torque", type=float, default=0.0, metavar="NM",
+    parser.add_argument("--drive-torque", type=in_range(-1e5, 1e5, "N·m"),
+                        default=0.0, metavar="NM",
                         help="drive (> 0) or brake (< 0) torque on the rim [N·m]")
     parser.add_argument("--spin", choices=("free", "driven"), default="free",
                         help="rim free to spin (default) or driven at constant spin")
-    parser.add_argument("--omega", type=float, default=None, metavar="RAD/S",
+    parser.add_argument("--omega", type=in_range(-1e4, 1e4, "rad/s"), default=None, metavar="RAD/S",
                         help="spin for --spin driven (default: the free-rolling spin)")
-    parser.add_argument("--wheel-inertia", type=float, default=None, metavar="KGM2",
+    parser.add_argument("--wheel-inertia", type=in_range(0.0, 1e3, "kg·m²"),
+                        default=None, metavar="KGM2",
                         help="rim/hub inertia added to the tyre's I_AY share [kg·m²]")
-    parser.add_argument("--rate", type=float, default=1000.0, metavar="HZ",
+    parser.add_argument("--rate", type=in_range(1.0, 1e5, "Hz"), default=1000.0, metavar="HZ",
                         help="output rate [Hz] (default 1000)")
     add_track(parser)
+    add_memory_budget(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from models.swift.simulate import DEFAULT_WHEEL_INERTIA, simulate
 
+    check_output(args.output, [args.tyre, args.road], args.force)
+    check_memory(args, args.duration * args.rate, 48, "swift")
     tyre, road = read_tyre_and_road(args)
     if args.x0 is None:
         feature = road.feature_range
@@ -89,7 +105,10 @@ def run(args: argparse.Namespace) -> int:
     note = coarse_sampling_note(road, result.increment, args.track)
     if note:
         say(f"{args.road}: warning: {note}")
-    result.to_csv(args.output)
+    try:
+        result.to_csv(args.output)
+    except OSError as err:
+        raise TyreFileError(f"cannot write the file: {err.strerror}", file=args.output) from None
     d = result.data
     stats = result.stats
     say(f"{args.output}: {len(result)} rows, {args.duration:g} s at {args.speed:g} m/s over "

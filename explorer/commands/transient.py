@@ -21,13 +21,16 @@ import numpy as np
 
 from explorer.commands.common import (
     add_command,
+    add_memory_budget,
     add_model,
     add_no_limits,
     add_output,
     add_tyre,
     angle_arg,
+    check_memory,
+    check_output,
     force_arg,
-    positive_arg,
+    in_range,
     say,
     slip_arg,
     speed_arg,
@@ -47,31 +50,40 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_tyre(parser)
     parser.add_argument("--manoeuvre", "-m", choices=MANOEUVRES, default="step-alpha",
                         help="what to simulate (default: step-alpha)")
-    parser.add_argument("--alpha", type=angle_arg, default=None, metavar="ANGLE",
+    parser.add_argument("--alpha", type=in_range(-math.pi / 2, math.pi / 2, "rad",
+                                                 parse=angle_arg), default=None, metavar="ANGLE",
                         help="slip angle: the step (default 1deg), the sine amplitude "
                              "(default 1deg; sweep 0.5deg) or, for step-kappa, held (0)")
-    parser.add_argument("--kappa", type=slip_arg, default=None, metavar="SLIP",
+    parser.add_argument("--kappa", type=in_range(-10.0, 10.0, parse=slip_arg),
+                        default=None, metavar="SLIP",
                         help="longitudinal slip: the step of step-kappa (default 5%%), "
                              "else held (default 0)")
-    parser.add_argument("--gamma", type=angle_arg, default=0.0, metavar="ANGLE",
+    parser.add_argument("--gamma", type=in_range(-math.pi / 2, math.pi / 2, "rad",
+                                                 parse=angle_arg), default=0.0, metavar="ANGLE",
                         help="camber angle (default 0)")
-    parser.add_argument("--speed", type=speed_arg, default=None, metavar="V",
+    parser.add_argument("--speed", type=in_range(-150.0, 150.0, "m/s", parse=speed_arg),
+                        default=None, metavar="V",
                         help="forward speed Vx, m/s or km/h (default: the file's LONGVL)")
-    parser.add_argument("--fz", type=force_arg, default=None, metavar="FZ",
+    parser.add_argument("--fz", type=in_range(0.0, 1e6, "N", parse=force_arg),
+                        default=None, metavar="FZ",
                         help="vertical load in N or kN (default: the file's FNOMIN)")
-    parser.add_argument("--frequency", type=positive_arg, default=1.0, metavar="HZ",
+    parser.add_argument("--frequency", type=in_range(0.0, 100.0, "Hz", low_open=True),
+                        default=1.0, metavar="HZ",
                         help="frequency of sine-alpha (default 1 Hz)")
-    parser.add_argument("--f-min", type=positive_arg, default=0.1, metavar="HZ",
+    parser.add_argument("--f-min", type=in_range(0.0, 100.0, "Hz", low_open=True),
+                        default=0.1, metavar="HZ",
                         help="sweep: lowest frequency (default 0.1 Hz)")
-    parser.add_argument("--f-max", type=positive_arg, default=8.0, metavar="HZ",
+    parser.add_argument("--f-max", type=in_range(0.0, 100.0, "Hz", low_open=True),
+                        default=8.0, metavar="HZ",
                         help="sweep: highest frequency (default 8 Hz, the model's range)")
-    parser.add_argument("--points", type=int, default=41, metavar="N",
+    parser.add_argument("--points", type=in_range(2, 10_000, integer=True), default=41, metavar="N",
                         help="sweep: number of frequencies, log spaced (default 41)")
-    parser.add_argument("--duration", type=positive_arg, default=None, metavar="S",
+    parser.add_argument("--duration", type=in_range(0.0, 3600.0, "s", low_open=True),
+                        default=None, metavar="S",
                         help="simulated time (default 2 s; sine: at least 5 periods)")
-    parser.add_argument("--dt", type=positive_arg, default=1e-3, metavar="S",
+    parser.add_argument("--dt", type=in_range(1e-6, 1.0, "s"), default=1e-3, metavar="S",
                         help="output time step (default 1 ms)")
-    parser.add_argument("--at", type=float, default=0.1, metavar="S",
+    parser.add_argument("--at", type=in_range(0.0, 3600.0, "s"), default=0.1, metavar="S",
                         help="time of the step (default 0.1 s)")
     parser.add_argument("--use-mode", type=use_mode_arg, default=None, metavar="N",
                         help="USE_MODE 11-14 (negative mirrors; 1-4 are made transient); "
@@ -79,15 +91,29 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_no_limits(parser)
     add_model(parser)
     add_output(parser)
+    add_memory_budget(parser)
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from models import load_tyre
     from models import transient as tr
+    from models.transient.simulate import CSV_COLUMNS
 
+    check_output(args.output, [args.tyre], args.force)
     tyre = load_tyre(args.tyre, model=args.model, strict=not args.lenient)
     speed = args.speed if args.speed is not None else tyre.params.get("LONGVL", 0.0)
+    if args.manoeuvre == "sweep":
+        # all frequencies at once: 256 samples a period over the settling periods (10
+        # relaxation times, with a relaxation length of at most ~1 m) and 2 measured ones
+        settle = math.ceil(10.0 * 1.0 / max(abs(speed), 1e-3) * args.f_max)
+        rows = args.points * (settle + 2) * 256.0
+    else:
+        duration = args.duration or 2.0
+        if args.manoeuvre == "sine-alpha" and args.duration is None:
+            duration = max(2.0, 5.0 / args.frequency)
+        rows = duration / args.dt
+    check_memory(args, rows, len(CSV_COLUMNS) + 4, f"transient {args.manoeuvre}")
     if not speed and args.manoeuvre == "sweep":
         raise TyreFileError("a frequency sweep needs a speed: give --speed", file=args.tyre)
     Fz = args.fz if args.fz is not None else tyre.params["FNOMIN"]

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from models.errors import TyreFileError
+from models.files import atomic_open
 from models.swift.contact import half_contact_length_scalar
 from models.swift.integrate import Integrator, long_step_ticks, steady_state, step_size
 from models.swift.model import INDEX, OUTPUTS, STATES, Rig, SwiftModel
@@ -132,7 +133,7 @@ class SwiftRun:
             f"# road_increment: {self.increment:g} m",
         ]
         table = np.column_stack([self.data[name] for name in self.fields])
-        with open(path, "w", encoding="utf-8") as out:
+        with atomic_open(path, newline=None) as out:  # never a half-written file
             out.write("\n".join(lines) + "\n")
             np.savetxt(out, table, delimiter=",", header=",".join(self.fields),
                        comments="", fmt="%.9g")

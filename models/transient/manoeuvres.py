@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.files import atomic_open
 from models.transient.relaxation import relaxation_lengths
 from models.transient.signals import Sine, Step
 from models.transient.simulate import TransientRun, simulate, time_grid, transient_use_mode
@@ -115,7 +116,7 @@ class FrequencyResponse:
         if isinstance(target, io.TextIOBase):
             self._write(target)
         else:
-            with open(target, "w", newline="", encoding="utf-8") as handle:
+            with atomic_open(target) as handle:  # never a half-written file
                 self._write(handle)
 
     def _write(self, handle) -> None:

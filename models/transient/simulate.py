@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from models.files import atomic_open
 from models.magic import sgn
 from models.result import MFResult
 from models.transient.integrate import solve_recurrence, step_coefficients
@@ -99,7 +100,7 @@ class TransientRun:
         if isinstance(target, io.TextIOBase):
             _write(target, rows)
         else:
-            with open(target, "w", newline="", encoding="utf-8") as handle:
+            with atomic_open(target) as handle:  # never a half-written file
                 _write(handle, rows)
 
 
