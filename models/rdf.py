@@ -51,6 +51,18 @@ Value = float | str
 ROAD_TYPES = ("poly_line", "flat", "cleat", "plank", "step")
 _ALIASES = {"polyline": "poly_line", "poly-line": "poly_line"}
 
+# Sanity bounds of a road for a tyre (SI): beyond them a value is a typo or an attack
+# (a cleat of 1e300 mm; a START of 1e15 m would be sampled for ever).
+MAX_DISTANCE = 1e5  # m: |x|, START, LENGTH, BEVEL (100 km of road)
+MAX_HEIGHT = 10.0  # m: |z|, HEIGHT, OFFSET
+_LIMITS = {
+    "START": (MAX_DISTANCE, f"a road distance is at most {MAX_DISTANCE:g} m"),
+    "LENGTH": (MAX_DISTANCE, f"a road distance is at most {MAX_DISTANCE:g} m"),
+    "BEVEL": (MAX_DISTANCE, f"a road distance is at most {MAX_DISTANCE:g} m"),
+    "HEIGHT": (MAX_HEIGHT, f"a road height is at most {MAX_HEIGHT:g} m"),
+    "OFFSET": (MAX_HEIGHT, f"a road height is at most {MAX_HEIGHT:g} m"),
+}
+
 # [PARAMETERS] keys per road type that are lengths (converted with [UNITS] LENGTH).
 _LENGTH_KEYS = {"OFFSET", "HEIGHT", "LENGTH", "START", "BEVEL"}
 _ANGLE_KEYS = {"ROTATION_ANGLE_XY_PLANE"}
@@ -476,6 +488,10 @@ def _parameters(parsed: _Parsed, road_type: str, factors: Mapping[str, Fraction]
         elif key in _ANGLE_KEYS:
             value = _si(entry.text, factors["angle"], file=file, line=entry.line,
                         section="PARAMETERS", key=key)
+        limit = _LIMITS.get(key)
+        if limit is not None and not abs(value) <= limit[0]:
+            raise TyreFileError(f"{entry.text!r} is {abs(value):.3g} m; {limit[1]}",
+                                file=file, line=entry.line, section="PARAMETERS", key=key)
         params[key] = value
     line = parsed.section_lines.get("PARAMETERS") or parsed.section_lines.get("MODEL")
     for key in _REQUIRED.get(road_type, ()):
@@ -504,6 +520,11 @@ def _polyline(parsed: _Parsed, length_factor: Fraction, file: str
             )
         values = [_si(c, length_factor, file=file, line=line, key="XZ_DATA") for c in cells]
         data[i] = values if len(values) == 3 else (values[0], values[1], values[1])
+        if not (abs(data[i, 0]) <= MAX_DISTANCE and np.abs(data[i, 1:]).max() <= MAX_HEIGHT):
+            raise TyreFileError(
+                f"(XZ_DATA) row {' '.join(cells)[:40]!r} is beyond a road: |x| at most "
+                f"{MAX_DISTANCE:g} m, heights at most {MAX_HEIGHT:g} m", file=file, line=line,
+                key="XZ_DATA")
         if i and data[i, 0] < data[i - 1, 0]:
             raise TyreFileError(
                 f"x = {cells[0]} is less than the previous row's; (XZ_DATA) must be "

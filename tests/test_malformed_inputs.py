@@ -206,3 +206,11 @@ def test_eval_output_has_each_column_once(tmp_path: Path) -> None:
     header = out.read_text().splitlines()[0].split(",")
     assert header[:4] == ["Fz", "kappa", "alpha", "gamma"] and "Fz_out" in header
     assert not math.isnan(float(out.read_text().splitlines()[1].split(",")[-1]))
+
+
+@pytest.mark.parametrize(("name", "key"), [("height_huge.rdf", "HEIGHT"),
+                                           ("start_huge.rdf", "START")])
+def test_rdf_values_beyond_a_road_are_refused(name: str, key: str) -> None:
+    with pytest.raises(TyreFileError, match="at most") as err:
+        read_rdf(MALFORMED / "rdf" / name)
+    assert err.value.key == key and err.value.line is not None

@@ -344,3 +344,14 @@ def test_fuzzed_road_files_raise_only_tyre_file_errors(mutations):
         return
     assert road.x.ndim == 1 and np.all(np.diff(road.x) >= 0)
     assert np.all(np.isfinite(road.height(np.linspace(-1, 5, 11))))
+
+
+def test_a_cleat_of_1e300_mm_is_refused() -> None:
+    text = (PRESETS / "roads" / "cleat_10x50mm.rdf").read_text()
+    huge = re.sub(r"(?m)^HEIGHT( *)= *\S+", r"HEIGHT\1= 1e300", text)
+    assert huge != text
+    with pytest.raises(TyreFileError, match="a road height is at most 10 m") as err:
+        read_rdf(huge, name="huge.rdf")
+    assert err.value.key == "HEIGHT" and err.value.line is not None
+    with pytest.raises(TyreFileError, match="distance is at most"):
+        read_rdf(re.sub(r"(?m)^START( *)= *\S+", r"START\1= 1e300", text), name="far.rdf")
