@@ -64,7 +64,7 @@ def evaluate_points(
     shape = np.broadcast_shapes(inputs[0].shape, inputs[1].shape, inputs[2].shape,
                                 inputs[3].shape, inputs[4].shape)
     mode = parse_use_mode(use_mode)
-    common = {"shape": shape, "use_mode": mode.value, "model": model}
+    common: dict[str, Any] = {"shape": shape, "use_mode": mode.value, "model": model}
     if math.prod(shape) <= BLOCK:
         outputs, intermediates, clipped = one_pass(p, *inputs, mode, limits, full=True)
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),

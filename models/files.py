@@ -35,13 +35,14 @@ def atomic_open(path: str | os.PathLike[str], *, text: bool = True,
     fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".part")
     try:
         with os.fdopen(fd, "wb") as raw:
-            handle: IO = (io.TextIOWrapper(raw, encoding="utf-8", newline=newline,
-                                           write_through=False) if text else raw)
-            yield handle
-            handle.flush()
+            wrapper = (io.TextIOWrapper(raw, encoding="utf-8", newline=newline)
+                       if text else None)
+            yield wrapper if wrapper is not None else raw
+            if wrapper is not None:
+                wrapper.flush()
+                wrapper.detach()  # the raw file is closed by its own `with`
+            raw.flush()
             os.fsync(raw.fileno())
-            if text:
-                handle.detach()  # type: ignore[union-attr]
         os.chmod(tmp, _mode_for(target))
         os.replace(tmp, target)
     except BaseException:

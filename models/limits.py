@@ -102,6 +102,7 @@ def apply_limits(
         Fz_eval = np.maximum(Fz, 0.0)
 
     # Output scale: 1 in range, Fz/FZMIN below FZMIN, 0 when lifted off.
+    scale: np.ndarray | float
     if low.any():
         scale = np.where(lift_off, 0.0, np.where(low, Fz / fz_min, 1.0))
     elif lift_off.any():

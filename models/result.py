@@ -67,6 +67,13 @@ class MFResult(Mapping[str, np.ndarray]):
     """
 
     __slots__ = ("_names", "_rest", "_values", "clipped", "model", "shape", "use_mode")
+    _names: list[str]
+    _rest: Callable[[], Mapping[str, np.ndarray]] | None
+    _values: dict[str, np.ndarray]
+    clipped: Clipped
+    model: str
+    shape: tuple[int, ...]
+    use_mode: int
 
     def __init__(
         self,

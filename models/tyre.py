@@ -100,6 +100,19 @@ class Tyre:
         "params",
         "use_mode",
     )
+    _asked: bool
+    _backend: Any
+    _edits: Any
+    _file_notes: tuple[str, ...]
+    _loaded: Mapping[str, float]
+    _notes: tuple[str, ...]
+    _numeric_keys: frozenset[str]
+    _prepared: Any
+    _warnings: tuple[str, ...]
+    document: Any
+    model: ModelKind
+    params: Mapping[str, float]
+    use_mode: int
 
     def __init__(
         self,
@@ -117,6 +130,7 @@ class Tyre:
         changed = _changed_values(base, document, model, _changed)
         prepared = None
         if changed is not None:
+            assert base is not None  # (_changed_values gives None without a base)
             # Values of keys the file has changed, nothing else: the base tyre's
             # parameters, notes and numeric keys with those values, and its prepared
             # coefficients edited rather than rebuilt (the GUI's λ sliders land here).
@@ -166,7 +180,7 @@ class Tyre:
         set_(self, "_file_notes", file_notes)
         set_(self, "_numeric_keys", numeric_keys)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
-        set_(self, "_backend", base._backend if prepared is not None else None)
+        set_(self, "_backend", base._backend if prepared is not None and base else None)
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
         if model == ModelKind.MF6X and not asked:

@@ -9,6 +9,7 @@ r_Bx3·γ² in B_xα (161) and r_By4·γ² in B_yκ (170), with γ unscaled as p
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -41,7 +42,7 @@ def longitudinal(
     terms: CombinedTerms = MF52_TERMS,
 ) -> dict[str, Array]:
     """(56) F_x = F_x0·G_xα with G_xα (64)."""
-    Bxa = p.RBX1
+    Bxa: Any = p.RBX1  # a float, an array once γ or κ enter
     if terms.camber_in_B and p.RBX3 != 0.0:
         Bxa = Bxa + p.RBX3 * gamma**2                                  # (161) MC: + r_Bx3·γ²
     Bxa = Bxa * cos_arctan(p.RBX2 * kappa) * p.LXAL                    # (59)
@@ -67,7 +68,7 @@ def lateral_weighting(
     terms: CombinedTerms = MF52_TERMS,
 ) -> dict[str, Array]:
     """G_yκ (75) with its coefficients (67)–(72)."""
-    Byk = p.RBY1
+    Byk: Any = p.RBY1  # a float, an array once γ or α enter
     if terms.camber_in_B and p.RBY4 != 0.0:
         Byk = Byk + p.RBY4 * gamma * gamma                             # (170) MC: + r_By4·γ²
     Byk = Byk * cos_arctan(p.RBY2 * (alpha - p.RBY3)) * p.LYKA         # (68)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 from models.errors import TyreFileError
 from models.limits import ValidityRange
@@ -83,6 +84,10 @@ class MF52Parameters:
     """Attribute access to every MF-Tyre 5.2 parameter, SI, plus a few derived constants."""
 
     __slots__ = KEYS + DERIVED + ("source", "valid")
+    source: str
+    valid: ValidityRange
+    if TYPE_CHECKING:  # every coefficient and derived constant is a float attribute
+        def __getattr__(self, name: str) -> float: ...
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         upper = {str(k).upper(): v for k, v in values.items()}

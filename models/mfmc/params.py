@@ -76,6 +76,14 @@ class Prepared(Mapping[str, float]):
     # read (the shared 5.2 functions read dozens per call; __getattr__ would cost more).
     __slots__ = ("Fz0", "Fz0s", "Ky_over_muy", "R0", "__dict__", "_values", "inv_Vref",
                  "source", "valid")  # fmt: skip
+    Fz0: float
+    Fz0s: float
+    Ky_over_muy: float
+    R0: float
+    _values: Mapping[str, float]
+    inv_Vref: float
+    source: str
+    valid: ValidityRange
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         init = object.__setattr__

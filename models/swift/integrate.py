@@ -81,7 +81,7 @@ def step_size(speed: float, output_interval: float) -> float:
     return output_interval / math.ceil(output_interval / h - 1e-9)
 
 
-def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float], *,
+def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray, *,
                        frozen: Sequence[int] = (), central: bool = False) -> np.ndarray:
     """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero."""
     y = np.asarray(y, dtype=float)
@@ -158,6 +158,7 @@ class Integrator:
         found = self._matrices.get(level)
         if found is None:
             A = self._A
+            assert A is not None  # (set before any step)
             h = self.coarse * self.h if level < 0 else self.h / 2**level
             with np.errstate(over="ignore", invalid="ignore"):
                 _, P1, P2 = phi_matrices(A, h)
@@ -177,7 +178,7 @@ class Integrator:
         self._at = (model.probe[0], model.probe[3])
         self.jacobian_updates += 1
 
-    def run(self, y0: Sequence[float], t0: float, n_out: int, every: int) -> tuple[
+    def run(self, y0: Sequence[float] | np.ndarray, t0: float, n_out: int, every: int) -> tuple[
             np.ndarray, np.ndarray, np.ndarray]:
         """Integrate from (t0, y0); record ``n_out`` samples, one every ``every`` steps.
 
@@ -291,7 +292,7 @@ class Integrator:
         return times, states, outputs
 
 
-def steady_state(model: SwiftModel, y0: Sequence[float], t: float = 0.0, *,
+def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float = 0.0, *,
                  tol: float = 1e-9, max_iter: int = 40) -> np.ndarray:
     """Newton on f(y) = 0 (rim angle excluded, held states kept) with MF refreshes.
 

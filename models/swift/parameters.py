@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
+from typing import Any
 
 from models.errors import TyreFileError
 
@@ -217,7 +218,8 @@ class SwiftParameters:
     def undamped(self) -> SwiftParameters:
         """The same tyre with every belt, residual and vertical damping set to zero."""
         zero = {f.name: 0.0 for f in fields(self) if f.name.startswith("k_")}
-        return replace(self, Kz=0.0, **zero)
+        changes: dict[str, Any] = {"Kz": 0.0, **zero}
+        return replace(self, **changes)
 
     # natural frequencies implied by the file, rim held fixed (note, "Checks")
     def belt_frequencies(self) -> dict[str, float]:

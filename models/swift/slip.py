@@ -47,7 +47,7 @@ class SlipForces:
         self.J = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂F/∂(Fz, κ, α)
         self.H = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ½·∂²F/∂(Fz², κ², α²)
         self.K = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂²F/∂(Fz∂κ, Fz∂α, κ∂α)
-        self.tol = (0.0, 0.0, 0.0)
+        self.tol: tuple[float, ...] = (0.0, 0.0, 0.0)
         self.kappa_sl = self.alpha_sl = 1.0
         self.m = 1.0
         self.refreshes = 0

@@ -82,7 +82,9 @@ def shortest_decimal(value: float, factor: Fraction) -> Decimal:
         d = _decimal(target, digits)
         # The nearest `digits`-digit decimal, and its neighbours: the interval of
         # texts that re-read to `value` is not symmetric at a power of two.
-        ulp = Decimal((0, (1,), d.as_tuple().exponent))
+        exponent = d.as_tuple().exponent
+        assert isinstance(exponent, int)  # d is finite
+        ulp = Decimal((0, (1,), exponent))
         for candidate in (d, d - ulp, d + ulp):
             if float(Fraction(candidate) * factor) == value:
                 return candidate
