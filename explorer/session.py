@@ -53,7 +53,7 @@ MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB
 
 # Models a file may be evaluated as, by the model detected in it (the first is the file's).
 # SWIFT-Tyre's steady state is MF-Tyre 5.2; MF-Tyre 5.2 and MF-MCTyre 1.1 parameters are
-# not interchangeable, but the user may override the detection (magic-formula.md).
+# not interchangeable, but the user may override the detection (docs/readings.md).
 MODEL_CHOICES: dict[ModelKind, tuple[ModelKind, ...]] = {
     ModelKind.SWIFT10: (ModelKind.SWIFT10, ModelKind.MF52, ModelKind.MC11),
     ModelKind.MF52: (ModelKind.MF52, ModelKind.MC11),

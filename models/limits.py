@@ -1,6 +1,6 @@
 """Validity ranges of an MF data set: the manual's "tire model output at extreme input values".
 
-The reading (../shared/notes/magic-formula.md, "Validity ranges") lives here, once:
+The reading (docs/readings.md, "Validity ranges") lives here, once:
 - with limits on, κ, α, γ are clipped to [KPUMIN, KPUMAX], [ALPMIN, ALPMAX],
   [CAMMIN, CAMMAX] before any formula is evaluated;
 - Fz above FZMAX is evaluated at FZMAX;

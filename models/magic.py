@@ -1,6 +1,6 @@
 """The Magic Formula itself and the numerical guards every model shares.
 
-Readings fixed in ../shared/notes/magic-formula.md ("Conventions") live here, once:
+Readings fixed in docs/readings.md ("Conventions") live here, once:
 - sgn(0) = +1 inside E (23), (35) and the equivalent slip angles (81)–(82);
 - divisions that can reach zero are guarded with a small epsilon of the right sign,
   never by branching the formula.

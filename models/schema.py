@@ -17,7 +17,7 @@ Readings of the tables (each one here, once):
   PTY2/PTY3 swap the roles of shape and load factor in (135), (190), …) the MF-MCTyre
   symbol, text and default are a :class:`Variant`; ``spec.for_model(ModelKind.MC11)``
   applies it. PARAMETERS itself holds the MF-Tyre 5.2 reading.
-- Defaults: every λ is 1 (note magic-formula.md: a missing λ is 1; files switch shifts off
+- Defaults: every λ is 1 (docs/readings.md: a missing λ is 1; files switch shifts off
   by writing 0 explicitly). MF coefficients are 0 (the term switched off, Table 1's
   convention) except where 0 would leave a model undefined or without its main effect
   (shape factors, peak friction, slip stiffness, …); those take the value of the manual's
@@ -292,7 +292,7 @@ _add(
     dim=LENGTH, models=_ALL, source=EXAMPLE, info=True,
 )
 
-# --- [INERTIA] (SWIFT, Table 53; normalised per notes/swift.md "Masses and inertias") ---
+# --- [INERTIA] (SWIFT, Table 53; normalised per docs/readings.md "Masses and inertias") ---
 _S = "INERTIA"
 _add(_S, "MASS", "m_0", "Tire mass", 9.3, dim=MASS, models=_SWIFT, tables=(48, 53),
      source=EXAMPLE)
@@ -675,7 +675,7 @@ _add(
     source="0: no gyroscopic couple (95) when absent (QTZ1 also defaults to 0)",
 )
 
-# --- [STRUCTURAL] (SWIFT rigid ring, Table 53; normalised, notes/swift.md) -----------
+# --- [STRUCTURAL] (SWIFT rigid ring, Table 53; normalised, docs/readings.md) -----------
 _S = "STRUCTURAL"
 _RING = f"a consistent rigid-ring set from {EXAMPLE}; 0 would make the ring singular"
 for _key, _symbol, _text, _default in (

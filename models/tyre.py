@@ -40,10 +40,6 @@ MF6X_NOTE = (
 )
 
 
-class _BackendUnavailableError(TyreFileError):
-    """The model's module cannot be imported (the tyre still loads, for viewing)."""
-
-
 def _backend_module(model: ModelKind):
     """The module implementing ``prepare``/``evaluate`` for ``model``."""
     if model in _MF52_FAMILY:
@@ -51,12 +47,7 @@ def _backend_module(model: ModelKind):
 
         return mf52
     if model == ModelKind.MC11:
-        try:
-            return importlib.import_module("models.mfmc")
-        except ImportError as err:  # pragma: no cover - only while mfmc is being written
-            raise _BackendUnavailableError(
-                f"the MF-MCTyre 1.1 model is not available: {err}"
-            ) from None
+        return importlib.import_module("models.mfmc")
     raise TyreFileError(f"no steady-state model for {model}")
 
 
@@ -190,8 +181,6 @@ class Tyre:
             # Built once, here, so a bad parameter fails at load with file and key.
             try:
                 backend, prepared = self._prepare()
-            except _BackendUnavailableError as err:  # evaluate() will say so again
-                warnings.append(f"{document.name}: {err.message}")
             except TyreFileError as err:
                 raise _located(err, document) from None
             else:

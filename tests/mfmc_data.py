@@ -51,13 +51,9 @@ DOCUMENTED: dict[str, float] = {
 }  # fmt: skip
 
 
-def motorcycle_preset() -> Path | None:
-    """The project's MF-MCTyre 1.1 preset, if the presets helper has added one."""
-    tyres = PRESETS / "tyres"
-    if not tyres.is_dir():
-        return None
-    for path in sorted(tyres.glob("*.tir")):
-        text = path.read_text(errors="replace").upper()
-        if "MCTYRE" in text.replace("-", "").replace("_", "") and "PCY2" in text:
-            return path
-    return None
+MOTORCYCLE_PRESET = PRESETS / "tyres" / "mfmc_120_70R17_front.tir"
+
+
+def motorcycle_preset() -> Path:
+    """The project's MF-MCTyre 1.1 preset (presets/tyres)."""
+    return MOTORCYCLE_PRESET

@@ -4,7 +4,7 @@ Every expected value is computed here with the ``math`` module, one printed equa
 the manual per line (numbers in the comments), from the parameter values printed in the
 manual's 'Tire Property File Example' (copied below as literals, so neither the reader
 nor the vectorised model is used to make the expectations). Readings of
-../shared/notes/magic-formula.md are marked "note".
+docs/readings.md are marked "note".
 
 Tolerance: the note guards C·D in (25), (37) and K_y in (46), (81)–(82) with a signed
 1e-6, which moves B by about 1e-6/(C·D) ≈ 1e-10 relative; REL = 1e-8 leaves that room

@@ -22,8 +22,6 @@ mc_params = importlib.import_module("models.mfmc.params")
 
 def _preset_params():
     path = motorcycle_preset()
-    if path is None:
-        pytest.skip("no MF-MCTyre 1.1 preset in presets/tyres yet")
     from models.tyre import load_tyre
 
     return dict(load_tyre(path).params)
@@ -338,8 +336,6 @@ def test_missing_scale_is_a_tyre_file_error():
 
 def test_tyre_layer_dispatches_to_mfmc():
     path = motorcycle_preset()
-    if path is None:
-        pytest.skip("no MF-MCTyre 1.1 preset in presets/tyres yet")
     from models.schema import ModelKind
     from models.tyre import load_tyre
 

@@ -10,7 +10,6 @@ from __future__ import annotations
 import itertools
 import math
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -516,17 +515,19 @@ def test_latest_only_runs_the_newest_job_and_drops_the_backlog():
 def test_a_redraw_during_a_drag_computes_only_the_newest_state(session):
     seen: list[float] = []
     gate = threading.Event()
+    started = threading.Event()
 
     def render():
         state = session.snapshot()
         if not seen:
+            started.set()
             gate.wait(5)  # the first redraw is slow; the slider keeps moving
             state = session.snapshot() if seen else state
         seen.append(state.point.Fz)
 
     worker = threading.Thread(target=session.redraw.submit, args=(render,))
     worker.start()
-    time.sleep(0.05)
+    assert started.wait(5)  # the first redraw is running
     for fz in range(3000, 3500, 10):  # 50 slider events while the first redraw runs
         session.set_point(Fz=float(fz))
         session.redraw.submit(render)
@@ -619,7 +620,7 @@ def test_any_point_in_the_beyond_ranges_gives_consistent_plots(
         assert math.isfinite(lo) and math.isfinite(hi) and lo < hi
     for key in ("Fx", "Fy", "Mz", "Mx", "My"):
         assert math.isfinite(curves.point[key])
-    if Fz == 0.0:  # lift-off: no force (magic-formula.md, validity ranges)
+    if Fz == 0.0:  # lift-off: no force (docs/readings.md, Validity ranges)
         assert curves.point["Fy"] == 0.0 and curves.point["Fx"] == 0.0
 
 

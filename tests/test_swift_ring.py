@@ -1,7 +1,7 @@
 """The rigid ring with the rim held fixed: modes from the model's own linearisation, energy.
 
 The frequencies implied by the manual's example file (205/60 R15), worked out by hand from
-(200)–(206) and the note's readings (../shared/notes/swift.md, "Checks"):
+(200)–(206) and the note's readings (docs/readings.md, "Checks"):
   Ct0 = 4000/0.3135 = 12759.2 N/m,  Cr0 = 4000·0.3135 = 1254 N·m,  I0 = 9.3·0.3135² = 0.91403
   c_bx = 121.3872·Ct0 = 1.54880e6 N/m,  m_b = 0.76344086·9.3 = 7.1000 kg  → √(c/m)/2π = 74.33 Hz
   c_bθ = 61.9617225·Cr0 = 77700 N·m,   I_by = 0.695823475·I0 = 0.63600   → 55.63 Hz

@@ -80,7 +80,8 @@ def exercise(data: bytes) -> None:
     except TyreFileError:
         return  # e.g. the mutated file's key is text-typed in the schema
     again = read_tir(edited.to_bytes(), name="fuzz.tir")
-    assert again.value(key) == value or again.entry(key) is not None
+    # the edited value reads back exactly (the writer's text, re-read with the file's units)
+    assert again.value(key) == value, (key, again.value(key), value)
 
 
 FUZZ = settings(max_examples=150, deadline=None,

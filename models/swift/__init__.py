@@ -6,7 +6,7 @@
   ``.to_csv``;
 - :class:`SwiftParameters` (``parameters.py``): the file's rigid-ring data in SI.
 
-Readings of what the manual leaves open follow ../shared/notes/swift.md; each is a named
+Readings of what the manual leaves open follow docs/readings.md; each is a named
 constant or function in the module that uses it.
 """
 

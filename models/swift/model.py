@@ -1,6 +1,6 @@
 """The SWIFT-Tyre 1.0 rigid-ring model on a test rig: states and equations of motion.
 
-Equations of motion after ../shared/notes/swift.md ("In-plane equations of motion"), in rim
+Equations of motion after docs/readings.md ("In-plane equations of motion"), in rim
 axes moving with the axle (x forward along the road, y left, z up; ISO W-axis signs):
 
 belt (relative to the rim)    m_b·ρ̈bx = Fcx − F_bx

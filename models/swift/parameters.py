@@ -2,7 +2,7 @@
 dampings and the derived vertical coefficient Q_FZ1 (221).
 
 The file's [INERTIA] and [STRUCTURAL] values are normalised; this module turns them into
-physical ones once per parameter set, following ../shared/notes/swift.md:
+physical ones once per parameter set, following docs/readings.md:
 - masses and inertias are fractions of m0 and I0 ("Masses and inertias");
 - every damping is k = 2·κ·√(m·c) with the mass (inertia) and stiffness of its own mode
   ("Damping"), see :func:`mode_damping`.

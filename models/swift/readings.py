@@ -1,7 +1,7 @@
 """Every reading of SWIFT-Tyre 1.0 that the manual leaves open, in one list for the UI.
 
 Each entry names the constant or function that implements it (change it there); the
-reasons are in the comments next to them and in ../shared/notes/swift.md.
+reasons are in the comments next to them and in docs/readings.md.
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ of :mod:`models.swift.model`.
 
 Plain-float functions: they run inside the time integration. Stiffnesses and dampings are
 the physical ones of :class:`~models.swift.parameters.SwiftParameters` (c̄·ρ̄·Fz0 = c·ρ;
-the damping terms use k = 2κ√(m·c) as ../shared/notes/swift.md, "Damping", reads them).
+the damping terms use k = 2κ√(m·c) as docs/readings.md, "Damping", reads them).
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """SWIFT's effective road input: basic functions, basic curve and the two-point follower.
 
 The manual (Effective Road Input, (225)–(227), Figs. 43–48) describes the construction in
-words; ../shared/notes/swift.md ("Effective road input", steps 1–7) fixes our reading:
+words; docs/readings.md ("Effective road input", steps 1–7) fixes our reading:
 
 1. the road is sampled every ROAD_INCREMENT with a zero-order hold, and every change of the
    sampled height Δh_i at x_i is a step;

@@ -1,7 +1,7 @@
 """Vertical force of SWIFT-Tyre: free radius (217)–(219), overall characteristic (220)–(221),
 the residual vertical spring in series with the belt, and bottoming.
 
-Readings (../shared/notes/swift.md, "Vertical force"):
+Readings (docs/readings.md, "Vertical force"):
 - (220) with its missing bracket: Fz = s·(q_Fz2·ρ̄z² + q_Fz1·ρ̄z)·Fz0 with the factor
   s = 1 + q_V2·|Ω̄| − (q_Fcx·F̄x)² − (q_Fcy·F̄y)² (:func:`load_factor`), Ω̄ = Ω/Ω0;
 - q_Fz1 from (221) (``SwiftParameters.q_fz1``);

@@ -6,6 +6,7 @@
 >>> doc.with_values({"LMUY": 0.9}).to_bytes()                   # doctest: +SKIP
 """
 
+from models.tir import writer as _writer  # noqa: F401 - registers the edit methods
 from models.tir.detect import detect_model
 from models.tir.document import Entry, Table, TirDocument, TirWarning
 from models.tir.reader import read_tir

@@ -9,13 +9,24 @@ schema knows are in SI; :attr:`Entry.conversion` says how they were converted.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 from models.tir.lexer import Line
 from models.tir.unit_names import IDENTITY, Conversion
 
 Value = float | str | None
+
+# The reader's and the writer's functions behind the document's thin methods
+# (missing_keys, default_warnings, conversion, with_values). They take the document; each
+# module registers its own when imported (models/tir/__init__.py imports both), so this
+# module imports neither of them and the three form no import cycle.
+_OPERATIONS: dict[str, Callable[..., Any]] = {}
+
+
+def register_operations(**functions: Callable[..., Any]) -> None:
+    _OPERATIONS.update(functions)
 
 
 @dataclass(frozen=True, slots=True)
@@ -166,22 +177,16 @@ class TirDocument:
     def missing_keys(self, model: object) -> list:
         """ParamSpecs of ``model`` (a ModelKind) that the file lacks or leaves without a
         usable value; the Tyre layer fills them from the schema's defaults."""
-        from models.tir.reader import missing_specs
-
-        return missing_specs(self, model)
+        return _OPERATIONS["missing_specs"](self, model)
 
     def default_warnings(self, model: object) -> list[TirWarning]:
         """One warning per section naming the keys of ``model`` that take their defaults."""
-        from models.tir.reader import default_warnings
-
-        return default_warnings(self, model)
+        return _OPERATIONS["default_warnings"](self, model)
 
     def conversion(self, key: str, section: str | None = None) -> Conversion:
         """How a number of ``key`` in this file's units becomes SI (for keys not yet in the
         file too, from the schema's dimension)."""
-        from models.tir.reader import conversion_of
-
-        return conversion_of(self, key, section)
+        return _OPERATIONS["conversion_of"](self, key, section)
 
     # --- writing ---------------------------------------------------------------------
     def with_values(self, edits: Mapping[str, float | str]) -> TirDocument:
@@ -189,18 +194,15 @@ class TirDocument:
         case-insensitive) applied to the file's text: only the edited values' text changes;
         keys the file lacks are added to their section. Raises TyreFileError naming a key
         that is neither in the file nor in the schema, or a value of the wrong kind."""
-        from models.tir.reader import parse_text
-        from models.tir.writer import apply_edits, edit_in_place
-
         if not edits:
             return self
         # Edits of existing values re-read only their lines; anything else (a new key, a
         # [UNITS] edit, a line the reader warned about) re-reads the whole edited text.
-        edited = edit_in_place(self, edits)
+        edited = _OPERATIONS["edit_in_place"](self, edits)
         if edited is not None:
             return edited
-        text = apply_edits(self, edits)
-        return parse_text(text, name=self.name, encoding=self._encoding)
+        text = _OPERATIONS["apply_edits"](self, edits)
+        return _OPERATIONS["parse_text"](text, name=self.name, encoding=self._encoding)
 
     def text(self) -> str:
         return "".join(line.text + line.ending for line in self.lines)

@@ -23,7 +23,15 @@ from pathlib import Path
 
 from models import schema
 from models.errors import TyreFileError
-from models.tir.document import Entry, Table, TirDocument, TirWarning, Value, split_key
+from models.tir.document import (
+    Entry,
+    Table,
+    TirDocument,
+    TirWarning,
+    Value,
+    register_operations,
+    split_key,
+)
 from models.tir.lexer import Kind, Line, lex
 from models.tir.numbers import is_number, to_si
 from models.tir.unit_names import (
@@ -431,3 +439,7 @@ def conversion_of(doc: TirDocument, key: str, section: str | None = None) -> Con
     if spec is not None and expects_number(spec):
         return conversion_for(spec.dimension, doc.unit_names)
     return IDENTITY
+
+
+register_operations(missing_specs=missing_specs, default_warnings=default_warnings,
+                    conversion_of=conversion_of, parse_text=parse_text)

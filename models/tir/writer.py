@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 from models import schema
 from models.errors import TyreFileError
-from models.tir.document import Entry, TirDocument, split_key
+from models.tir.document import Entry, TirDocument, register_operations, split_key
 from models.tir.lexer import Kind, Line, lex_line
 from models.tir.numbers import is_number, number_text
 from models.tir.reader import (
@@ -440,3 +440,6 @@ def _banner_above(lines: list[Line], header: int) -> _Banner | None:
     while at > 0 and lines[at - 1].kind is Kind.BLANK:
         at -= 1
     return _named_banner(lines[at - 1]) if at > 0 else None
+
+
+register_operations(apply_edits=apply_edits, edit_in_place=edit_in_place)
