@@ -110,10 +110,10 @@ def test_contact_length_follows_a_load_step_with_the_flt_a_time_constant(tyre):
     h = step_size(10.0, 5e-5)
     t, states, out = Integrator(model, h).run(free.initial_state, 0.0, 101, round(5e-5 / h))
     a = states[:, INDEX["a"]]
-    assert a[0] == pytest.approx(A_4000, abs=1e-7) and a_end > 1.3 * A_4000
+    assert a[0] == pytest.approx(A_4000, abs=1e-7) and a_end > 1.1 * A_4000
     np.testing.assert_allclose((a - a_end) / (a[0] - a_end), np.exp(-2000.0 * t), atol=3e-3)
     Fn = out[:, OUTPUTS.index("Fn")]
-    assert Fn[0] > 1.2 * after["Fn"][0]  # the raw normal force is not what a follows
+    assert Fn[0] > after["Fn"][0] + 100.0  # the raw normal force is not what a follows
 
 
 # --- (234)–(235): the longitudinal contact damping -------------------------------------------

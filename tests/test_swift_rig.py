@@ -99,7 +99,7 @@ def test_load_mode_gives_way_over_the_cleat_and_settles(load_run):
     assert z[-1] == pytest.approx(0.0, abs=1e-5)
     assert loaded["Fz"][-1] == pytest.approx(4000.0, abs=0.1)
     # so the contact force peaks lower than with the axle held at the same height
-    assert loaded["Fz"].max() < 0.85 * held["Fz"].max()
+    assert loaded["Fz"].max() < 0.95 * held["Fz"].max()
     assert np.ptp(held["z_axle"]) == 0.0
 
 

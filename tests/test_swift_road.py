@@ -18,7 +18,6 @@ import pytest
 
 from models import load_tyre, rdf
 from models.swift.road import (
-    OFFSET_DIRECTION,
     EffectiveRoad,
     basic_function_offset,
     rigid_wheel_length,
@@ -66,9 +65,9 @@ def test_step_up_rises_over_basic_length_plus_spacing(tyre):
     w, beta = env.evaluate(x, 4000.0)
     rising = x[(w > 1e-12) & (w < h - 1e-12)]
     assert rising[-1] - rising[0] == pytest.approx(LAMBDA_10MM + SPACING_NOM, abs=1e-4)
-    # the rise ends a half spacing after the shifted step: 1.0 − λ_os + λ_imp/2
-    assert rising[-1] == pytest.approx(1.0 + OFFSET_DIRECTION * OFFSET_10MM
-                                       + SPACING_NOM / 2, abs=1e-4)
+    # the rise ends a half spacing after the shifted step: 1.0 + λ_os + λ_imp/2 (an
+    # up-step's function moves λ_os past the step, the ruling in the note)
+    assert rising[-1] == pytest.approx(1.0 + OFFSET_10MM + SPACING_NOM / 2, abs=1e-4)
     assert np.all(np.diff(w) >= -1e-15)  # monotone
     assert np.all(beta >= 0.0) and beta.max() > 0.0  # going up: β > 0
     assert w[0] == 0.0 and w[-1] == pytest.approx(h, abs=1e-15)
@@ -76,7 +75,7 @@ def test_step_up_rises_over_basic_length_plus_spacing(tyre):
 
 def test_basic_function_is_a_quarter_sine_ending_at_the_shifted_step(tyre):
     env = EffectiveRoad(rdf.step(0.01, start=1.0), tyre, 0.01)
-    end = 1.0 - OFFSET_10MM  # shifted toward the approaching tyre
+    end = 1.0 + OFFSET_10MM  # moved λ_os past the step
     start = end - LAMBDA_10MM
     xs = np.array([start, start + LAMBDA_10MM / 3, start + LAMBDA_10MM / 2, end])
     expected = 0.01 * np.sin(np.pi / 2 * np.array([0.0, 1 / 3, 1 / 2, 1.0]))
@@ -85,7 +84,7 @@ def test_basic_function_is_a_quarter_sine_ending_at_the_shifted_step(tyre):
 
 def test_step_down_is_the_mirror_image(tyre):
     env = EffectiveRoad(rdf.step(-0.01, start=1.0), tyre, 0.01)
-    start = 1.0 - OFFSET_10MM  # a down-step's function starts at the (shifted) step
+    start = 1.0 - OFFSET_10MM  # the mirror image: starts λ_os back over the step
     xi = np.array([0.0, 0.5, 1.0])
     # 1 − cos(π/2·ξ): flat at the step, steep at the end
     expected = -0.01 * (1.0 - np.cos(np.pi / 2 * xi))
@@ -167,7 +166,7 @@ def test_construction_matches_the_evaluation(tyre):
     up, down = c.basic_functions
     assert up.z[0] == pytest.approx(0.0) and up.z[-1] == pytest.approx(0.01)
     assert down.z[0] == pytest.approx(0.01) and down.z[-1] == pytest.approx(0.0, abs=1e-15)
-    assert up.end == pytest.approx(1.0 - OFFSET_10MM)
+    assert up.end == pytest.approx(1.0 + OFFSET_10MM)
     np.testing.assert_allclose(c.basic_z, env.basic_curve(c.basic_x))
     assert c.window[0] <= c.basic_x[0] and c.basic_x[-1] <= c.window[1]
     assert c.sampled_z.max() == pytest.approx(0.01)
@@ -204,10 +203,10 @@ def test_construction_draws_a_cleat_with_vertical_edges() -> None:
 def test_zero_contact_length_reads_the_basic_curve_and_its_slope(tyre):
     """a = 0 (after lift-off): the follower points meet (MIN_FOLLOWER_SPACING apart), so w is
     the basic curve and β its slope. The 10 mm up-step at 1.0 m: its quarter sine runs from
-    1.0 − λ_os − λ_bf = 0.895351 m over λ_bf = 0.078550 m; half way, ξ = ½:
+    1.0 + λ_os − λ_bf = 0.947549 m over λ_bf = 0.078550 m; half way, ξ = ½:
     z = 10 mm·sin(π/4) = 7.07107 mm, dz/dx = 10 mm·π/(2·λ_bf)·cos(π/4) = 0.141410."""
     env = EffectiveRoad(rdf.step(0.01, start=1.0), tyre, 0.01)
-    x = 1.0 - OFFSET_10MM - LAMBDA_10MM / 2
+    x = 1.0 + OFFSET_10MM - LAMBDA_10MM / 2
     w, beta = env.evaluate_at_length(x, 0.0)
     assert float(w) == pytest.approx(0.00707107, abs=1e-7)
     assert float(beta) == pytest.approx(math.atan(0.141410), abs=2e-5)

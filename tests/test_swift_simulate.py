@@ -120,7 +120,7 @@ def test_cleat_run_rises_swings_and_rings_down(tyre, cleat_run):
     d = cleat_run.data
     Fz0 = d["Fz"][0]
     assert Fz0 == pytest.approx(4000.0, rel=1e-9)
-    assert d["Fz"].max() > 1.3 * Fz0 and d["Fz"].min() < 0.95 * Fz0  # rises and falls
+    assert d["Fz"].max() > 1.3 * Fz0 and d["Fz"].min() < 0.97 * Fz0  # rises and falls
     assert d["Fx"].min() < -200.0 and d["Fx"].max() > 200.0  # swings both ways
     assert np.argmin(d["Fx"]) < np.argmax(d["Fx"])  # pushed back climbing first
     assert d["w"].max() < 0.01 and d["beta"].max() > 0.0 > d["beta"].min()
@@ -204,12 +204,15 @@ def test_presets_stay_finite_from_1_to_40_m_s(tyre, speed):
 
 
 def test_step_halving_keeps_a_lift_off_run_converged(tyre, monkeypatch):
-    """20 m/s over the 20 mm cleat lifts the wheel off: the default steps (with halving)
-    agree with steps four times shorter."""
+    """30 m/s over the 20 mm cleat at a light load (the axle 16 mm above the FNOMIN
+    height, ≈ 780 N) lifts the wheel off: the default steps (with halving) agree with
+    steps four times shorter."""
     import models.swift.integrate as integrate
 
     road = rdf.read_rdf(PRESETS / "roads" / "cleat_20x50mm.rdf")
-    kw = {"speed": 20.0, "duration": 0.06, "x0": 0.6, "increment": 0.01, "use_mode": 21}
+    nominal = simulate(tyre, rdf.flat(), speed=30.0, duration=0.001, use_mode=21)
+    kw = {"speed": 30.0, "duration": 0.04, "x0": 0.7, "increment": 0.01, "use_mode": 21,
+          "height": nominal.rig.height + 0.016}
     run = simulate(tyre, road, **kw)
     assert run["Fz"].min() == 0.0 and "lost contact" in " ".join(run.notes)
     assert run.stats["rejected_steps"] > 0

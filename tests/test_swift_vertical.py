@@ -61,8 +61,9 @@ def test_overall_characteristic_220(p):
     slope = (overall_vertical_force(rho + h, 1.0, p) - overall_vertical_force(rho - h, 1.0, p))
     assert slope / (2 * h) == pytest.approx(196261.0, rel=1e-6)
     assert overall_vertical_force(-0.001, 1.0, p) == 0.0
-    # the bracket of (220) scales the force: 1 + q_V2·|Ω̄| at zero slip forces
-    assert load_factor(p.Omega0, 0.0, 0.0, p) == pytest.approx(1.0 + 2.4892)
+    # the bracket of (220) scales the force: 1 + (Q_V2/Ω0)·|Ω̄| at zero slip forces for this
+    # SWIFT-Tyre 1.0 file (the ruling): Ω0 = 16.667/0.3135 = 53.16427 rad/s
+    assert load_factor(p.Omega0, 0.0, 0.0, p) == pytest.approx(1.0 + 2.4892 / 53.16427)
 
 
 def test_series_pair_reproduces_220(p):

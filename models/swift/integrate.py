@@ -149,6 +149,7 @@ class Integrator:
         self.steps = 0
         self.rejected = 0
         self.single_stage = 0
+        self.guard_masks = np.zeros(0, dtype=np.int64)  # per output sample, set by run()
         self._A: np.ndarray | None = None
         self._matrices: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._at = (math.nan, math.nan)  # (load, σc) where A was built
@@ -182,7 +183,8 @@ class Integrator:
         """Integrate from (t0, y0); record ``n_out`` samples, one every ``every`` steps.
 
         Returns (t, states, outputs) arrays of shapes (n_out,), (n_out, states),
-        (n_out, outputs).
+        (n_out, outputs); :attr:`guard_masks` holds, per sample, the bits of the guards
+        (:mod:`models.swift.guards`) that acted since the sample before.
 
         Steps: the basic step h; twice as long (``coarse``·h) where the basic curve under
         the follower is level for the whole step (:data:`LONG_STEP_MARGIN` around it) —
@@ -204,6 +206,9 @@ class Integrator:
         states = np.empty((n_out, len(STATES)))
         outputs = np.empty((n_out, len(OUTPUTS)))
         out = [0.0] * len(OUTPUTS)
+        hits = model.guard_hits
+        hits[:] = [False] * len(hits)  # marks left by the steady-state search
+        masks = np.zeros(n_out, dtype=np.int64)
         deepest = MAX_HALVINGS
         unit = h / 2**deepest  # time is counted in the smallest step
         fine = 2**deepest  # units per basic step
@@ -240,6 +245,9 @@ class Integrator:
                 times[k] = t
                 states[k] = ys
                 outputs[k] = out
+                if True in hits:
+                    masks[k] = sum(1 << i for i, hit in enumerate(hits) if hit)
+                    hits[:] = [False] * len(hits)
                 k += 1
             if n == total:
                 break
@@ -288,6 +296,7 @@ class Integrator:
             ys = y.tolist()
             if not isfinite(sum(ys)):
                 raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")
+        self.guard_masks = masks
         return times, states, outputs
 
 

@@ -40,7 +40,7 @@ Modelling choices that the manual leaves open (each one named here, once):
   (:func:`models.swift.contact.contact_length_rate`), with
   :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
 - :data:`models.swift.vertical.MAX_SERIES_STIFFNESS_RATIO`: where (220) is stiffer than a
-  belt in series can follow;
+  belt in series can follow (a guard: :mod:`models.swift.guards` reports where it acts);
 - the adhesion level m of (232)–(233): :func:`models.swift.contact.adhesion_level`;
 - the effective plane is evaluated under the belt centre; the road profile is taken along
   the direction of travel even with a slip angle (a 2-D road);
@@ -58,7 +58,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.swift import guards
 from models.swift.contact import (
+    ADHESION_MIN,
+    CONTACT_ROOT_BLEND,
     contact_damping_time,
     contact_length_rate,
     half_contact_length_scalar,
@@ -95,8 +98,9 @@ OUTPUTS = (
 # The contact length filter FLT_A ≤ 0 means "no filter": a fast lag of this bandwidth
 # [rad/s] stands in for the algebraic loop a → λ_imp → w → Fz → a.
 UNFILTERED_BANDWIDTH = 1.0e4
-# Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0).
-SIGMA_MIN = 1.0e-3
+# Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0); a
+# reported guard (models.swift.guards) while the tyre is in contact.
+SIGMA_MIN = guards.SIGMA_MIN
 # (208)–(210) correct the in-plane belt stiffness "for deflection and speed" (Table 53:
 # "change of in-plane belt translation frequency with speed"). Taken with the belt's own
 # deflection, 1 − q_bVx·√Qv makes the belt force c·ρ fall with deflection beyond
@@ -176,6 +180,8 @@ class SwiftModel:
         self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
         self.probe = [0.0, 0.0, 0.0, 0.0]  # last (Fn, κ, α, σc) seen by the right-hand side
         self.steady_residual = math.nan  # set by integrate.steady_state
+        # guards.REPORTED[i] changed a value since the integrator last looked (it resets)
+        self.guard_hits = [False] * len(guards.REPORTED)
         self.rhs = _make_rhs(self)
         # prefix counts of the grid cells where the basic curve is not level
         z = np.asarray(grid.z)
@@ -251,6 +257,8 @@ def _make_rhs(model: SwiftModel):
     if CONTACT_LENGTH_LOAD not in ("settled", "normal force"):
         raise ValueError(f"CONTACT_LENGTH_LOAD {CONTACT_LENGTH_LOAD!r}")
     settled_load = CONTACT_LENGTH_LOAD == "settled"
+    hits = model.guard_hits  # marks of the guards that acted (models.swift.guards)
+    blend_load = CONTACT_ROOT_BLEND * Fz0
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -292,8 +300,11 @@ def _make_rhs(model: SwiftModel):
         root = sqrt(abs(om) * (rbq if rbq > 0.0 else 0.0) / R0)  # √Qv (208)
         fx = 1.0 - q_bvx * root
         ft = 1.0 - q_bvt * root
-        c_bx = c_bx0 * (fx if fx > floor else floor)  # (209)
-        c_bt = c_bt0 * (ft if ft > floor else floor)  # (210)
+        if fx < floor or ft < floor:  # ring.BELT_STIFFNESS_FLOOR, a reported guard
+            hits[guards.BELT_FLOOR] = True
+            fx, ft = max(fx, floor), max(ft, floor)
+        c_bx = c_bx0 * fx  # (209)
+        c_bt = c_bt0 * ft  # (210)
         Fbx = c_bx * rbx + k_bx * vbx  # (211)
         Fbz = c_bx * rbz + k_bx * vbz  # (212)
         Mby = c_bt * rbt + k_bt * vbt  # (213)
@@ -309,14 +320,19 @@ def _make_rhs(model: SwiftModel):
             r = rho_r / R0
             eps = Fz0 / (c_bx * R0)
             slope = eps * (2.0 * q_fz2 * r + q_fz1)
-            if s * slope > max_ratio:  # vertical.MAX_SERIES_STIFFNESS_RATIO
+            if s * slope > max_ratio:  # vertical.MAX_SERIES_STIFFNESS_RATIO (reported)
                 s = max_ratio / slope
+                hits[guards.SERIES_STIFFNESS] = True
             qa = s * q_fz2 * eps * eps
             qb = s * slope - 1.0
             qc = s * (q_fz2 * r * r + q_fz1 * r)
             disc = qb * qb - 4.0 * qa * qc
             denom = -qb + (sqrt(disc) if disc > 0.0 else 0.0)
-            Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
+            if disc > 0.0 and denom > 1e-12:
+                Fn = 2.0 * qc / denom * Fz0
+            else:  # beyond the fold (vertical.residual_vertical_force), reported
+                hits[guards.SERIES_FOLD] = True
+                Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
             if Kz:  # d(Rlb)/dt at the present plane angle (β̇ left out: on the tabulated
                 # basic curve it is a train of spikes at the grid nodes)
                 rate = (vza + vbz - dwdx * (V + vbx)) * cb
@@ -334,6 +350,8 @@ def _make_rhs(model: SwiftModel):
             F_a = s * (q_fz2 * r * r + q_fz1 * r) * Fz0 if r > 0.0 and s > 0.0 else 0.0
         else:
             F_a = Fn
+        if 0.0 < F_a < blend_load:  # contact.CONTACT_ROOT_BLEND, a reported guard
+            hits[guards.ROOT_BLEND] = True
         a_target = half_contact_length_scalar(F_a, R0, Fz0, q_a1, q_a2)
         da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
@@ -345,7 +363,13 @@ def _make_rhs(model: SwiftModel):
         # the patch hangs on the belt point at the bottom (belt translation and wind-up);
         # the rim's rotation is the rolling: V_c,sx = v_patch − Re·Ω
         Vsx = (Vx + vbx) * cb + (vza + vbz) * sb - Rlb * vbt + vrx - Re * Om
-        sigma = slip.m * af
+        m = slip.m
+        sigma = m * af
+        if Fn > 0.0:  # reported guards, in contact (off the road no slip force acts)
+            if m <= ADHESION_MIN:
+                hits[guards.ADHESION_FLOOR] = True
+            if sigma < SIGMA_MIN:
+                hits[guards.SIGMA_FLOOR] = True
         if sigma < SIGMA_MIN:
             sigma = SIGMA_MIN
         D = sigma + tau * absVx

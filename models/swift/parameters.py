@@ -5,7 +5,9 @@ The file's [INERTIA] and [STRUCTURAL] values are normalised; this module turns t
 physical ones once per parameter set, following ../shared/notes/swift.md:
 - masses and inertias are fractions of m0 and I0 ("Masses and inertias");
 - every damping is k = 2·κ·√(m·c) with the mass (inertia) and stiffness of its own mode
-  ("Damping"), see :func:`mode_damping`.
+  ("Damping"), see :func:`mode_damping`;
+- the speed term of (220) for a SWIFT-Tyre 1.0 file is (Q_V2/Ω0)·|Ω̄| ("Vertical force",
+  ruling on the speed term), see :data:`SPEED_TERM_READING` and :func:`effective_q_v2`.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 
 from models.errors import TyreFileError
+from models.schema import ModelKind
 
 # Keys with a neutral value when a file leaves them out (the manual's example has them all).
 OPTIONAL_DEFAULTS = {
@@ -51,6 +54,56 @@ def as_params(tyre_or_params) -> tuple[Mapping[str, float], str | None]:
         document = getattr(tyre_or_params, "document", None)
         return params, getattr(document, "name", None)
     return tyre_or_params, None
+
+
+# Ruling (../shared/notes/swift.md, "Vertical force"): (200) defines Ω̄ = Ω/Ω0, but a
+# SWIFT-Tyre 1.0 (2002) file's Q_V2 already carries the factor Ω0 — the example's 2.4892 is
+# Ω0·0.0468 (Ω0 = V0/R0 = 53.2 rad/s) and TNO's later data for the same tyre has 0.04667.
+# So for a file *detected* as SWIFT-Tyre 1.0 the speed term of (220) is (Q_V2/Ω0)·|Ω̄|;
+# an MF-Tyre 6.x file's Q_V2 is already normalised (e.g. 0.034) and is used as written,
+# whatever model it is run as. The file's value is never edited: SwiftParameters keeps it
+# as ``q_v2_file`` and uses ``q_v2`` = the coefficient of |Ω̄| below.
+SPEED_TERM_READING = (
+    "(220)'s speed term for a file detected as SWIFT-Tyre 1.0: (Q_V2/Ω0)·|Ω̄|, Ω0 = V0/R0 "
+    "(the 2002 files' Q_V2 carries Ω0: 2.4892 = 53.3 × 0.04667 of TNO's later data); "
+    "MF-Tyre 6.x files: Q_V2·|Ω̄| as written (parameters.effective_q_v2)")
+
+
+def q_v2_carries_omega0(tyre_or_document) -> bool:
+    """True when the speed term of (220) reads (Q_V2/Ω0)·|Ω̄|: the file (of a
+    :class:`models.Tyre` or a :class:`models.tir.TirDocument`) is detected as SWIFT-Tyre
+    1.0, whatever model it is run as. A plain parameter mapping (no file to detect) is
+    taken as SWIFT-Tyre 1.0 data, the only format these parameters come from."""
+    document = getattr(tyre_or_document, "document", tyre_or_document)
+    if not hasattr(document, "numeric_params"):
+        return True
+    from models.tir import detect_model
+
+    return detect_model(document)[0] is ModelKind.SWIFT10
+
+
+def speed_coefficient(q_v2: float, Omega0: float, carries_omega0: bool) -> float:
+    """The coefficient of |Ω̄| in (220): Q_V2/Ω0 under the ruling, else Q_V2 (see above)."""
+    return q_v2 / Omega0 if carries_omega0 else q_v2
+
+
+def effective_q_v2(tyre_or_document) -> float:
+    """The coefficient of |Ω̄| = |Ω|/Ω0 in (220) that the SWIFT model uses for this file.
+
+    ``tyre_or_document``: a :class:`models.Tyre` or a :class:`models.tir.TirDocument`
+    (SI values). Needs only Q_V2, LONGVL and UNLOADED_RADIUS, so any file can be asked
+    (Q_V2 absent: 0). The file's own Q_V2 is unchanged; this is what to show beside it.
+    """
+    if hasattr(tyre_or_document, "params"):
+        params, source = as_params(tyre_or_document)
+    else:
+        params = tyre_or_document.numeric_params()
+        source = getattr(tyre_or_document, "name", None)
+    q_v2 = require(params, "Q_V2", source)
+    R0, V0 = require(params, "UNLOADED_RADIUS", source), require(params, "LONGVL", source)
+    if not (R0 > 0.0 and V0 > 0.0):
+        return q_v2
+    return speed_coefficient(q_v2, V0 / R0, q_v2_carries_omega0(tyre_or_document))
 
 
 def mode_damping(ratio: float, inertia: float, stiffness: float) -> float:
@@ -120,7 +173,7 @@ class SwiftParameters:
     q_fz2: float
     q_re0: float
     q_v1: float
-    q_v2: float
+    q_v2: float  # coefficient of |Ω̄| in (220): Q_V2/Ω0 for a SWIFT-Tyre 1.0 file (ruling)
     q_fcx: float
     q_fcy: float
     breff: float
@@ -146,6 +199,7 @@ class SwiftParameters:
     road_direction: float
     lsgkp: float  # λσκ (236)
     lsgal: float  # λσα (237)
+    q_v2_file: float = math.nan  # Q_V2 as written in the file
 
     @classmethod
     def from_params(cls, tyre_or_params) -> SwiftParameters:
@@ -184,6 +238,8 @@ class SwiftParameters:
         except ValueError as err:
             raise TyreFileError(str(err), file=source, key="Q_FZ2") from None
         c_grv = g("C_GRV")
+        q_v2_file = g("Q_V2")
+        q_v2 = speed_coefficient(q_v2_file, V0 / R0, q_v2_carries_omega0(tyre_or_params))
         return cls(
             source=source,
             R0=R0, Fz0=Fz0, V0=V0, Omega0=V0 / R0, Ct0=Ct0, Cr0=Cr0, m0=m0, I0=I0,
@@ -201,7 +257,7 @@ class SwiftParameters:
             k_ry=mode_damping(g("K_RY"), m_r, c_ry),
             k_rp=mode_damping(g("K_RP"), I_r, c_rp),
             Cz=Cz, Kz=g("VERTICAL_DAMPING"), q_fz1=q_fz1, q_fz2=q_fz2,
-            q_re0=g("Q_RE0"), q_v1=g("Q_V1"), q_v2=g("Q_V2"),
+            q_re0=g("Q_RE0"), q_v1=g("Q_V1"), q_v2=q_v2,
             q_fcx=g("Q_FCX"), q_fcy=g("Q_FCY"),
             breff=g("BREFF"), dreff=g("DREFF"), freff=g("FREFF"),
             rim_radius=g("RIM_RADIUS"), bottom_offst=g("BOTTOM_OFFST"),
@@ -211,7 +267,7 @@ class SwiftParameters:
             q_limp1=g("Q_LIMP1"), q_limp2=g("Q_LIMP2"),
             q_kc1=g("Q_KC1"), q_kc2=g("Q_KC2"), q_amin=g("Q_AMIN"), flt_a=g("FLT_A"),
             road_increment=g("ROAD_INCREMENT"), road_direction=g("ROAD_DIRECTION"),
-            lsgkp=g("LSGKP"), lsgal=g("LSGAL"),
+            lsgkp=g("LSGKP"), lsgal=g("LSGAL"), q_v2_file=q_v2_file,
         )  # fmt: skip
 
     def undamped(self) -> SwiftParameters:

@@ -10,15 +10,22 @@ words; ../shared/notes/swift.md ("Effective road input", steps 1–7) fixes our 
 3. each step gets a quarter-sine basic function of height Δh_i and length
    λ_bf = Q_LBF·λ_RIGID (225), ending at the step when going up and starting at it when
    going down (:data:`BASIC_FUNCTION_PLACEMENT`, inference);
-4. shifted by the offset λ_os (226), read as Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0), toward the
-   approaching tyre (:data:`OFFSET_DIRECTION`, inference);
+4. shifted by the offset λ_os (226), read as Q_LOS2·λ_RIGID(|h| − Q_LOS1·R0): an up-step's
+   function moves λ_os past the step, a down-step's is the exact mirror image of an
+   up-step's, offset included (:data:`OFFSET_PLACEMENT`, the note's ruling);
 5. the basic curve is the base height plus the sum of all basic functions;
 6. two points ``spacing`` = λ_imp (227) apart ride the basic curve; w is the mean of their
    heights and β the angle of the line through them (rising ahead > 0);
 7. λ_imp follows from the half contact length a (231) at the current load.
 
+Two invariants follow from 3–4 and are tested (tests/test_swift_envelope_invariants.py):
+fore-aft symmetry (a mirrored road gives the mirrored w and −β) and, for the example tyre,
+w = β = 0 until the loaded tyre's undeformed contour reaches a step's edge.
+
 Everything is vectorised over the road positions; :meth:`EffectiveRoad.grid` tabulates the
 basic curve once per simulation so the time integration only interpolates.
+:func:`choose_increment` picks the ROAD_INCREMENT a run uses (0.01 m for roads with
+features shorter than twice the file's) and says so.
 """
 
 from __future__ import annotations
@@ -37,12 +44,23 @@ MIN_ROAD_INCREMENT = 0.01
 # landing a rounding error short of a vertical edge of the road data (e.g. 105·0.01 vs 1.05)
 # does not move a step by a whole increment.
 SAMPLE_DECIMALS = 12
-# Note step 4: the offset λ_os moves every basic function toward the approaching tyre,
-# i.e. against the direction of travel (+x): −1. Flip to +1 to shift the other way.
-OFFSET_DIRECTION = -1.0
+# Note step 4, ruling: an up-step's basic function moves λ_os past the step (along +x: the
+# enveloping tyre lifts later than a rigid wheel would); a down-step's is the exact mirror
+# image of an up-step's about the step, offset included (it moves λ_os back over the step,
+# against +x). The earlier reading, every function shifted toward the approaching tyre,
+# broke fore-aft symmetry and made w rise before the tyre touched a cleat.
+OFFSET_PLACEMENT = ("up-step: moved λ_os past the step; down-step: the mirror image of an "
+                    "up-step, offset included (moved λ_os back over the step)")
 # Note step 3: an up-step's quarter sine ends at the step (steep start, flat top, like a
 # rigid wheel climbing an edge); a down-step's is its mirror image and starts at the step.
 BASIC_FUNCTION_PLACEMENT = "up: ends at the step; down: starts at the step (mirror image)"
+# The manual: the enveloping "has been validated for isolated obstacles up to 10% of the
+# tire radius"; a run over higher steps says so (EffectiveRoad.notes). A step of R0 or more
+# has no rigid-wheel length (note step 2) and is refused.
+VALIDATED_STEP_RATIO = 0.1
+# Along-road distance [m] below which two height changes are one vertical edge (a file
+# may write an edge as x and x + 1 µm to keep x increasing): not a feature of its own.
+EDGE_TOLERANCE = 1.0e-4
 # The two follower points stay at least this far apart [m], so that β is the slope of the
 # basic curve when the contact length vanishes (a = 0 after lift-off), not 0/0 (ours).
 MIN_FOLLOWER_SPACING = 1.0e-6
@@ -292,16 +310,38 @@ class EffectiveRoad:
         where = np.flatnonzero(dz != 0.0) + 1
         x, dh = self.sample_x[where], dz[where - 1]
         p = self.params
+        tall = np.flatnonzero(np.abs(dh) >= p.R0)
+        if tall.size:
+            i = tall[0]
+            raise ValueError(
+                f"{self.name}: the road steps by {dh[i] * 1e3:.0f} mm at x = {x[i]:g} m "
+                f"(sampled every {d:g} m), not less than the tyre's radius R0 = "
+                f"{p.R0 * 1e3:.0f} mm: no rigid-wheel length (225) for it; SWIFT's "
+                "enveloping is validated for obstacles up to 10 % of R0")
+        self.max_step = float(np.abs(dh).max()) if dh.size else 0.0
         length = np.maximum(basic_function_length(dh, p.R0, p.q_lbf), 1e-12)
         offset = basic_function_offset(dh, p.R0, p.q_los1, p.q_los2)
-        shifted = x + OFFSET_DIRECTION * offset
         up = dh > 0.0
-        start = np.where(up, shifted - length, shifted)
+        # OFFSET_PLACEMENT: up ends λ_os past the step, down (the mirror) starts λ_os before
+        start = np.where(up, x + offset - length, x - offset)
         self.steps = Steps(x=x, dh=dh, z_before=self.sample_z[where - 1], length=length,
                            offset=offset, start=start, end=start + length)
         order = np.argsort(self.steps.end, kind="stable")
         self._end_sorted = self.steps.end[order]
         self._end_cumsum = np.cumsum(self.steps.dh[order])
+
+    @property
+    def notes(self) -> list[str]:
+        """What a user should know about how this road was read (one line each)."""
+        lines = []
+        if self.increment_raised:
+            lines.append(f"road increment raised to the manual's minimum {self.increment:g} m")
+        limit = VALIDATED_STEP_RATIO * self.params.R0
+        if self.max_step > limit:
+            lines.append(
+                f"the sampled road steps by up to {self.max_step * 1e3:.0f} mm, beyond the "
+                f"{limit * 1e3:.0f} mm (10 % of R0) the manual's enveloping is validated for")
+        return lines
 
     def sampled_height(self, x) -> np.ndarray:
         """The zero-order-hold road (step 1) at ``x``: height of the last sample ≤ x."""
@@ -444,6 +484,69 @@ class EffectiveRoad:
         xs = np.repeat(edges, 2)[1:-1]
         zs = np.repeat(levels, 2)
         return xs, zs
+
+
+def shortest_feature(road, track: str = "left") -> float | None:
+    """The shortest distance [m] between two height changes of the road's polyline, or None.
+
+    A height change is where a segment starts or stops changing height; a vertical edge (x
+    repeated, or written within EDGE_TOLERANCE) is one change, not a feature 0 mm long. A
+    cleat gives its length, a ramp its run, a bevelled cleat its bevel.
+    """
+    x = np.asarray(getattr(road, "x", ()), dtype=float)
+    z = np.asarray(getattr(road, "z_right" if track == "right" else "z_left", ()), dtype=float)
+    if x.size < 2 or z.shape != x.shape:
+        return None
+    changing = np.diff(z) != 0.0
+    points = np.sort(np.concatenate([x[:-1][changing], x[1:][changing]]))
+    if points.size < 2:
+        return None
+    gaps = np.diff(points)
+    gaps = gaps[gaps > EDGE_TOLERANCE]
+    return float(gaps.min()) if gaps.size else None
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """The ROAD_INCREMENT a run uses, and the one line that says why when it is not the
+    file's (``note`` None: the file's value, nothing to say)."""
+
+    increment: float  # [m], at least MIN_ROAD_INCREMENT
+    note: str | None
+    requested: bool  # True when the caller gave the increment (CLI --increment)
+
+
+def choose_increment(road, tyre, increment: float | None = None, *,
+                     track: str = "left") -> Sampling:
+    """The sampling of ``road`` for ``tyre`` (a Tyre, SI mapping or parameters).
+
+    ``increment`` given: that value (at least the manual's 0.01 m). Not given: the file's
+    ROAD_INCREMENT, or 0.01 m (the manual's lower limit) when the road has features shorter
+    than twice that — a 50 mm cleat sampled every 0.1 m is missed or stretched. Either way
+    features shorter than the increment used are said (the zero-order hold stretches them).
+    """
+    p = EnvelopingParameters.from_params(tyre)
+    requested = increment is not None
+    value = p.road_increment if increment is None else float(increment)
+    if not (value > 0.0 and math.isfinite(value)):
+        raise ValueError(f"road increment must be positive, not {value!r}")
+    used = max(value, MIN_ROAD_INCREMENT)
+    shortest = shortest_feature(road, track)
+    parts = []
+    if used > value:
+        parts.append(f"road increment {value:g} m raised to the manual's minimum "
+                     f"{MIN_ROAD_INCREMENT:g} m")
+    if (not requested and shortest is not None and shortest < 2.0 * used
+            and used > MIN_ROAD_INCREMENT):
+        parts.append(f"the road has features {shortest * 1e3:.0f} mm long, shorter than "
+                     f"twice ROAD_INCREMENT = {used:g} m: sampled every "
+                     f"{MIN_ROAD_INCREMENT:g} m (the manual's lower limit; --increment "
+                     "sets it)")
+        used = MIN_ROAD_INCREMENT
+    if shortest is not None and shortest < used * (1.0 - 1e-6):
+        parts.append(f"features {shortest * 1e3:.0f} mm long are shorter than the "
+                     f"increment {used:g} m: the zero-order hold misses or stretches them")
+    return Sampling(increment=used, note="; ".join(parts) or None, requested=requested)
 
 
 class _Profile:

@@ -7,8 +7,15 @@ angle and camber can be set. The run starts from the steady state at its first p
 (no start-up transient) and is recorded at a fixed output rate.
 
 Defaults (issue 5): the axle height that gives FNOMIN in steady free rolling on the road
-level under the start, free rolling, ROAD_INCREMENT from the file, USE_MODE from the file
-(it must be a rigid-ring mode, 21–24 or their mirrored negatives).
+level under the start, free rolling, ROAD_INCREMENT from the file (0.01 m for a road with
+features shorter than twice it, :func:`models.swift.road.choose_increment`), USE_MODE
+from the file (it must be a rigid-ring mode, 21–24 or their mirrored negatives).
+
+``SwiftRun.notes`` says what the user should know about the run, one line each: the road
+increment when it is not the file's, contact lost (with the time spans), every guard of
+:mod:`models.swift.guards` that acted (with its spans), a start that is not steady, the
+default height not carrying FNOMIN (e.g. with the rim driven at another spin), inputs
+ignored.
 """
 
 from __future__ import annotations
@@ -21,11 +28,12 @@ from pathlib import Path
 import numpy as np
 
 from models.errors import TyreFileError
+from models.swift import guards
 from models.swift.contact import half_contact_length_scalar
 from models.swift.integrate import Integrator, long_step_ticks, steady_state, step_size
-from models.swift.model import INDEX, OUTPUTS, STATES, Rig, SwiftModel
+from models.swift.model import INDEX, OUTPUTS, STATES, UNFILTERED_BANDWIDTH, Rig, SwiftModel
 from models.swift.parameters import SwiftParameters
-from models.swift.road import EffectiveRoad
+from models.swift.road import EffectiveRoad, choose_increment
 from models.swift.slip import SlipForces
 from models.swift.vertical import free_radius, load_factor, overall_deflection
 
@@ -91,7 +99,9 @@ class SwiftRun:
     ``stats`` the step, step count, long steps, slip-force refreshes, Jacobian updates,
     ``start_residual`` (the largest scaled derivative left at the start: ≈ 0 means the run
     started in steady state) and wall time; ``notes`` what the user should know about
-    this run (inputs adjusted or ignored), one sentence each.
+    this run (inputs adjusted or ignored, contact lost, guards that acted, with the time
+    spans), one sentence each; ``guard_masks`` per output sample the bits of the guards
+    (:data:`models.swift.guards.REPORTED`) that acted since the sample before.
     """
 
     data: np.ndarray
@@ -104,6 +114,7 @@ class SwiftRun:
     initial_state: np.ndarray = field(default_factory=lambda: np.zeros(len(STATES)))
     stats: dict = field(default_factory=dict)
     notes: tuple[str, ...] = ()
+    guard_masks: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[name]
@@ -130,6 +141,7 @@ class SwiftRun:
             f"# axle: {self.rig.axle} (height {self.rig.height:.6g} m, load {self.rig.load:g} N)",
             f"# spin: {self.rig.spin}",
             f"# road_increment: {self.increment:g} m",
+            *(f"# note: {note}" for note in self.notes),
         ]
         table = np.column_stack([self.data[name] for name in self.fields])
         with open(path, "w", encoding="utf-8") as out:
@@ -183,6 +195,8 @@ def simulate(
     I_AY·I0 + ``wheel_inertia``, ``drive_torque`` > 0 drives) or "driven" (Ω held at
     ``omega``, default the free-rolling spin). ``slip_angle``, ``camber`` in rad.
     ``params`` replaces the parameters derived from the tyre (e.g. ``.undamped()``).
+    ``increment`` [m] samples the road; None: :func:`models.swift.road.choose_increment`
+    (the file's ROAD_INCREMENT, or 0.01 m for short features, said in the notes).
     """
     started = time.perf_counter()
     if height is not None and load is not None:
@@ -191,6 +205,8 @@ def simulate(
         raise ValueError(f"speed must be ≥ 0 m/s, not {speed}")
     if not duration > 0.0:
         raise ValueError(f"duration must be positive, not {duration}")
+    if not math.isfinite(duration):
+        raise ValueError(f"duration must be finite, not {duration}")
     if spin not in ("free", "driven"):
         raise ValueError(f"spin must be 'free' or 'driven', not {spin!r}")
     if omega is not None and spin != "driven":
@@ -202,12 +218,23 @@ def simulate(
     except ValueError as err:
         raise TyreFileError(str(err), file=p.source, key="USE_MODE") from None
 
+    if load is not None and not (math.isfinite(load) and load > 0.0):
+        raise ValueError(f"load must be a positive force [N], not {load}")
+    if height is not None and not math.isfinite(height):
+        raise ValueError(f"height must be a finite axle height [m], not {height}")
+    if not (math.isfinite(wheel_inertia) and wheel_inertia >= 0.0):
+        raise ValueError(f"wheel inertia must be ≥ 0 kg·m², not {wheel_inertia}")
+
     x_end = x0 + speed * duration
     margin = 2.0 * p.R0 + 0.5
-    road_in = EffectiveRoad(road, p, increment, track=track,
+    sampling = choose_increment(road, p, increment, track=track)
+    road_in = EffectiveRoad(road, p, sampling.increment, track=track,
                             x_range=(x0 - margin, x_end + margin))
     grid = road_in.grid(x0 - margin, x_end + margin, GRID_DX)
     w0 = grid.follower(x0, 0.0)[0]  # road level under the start
+    if height is not None and not height > w0:
+        raise ValueError(f"height {height:g} m puts the axle at or below the road (level "
+                         f"{w0:g} m under the start): give the axle height above the road")
 
     rig = Rig(speed=speed, x0=x0, slip_angle=slip_angle, camber=camber,
               axle="load" if load is not None else "height",
@@ -259,20 +286,32 @@ def simulate(
         "start_residual": model.steady_residual,
         "wall_time": time.perf_counter() - started,
     }
-    notes = []
-    if road_in.increment_raised:
-        notes.append(f"road increment raised to the manual's minimum {road_in.increment:g} m")
+    notes = [sampling.note] if sampling.note else []
+    notes += road_in.notes
+    if p.flt_a <= 0.0:
+        notes.append("FLT_A ≤ 0 (no contact length filter): a lag of "
+                     f"{UNFILTERED_BANDWIDTH:g} rad/s stands in for the algebraic loop "
+                     "a → λ_imp → w → Fz → a")
     if p.road_direction < 0.0:
         notes.append("ROAD_DIRECTION < 0 is ignored: the rig always drives toward +x")
     if model.steady_residual > 1e-6:
         notes.append("no exact steady state under the start position: the run starts "
                      "with a transient")
-    if np.any(outputs[:, OUTPUTS.index("Fn")] <= 0.0):
-        notes.append("the tyre lost contact with the road during the run")
+    if height is None and abs(float(data["Fn"][0]) - rig.load) > 1e-3 * rig.load:
+        why = " with the rim driven at the spin asked" if spin == "driven" else ""
+        notes.append(f"the default axle height (the one carrying FNOMIN = {rig.load:g} N in "
+                     f"steady free rolling) carries {data['Fn'][0]:.0f} N at the start of "
+                     f"this run{why}")
+    lost = outputs[:, OUTPUTS.index("Fn")] <= 0.0
+    if lost.any():
+        notes.append("the tyre lost contact with the road at "
+                     + guards.spans(t, data["x"], lost, interval))
+    notes += guards.notes(t, data["x"], integrator.guard_masks, interval)
     return SwiftRun(data=data, tyre_name=p.source or "tyre",
                     road_name=getattr(road, "name", "road"), speed=float(speed),
                     use_mode=mode, rig=rig, increment=road_in.increment,
-                    initial_state=y0, stats=stats, notes=tuple(notes))
+                    initial_state=y0, stats=stats, notes=tuple(notes),
+                    guard_masks=integrator.guard_masks)
 
 
 def make_model(tyre, road, rig: Rig, *, params: SwiftParameters | None = None,
