@@ -72,28 +72,33 @@ def loop_gains(tyre, run, road) -> np.ndarray:
     return np.array(gains)
 
 
-@pytest.mark.parametrize(("name", "a_max"), [("cleat_10x50mm.rdf", 1.8 * A_4000),
-                                             ("cleat_20x50mm.rdf", None)])
-def test_the_enveloping_loop_stays_stable_at_speed(tyre, name, a_max):
-    """At 20 m/s the residual spring is ≈ 14× stiffer than at standstill (Q_V2 and the
-    series belt): with the contact length at the raw normal force the loop gain exceeds 2
-    and the follower snaps ahead of the cleat (model.CONTACT_LENGTH_LOAD). Here it stays
-    below 1 all the way over the cleat."""
+@pytest.mark.parametrize("speed", [20.0, 40.0])
+@pytest.mark.parametrize(("name", "a_max"), [("cleat_10x50mm.rdf", 1.3 * A_4000),
+                                             ("cleat_20x50mm.rdf", 1.6 * A_4000)])
+def test_the_enveloping_loop_stays_stable_at_speed(tyre, name, a_max, speed):
+    """model.CONTACT_LENGTH_LOAD = 'normal force': (231) at the raw normal force. With Q_V2
+    taken as printed the loop gain exceeded 2 at 20 m/s and the follower snapped ahead of
+    the cleat (a → 157 mm on the 10 mm one, 373 mm on the 20 mm one); with the ruling's
+    speed term it stays below 0.5 all the way over the cleat, also at 40 m/s (measured
+    0.19–0.28, see the comment at CONTACT_LENGTH_LOAD)."""
+    from models.swift import model
+
+    assert model.CONTACT_LENGTH_LOAD == "normal force"
     road = rdf.read_rdf(PRESETS / "roads" / name)
-    run = simulate(tyre, road, speed=20.0, duration=0.025, x0=0.8, increment=0.01)
+    run = simulate(tyre, road, speed=speed, duration=0.5 / speed, x0=0.8, increment=0.01)
     gains = loop_gains(tyre, run, road)
     assert gains.max() > 0.1  # the front follower did climb the cleat's basic curve
-    assert gains.max() < 0.9
-    if a_max is not None:  # the run-away follower stretches a to ≈ 157 mm here
-        assert run["a"].max() < a_max
+    assert gains.max() < 0.5
+    assert run["a"].max() < a_max
 
 
 # --- the FLT_A filter ---------------------------------------------------------------------
-def test_contact_length_follows_a_load_step_with_the_flt_a_time_constant(tyre):
-    """The axle dropped by 5 mm at t = 0 (rim spin held, flat road): the load steps from
-    4000 N to ≈ 6330 N and a follows as a first-order lag of bandwidth FLT_A = 2000 rad/s
-    (time constant 0.5 ms): (a − a_∞)/(a_0 − a_∞) = exp(−2000·t), a_∞ = (231) at the new
-    load. The normal force itself jumps to ≈ 8 kN and rings with the belt meanwhile."""
+def test_contact_length_follows_the_normal_force_through_the_flt_a_lag(tyre):
+    """The axle dropped by 5 mm at t = 0 (rim spin held, flat road): the normal force jumps
+    and rings with the belt, and a follows (231) at it through the first-order lag of
+    bandwidth FLT_A = 2000 rad/s. Checked against the lag's own solution over the sampled
+    normal force, a(k+1) = a*(k+½) + (a(k) − a*(k+½))·exp(−FLT_A·Δt), Δt = 50 µs, a* the
+    hand formula (231) at F_n; and the run ends at (231) at its steady load."""
     from dataclasses import replace
 
     from models.swift.model import OUTPUTS
@@ -111,9 +116,15 @@ def test_contact_length_follows_a_load_step_with_the_flt_a_time_constant(tyre):
     t, states, out = Integrator(model, h).run(free.initial_state, 0.0, 101, round(5e-5 / h))
     a = states[:, INDEX["a"]]
     assert a[0] == pytest.approx(A_4000, abs=1e-7) and a_end > 1.1 * A_4000
-    np.testing.assert_allclose((a - a_end) / (a[0] - a_end), np.exp(-2000.0 * t), atol=3e-3)
-    Fn = out[:, OUTPUTS.index("Fn")]
-    assert Fn[0] > after["Fn"][0] + 100.0  # the raw normal force is not what a follows
+    fn = out[:, OUTPUTS.index("Fn")] / 4000.0
+    target = 0.3135 * (0.0353429027 * fn + 0.135228475 * np.sqrt(fn))  # (231) at F_n
+    assert np.ptp(target[1:]) > 0.1 * (a_end - A_4000)  # the normal force does ring
+    decay = np.exp(-2000.0 * 5e-5)
+    lag = [a[0]]
+    for k in range(len(t) - 1):
+        mid = 0.5 * (target[k] + target[k + 1])
+        lag.append(mid + (lag[-1] - mid) * decay)
+    np.testing.assert_allclose(a, lag, atol=0.02 * (a_end - A_4000))
 
 
 # --- (234)–(235): the longitudinal contact damping -------------------------------------------

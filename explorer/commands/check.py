@@ -142,6 +142,7 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
         sections.append(section)
     numbers = doc.numeric_params()
     known = {key: doc.entry(key).known for key in numbers}  # type: ignore[union-attr]
+    effective = _effective_coefficients(doc, numbers)
     return {
         "file": doc.name,
         "model": str(model),
@@ -150,9 +151,25 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
         "parameters": {k: v for k, v in numbers.items() if known[k]},
         "unknown_parameters": {k: v for k, v in numbers.items() if not known[k]},
         "defaults": {s.key: s.default for s in doc.missing_keys(defaults_model(model))},
+        **({"effective": effective} if effective else {}),
         "sections": sections,
         "warnings": all_warnings(doc, model),
     }
+
+
+def _effective_coefficients(doc: TirDocument, numbers: dict) -> dict[str, Any]:
+    """Coefficients a model uses in place of the file's value, beside it: SWIFT's speed term
+    of (220), Q_V2/Ω0 for a SWIFT-Tyre 1.0 file (models.swift.effective_q_v2)."""
+    if "Q_V2" not in numbers:
+        return {}
+    from models.swift.parameters import SPEED_TERM_READING, effective_q_v2
+
+    try:
+        value = effective_q_v2(doc)
+    except TyreFileError:  # no radius or reference speed: nothing to say
+        return {}
+    return {"Q_V2": {"file": numbers["Q_V2"], "effective": value,
+                     "reading": SPEED_TERM_READING}}
 
 
 def run(args: argparse.Namespace) -> int:

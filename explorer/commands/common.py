@@ -16,8 +16,6 @@ import sys
 from collections.abc import Callable
 from typing import TextIO
 
-import numpy as np
-
 from models.errors import TyreFileError
 from models.schema import ModelKind
 from models.use_mode import parse_use_mode
@@ -68,7 +66,8 @@ def add_output(parser: argparse.ArgumentParser, metavar: str = "OUT.csv") -> Non
 
 def add_increment(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--increment", type=float, default=None, metavar="M",
-                        help="road sample interval [m] (default: the file's ROAD_INCREMENT)")
+                        help="road sample interval [m] (default: the file's ROAD_INCREMENT, "
+                             "0.01 m for roads with features shorter than twice that)")
 
 
 def add_track(parser: argparse.ArgumentParser) -> None:
@@ -163,28 +162,6 @@ def read_tyre_and_road(args: argparse.Namespace):
     from models.rdf import read_rdf
 
     return load_tyre(args.tyre), read_rdf(args.road)
-
-
-def coarse_sampling_note(road, increment: float, track: str = "left") -> str | None:
-    """A warning when the road has height features shorter than the sampling interval.
-
-    SWIFT samples the road every ROAD_INCREMENT with a zero-order hold (manual, "Road
-    Property File Example"); a 50 mm cleat sampled every 0.1 m is missed or stretched to
-    0.1 m, which no user wants silently. None when the sampling resolves the road.
-    """
-    x = np.asarray(getattr(road, "x", ()), dtype=float)
-    z = np.asarray(getattr(road, "z_right" if track == "right" else "z_left", ()), dtype=float)
-    if x.size < 2:
-        return None
-    changes = x[1:][np.diff(z) != 0.0]  # where the height changes: ends of features
-    edges = np.unique(np.concatenate([changes, x[:-1][np.diff(z) != 0.0]]))
-    gaps = np.diff(edges)
-    gaps = gaps[gaps > 1e-9]
-    if gaps.size == 0 or gaps.min() >= increment * (1.0 - 1e-6):  # 0.1 m data, 0.1 m hold
-        return None
-    return (f"the road has features {gaps.min() * 1e3:.0f} mm long, shorter than the "
-            f"sampling interval ROAD_INCREMENT = {increment:g} m: the zero-order hold "
-            "misses or stretches them (use --increment 0.01 for cleats)")
 
 
 # --- output ----------------------------------------------------------------------------

@@ -3,7 +3,8 @@
 Writes SWIFT's effective road input along the road as CSV: x, road_z (the road as given),
 basic_curve (the sum of the steps' basic functions), w (effective height) and beta
 (effective plane angle, rad), at one constant load. The road is sampled every
-ROAD_INCREMENT of the tyre file unless --increment overrides it (cleats need 0.01 m).
+ROAD_INCREMENT of the tyre file, or every 0.01 m (said in one line) when the road has
+features shorter than twice that, unless --increment sets it.
 """
 
 from __future__ import annotations
@@ -18,7 +19,6 @@ from explorer.commands.common import (
     add_output,
     add_swift_tyre_and_road,
     add_track,
-    coarse_sampling_note,
     read_tyre_and_road,
     say,
     write_output,
@@ -46,18 +46,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from models.swift.road import EffectiveRoad
+    from models.swift.road import EffectiveRoad, choose_increment
 
     tyre, road = read_tyre_and_road(args)
     try:
-        effective = EffectiveRoad(road, tyre, args.increment, track=args.track)
+        sampling = choose_increment(road, tyre, args.increment, track=args.track)
+        effective = EffectiveRoad(road, tyre, sampling.increment, track=args.track)
     except TyreFileError:
         raise
     except ValueError as err:
         raise TyreFileError(str(err), file=args.road) from None
-    note = coarse_sampling_note(road, effective.increment, args.track)
-    if note:
-        say(f"{args.road}: warning: {note}")
+    for note in ([sampling.note] if sampling.note else []) + effective.notes:
+        say(f"{args.road}: note: {note}")
     p = effective.params
     fz = p.Fz0 if args.fz is None else args.fz
     if not fz >= 0.0:
@@ -77,10 +77,9 @@ def run(args: argparse.Namespace) -> int:
     write_output(args.output, lambda out: np.savetxt(
         out, table, delimiter=",", header=header, comments="", fmt="%.9g"))
     if args.output != "-":
-        note = " (raised to the manual's minimum 0.01 m)" if effective.increment_raised else ""
         a_mm = float(p.half_contact_length(fz)) * 1e3
         say(f"{args.output}: {n} rows, Fz = {fz:g} N, a = {a_mm:.1f} mm,"
             f" follower spacing {float(p.spacing(fz))*1e3:.1f} mm, increment "
-            f"{effective.increment:g} m{note}, {len(effective.steps)} steps; "
+            f"{effective.increment:g} m, {len(effective.steps)} steps; "
             f"w from {w.min()*1e3:.2f} to {w.max()*1e3:.2f} mm")
     return 0

@@ -18,7 +18,6 @@ from explorer.commands.common import (
     add_increment,
     add_swift_tyre_and_road,
     add_track,
-    coarse_sampling_note,
     read_tyre_and_road,
     say,
 )
@@ -66,6 +65,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from models.swift.simulate import DEFAULT_WHEEL_INERTIA, simulate
 
+    # refused before any work (the axle height is checked against the road by simulate)
+    if args.load is not None and not (math.isfinite(args.load) and args.load > 0.0):
+        raise TyreFileError(f"--load must be a positive force [N], not {args.load:g}")
+    if args.wheel_inertia is not None and not (math.isfinite(args.wheel_inertia)
+                                               and args.wheel_inertia >= 0.0):
+        raise TyreFileError(
+            f"--wheel-inertia must be ≥ 0 kg·m², not {args.wheel_inertia:g}")
     tyre, road = read_tyre_and_road(args)
     if args.x0 is None:
         feature = road.feature_range
@@ -86,9 +92,8 @@ def run(args: argparse.Namespace) -> int:
         raise
     except (ValueError, FloatingPointError) as err:
         raise TyreFileError(str(err), file=args.tyre) from None
-    note = coarse_sampling_note(road, result.increment, args.track)
-    if note:
-        say(f"{args.road}: warning: {note}")
+    for note in result.notes:  # also in the CSV header
+        say(f"{args.output}: note: {note}")
     result.to_csv(args.output)
     d = result.data
     stats = result.stats

@@ -35,8 +35,7 @@ Modelling choices that the manual leaves open (each one named here, once):
 - :data:`BELT_STIFFNESS_LAG`: (208)–(210) evaluated at the belt's load (its deflection at
   the nominal stiffness), low-passed;
 - :data:`CONTACT_LENGTH_LOAD`: the contact length (231) at the current load (normalised
-  by Fz0, note step 7), read as the normal force of the present deflection once the belt
-  has settled — F_n itself in any steady state — through the FLT_A filter
+  by Fz0, note step 7), the normal force F_n, through the FLT_A filter
   (:func:`models.swift.contact.contact_length_rate`), with
   :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
 - :data:`models.swift.vertical.MAX_SERIES_STIFFNESS_RATIO`: where (220) is stiffer than a
@@ -112,22 +111,26 @@ SIGMA_MIN = guards.SIGMA_MIN
 # The stiffness then falls monotonically with speed and load. Inference, ours.
 BELT_STIFFNESS_LAG = 0.1
 # The load of the contact length (231) (issue 5: "at the current load"; note step 7: Fz/Fz0).
+# "normal force": F_n as it is, the manual's (231) at the current load, read literally.
 # "settled": the normal force the present total deflection carries with the belt in
-# equilibrium on its spring, s·P(ρ̄z − F_grv·cos β/(c_bz·R0))·Fz0 of (220) with the factor s
-# of F_n (gravity: the belt's weight is not carried by the patch). In any steady state this
-# is F_n exactly; it leaves out the belt's own vibration. "normal force": F_n as it is.
-# Why not F_n: at speed the residual spring that reproduces (220) in series with the belt is
-# up to 1/(1/MAX_SERIES_STIFFNESS_RATIO − 1) = 4 times stiffer than the belt (Q_V2 ≈ 2.5),
-# and the loop a → λ_imp → w → F_n → a, faster than the belt at FLT_A = 2000 rad/s, gains
-# more than 1 where the front follower climbs a basic function: from ≈ 15 m/s over the
-# 10 mm cleat (10 m/s over the 20 mm one) the follower snaps ahead and the load peaks before
-# the tyre reaches the cleat. Through the settled load the loop's stiffness is that of
-# (220), at most MAX_SERIES_STIFFNESS_RATIO·c_bz, and its gain stays below 1 on the presets
-# at 1–40 m/s. The settled load vanishes continuously once the rim is lifted beyond the free
-# radius, not when the belt bounces off the road (F_n = 0): cutting the length there would
-# put a jump in the loop. The bottoming spring, which bypasses the tread, does not lengthen
-# the contact. Inference, ours.
-CONTACT_LENGTH_LOAD = "settled"  # or "normal force"
+# equilibrium on its spring, s·P(ρ̄z − F_grv·cos β/(c_bz·R0))·Fz0 of (220) (F_n in any
+# steady state, without the belt's own vibration). The settled load was chosen while the
+# example's Q_V2 was taken as printed: (220) was then 2.5–4× stiffer at 10–20 m/s and the
+# loop a → λ_imp → w → F_n → a gained more than 1 where the front follower climbs a basic
+# function (a → 373 mm and Fz 91 kN over the 20 mm cleat at 20 m/s). With the speed term
+# of the ruling (parameters.SPEED_TERM_READING) it no longer runs away. Measured on the
+# example tyre (tests/test_swift_contact.py), raw normal force vs settled load: the loop
+# gain peaks at 0.19 / 0.14 (10 mm × 50 mm cleat, 20 m/s), 0.21 / 0.15 (40 m/s),
+# 0.28 / 0.22 (20 mm × 50 mm, 20 m/s), 0.24 / 0.22 (40 m/s); a peaks at 79 / 73 mm on the
+# 20 mm cleat at 40 m/s, and the peak contact Fz differs by less than 2 %. So the evidence
+# supports the manual's own reading, and the run uses F_n; "settled" stays as the switch.
+CONTACT_LENGTH_LOAD = "normal force"  # or "settled"
+CONTACT_LENGTH_READING = (
+    "(231) at the current load Fz/Fz0 (half length), the contact's normal force F_n itself "
+    "(model.CONTACT_LENGTH_LOAD = 'normal force': with the ruling's speed term the loop "
+    "a → λ_imp → w → F_n → a gains at most 0.28 on the presets at 20–40 m/s, no run-away); "
+    f"root blended below {CONTACT_ROOT_BLEND}·FNOMIN (contact.CONTACT_ROOT_BLEND, a "
+    "reported guard)")
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.errors import TyreFileError
 from models.swift.contact import half_contact_length
 from models.swift.parameters import SwiftParameters, as_params, require
 
@@ -313,11 +314,11 @@ class EffectiveRoad:
         tall = np.flatnonzero(np.abs(dh) >= p.R0)
         if tall.size:
             i = tall[0]
-            raise ValueError(
-                f"{self.name}: the road steps by {dh[i] * 1e3:.0f} mm at x = {x[i]:g} m "
+            raise TyreFileError(
+                f"the road steps by {dh[i] * 1e3:.0f} mm at x = {x[i]:g} m "
                 f"(sampled every {d:g} m), not less than the tyre's radius R0 = "
                 f"{p.R0 * 1e3:.0f} mm: no rigid-wheel length (225) for it; SWIFT's "
-                "enveloping is validated for obstacles up to 10 % of R0")
+                "enveloping is validated for obstacles up to 10 % of R0", file=self.name)
         self.max_step = float(np.abs(dh).max()) if dh.size else 0.0
         length = np.maximum(basic_function_length(dh, p.R0, p.q_lbf), 1e-12)
         offset = basic_function_offset(dh, p.R0, p.q_los1, p.q_los2)

@@ -65,7 +65,7 @@ FIELD_DOC = {
     "rho_by": "belt lateral displacement [m]",
     "rho_bgamma": "belt camber [rad]",
     "rho_bpsi": "belt yaw [rad]",
-    "a": "half contact length (231) at the settled load, FLT_A-filtered [m]",
+    "a": "half contact length (231) at the normal force, FLT_A-filtered [m]",
     "theta": "rim rotation angle [rad]",
     "omega_belt": "belt spin Ω + dρbθ/dt [rad/s]",
     "kappa": "transient longitudinal slip of the contact patch (234) [-]",

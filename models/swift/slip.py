@@ -56,6 +56,11 @@ class SlipForces:
         """Rebuild the expansion at (Fz, κ, α) with one vectorised ``Tyre.evaluate``."""
         dF, dk, da = DIFF_STEPS
         Fz = max(float(Fz), 0.0)
+        if not (math.isfinite(Fz) and math.isfinite(kappa) and math.isfinite(alpha)):
+            raise FloatingPointError(
+                f"SWIFT slip forces at a non-finite operating point (Fz {Fz:g} N, κ {kappa:g}, "
+                f"α {alpha:g}): the state left the model's range")
+        dF = max(dF, 1e-9 * Fz)  # a load step that survives rounding at any load
         lo = max(Fz - dF, 0.0)
         fz = np.array([Fz, Fz + dF, lo, Fz, Fz, Fz, Fz, Fz + dF, Fz + dF, Fz])
         k = np.array([kappa, kappa, kappa, kappa + dk, kappa - dk, kappa, kappa, kappa + dk,
