@@ -31,6 +31,7 @@ from types import MappingProxyType
 import numpy as np
 
 from explorer.batch import Batch
+from explorer.plot_specs import PLOT_SPECS, PlotSpec
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
@@ -51,47 +52,15 @@ ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
 
 
 
-@dataclass(frozen=True, slots=True)
-class CurvePlot:
-    """A plot of one quantity along one sweep (the block of that name; see _Sweeps)."""
-
-    title: str
-    x_label: str
-    y_label: str
-    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load"
-    quantity: str
-    families: str = ""  # "load+camber", "load" (no camber family of Fy–γ), "": none
-    scale: float = 1.0  # plot units per SI unit
-
-
-CURVE_PLOTS: Mapping[str, CurvePlot] = MappingProxyType({
-    "Fy_alpha": CurvePlot("Lateral force Fy–α", "α (deg)", "Fy (N)", "alpha", "Fy",
-                          "load+camber"),
-    "Fx_kappa": CurvePlot("Longitudinal force Fx–κ", "κ (–)", "Fx (N)", "kappa", "Fx",
-                          "load+camber"),
-    "Mz_alpha": CurvePlot("Aligning moment Mz–α", "α (deg)", "Mz (N·m)", "alpha", "Mz",
-                          "load+camber"),
-    "Mx_alpha": CurvePlot("Overturning moment Mx–α", "α (deg)", "Mx (N·m)", "alpha", "Mx",
-                          "load+camber"),
-    "My_Vx": CurvePlot("Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
-                       "speed", "My"),
-    "Fy_gamma": CurvePlot("Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "gamma", "Fy",
-                          "load"),
-    "Re_Fz": CurvePlot("Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", "load",
-                       "Re", scale=1000.0),
-    "Gxa_alpha": CurvePlot("Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
-                           "alpha", "Gxa"),
-    "Gyk_kappa": CurvePlot("Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)",
-                           "kappa", "Gyk"),
-})
-
-# The blocks of the batch each plot is drawn from, and the plots that show the families
-# (each family block is a copy of its plot's block at another load or camber). Only the
-# blocks of the plots asked for are evaluated: the GUI asks for the plots on screen.
-PLOT_BLOCKS: Mapping[str, str] = MappingProxyType({
-    **{key: c.block for key, c in CURVE_PLOTS.items()},
-    "Fy_Fx": "ellipse", "teach_Fy": "teach", "teach_t": "teach",
-})
+# The plots (view, aspect, block, quantity, labels: explorer.plot_specs, one table).
+# A plain curve is one quantity along one sweep block (see _Sweeps); the blocks of the
+# plots asked for are the only ones evaluated (the GUI asks for the plots on screen),
+# and each family block is a copy of its plot's block at another load or camber.
+CurvePlot = PlotSpec  # a plot spec with a quantity
+CURVE_PLOTS: Mapping[str, PlotSpec] = MappingProxyType(
+    {key: spec for key, spec in PLOT_SPECS.items() if spec.quantity})
+PLOT_BLOCKS: Mapping[str, str] = MappingProxyType(
+    {key: spec.block for key, spec in PLOT_SPECS.items()})
 PLOT_KEYS = tuple(PLOT_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 

@@ -12,20 +12,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from types import MappingProxyType
 
-from explorer.compute import PLOT_KEYS
+from explorer.plot_specs import PLOT_SPECS, views_of
 
-# View name -> the plot keys it shows, top to bottom.
-VIEWS: Mapping[str, tuple[str, ...]] = MappingProxyType({
-    "Forces": ("Fy_alpha", "Fx_kappa"),
-    "Moments": ("Mz_alpha", "Mx_alpha", "My_Vx"),
-    "Combined": ("Fy_Fx", "Gxa_alpha", "Gyk_kappa"),
-    "Camber & load": ("Fy_gamma", "Re_Fz"),
-    "Teaching": ("teach_Fy", "teach_t"),
-})
+# View name -> the plot keys it shows, top to bottom (from the one table of plots).
+VIEWS: Mapping[str, tuple[str, ...]] = MappingProxyType(views_of(PLOT_SPECS))
 DEFAULT_VIEW = "Forces"
 SELECTED, UNSELECTED = "● ", "○ "  # a button group shows no selection of its own
-
-assert sorted(k for keys in VIEWS.values() for k in keys) == sorted(PLOT_KEYS)
 
 
 def button_labels(selected: str) -> tuple[str, ...]:

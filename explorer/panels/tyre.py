@@ -4,7 +4,7 @@ Both are rebuilt when the tyre or its model changes (MF-Tyre 5.2 and MF-MCTyre 1
 different λ sets, Tables 6–8 and 28–30). Each λ slider is labelled with its file key
 and carries the manual's symbol and explanation as its hint; the editor reaches every
 numeric parameter of the file, filtered by key or meaning. Callbacks go through the
-owning :class:`explorer.view.TabView`'s guard.
+owning :class:`explorer.view.TabView`'s guard (a panel of explorer.panels).
 """
 
 from __future__ import annotations

@@ -1,0 +1,178 @@
+"""The Inputs tab: the operating point's sliders, the model and USE_MODE, the families.
+
+Slider callbacks run on viser's event loop (``guard(..., on_loop=True)``: cheap state
+changes, see explorer.view); the others in viser's thread pool.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
+from explorer.session import default_point
+
+USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
+    "4: combined slip": 4,
+    "3: all, not combined": 3,
+    "2: Fy, Mx, Mz only": 2,
+    "1: Fx, My only": 1,
+    "0: Fz only": 0,
+    "−4: combined, mirrored": -4,
+    "−3: not combined, mirrored": -3,
+    "−2: lateral only, mirrored": -2,
+}
+SLIDERS = (  # name, label, unit, hint
+    ("alpha", "α (deg)", "deg", "Slip angle α (10); ISO: α > 0 gives Fy < 0"),
+    ("kappa", "κ (–)", "", "Longitudinal slip κ (9); κ > 0 drives"),
+    ("gamma", "γ (deg)", "deg", "Camber (inclination) angle γ"),
+    ("Fz", "Fz (N)", "N", "Vertical load Fz"),
+    ("Vx", "Vx (m/s)", "m/s", "Forward speed Vx (rolling resistance (84))"),
+)
+ANGLES = ("alpha", "gamma")
+
+
+class InputsPanel:
+    """Operating point, model, USE_MODE and families, in the current container."""
+
+    def __init__(self, view, gui) -> None:
+        self.view = view
+        self.session = view.session
+        guard = view.guard
+        s = self.session
+        ranges = s.ranges()
+        self.sliders = {}
+        with gui.add_folder("Operating point"):
+            for name, label, _unit, hint in SLIDERS:
+                r = ranges[name]
+                value = r.clamp(self._point_value(name))
+                handle = gui.add_slider(label, min=r.lo, max=r.hi, step=r.step,
+                                        initial_value=value, hint=hint)
+                handle.on_update(guard(functools.partial(self._on_slider, name),
+                                       on_loop=True))
+                self.sliders[name] = handle
+            self.beyond = gui.add_checkbox(
+                "Beyond validity", initial_value=False,
+                hint="Let the sliders go beyond the file's validity range (×1.5)")
+            self.beyond.on_update(guard(self._on_beyond))
+            self.limits = gui.add_checkbox(
+                "Clip to validity", initial_value=True,
+                hint="Clip κ, α, γ, Fz to the file's validity range before the formulas "
+                     "(the manual's 'extreme input values'); off: extrapolate")
+            self.limits.on_update(guard(self._on_limits))
+            reset = gui.add_button("Straight running at Fz0", icon=None,
+                                   hint="α = κ = γ = 0, Fz = FNOMIN, Vx = LONGVL")
+            reset.on_click(guard(self._on_point_reset))
+        with gui.add_folder("Model"):
+            self.model_dropdown = gui.add_dropdown(
+                "Model", options=[m.value for m in s.model_choices()],
+                initial_value=s.model.value,
+                hint="The file's model is detected; MF-Tyre 5.2 and MF-MCTyre 1.1 "
+                     "parameters are not interchangeable")
+            self.model_dropdown.on_update(guard(self._on_model))
+            self.use_mode = gui.add_dropdown(
+                "USE_MODE", options=[self._file_mode_label(), *USE_MODES],
+                initial_value=self._file_mode_label(),
+                hint="Table 18: which outputs, combined or not; negative mirrors the tyre")
+            self.use_mode.on_update(guard(self._on_use_mode))
+        with gui.add_folder("Families"):
+            self.load_family = gui.add_checkbox(
+                "Load family", initial_value=False,
+                hint="Curves at " + ", ".join(f"{f:g}" for f in LOAD_FAMILY) + " × FNOMIN")
+            self.load_family.on_update(guard(self._on_family))
+            self.camber_family = gui.add_checkbox(
+                "Camber family", initial_value=False,
+                hint="Curves at γ = " + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_DEG)
+                     + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
+                     + " when the file's camber range reaches ±30°: motorcycle tyres)")
+            self.camber_family.on_update(guard(self._on_family))
+            gui.add_markdown("Drawn on Fy–α, Fx–κ, Mz–α, Mx–α and (loads) Fy–γ: the views "
+                             "Forces, Moments and Camber & load.")
+        gui.add_markdown(
+            "<small>Plots: **solid** the tyre with its edits, **dashed** the file as "
+            "loaded, **red dot** this operating point; families in colour. Axes of "
+            "TYDEX W / ISO: α > 0 gives F<sub>y</sub> < 0, κ > 0 drives.</small>")
+
+    def _file_mode_label(self) -> str:
+        mode = self.session.tyre.use_mode
+        steady = abs(mode) % 10 * (-1 if mode < 0 else 1)
+        return f"file: {mode} → {steady}"
+
+    # -- the tyre changed ----------------------------------------------------------------
+    def refresh(self) -> None:
+        """Model choices, USE_MODE and sliders for a new tyre or model (GUI lock held)."""
+        self.model_dropdown.options = [m.value for m in self.session.model_choices()]
+        self.model_dropdown.value = self.session.model.value
+        self.use_mode.options = [self._file_mode_label(), *USE_MODES]
+        if self.session.settings.use_mode is None:
+            self.use_mode.value = self._file_mode_label()
+        self.sync_sliders()
+
+    # -- operating point -----------------------------------------------------------------
+    def _point_value(self, name: str) -> float:
+        value = getattr(self.session.point, name)
+        return math.degrees(value) if name in ANGLES else value
+
+    def _on_slider(self, name: str, event) -> None:
+        r = self.session.ranges()[name]
+        value = float(event.target.value)
+        if not math.isfinite(value):
+            raise ValueError(f"{name}: {value} is not a number")
+        value = r.clamp(value)
+        self.session.set_point(**{name: math.radians(value) if name in ANGLES else value})
+        self.view.request_redraw()
+
+    def sync_sliders(self) -> None:
+        """Slider ranges and values from the session (after beyond/limits/new tyre)."""
+        ranges = self.session.ranges()
+        point = {}
+        for name, handle in self.sliders.items():
+            r = ranges[name]
+            value = r.clamp(self._point_value(name))
+            handle.min, handle.max, handle.step = r.lo, r.hi, r.step
+            handle.value = value
+            point[name] = math.radians(value) if name in ANGLES else value
+        self.session.set_point(**point)
+
+    def _on_beyond(self, event) -> None:
+        self.session.set_settings(beyond=bool(event.target.value))
+        with self.view.gui_lock:
+            self.sync_sliders()
+        self.view.request_redraw()
+
+    def _on_limits(self, event) -> None:
+        self.session.set_settings(limits=bool(event.target.value))
+        self.view.request_redraw()
+
+    def _on_point_reset(self, _event) -> None:
+        p = default_point(self.session.tyre)
+        self.session.set_point(Fz=p.Fz, Vx=p.Vx, alpha=0.0, kappa=0.0, gamma=0.0)
+        with self.view.gui_lock:
+            self.sync_sliders()
+        self.view.request_redraw()
+
+    # -- model and settings --------------------------------------------------------------
+    def _on_model(self, event) -> None:
+        try:
+            self.session.set_model(event.target.value)
+        except Exception:
+            self.model_dropdown.value = self.session.model.value  # show what is evaluated
+            raise
+        self.view.tyre_changed(rebuild=True)
+        tyre = self.session.tyre
+        defaults = [w for w in tyre.warnings if "take their defaults" in w]
+        note = ("" if tyre.model == self.session.detected_model else
+                f"The file is {self.session.detected_model}: its parameters are not "
+                "interchangeable with this model's. ")
+        self.view.notify(f"Evaluated as {tyre.model}",
+                         note + (f"{len(defaults)} section(s) with keys taking schema "
+                                 "defaults (File tab)." if defaults else ""))
+
+    def _on_use_mode(self, event) -> None:
+        self.session.set_settings(use_mode=USE_MODES.get(event.target.value))
+        self.view.request_redraw()
+
+    def _on_family(self, _event) -> None:
+        self.session.set_settings(load_family=bool(self.load_family.value),
+                                  camber_family=bool(self.camber_family.value))
+        self.view.request_redraw()

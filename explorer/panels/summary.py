@@ -1,0 +1,50 @@
+"""The top of the control panel: the tyre's header line and the readout at the point."""
+
+from __future__ import annotations
+
+import math
+
+from explorer.teaching import fmt
+
+CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "Fz_high": "Fz > FZMAX",
+                 "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
+
+
+class SummaryPanel:
+    """Header (file, model, FNOMIN, R0, edit count) and the outputs at the point."""
+
+    def __init__(self, view, gui) -> None:
+        self.view = view
+        self.header = gui.add_markdown("")
+        self.readout = gui.add_markdown("")
+
+    def draw_text(self, state, curves, *, new_tyre: bool) -> None:
+        self.readout.content = readout(state, curves)
+        if new_tyre:
+            self.header.content = header(state)
+
+
+def header(state) -> str:
+    tyre = state.tyre
+    n = len(tyre.edits)
+    edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
+    return (f"**{tyre.document.name}**  \n{tyre.model} · FNOMIN "
+            f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
+            f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
+
+
+def readout(state, curves) -> str:
+    p = curves.point
+    cells = " | ".join(f"{fmt(p.get(k, math.nan), 4)}" for k in ("Fx", "Fy", "Mz", "Mx",
+                                                                 "My"))
+    table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
+             "|---|---|---|---|---|\n| " + cells + " |")
+    clipped = [name for name, on in curves.clipped.items() if on]
+    if clipped:
+        note = ("\n\n⚠ **Clipped to the validity range:** "
+                + ", ".join(CLIPPED_NAMES.get(c, c) for c in clipped))
+    elif not state.settings.limits:
+        note = "\n\nValidity limits off: extrapolating."
+    else:
+        note = ""
+    return table + note

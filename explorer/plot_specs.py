@@ -1,0 +1,75 @@
+"""Every plot of the Plots tab described once: its view, its chart's aspect, the sweep
+block of the batch it is drawn from, and (for a plain curve) the quantity and labels.
+
+The compute layer reads the block, quantity, labels and families (explorer.compute),
+the view buttons the view (explorer.plot_views) and the plot panel the aspect
+(explorer.panels.curves); nothing else keeps a table of plots. The order of
+:data:`PLOT_SPECS` is the order on screen, view by view, top to bottom.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+PAIR_ASPECT = 2.65  # two charts of this aspect fill the plot panel at 900 px height
+TRIPLE_ASPECT = 4.2
+
+
+@dataclass(frozen=True, slots=True)
+class PlotSpec:
+    """One plot: where it is shown and what it draws.
+
+    ``quantity`` names the output drawn along the sweep ``block`` for a plain curve; an
+    empty quantity marks a plot drawn by a builder of its own in explorer.compute (the
+    friction circle, the teaching construction), which still declares its block.
+    """
+
+    view: str
+    aspect: float  # chart width / height
+    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach"
+    quantity: str = ""
+    title: str = ""
+    x_label: str = ""
+    y_label: str = ""
+    families: str = ""  # "load+camber", "load" (no camber family of Fy–γ), "": none
+    scale: float = 1.0  # plot units per SI unit
+
+
+PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
+    # Forces
+    "Fy_alpha": PlotSpec("Forces", PAIR_ASPECT, "alpha", "Fy", "Lateral force Fy–α",
+                         "α (deg)", "Fy (N)", "load+camber"),
+    "Fx_kappa": PlotSpec("Forces", PAIR_ASPECT, "kappa", "Fx", "Longitudinal force Fx–κ",
+                         "κ (–)", "Fx (N)", "load+camber"),
+    # Moments
+    "Mz_alpha": PlotSpec("Moments", 3.3, "alpha", "Mz", "Aligning moment Mz–α",
+                         "α (deg)", "Mz (N·m)", "load+camber"),
+    "Mx_alpha": PlotSpec("Moments", 4.6, "alpha", "Mx", "Overturning moment Mx–α",
+                         "α (deg)", "Mx (N·m)", "load+camber"),
+    "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
+                      "Vx (m/s)", "My (N·m)"),
+    # Combined
+    "Fy_Fx": PlotSpec("Combined", 1.3, "ellipse"),
+    "Gxa_alpha": PlotSpec("Combined", TRIPLE_ASPECT, "alpha", "Gxa",
+                          "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
+    "Gyk_kappa": PlotSpec("Combined", TRIPLE_ASPECT, "kappa", "Gyk",
+                          "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
+    # Camber & load
+    "Fy_gamma": PlotSpec("Camber & load", PAIR_ASPECT, "gamma", "Fy",
+                         "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "load"),
+    "Re_Fz": PlotSpec("Camber & load", PAIR_ASPECT, "load", "Re",
+                      "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", scale=1000.0),
+    # Teaching
+    "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
+    "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
+})
+
+
+def views_of(specs: Mapping[str, PlotSpec]) -> dict[str, tuple[str, ...]]:
+    """View name -> its plot keys, in the order of ``specs`` (first appearance)."""
+    views: dict[str, list[str]] = {}
+    for key, spec in specs.items():
+        views.setdefault(spec.view, []).append(key)
+    return {name: tuple(keys) for name, keys in views.items()}
