@@ -53,17 +53,21 @@ def test_bad_input_exits_2_with_the_file_named(capsys, tmp_path) -> None:
 
 
 def test_swift_commands_warn_when_sampling_misses_a_cleat(tmp_path, capsys) -> None:
-    """A 50 mm cleat sampled every 0.1 m (the manual tyre's ROAD_INCREMENT) is flagged."""
+    """A 50 mm cleat and the manual tyre's ROAD_INCREMENT 0.1 m: sampled at 0.01 m and said
+    (issue 10); flagged when --increment 0.1 asks for the coarse hold."""
     from explorer.cli import main
     from tests.conftest import MANUAL_TYRE, PRESETS
 
     cleat = PRESETS / "roads" / "cleat_10x50mm.rdf"
     out = tmp_path / "env.csv"
     assert main(["envelope", str(MANUAL_TYRE), "--road", str(cleat), "-o", str(out)]) == 0
-    assert "shorter than the sampling interval" in capsys.readouterr().err
+    assert "sampled every 0.01 m" in capsys.readouterr().err
+    assert main(["envelope", str(MANUAL_TYRE), "--road", str(cleat), "-o", str(out),
+                 "--increment", "0.1"]) == 0
+    assert "misses or stretches" in capsys.readouterr().err
     assert main(["envelope", str(MANUAL_TYRE), "--road", str(cleat), "-o", str(out),
                  "--increment", "0.01"]) == 0
-    assert "shorter than the sampling interval" not in capsys.readouterr().err
+    assert "note" not in capsys.readouterr().err
     polyline = PRESETS / "roads" / "manual_polyline.rdf"  # 0.1 m data at 0.1 m: resolved
     assert main(["envelope", str(MANUAL_TYRE), "--road", str(polyline), "-o", str(out)]) == 0
-    assert "shorter than the sampling interval" not in capsys.readouterr().err
+    assert "note" not in capsys.readouterr().err

@@ -59,9 +59,15 @@ def test_short_features_are_sampled_at_a_centimetre_and_said_once(tyre):
     raised = choose_increment(road, tyre, 0.001)
     assert raised.increment == 0.01 and "raised" in raised.note
     # a 150 mm plank at 0.1 m: shorter than twice the increment, sampled finer too
-    plank = rdf.plank(0.01, 0.15)
+    plank = rdf.plank(0.01, 0.15, start=1.02)
     assert choose_increment(plank, tyre).increment == 0.01
     assert choose_increment(rdf.plank(0.01, 0.25), tyre).increment == pytest.approx(0.1)
+    # road data on the increment's grid (the manual's polyline, 0.1 m data at 0.1 m, or a
+    # 100 mm plank from 1.0 to 1.1 m): the hold reproduces it, the file's value stays
+    manual = rdf.read_rdf(PRESETS / "roads" / "manual_polyline.rdf")
+    for road in (manual, rdf.plank(0.01, 0.1, start=1.0)):
+        on_grid = choose_increment(road, tyre)
+        assert on_grid.increment == pytest.approx(0.1) and on_grid.note is None
 
 
 def test_the_run_records_the_increment_and_says_why(tyre):

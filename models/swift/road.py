@@ -507,6 +507,15 @@ def shortest_feature(road, track: str = "left") -> float | None:
     return float(gaps.min()) if gaps.size else None
 
 
+def _on_grid(road, track: str, increment: float) -> bool:
+    """True when every point where the road's height changes lies on k·increment."""
+    x = np.asarray(getattr(road, "x", ()), dtype=float)
+    z = np.asarray(getattr(road, "z_right" if track == "right" else "z_left", ()), dtype=float)
+    changing = np.diff(z) != 0.0
+    points = np.concatenate([x[:-1][changing], x[1:][changing]]) / increment
+    return bool(np.all(np.abs(points - np.round(points)) < 1e-6))
+
+
 @dataclass(frozen=True)
 class Sampling:
     """The ROAD_INCREMENT a run uses, and the one line that says why when it is not the
@@ -523,8 +532,10 @@ def choose_increment(road, tyre, increment: float | None = None, *,
 
     ``increment`` given: that value (at least the manual's 0.01 m). Not given: the file's
     ROAD_INCREMENT, or 0.01 m (the manual's lower limit) when the road has features shorter
-    than twice that — a 50 mm cleat sampled every 0.1 m is missed or stretched. Either way
-    features shorter than the increment used are said (the zero-order hold stretches them).
+    than twice that — a 50 mm cleat sampled every 0.1 m is missed or stretched — unless
+    every height change of the road lies on that increment's grid (road data at the
+    sample interval, as the manual advises: the hold then reproduces it exactly). Either
+    way features shorter than the increment used are said (the hold stretches them).
     """
     p = EnvelopingParameters.from_params(tyre)
     requested = increment is not None
@@ -538,13 +549,14 @@ def choose_increment(road, tyre, increment: float | None = None, *,
         parts.append(f"road increment {value:g} m raised to the manual's minimum "
                      f"{MIN_ROAD_INCREMENT:g} m")
     if (not requested and shortest is not None and shortest < 2.0 * used
-            and used > MIN_ROAD_INCREMENT):
+            and used > MIN_ROAD_INCREMENT and not _on_grid(road, track, used)):
         parts.append(f"the road has features {shortest * 1e3:.0f} mm long, shorter than "
                      f"twice ROAD_INCREMENT = {used:g} m: sampled every "
                      f"{MIN_ROAD_INCREMENT:g} m (the manual's lower limit; --increment "
                      "sets it)")
         used = MIN_ROAD_INCREMENT
-    if shortest is not None and shortest < used * (1.0 - 1e-6):
+    if (shortest is not None and shortest < used * (1.0 - 1e-6)
+            and not _on_grid(road, track, used)):
         parts.append(f"features {shortest * 1e3:.0f} mm long are shorter than the "
                      f"increment {used:g} m: the zero-order hold misses or stretches them")
     return Sampling(increment=used, note="; ".join(parts) or None, requested=requested)
