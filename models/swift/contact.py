@@ -22,7 +22,8 @@ from models.swift.parameters import SwiftParameters
 # statically unstable near lift-off on a sloping basic curve: its gain da/dFz·dFz/dw·dw/da
 # exceeds 1 below ≈ 500 N for a 20 mm step. Below x_r = CONTACT_ROOT_BLEND·Fz0 the root is
 # replaced by the parabola √x_r·u·(1.5 − 0.5·u), u = (Fz/Fz0)/x_r, which meets it with
-# equal value and slope at x_r and keeps the slope finite (1.5/√x_r) at zero load (ours).
+# equal value and slope at x_r and keeps the slope finite (1.5/√x_r) at zero load (ours;
+# a guard the run reports where it acts, models.swift.guards).
 CONTACT_ROOT_BLEND = 0.25
 
 
@@ -78,7 +79,8 @@ def contact_length_rate(a_filtered: float, a_target: float, flt_a: float) -> flo
 # full-sliding slips for the MF peak and slip stiffness. Near zero slip (233) modifies m
 # within the band s < q_amin (α_min = q_amin·α_sl): there |s| is replaced by the C¹
 # parabola (s² + q_amin²)/(2·q_amin), so m never reaches 1 and stays smooth.
-# At full sliding m is held at ADHESION_MIN so that σc > 0 (a numerical floor, ours).
+# At full sliding m is held at ADHESION_MIN so that σc > 0 (a numerical floor, ours; the
+# run reports where it acts, models.swift.guards).
 ADHESION_MIN = 0.05
 FULL_SLIDING_FACTOR = 3.0  # brush model: full sliding at slip = 3·μFz/(slip stiffness)
 

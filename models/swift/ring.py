@@ -15,7 +15,8 @@ from models.swift.parameters import SwiftParameters
 
 # (209)–(210) can drive the stiffness to zero or below at high speed and load (Q_BVX ≈ 4 in
 # the example file). The factor 1 − q·√Qv is held at least at this fraction of the nominal
-# stiffness so the ring never loses its spring (our safeguard).
+# stiffness so the ring never loses its spring (our safeguard; a guard the run reports,
+# models.swift.guards).
 BELT_STIFFNESS_FLOOR = 0.1
 
 

@@ -3,7 +3,9 @@ the residual vertical spring in series with the belt, and bottoming.
 
 Readings (../shared/notes/swift.md, "Vertical force"):
 - (220) with its missing bracket: Fz = s·(q_Fz2·ρ̄z² + q_Fz1·ρ̄z)·Fz0 with the factor
-  s = 1 + q_V2·|Ω̄| − (q_Fcx·F̄x)² − (q_Fcy·F̄y)² (:func:`load_factor`), Ω̄ = Ω/Ω0;
+  s = 1 + q_V2·|Ω̄| − (q_Fcx·F̄x)² − (q_Fcy·F̄y)² (:func:`load_factor`), Ω̄ = Ω/Ω0, where
+  q_V2 is ``SwiftParameters.q_v2``: Q_V2/Ω0 for a SWIFT-Tyre 1.0 file (the ruling,
+  :data:`models.swift.parameters.SPEED_TERM_READING`);
 - q_Fz1 from (221) (``SwiftParameters.q_fz1``);
 - the residual spring sits in series with the belt's vertical spring c_bz (= c_bx, (212))
   and is chosen so that the pair reproduces (220) statically: for a residual deflection
@@ -11,11 +13,12 @@ Readings (../shared/notes/swift.md, "Vertical force"):
   ε = Fz0/(c_bz·R0) — a quadratic in u, solved in closed form
   (:func:`residual_vertical_force`), with the belt stiffness of the moment. A series
   pair is softer than either spring, so this works only while the stiffness of (220)
-  stays below c_bz; with the example file's Q_V2 (≈ 2.5: (220) is 2.5× stiffer at 10 m/s
-  and 4× at 20 m/s) and the speed-softened belt (209) it would not above ≈ 18 m/s. The
-  factor s is therefore capped so that the stiffness of (220) at the residual deflection
-  stays at most :data:`MAX_SERIES_STIFFNESS_RATIO`·c_bz (ours): statically (220) holds
-  wherever a belt in series can reproduce it;
+  stays below c_bz. Where it would not (with Q_V2 as printed, ≈ 2.5, above ≈ 18 m/s;
+  with the ruling only at extreme speed and load, e.g. 6 kN over the 20 mm cleat at
+  60 m/s), the factor s is capped so that the stiffness of (220) at the residual
+  deflection stays at most :data:`MAX_SERIES_STIFFNESS_RATIO`·c_bz (ours) — a guard the
+  run reports with its time spans (:mod:`models.swift.guards`), never silently; it does
+  not act on the example tyre over the preset roads at 1–40 m/s;
 - bottoming: the linear BOTTOM_STIFF spring acts once the loaded radius falls below
   RIM_RADIUS + BOTTOM_OFFST, and the larger of the two curves is taken, blended over a
   band BOTTOM_TRNSF wide in force (Fig. 42) (:func:`with_bottoming`).
@@ -29,7 +32,7 @@ from models.swift.parameters import SwiftParameters
 
 # Largest stiffness of the overall characteristic (220) the series pair is asked to give,
 # as a fraction of the belt's vertical stiffness (module docstring; the residual spring is
-# then at most 1/(1/0.8 − 1) = 4 times stiffer than the belt).
+# then at most 1/(1/0.8 − 1) = 4 times stiffer than the belt). A reported guard.
 MAX_SERIES_STIFFNESS_RATIO = 0.8
 
 
