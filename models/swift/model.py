@@ -235,6 +235,8 @@ def _make_rhs(model: SwiftModel):
     q_fz1, q_fz2 = p.q_fz1, p.q_fz2
     Kz = p.Kz
     bottoming = p.bottom_stiff > 0.0
+    # vertical.with_bottoming changes F_n only within BOTTOM_TRNSF/2 of the bottoming curve
+    bot_k, bot_r, bot_h = p.bottom_stiff, p.rim_radius + p.bottom_offst, 0.5 * p.bottom_trnsf
     flt_a = p.flt_a if p.flt_a > 0.0 else UNFILTERED_BANDWIDTH
     F_grv = gravity_force(p)
     rho_fz0 = Fz0 / p.Cz  # (223)
@@ -344,7 +346,10 @@ def _make_rhs(model: SwiftModel):
                     Fn = 0.0
         else:
             Fn = 0.0
-        Fn_total = with_bottoming(Fn, Rl, p) if bottoming else Fn  # acts on the rim
+        if bottoming and Fn - bot_k * (bot_r - Rl) < bot_h:  # near or past the rim
+            Fn_total = with_bottoming(Fn, Rl, p)  # acts on the rim
+        else:
+            Fn_total = Fn
         F_bot = Fn_total - Fn
         # -- contact length (231) and its filter (FLT_A) ---------------------------------
         # (231) at the current load (CONTACT_LENGTH_LOAD)
