@@ -6,12 +6,14 @@ may act silently (issue 10): the right-hand side marks each guard that changed a
 :attr:`models.swift.model.SwiftModel.guard_hits`, the integrator collects the marks at
 every output sample (a mark since the last sample counts for that sample), and
 :func:`notes` turns them into one line per guard with the time spans where it acted
-(``SwiftRun.notes``: the CLI prints them and writes them into the CSV header, the SWIFT
-tab shows them). The guards that never change a result of the manual's equations are
-listed in :data:`EXEMPT` with the reason.
+(``SwiftRun.notes``: the CLI prints them and writes them into the CSV header; they are
+what the SWIFT tab is to show). The guards that never change a result of the manual's
+equations are listed in :data:`EXEMPT` with the reason.
 
-With the example tyre over the preset roads at 1–40 m/s none of them acts
-(tests/test_swift_guards.py).
+With the example tyre on the fixed-height rig over the preset obstacles (cleats, step,
+plank) at 1–40 m/s none of them acts (tests/test_swift_ruling.py); near a lift-off (light
+load, the manual polyline's 20 mm dips at speed) the floors of σc and m and the root blend
+of (231) do, and the run says where.
 """
 
 from __future__ import annotations
