@@ -199,3 +199,20 @@ def test_swift_over_a_spike_is_refused_not_a_zero_division(tmp_path, capsys):
                      "--duration", "0.2", "--output", str(tmp_path / "x.csv")])
         err = capsys.readouterr().err
         assert code == 2 and "poly_spike.rdf: the road steps by 5000 mm" in err, err
+
+
+def test_default_height_carries_fnomin_with_a_slip_angle_and_camber(tyre):
+    """The default height is solved with the axle pressed by FNOMIN in steady rolling at the
+    run's own slip angle and camber, so it carries FNOMIN there too (no note); a rim driven
+    at another spin than the free-rolling one does not, and the run says so."""
+    import math
+
+    run = simulate(tyre, rdf.flat(), speed=15.0, duration=0.01,
+                   slip_angle=math.radians(6.0), camber=math.radians(3.0))
+    assert abs(run["Fy"][0]) > 2000.0
+    assert run["Fn"][0] == pytest.approx(4000.0, rel=1e-6)
+    assert not any("default axle height" in n for n in run.notes)
+    driven = simulate(tyre, rdf.flat(), speed=15.0, duration=0.01, spin="driven",
+                      omega=run["omega"][0] * 1.1)
+    (note,) = [n for n in driven.notes if "default axle height" in n]
+    assert f"carries {driven['Fn'][0]:.0f} N" in note
