@@ -55,6 +55,9 @@ def test_speed_term_of_an_mf6_file_is_used_as_written():
         if "Q_V2" in mf6.params:
             assert effective_q_v2(mf6) == mf6.params["Q_V2"]  # already normalised
             assert effective_q_v2(mf6.document) == mf6.params["Q_V2"]
+            # whatever model it is run as: read as SWIFT-Tyre 1.0, still as written
+            as_swift = load_tyre(file, model="SWIFT-Tyre 1.0")
+            assert effective_q_v2(as_swift) == mf6.params["Q_V2"]
             checked += 1
     assert checked
 
