@@ -22,7 +22,6 @@ from explorer.commands.common import (
     add_track,
     check_memory,
     check_output,
-    coarse_sampling_note,
     in_range,
     read_tyre_and_road,
     say,
@@ -102,9 +101,8 @@ def run(args: argparse.Namespace) -> int:
         raise
     except (ValueError, FloatingPointError) as err:
         raise TyreFileError(str(err), file=args.tyre) from None
-    note = coarse_sampling_note(road, result.increment, args.track)
-    if note:
-        say(f"{args.road}: warning: {note}")
+    for note in result.notes:  # also in the CSV header
+        say(f"{args.output}: note: {note}")
     try:
         result.to_csv(args.output)
     except OSError as err:

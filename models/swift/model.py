@@ -35,12 +35,11 @@ Modelling choices that the manual leaves open (each one named here, once):
 - :data:`BELT_STIFFNESS_LAG`: (208)–(210) evaluated at the belt's load (its deflection at
   the nominal stiffness), low-passed;
 - :data:`CONTACT_LENGTH_LOAD`: the contact length (231) at the current load (normalised
-  by Fz0, note step 7), read as the normal force of the present deflection once the belt
-  has settled — F_n itself in any steady state — through the FLT_A filter
+  by Fz0, note step 7), the normal force F_n, through the FLT_A filter
   (:func:`models.swift.contact.contact_length_rate`), with
   :data:`models.swift.contact.CONTACT_ROOT_BLEND` near zero load;
 - :data:`models.swift.vertical.MAX_SERIES_STIFFNESS_RATIO`: where (220) is stiffer than a
-  belt in series can follow;
+  belt in series can follow (a guard: :mod:`models.swift.guards` reports where it acts);
 - the adhesion level m of (232)–(233): :func:`models.swift.contact.adhesion_level`;
 - the effective plane is evaluated under the belt centre; the road profile is taken along
   the direction of travel even with a slip angle (a 2-D road);
@@ -58,7 +57,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from models.swift import guards
 from models.swift.contact import (
+    ADHESION_MIN,
+    CONTACT_ROOT_BLEND,
     contact_damping_time,
     contact_length_rate,
     half_contact_length_scalar,
@@ -95,8 +97,9 @@ OUTPUTS = (
 # The contact length filter FLT_A ≤ 0 means "no filter": a fast lag of this bandwidth
 # [rad/s] stands in for the algebraic loop a → λ_imp → w → Fz → a.
 UNFILTERED_BANDWIDTH = 1.0e4
-# Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0).
-SIGMA_MIN = 1.0e-3
+# Lower bound of the contact relaxation length σc = m·a [m] (lift-off gives a = 0); a
+# reported guard (models.swift.guards) while the tyre is in contact.
+SIGMA_MIN = guards.SIGMA_MIN
 # (208)–(210) correct the in-plane belt stiffness "for deflection and speed" (Table 53:
 # "change of in-plane belt translation frequency with speed"). Taken with the belt's own
 # deflection, 1 − q_bVx·√Qv makes the belt force c·ρ fall with deflection beyond
@@ -108,22 +111,26 @@ SIGMA_MIN = 1.0e-3
 # The stiffness then falls monotonically with speed and load. Inference, ours.
 BELT_STIFFNESS_LAG = 0.1
 # The load of the contact length (231) (issue 5: "at the current load"; note step 7: Fz/Fz0).
+# "normal force": F_n as it is, the manual's (231) at the current load, read literally.
 # "settled": the normal force the present total deflection carries with the belt in
-# equilibrium on its spring, s·P(ρ̄z − F_grv·cos β/(c_bz·R0))·Fz0 of (220) with the factor s
-# of F_n (gravity: the belt's weight is not carried by the patch). In any steady state this
-# is F_n exactly; it leaves out the belt's own vibration. "normal force": F_n as it is.
-# Why not F_n: at speed the residual spring that reproduces (220) in series with the belt is
-# up to 1/(1/MAX_SERIES_STIFFNESS_RATIO − 1) = 4 times stiffer than the belt (Q_V2 ≈ 2.5),
-# and the loop a → λ_imp → w → F_n → a, faster than the belt at FLT_A = 2000 rad/s, gains
-# more than 1 where the front follower climbs a basic function: from ≈ 15 m/s over the
-# 10 mm cleat (10 m/s over the 20 mm one) the follower snaps ahead and the load peaks before
-# the tyre reaches the cleat. Through the settled load the loop's stiffness is that of
-# (220), at most MAX_SERIES_STIFFNESS_RATIO·c_bz, and its gain stays below 1 on the presets
-# at 1–40 m/s. The settled load vanishes continuously once the rim is lifted beyond the free
-# radius, not when the belt bounces off the road (F_n = 0): cutting the length there would
-# put a jump in the loop. The bottoming spring, which bypasses the tread, does not lengthen
-# the contact. Inference, ours.
-CONTACT_LENGTH_LOAD = "settled"  # or "normal force"
+# equilibrium on its spring, s·P(ρ̄z − F_grv·cos β/(c_bz·R0))·Fz0 of (220) (F_n in any
+# steady state, without the belt's own vibration). The settled load was chosen while the
+# example's Q_V2 was taken as printed: (220) was then 2.5–4× stiffer at 10–20 m/s and the
+# loop a → λ_imp → w → F_n → a gained more than 1 where the front follower climbs a basic
+# function (a → 373 mm and Fz 91 kN over the 20 mm cleat at 20 m/s). With the speed term
+# of the ruling (parameters.SPEED_TERM_READING) it no longer runs away. Measured on the
+# example tyre (tests/test_swift_contact.py), raw normal force vs settled load: the loop
+# gain peaks at 0.19 / 0.14 (10 mm × 50 mm cleat, 20 m/s), 0.21 / 0.15 (40 m/s),
+# 0.28 / 0.22 (20 mm × 50 mm, 20 m/s), 0.24 / 0.22 (40 m/s); a peaks at 79 / 73 mm on the
+# 20 mm cleat at 40 m/s, and the peak contact Fz differs by less than 2 %. So the evidence
+# supports the manual's own reading, and the run uses F_n; "settled" stays as the switch.
+CONTACT_LENGTH_LOAD = "normal force"  # or "settled"
+CONTACT_LENGTH_READING = (
+    "(231) at the current load Fz/Fz0 (half length), the contact's normal force F_n itself "
+    "(model.CONTACT_LENGTH_LOAD = 'normal force': with the ruling's speed term the loop "
+    "a → λ_imp → w → F_n → a gains at most 0.28 on the presets at 20–40 m/s, no run-away); "
+    f"root blended below {CONTACT_ROOT_BLEND}·FNOMIN (contact.CONTACT_ROOT_BLEND, a "
+    "reported guard)")
 
 
 @dataclass(frozen=True)
@@ -176,6 +183,8 @@ class SwiftModel:
         self.preload = rig.load + (p.m_b + self.axle_mass) * p.c_grv
         self.probe = [0.0, 0.0, 0.0, 0.0]  # last (Fn, κ, α, σc) seen by the right-hand side
         self.steady_residual = math.nan  # set by integrate.steady_state
+        # guards.REPORTED[i] changed a value since the integrator last looked (it resets)
+        self.guard_hits = [False] * len(guards.REPORTED)
         self.rhs = _make_rhs(self)
         # prefix counts of the grid cells where the basic curve is not level
         z = np.asarray(grid.z)
@@ -226,6 +235,8 @@ def _make_rhs(model: SwiftModel):
     q_fz1, q_fz2 = p.q_fz1, p.q_fz2
     Kz = p.Kz
     bottoming = p.bottom_stiff > 0.0
+    # vertical.with_bottoming changes F_n only within BOTTOM_TRNSF/2 of the bottoming curve
+    bot_k, bot_r, bot_h = p.bottom_stiff, p.rim_radius + p.bottom_offst, 0.5 * p.bottom_trnsf
     flt_a = p.flt_a if p.flt_a > 0.0 else UNFILTERED_BANDWIDTH
     F_grv = gravity_force(p)
     rho_fz0 = Fz0 / p.Cz  # (223)
@@ -251,6 +262,8 @@ def _make_rhs(model: SwiftModel):
     if CONTACT_LENGTH_LOAD not in ("settled", "normal force"):
         raise ValueError(f"CONTACT_LENGTH_LOAD {CONTACT_LENGTH_LOAD!r}")
     settled_load = CONTACT_LENGTH_LOAD == "settled"
+    hits = model.guard_hits  # marks of the guards that acted (models.swift.guards)
+    blend_load = CONTACT_ROOT_BLEND * Fz0
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -292,8 +305,11 @@ def _make_rhs(model: SwiftModel):
         root = sqrt(abs(om) * (rbq if rbq > 0.0 else 0.0) / R0)  # √Qv (208)
         fx = 1.0 - q_bvx * root
         ft = 1.0 - q_bvt * root
-        c_bx = c_bx0 * (fx if fx > floor else floor)  # (209)
-        c_bt = c_bt0 * (ft if ft > floor else floor)  # (210)
+        if fx < floor or ft < floor:  # ring.BELT_STIFFNESS_FLOOR, a reported guard
+            hits[guards.BELT_FLOOR] = True
+            fx, ft = max(fx, floor), max(ft, floor)
+        c_bx = c_bx0 * fx  # (209)
+        c_bt = c_bt0 * ft  # (210)
         Fbx = c_bx * rbx + k_bx * vbx  # (211)
         Fbz = c_bx * rbz + k_bx * vbz  # (212)
         Mby = c_bt * rbt + k_bt * vbt  # (213)
@@ -309,14 +325,19 @@ def _make_rhs(model: SwiftModel):
             r = rho_r / R0
             eps = Fz0 / (c_bx * R0)
             slope = eps * (2.0 * q_fz2 * r + q_fz1)
-            if s * slope > max_ratio:  # vertical.MAX_SERIES_STIFFNESS_RATIO
+            if s * slope > max_ratio:  # vertical.MAX_SERIES_STIFFNESS_RATIO (reported)
                 s = max_ratio / slope
+                hits[guards.SERIES_STIFFNESS] = True
             qa = s * q_fz2 * eps * eps
             qb = s * slope - 1.0
             qc = s * (q_fz2 * r * r + q_fz1 * r)
             disc = qb * qb - 4.0 * qa * qc
             denom = -qb + (sqrt(disc) if disc > 0.0 else 0.0)
-            Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
+            if disc > 0.0 and denom > 1e-12:
+                Fn = 2.0 * qc / denom * Fz0
+            else:  # beyond the fold (vertical.residual_vertical_force), reported
+                hits[guards.SERIES_FOLD] = True
+                Fn = 2.0 * qc / denom * Fz0 if denom > 1e-12 else qc * Fz0
             if Kz:  # d(Rlb)/dt at the present plane angle (β̇ left out: on the tabulated
                 # basic curve it is a train of spikes at the grid nodes)
                 rate = (vza + vbz - dwdx * (V + vbx)) * cb
@@ -325,7 +346,10 @@ def _make_rhs(model: SwiftModel):
                     Fn = 0.0
         else:
             Fn = 0.0
-        Fn_total = with_bottoming(Fn, Rl, p) if bottoming else Fn  # acts on the rim
+        if bottoming and Fn - bot_k * (bot_r - Rl) < bot_h:  # near or past the rim
+            Fn_total = with_bottoming(Fn, Rl, p)  # acts on the rim
+        else:
+            Fn_total = Fn
         F_bot = Fn_total - Fn
         # -- contact length (231) and its filter (FLT_A) ---------------------------------
         # (231) at the current load (CONTACT_LENGTH_LOAD)
@@ -334,6 +358,8 @@ def _make_rhs(model: SwiftModel):
             F_a = s * (q_fz2 * r * r + q_fz1 * r) * Fz0 if r > 0.0 and s > 0.0 else 0.0
         else:
             F_a = Fn
+        if 0.0 < F_a < blend_load:  # contact.CONTACT_ROOT_BLEND, a reported guard
+            hits[guards.ROOT_BLEND] = True
         a_target = half_contact_length_scalar(F_a, R0, Fz0, q_a1, q_a2)
         da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
@@ -345,7 +371,13 @@ def _make_rhs(model: SwiftModel):
         # the patch hangs on the belt point at the bottom (belt translation and wind-up);
         # the rim's rotation is the rolling: V_c,sx = v_patch − Re·Ω
         Vsx = (Vx + vbx) * cb + (vza + vbz) * sb - Rlb * vbt + vrx - Re * Om
-        sigma = slip.m * af
+        m = slip.m
+        sigma = m * af
+        if Fn > 0.0:  # reported guards, in contact (off the road no slip force acts)
+            if m <= ADHESION_MIN:
+                hits[guards.ADHESION_FLOOR] = True
+            if sigma < SIGMA_MIN:
+                hits[guards.SIGMA_FLOOR] = True
         if sigma < SIGMA_MIN:
             sigma = SIGMA_MIN
         D = sigma + tau * absVx
