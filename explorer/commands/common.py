@@ -14,7 +14,7 @@ import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import TextIO
+from typing import Any
 
 from models.errors import TyreFileError
 from models.files import atomic_open
@@ -259,7 +259,7 @@ def read_tyre_and_road(args: argparse.Namespace):
 
 
 # --- output ----------------------------------------------------------------------------
-def write_output(target: str, writer: Callable[[TextIO], object]) -> None:
+def write_output(target: str, writer: Callable[[Any], object]) -> None:
     """Let ``writer`` write text to ``target`` ('-' is standard output).
 
     A file is written only once the text is complete (no half file after an error); an
