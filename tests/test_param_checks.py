@@ -126,3 +126,21 @@ def test_the_checker_costs_little_at_load() -> None:
     assert param_checks.finite_outputs(tyre) == []
     r = tyre.evaluate(np.array([4000.0]), 0.0, 0.0, 0.0)
     assert np.isfinite(r["Fy"]).all()
+
+
+@pytest.mark.parametrize(("key", "value"), [("LONGVL", "0"), ("PDY1", ""), ("ASPECT_RATIO", "six")])
+def test_check_v_lists_what_eval_counts(key: str, value: str, tmp_path, capsys) -> None:
+    """eval says "N warning(s) (tyre-explorer check -v ... lists them)": check -v lists N."""
+    import re
+
+    tyre = tmp_path / "t.tir"
+    tyre.write_bytes(_with(key, value))
+    points = tmp_path / "in.csv"
+    points.write_text("Fz,kappa,alpha,gamma\n4000,0,0.1,0\n")
+    assert main(["eval", str(tyre), "-i", str(points), "-o", str(tmp_path / "o.csv")]) == 0
+    said = re.search(r"(\d+) warning\(s\) reading the tyre \(tyre-explorer check -v ",
+                     capsys.readouterr().err)
+    assert said is not None
+    assert main(["check", "-v", str(tyre)]) == 0
+    listed = [line for line in capsys.readouterr().out.splitlines() if line.startswith("    ")]
+    assert len(listed) == int(said.group(1)), listed
