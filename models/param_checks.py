@@ -99,12 +99,21 @@ def positive_dimensions(document: Any, params: Params, model: ModelKind) -> list
 
 
 def use_mode(document: Any, params: Params, model: ModelKind) -> list[Finding]:
-    """USE_MODE by the model's own definition (:func:`use_mode_error`)."""
+    """USE_MODE by the model's own definition (:func:`use_mode_error`): of the model the
+    file is read as, or of the file's own (detected) model when another one was asked for
+    (the Tyre then says which mode it uses)."""
     value = params.get("USE_MODE")
     if value is None:
         return []
     error = use_mode_error(value, model)
-    return [Finding(error, "USE_MODE", "4 (combined slip) is used")] if error else []
+    if error is None:
+        return []
+    from models.tir.detect import detect_model
+
+    detected = detect_model(document)[0]
+    if detected != model and use_mode_error(value, detected) is None:
+        return []  # the file's own model's mode (an MF 6.x file's 124 read as another model)
+    return [Finding(error, "USE_MODE", "4 (combined slip) is used")]
 
 
 def use_mode_error(value: float | int | str, model: ModelKind) -> str | None:

@@ -42,11 +42,6 @@ ROAD = str(PRESETS / "roads" / "cleat_10x50mm.rdf")
      "--duration"),
     (["swift", T, "--road", ROAD, "--speed", "10", "-o", "x.csv", "--duration", "1e5"],
      "--duration"),
-    (["swift", T, "--road", ROAD, "--speed", "10", "-o", "x.csv", "--height", "-0.3"],
-     "--height"),
-    (["swift", T, "--road", ROAD, "--speed", "10", "-o", "x.csv", "--load", "-1"], "--load"),
-    (["swift", T, "--road", ROAD, "--speed", "10", "-o", "x.csv", "--wheel-inertia", "-1"],
-     "--wheel-inertia"),
     (["swift", T, "--road", ROAD, "--speed", "-10", "-o", "x.csv"], "--speed"),
 ])
 def test_out_of_range_options_are_refused_before_any_work(argv, option, capsys) -> None:
@@ -58,6 +53,19 @@ def test_out_of_range_options_are_refused_before_any_work(argv, option, capsys) 
     assert f"argument {option}" in err and "Traceback" not in err
     assert "outside" in err or "is not a" in err
     assert time.perf_counter() - start < 5.0
+
+
+@pytest.mark.parametrize(("option", "value"), [
+    ("--height", "inf"), ("--height", "1e9"), ("--load", "1e300"), ("--load", "nan"),
+    ("--wheel-inertia", "1e9")])
+def test_swift_axle_options_are_refused_before_the_run(option, value, tmp_path,
+                                                       capsys) -> None:
+    start = time.process_time()
+    assert main(["swift", T, "--road", ROAD, "--speed", "10", "--duration", "30",
+                 "-o", str(tmp_path / "x.csv"), option, value]) == 2
+    assert time.process_time() - start < 1.0
+    err = capsys.readouterr().err
+    assert f"{option} must be" in err and "Traceback" not in err
 
 
 def test_work_beyond_the_memory_budget_is_refused_with_what_it_needs(tmp_path, capsys) -> None:

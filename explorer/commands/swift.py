@@ -40,11 +40,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--output", "-o", required=True, metavar="CSV", help="output file")
     add_force(parser)
     axle = parser.add_mutually_exclusive_group()
-    axle.add_argument("--height", type=in_range(0.0, 10.0, "m", low_open=True),
-                      default=None, metavar="M",
+    # --height, --load and --wheel-inertia are checked in run(): the height against the road
+    axle.add_argument("--height", type=float, default=None, metavar="M",
                       help="constant axle height [m] (default: the height carrying FNOMIN)")
-    axle.add_argument("--load", type=in_range(0.0, 1e6, "N", low_open=True),
-                      default=None, metavar="N",
+    axle.add_argument("--load", type=float, default=None, metavar="N",
                       help="constant vertical load through a soft suspension [N]")
     parser.add_argument("--duration", type=in_range(0.0, 600.0, "s", low_open=True),
                         default=1.0, metavar="S",
@@ -66,8 +65,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="rim free to spin (default) or driven at constant spin")
     parser.add_argument("--omega", type=in_range(-1e4, 1e4, "rad/s"), default=None, metavar="RAD/S",
                         help="spin for --spin driven (default: the free-rolling spin)")
-    parser.add_argument("--wheel-inertia", type=in_range(0.0, 1e3, "kg·m²"),
-                        default=None, metavar="KGM2",
+    parser.add_argument("--wheel-inertia", type=float, default=None, metavar="KGM2",
                         help="rim/hub inertia added to the tyre's I_AY share [kg·m²]")
     parser.add_argument("--rate", type=in_range(1.0, 1e5, "Hz"), default=1000.0, metavar="HZ",
                         help="output rate [Hz] (default 1000)")
@@ -81,6 +79,16 @@ def run(args: argparse.Namespace) -> int:
 
     check_output(args.output, [args.tyre, args.road], args.force)
     check_memory(args, args.duration * args.rate, 48, "swift")
+    # refused before any work (the axle height is checked against the road by simulate)
+    if args.load is not None and not (math.isfinite(args.load) and 0.0 < args.load <= 1e6):
+        raise TyreFileError(f"--load must be a positive force [N] up to 1e6, not {args.load:g}")
+    if args.wheel_inertia is not None and not (math.isfinite(args.wheel_inertia)
+                                               and 0.0 <= args.wheel_inertia <= 1e3):
+        raise TyreFileError(
+            f"--wheel-inertia must be ≥ 0 kg·m² (at most 1e3), not {args.wheel_inertia:g}")
+    if args.height is not None and not (math.isfinite(args.height) and args.height <= 10.0):
+        raise TyreFileError(f"--height must be a finite axle height up to 10 m, not "
+                            f"{args.height:g}")
     tyre, road = read_tyre_and_road(args)
     if args.x0 is None:
         feature = road.feature_range
