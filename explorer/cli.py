@@ -14,7 +14,8 @@ from collections.abc import Sequence
 
 from models.errors import TyreFileError
 
-COMMANDS = ("check", "edit", "eval", "serve", "envelope", "swift", "transient")
+COMMANDS = ("check", "edit", "eval", "serve", "envelope", "swift", "transient", "data",
+            "fit")
 
 
 def build_parser() -> argparse.ArgumentParser:

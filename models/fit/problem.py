@@ -6,10 +6,12 @@ of different size weigh alike), the model evaluated at the measured inputs throu
 mode's USE_MODE so that only the outputs compared are computed. The inflation pressure is
 passed only when the tyre's ``evaluate`` takes it.
 
-Constraints that keep the model meaningful and are not boxes (E ≤ 1, C > 0, D > 0 over the
-fitted range of load, camber and slip signs) are hinge penalties on the model's own
-intermediates at the corners of that range: zero while they hold, so they do not bias a
-fit that respects them.
+Constraints that keep the model meaningful and are not boxes (E ≤ 1, C > 0, D of the sign
+it has in the loaded file, over the fitted range of load, camber and slip signs) are hinge
+penalties on the model's own intermediates at the corners of that range: zero while they
+hold, so they do not bias a fit that respects them. They cost a full evaluation with
+intermediates per residual, so the solver first runs without them and, only when its
+result breaks one, runs again from there with them (``models.fit.solver``).
 """
 
 from __future__ import annotations
@@ -82,6 +84,7 @@ class Problem:
     excluded: dict[str, int]                    # rows left out, by reason
     rows_used: np.ndarray                       # indices into the data
     signs: dict[str, float] | None = None       # sign each "signed" intermediate keeps
+    penalties: bool = False                     # hinge constraints in the residuals
 
     def tyre_at(self, x: np.ndarray):
         return self.tyre.with_params(**dict(zip(self.keys, map(float, x), strict=True)))
@@ -99,7 +102,7 @@ class Problem:
             return np.full(self.size, 1e3)
         model = self.model_outputs(tyre)
         parts = [(model[c] - self.measured[c]) / self.scale[c] for c in self.channel_rows]
-        if self.corners is not None and self.mode is not None:
+        if self.penalties and self.corners is not None and self.mode is not None:
             parts.append(self._penalties(tyre))
         out = np.concatenate(parts)
         bad = ~np.isfinite(out)
@@ -127,7 +130,7 @@ class Problem:
     @property
     def size(self) -> int:
         n = sum(len(r) for r in self.channel_rows.values())
-        if self.corners is not None and self.mode is not None:
+        if self.penalties and self.corners is not None and self.mode is not None:
             n += len(self.corners["Fz"]) * (len(self.mode.positive) + len(self.signs or {})
                                              + len(self.mode.at_most_one))
         return n

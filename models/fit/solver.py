@@ -189,14 +189,29 @@ def fit(
                                  now - started))
         return r
 
-    before = problem.model_outputs(tyre)
-    status, message, jac, njev = "converged", "", None, 0
-    try:
-        result = least_squares(
-            fun, problem.x0, bounds=(problem.lower, problem.upper), method="trf",
+    def solve(start: np.ndarray):
+        return least_squares(
+            fun, start, bounds=(problem.lower, problem.upper), method="trf",
             loss=loss, f_scale=f_scale, x_scale="jac", max_nfev=max_evaluations,
             ftol=tolerance, xtol=tolerance, gtol=tolerance)
-        x, jac, njev = result.x, result.jac, int(result.njev or 0)
+
+    before = problem.model_outputs(tyre)
+    status, message, jac, njev = "converged", "", None, 0
+    notes = list(problem.notes)
+    try:
+        result = solve(problem.x0)
+        njev = int(result.njev or 0)
+        broken = problem.constraint_violations(problem.tyre_at(result.x))
+        if broken:
+            # The unconstrained optimum leaves the meaningful side: again from there,
+            # with the hinge penalties in the residuals.
+            notes.append("the fit without constraints broke " + "; ".join(broken)
+                         + ": fitted again with them held")
+            problem.penalties = True
+            state["best"] = math.inf
+            result = solve(np.clip(result.x, problem.lower, problem.upper))
+            njev += int(result.njev or 0)
+        x, jac = result.x, result.jac
         message = result.message
         if result.status == 0:
             status = "stopped"  # the evaluation budget ran out
@@ -207,7 +222,7 @@ def fit(
     fitted = problem.tyre_at(x)
     after = problem.model_outputs(fitted)
     se, unidentifiable, correlated = _uncertainty(problem, jac, x)
-    notes = list(problem.notes) + problem.constraint_violations(fitted)
+    notes += problem.constraint_violations(fitted)
     parameters = [FittedParameter(k, float(problem.x0[i]), float(x[i]), float(se[i]),
                                   float(problem.lower[i]), float(problem.upper[i]))
                   for i, k in enumerate(problem.keys)]
@@ -270,9 +285,12 @@ def _uncertainty(problem: Problem, jac: np.ndarray | None, x: np.ndarray
     for key in unidentifiable:
         se[problem.keys.index(key)] = math.nan
     d = np.sqrt(np.abs(np.diag(cov_n)))
-    corr = cov_n / np.outer(d, d)
+    corr = np.clip(cov_n / np.outer(d, d), -1.0, 1.0)
+    weak = {problem.keys.index(k) for k in unidentifiable}
     for i in range(n):
         for j in range(i + 1, n):
+            if i in weak or j in weak:
+                continue
             if abs(corr[i, j]) > CORRELATION_WARNING:
                 correlated.append((problem.keys[i], problem.keys[j], float(corr[i, j])))
     return se, unidentifiable, correlated

@@ -92,9 +92,9 @@ class Group:
         if self.Vx is not None:
             parts.append(f"V {self.Vx * 3.6:.0f} km/h")
         kinds = []
-        if self.lateral:
+        if self.lateral and self.alpha_span >= math.radians(1.0):
             kinds.append(f"α sweep ±{math.degrees(self.alpha_span) / 2:.1f}° ({self.lateral})")
-        if self.longitudinal:
+        if self.longitudinal and self.kappa_span >= 0.02:
             kinds.append(f"κ sweep ±{self.kappa_span / 2:.2f} ({self.longitudinal})")
         if self.combined:
             kinds.append(f"combined ({self.combined})")
