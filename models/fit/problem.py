@@ -85,6 +85,7 @@ class Problem:
     rows_used: np.ndarray                       # indices into the data
     signs: dict[str, float] | None = None       # sign each "signed" intermediate keeps
     penalties: bool = False                     # hinge constraints in the residuals
+    penalty_weight: float = PENALTY_WEIGHT
 
     def tyre_at(self, x: np.ndarray):
         return self.tyre.with_params(**dict(zip(self.keys, map(float, x), strict=True)))
@@ -116,14 +117,14 @@ class Problem:
         fz = np.abs(self.corners["Fz"])
         for name in self.mode.positive:
             if name in result:
-                out.append(PENALTY_WEIGHT * np.maximum(
+                out.append(self.penalty_weight * np.maximum(
                     0.0, -np.asarray(result[name], dtype=float)))
         for name, sign in (self.signs or {}).items():
-            out.append(PENALTY_WEIGHT * np.maximum(
+            out.append(self.penalty_weight * np.maximum(
                 0.0, -sign * np.asarray(result[name], dtype=float) / fz))
         for name in self.mode.at_most_one:
             if name in result:
-                out.append(PENALTY_WEIGHT * np.maximum(
+                out.append(self.penalty_weight * np.maximum(
                     0.0, np.asarray(result[name], dtype=float) - 1.0))
         return np.concatenate(out) if out else np.zeros(0)
 
@@ -343,12 +344,18 @@ def build_problem(
     if fit_mode is not None and (fit_mode.positive or fit_mode.signed
                                  or fit_mode.at_most_one):
         problem.corners = _corners(inputs)
-        start = evaluate(tyre, problem.corners, use_mode)
+        # The sign D has in the tyre as loaded, at the centre of the data (mean load,
+        # no camber): the side of zero the fit keeps it on.
+        centre = {k: (None if v is None else v[:1] * 0.0 + float(np.mean(inputs[k])))
+                  for k, v in problem.corners.items() if k not in ("gamma", "kappa")}
+        centre["gamma"] = np.zeros(1)
+        centre["kappa"] = np.zeros(1)
+        centre["alpha"] = np.full(1, float(np.max(np.abs(inputs["alpha"]))) or 0.1)
+        start = evaluate(tyre, centre, use_mode)
         problem.signs = {}
         for name in fit_mode.signed:
             if name in start:
-                total = float(np.sum(np.asarray(start[name])))
-                problem.signs[name] = 1.0 if total >= 0.0 else -1.0
+                problem.signs[name] = 1.0 if float(np.asarray(start[name])[0]) >= 0 else -1.0
     return problem
 
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import least_squares
 
-from models.fit.problem import Problem, build_problem
+from models.fit.problem import PENALTY_WEIGHT, Problem, build_problem
 from models.measured.data import MeasuredData
 from models.measured.sweeps import Tolerances
 
@@ -204,13 +204,21 @@ def fit(
         broken = problem.constraint_violations(problem.tyre_at(result.x))
         if broken:
             # The unconstrained optimum leaves the meaningful side: again from there,
-            # with the hinge penalties in the residuals.
+            # with the hinge penalties in the residuals, each time 100× heavier until
+            # they hold (a hinge is an exact penalty once its weight exceeds the
+            # constraint's multiplier).
             notes.append("the fit without constraints broke " + "; ".join(broken)
                          + ": fitted again with them held")
             problem.penalties = True
-            state["best"] = math.inf
-            result = solve(np.clip(result.x, problem.lower, problem.upper))
-            njev += int(result.njev or 0)
+            m = sum(len(r) for r in problem.channel_rows.values())
+            problem.penalty_weight = PENALTY_WEIGHT * math.sqrt(m)
+            for _ in range(4):
+                state["best"] = math.inf
+                result = solve(np.clip(result.x, problem.lower, problem.upper))
+                njev += int(result.njev or 0)
+                if not problem.constraint_violations(problem.tyre_at(result.x)):
+                    break
+                problem.penalty_weight *= 100.0
         x, jac = result.x, result.jac
         message = result.message
         if result.status == 0:
