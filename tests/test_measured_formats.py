@@ -95,6 +95,11 @@ def test_tydex_missing_blocks_and_coordsys():
     assert data.dropped_nan == 1 and len(data) == 2
     assert any("1 row(s)" in w for w in data.warnings)
     assert data.assumed == {"kappa": 0.0, "alpha": 0.0, "gamma": 0.0}
+    # comments, blank and white lines among the rows: skipped, each row keeps its line
+    data = read_tydex(_tdx(_ch("FZW", "N"), "4000\n\n! note\n   \n4100\nnotavail\n\n"),
+                      name="x")
+    np.testing.assert_array_equal(data["Fz"], [4000.0, 4100.0])
+    np.testing.assert_array_equal(data.lines, [9, 13])
 
 
 # --- CSV / TSV -------------------------------------------------------------------------

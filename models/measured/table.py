@@ -12,9 +12,8 @@ warnings.
 
 from __future__ import annotations
 
+import io
 import os
-import re
-import warnings as _warnings
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -23,6 +22,7 @@ import numpy as np
 from models.errors import TyreFileError
 from models.measured.channels import CHANNELS, RIG_NAMES, TYDEX_NAMES, unit_factor
 from models.measured.data import MeasuredData, finalise, flipped_channels
+from models.measured.tydex import NUMBER
 
 # Customary units of rig exports, for a rig/TYDEX name written without a unit.
 CUSTOMARY_UNITS = {"alpha": "deg", "gamma": "deg", "kappa": "-", "Fz": "N", "Fx": "N",
@@ -169,41 +169,25 @@ def read_text_table(source: str | os.PathLike[str] | bytes, *, name: str | None 
                     lines=line_numbers, warnings=notes)
 
 
-def _row_widths_ok(body: list[tuple[int, str]], delimiter: str | None, width: int) -> bool:
-    """Every row has ``width`` cells (the total alone could hide a short and a long row)."""
-    if delimiter:
-        counts = np.fromiter((t.count(delimiter) for _, t in body), dtype=np.int64,
-                             count=len(body))
-        return bool(np.all(counts == width - 1))
-    counts = np.fromiter((len(t.split()) for _, t in body), dtype=np.int64, count=len(body))
-    return bool(np.all(counts == width))
-
-
 def _split(line: str, delimiter: str | None) -> list[str]:
     return line.split(delimiter) if delimiter else line.split()
 
 
 def _parse(body: list[tuple[int, str]], delimiter: str | None, header: list[str],
            wanted: list[int], name: str) -> np.ndarray:
-    """The wanted columns as floats: one C-level parse of the whole body when every cell
-    is a number; else a pass over the lines (empty cells NaN) naming the first bad cell."""
+    """The wanted columns as floats: numpy's C parser on the whole body (it checks every
+    row's width) when the text is plain ASCII; else, or when it fails, a pass over the
+    lines (empty cells NaN) naming the first bad cell."""
     width = len(header)
     text = "\n".join(t for _, t in body)
-    if delimiter and delimiter != " ":
-        text_ws = text.replace(delimiter, " ")
-        usable = delimiter * 2 not in text and '"' not in text
-    else:
-        text_ws, usable = text, True
-    if usable:
-        with _warnings.catch_warnings():
-            _warnings.simplefilter("error")
-            try:
-                flat = np.fromstring(text_ws, dtype=float, sep=" ")
-            except (DeprecationWarning, ValueError):
-                flat = None
-        if flat is not None and flat.size == len(body) * width and _row_widths_ok(
-                body, delimiter, width):
-            return flat.reshape(len(body), width)[:, wanted]
+    if text.isascii() and '"' not in text:
+        try:
+            table = np.loadtxt(io.StringIO(text), dtype=float, ndmin=2, comments=None,
+                               delimiter=delimiter)
+        except ValueError:
+            table = None  # an empty or bad cell, or a row of another width: said below
+        if table is not None and table.shape == (len(body), width):
+            return table[:, wanted]
     out = np.empty((len(body), len(wanted)))
     for row, (line_no, line) in enumerate(body):
         cells = _split(line, delimiter)
@@ -215,8 +199,7 @@ def _parse(body: list[tuple[int, str]], delimiter: str | None, header: list[str]
             if not cell or cell.lower() in ("nan", "na", "notavail"):
                 out[row, position] = np.nan
                 continue
-            if not re.fullmatch(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|[-+]?inf", cell,
-                                flags=re.IGNORECASE):
+            if not NUMBER.fullmatch(cell):
                 raise TyreFileError(f"{cell!r} is not a number", file=name, line=line_no,
                                     key=header[index])
             out[row, position] = float(cell)
@@ -226,7 +209,6 @@ def _parse(body: list[tuple[int, str]], delimiter: str | None, header: list[str]
 def read_mat(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
              mapping: Mapping_ | None = None, convention: str = "iso") -> MeasuredData:
     """A MATLAB v5/v7 ``.mat`` file holding the channels as vectors of one length."""
-    import io
 
     import scipy.io
 

@@ -24,7 +24,6 @@ from __future__ import annotations
 import io
 import os
 import re
-import warnings as _warnings
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -39,6 +38,9 @@ from models.measured.channels import (
 )
 from models.measured.data import MeasuredData, finalise, flipped_channels
 
+# A number as a data file writes it (ASCII digits; nan and inf read, then dropped).
+NUMBER = re.compile(r"[-+]?((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|inf|infinity|nan)",
+                    re.IGNORECASE)
 _BLOCK = re.compile(r"^\*\*\s*([A-Za-z][A-Za-z0-9_]*)")
 _W_AXIS = re.compile(r"^\s*(iso[-_ ]?)?w([-_ ]?axis)?(\s+system)?\s*$", re.IGNORECASE)
 
@@ -87,17 +89,23 @@ def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = Non
     if b"\0" in raw[:4096]:
         raise TyreFileError("binary data, not a TYDEX text file", file=name)
     text = raw.decode("latin-1")  # TYDEX is ASCII; latin-1 never fails and keeps columns
-    lines = text.splitlines()
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
+    if lines and lines[-1] == "":
+        lines.pop()
 
-    # Where each block starts (one pass over the line starts, data lines are skipped).
+    # Where each block starts: a search of the text, not a Python pass over 10⁶ data lines.
     blocks: list[tuple[str, int]] = []
-    for index, line in enumerate(lines):
-        if line.startswith("**") or line.lstrip().startswith("**"):
-            match = _BLOCK.match(line.strip())
-            if not match:
-                raise TyreFileError(f"{line.strip()!r} is not a block keyword (**NAME)",
-                                    file=name, line=index + 1)
-            blocks.append((match.group(1).upper(), index))
+    counted, line_index = 0, 0
+    for match in re.finditer(r"(?m)^[ \t]*\*\*", text):
+        line_index += text.count("\n", counted, match.start())
+        counted = match.start()
+        line = lines[line_index]
+        keyword = _BLOCK.match(line.strip())
+        if not keyword:
+            raise TyreFileError(f"{line.strip()!r} is not a block keyword (**NAME)",
+                                file=name, line=line_index + 1)
+        blocks.append((keyword.group(1).upper(), line_index))
     if not blocks:
         raise TyreFileError("no TYDEX blocks (**HEADER, **MEASURCHANNELS, **MEASURDATA)",
                             file=name, line=1)
@@ -185,51 +193,58 @@ def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = Non
             source_units[channel] = f"{key} [{unit}]"
         columns.append((channel, factor, m_off, p_off, si, key))
 
-    data_lines = body("MEASURDATA")
-    if not data_lines:
+    first, end = spans["MEASURDATA"]
+    while end > first and not lines[end - 1].strip():
+        end -= 1  # blank lines before the next block
+    text_block = "\n".join(lines[first:end])
+    if "!" in text_block or "\n\n" in text_block:  # comments or blank lines among rows
+        kept_rows = body("MEASURDATA")
+        line_numbers = np.array([n for n, _ in kept_rows], dtype=np.int64)
+        text_block = "\n".join(t for _, t in kept_rows)
+    else:
+        line_numbers = np.arange(first + 1, end + 1, dtype=np.int64)
+    if not line_numbers.size:
         raise TyreFileError("**MEASURDATA has no rows", file=name, line=spans["MEASURDATA"][0])
-    table = _parse_rows(data_lines, len(columns), name)
+    table, line_numbers = _parse_rows(text_block, line_numbers, len(columns), name)
     channels: dict[str, np.ndarray] = {}
     for index, (channel, factor, m_off, p_off, si, _key) in enumerate(columns):
         if channel is None:
             continue
         channels[channel] = channel_value(table[:, index], factor, m_off, p_off) * si
-    line_numbers = np.fromiter((n for n, _ in data_lines), dtype=np.int64,
-                               count=len(data_lines))
     return finalise(name, channels, convention=convention, source_units=source_units,
                     constants=constants, lines=line_numbers, warnings=notes, header=header,
                     comments=comments, blocks=kept)
 
 
-def _parse_rows(rows: list[tuple[int, str]], width: int, name: str) -> np.ndarray:
-    """The data block as an (n, width) float array: one C-level parse of the whole text;
-    only when that fails, a pass over the lines to name the first bad one."""
-    text = "\n".join(t for _, t in rows)
+def _parse_rows(text: str, line_numbers: np.ndarray, width: int, name: str
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """The data block as an (n, width) float array: numpy's C parser on the whole text
+    (it checks every row's width); only when that fails, a pass over the lines to name
+    the first bad one. Non-ASCII text always takes the pass (Python's float() reads
+    non-ASCII digits, which a TYDEX file has none of)."""
+    rows = len(line_numbers)
     if "NOTAVAIL" in text.upper():
         text = re.sub(r"(?i)\bNOTAVAIL\b", "nan", text)
-    with _warnings.catch_warnings():
-        _warnings.simplefilter("error")
+    if text.isascii():
         try:
-            flat = np.fromstring(text, dtype=float, sep=" ")
-        except (DeprecationWarning, ValueError):
-            flat = None
-    if flat is not None and flat.size == len(rows) * width:
-        counts = np.fromiter((len(t.split()) for _, t in rows), dtype=np.int64,
-                             count=len(rows))
-        if np.all(counts == width):  # the total alone could hide a short and a long row
-            return flat.reshape(len(rows), width)
-    for line_no, line in rows:  # slow path: find the row at fault
-        cells = re.sub(r"(?i)\bNOTAVAIL\b", "nan", line).split()
+            table = np.loadtxt(io.StringIO(text), dtype=float, ndmin=2, comments=None)
+        except ValueError:
+            table = None
+        if table is not None and table.shape == (rows, width):
+            return table, line_numbers
+    pairs = [(n, t) for n, t in zip(line_numbers.tolist(), text.split("\n"), strict=True)
+             if t.strip()]  # slow path: find the row at fault (blank lines skipped)
+    out = np.empty((len(pairs), width))
+    for row, (line_no, line) in enumerate(pairs):
+        cells = line.split()
         if len(cells) != width:
             raise TyreFileError(f"{len(cells)} values, **MEASURCHANNELS lists {width} "
                                 "channels", file=name, line=line_no)
-        for cell in cells:
-            try:
-                float(cell)
-            except ValueError:
-                raise TyreFileError(f"{cell!r} is not a number", file=name,
-                                    line=line_no) from None
-    raise TyreFileError("the data block could not be read", file=name)  # pragma: no cover
+        for column, cell in enumerate(cells):
+            if not NUMBER.fullmatch(cell):
+                raise TyreFileError(f"{cell!r} is not a number", file=name, line=line_no)
+            out[row, column] = float(cell)
+    return out, np.array([n for n, _ in pairs], dtype=np.int64)
 
 
 # --- writer ---------------------------------------------------------------------------
