@@ -20,6 +20,12 @@ Interface for the SWIFT 3-D view (``explorer/scene``), exactly:
 Thread safety: viser runs callbacks in a thread pool, so every mutation takes the
 session's lock, and readers take a consistent :meth:`snapshot`.
 
+Undo / redo: every change of the edit set (edit, reset, undo, redo) is one step of
+:meth:`Session.undo` / :meth:`Session.redo`; the steps of one slider drag (the same keys
+changed again within UNDO_MERGE_SECONDS) are one step. Loading another tyre starts a
+new history (the GUI asks before it discards edits); a model switch keeps the edits and
+their history.
+
 Coalescing: :class:`LatestOnly` runs the newest of the jobs submitted while one is
 running and drops the others, so a dragged slider never builds a backlog.
 """
@@ -29,6 +35,7 @@ from __future__ import annotations
 import logging
 import math
 import threading
+import time
 from collections import OrderedDict
 from collections.abc import Callable, Collection, Iterable
 from dataclasses import dataclass, replace
@@ -131,6 +138,9 @@ class LatestOnly:
                 log.debug("coalesced job failed", exc_info=True)
 
 
+UNDO_MERGE_SECONDS = 1.0  # one drag of a slider is one undo step
+UNDO_DEPTH = 200  # steps kept
+
 BASELINE_CACHE = 64  # baseline sample sets kept per session (~30 kB each for a view)
 
 
@@ -154,6 +164,12 @@ class Session:
         self._baseline_cache: OrderedDict[tuple, object] = OrderedDict()
         self._baseline_cache_of: object | None = None
         self.redraw = LatestOnly()
+        # Edit sets before (undo) and after (redo) the present one, newest last; the keys
+        # and time of the last recorded change, to merge the steps of a drag.
+        self._undo: list[dict[str, float]] = []
+        self._redo: list[dict[str, float]] = []
+        self._last_change: tuple[frozenset[str], float] | None = None
+        self.clock: Callable[[], float] = time.monotonic
 
     # -- construction ------------------------------------------------------------------
     @classmethod
@@ -307,15 +323,60 @@ class Session:
             self._set_edits(merged)
         self._notify()
 
-    def _set_edits(self, merged: dict[str, float]) -> None:
+    def _set_edits(self, merged: dict[str, float], *, record: bool = True) -> None:
         # Back at the loaded value is no edit at all: the export stays byte-identical.
         loaded = self._baseline.params
         merged = {k: float(v) for k, v in merged.items()
                   if not (k in loaded and float(loaded[k]) == float(v))}
         tyre = self._baseline.with_params(**merged) if merged else self._baseline
+        before = self._edits
         self._edits = merged
         self._tyre = tyre
         self._version += 1
+        if record and merged != before:
+            self._record(before, merged)
+
+    def _record(self, before: dict[str, float], after: dict[str, float]) -> None:
+        """One undo step from ``before`` (merged with the last one within a drag)."""
+        changed = frozenset(k for k in before.keys() | after.keys()
+                            if before.get(k) != after.get(k))
+        now = self.clock()
+        last = self._last_change
+        if not (self._undo and last is not None and last[0] == changed
+                and now - last[1] <= UNDO_MERGE_SECONDS):
+            self._undo.append(before)
+            del self._undo[:-UNDO_DEPTH]
+        self._redo.clear()
+        self._last_change = (changed, now)
+
+    @property
+    def can_undo(self) -> int:
+        """How many undo steps there are."""
+        return len(self._undo)
+
+    @property
+    def can_redo(self) -> int:
+        return len(self._redo)
+
+    def undo(self) -> bool:
+        """Back to the edit set before the last change; False if there is none."""
+        return self._step(self._undo, self._redo)
+
+    def redo(self) -> bool:
+        """Forward again after an undo; False if there is nothing to redo."""
+        return self._step(self._redo, self._undo)
+
+    def _step(self, source: list, target: list) -> bool:
+        with self._lock:
+            if not source:
+                return False
+            present = self._edits
+            self._set_edits(source[-1], record=False)  # raises (nothing changed) if refused
+            source.pop()
+            target.append(present)
+            self._last_change = None
+        self._notify()
+        return True
 
     def set_model(self, model: ModelKind | str) -> None:
         """Evaluate the same file (and edits) as another model of :meth:`model_choices`."""
@@ -361,6 +422,9 @@ class Session:
             self._detected = tyre.model
             self._baseline = self._tyre = tyre
             self._edits = {}
+            self._undo.clear()  # a new tyre, a new history
+            self._redo.clear()
+            self._last_change = None
             ranges = slider_ranges(tyre.params, beyond=self._settings.beyond)
             point = default_point(tyre)
             # Keep the slip and camber the user set where the new file's ranges allow.

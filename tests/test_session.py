@@ -683,3 +683,74 @@ def test_an_absurd_edit_draws_gaps_without_numpy_warnings(session):
         warnings.simplefilter("error")  # a RuntimeWarning would fail here
         curves = session.curves(plots=("Fy_alpha", "Fx_kappa"))
     assert not np.isfinite(curves.plots["Fy_alpha"].current.y).all()
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.now = 100.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+def test_undo_and_redo_walk_the_edit_history(session):
+    clock = _Clock()
+    session.clock = clock
+    assert not session.undo() and not session.redo()  # nothing yet: no change
+    session.edit("LMUY", 0.9)
+    clock.now += 5.0
+    session.edit("LKY", 1.2)
+    clock.now += 5.0
+    session.reset(["LMUY"])
+    assert session.edits() == [("LKY", 1.0, 1.2)]
+    assert session.can_undo == 3
+    assert session.undo() and session.edits() == [("LKY", 1.0, 1.2), ("LMUY", 1.0, 0.9)]
+    assert session.undo() and session.edits() == [("LMUY", 1.0, 0.9)]
+    assert session.tyre.params["LKY"] == 1.0  # the tyre follows, not only the list
+    assert session.undo() and session.edits() == [] and session.tyre is session.baseline
+    assert not session.undo()
+    assert session.redo() and session.redo() and session.can_redo == 1
+    assert session.edits() == [("LKY", 1.0, 1.2), ("LMUY", 1.0, 0.9)]
+    # A new change drops what could be redone.
+    clock.now += 5.0
+    session.edit("LCX", 1.1)
+    assert session.can_redo == 0 and not session.redo()
+    assert session.export() == session.tyre.to_tir()
+
+
+def test_one_slider_drag_is_one_undo_step(session):
+    clock = _Clock()
+    session.clock = clock
+    for value in (0.95, 0.9, 0.85, 0.8):  # events of one drag, 0.1 s apart
+        clock.now += 0.1
+        session.edit("LMUY", value)
+    assert session.can_undo == 1
+    session.undo()
+    assert session.edits() == []
+    # The same key again after a pause is a new step.
+    session.redo()
+    clock.now += 2.0
+    session.edit("LMUY", 0.7)
+    assert session.can_undo == 2
+    session.undo()
+    assert session.edits() == [("LMUY", 1.0, 0.8)]
+
+
+def test_a_refused_value_changes_nothing_and_records_no_step(session):
+    session.edit("LMUY", 0.9)
+    with pytest.raises(TyreFileError, match="LFZO"):
+        session.edit("LFZO", 0.0)  # (15): F'z0 = Fz0·λFz0 must stay positive
+    assert session.edits() == [("LMUY", 1.0, 0.9)] and session.can_undo == 1
+
+
+def test_loading_a_tyre_starts_a_new_history(session):
+    session.edit("LMUY", 0.9)
+    session.load_path(MANUAL_TYRE)
+    assert session.can_undo == 0 and not session.undo() and session.edits() == []
+
+
+def test_the_history_survives_a_model_switch(session):
+    session.edit("LMUY", 0.9)
+    session.set_model(ModelKind.MF52)
+    assert session.undo() and session.edits() == []
+    assert session.model == ModelKind.MF52
