@@ -41,6 +41,7 @@ from pathlib import Path
 
 from explorer.panels.curves import CurvesPanel
 from explorer.panels.file import FilePanel
+from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.summary import SummaryPanel
@@ -116,6 +117,7 @@ class TabView:
     # -- the panels ----------------------------------------------------------------------
     def _build_controls(self, gui) -> None:
         self.summary = SummaryPanel(self, gui)
+        self.history = HistoryPanel(self, gui)
         tabs = gui.add_tab_group()
         with tabs.add_tab("Inputs"):
             self.inputs = InputsPanel(self, gui)
@@ -223,6 +225,14 @@ class TabView:
             self.swift.refresh()
         self.request_redraw()
 
+    def edits_changed(self) -> None:
+        """The edit set changed from outside the λ and parameter controls (undo, redo):
+        they show the session's values again, and the plots follow."""
+        with self.gui_lock, self.client.atomic():
+            self.tyre_controls.set_lambda_values()
+            self.tyre_controls.show_selected_param()
+        self.request_redraw()
+
     def close(self) -> None:
         """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
         self.swift.close()
@@ -275,6 +285,7 @@ class TabView:
         new_tyre = state.tyre is not self._last_tyre
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
         self.curves_panel.draw_text(curves, point_text(state))
+        self.history.draw_text()
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)

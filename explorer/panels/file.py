@@ -48,19 +48,57 @@ class FilePanel:
     def _on_load_preset(self, _event) -> None:
         path = self.presets.get(self.preset.value)
         if path is None:
-            raise ValueError("no preset chosen")
-        warnings = self.session.load_path(path)
-        self.view.tyre_changed(rebuild=True)
-        self.view.notify("Loaded", f"{path.name}: {self.session.model}"
-                         + (f", {len(warnings)} warning(s) (File tab)" if warnings else ""))
+            raise ValueError(f"{self.preset.value} is not a preset: choose one to load")
+        self.confirm_discard(f"Loading {path.name}", "Load it",
+                             lambda: self._load(path.read_bytes(), path.name, preset=True))
 
     def _on_upload(self, event) -> None:
         uploaded = event.target.value
         name = Path(str(uploaded.name or "upload.tir")).name
-        warnings = self.session.load(bytes(uploaded.content), name)
+        content = bytes(uploaded.content)
+        self.confirm_discard(f"The upload {name}", "Replace the tyre",
+                             lambda: self._load(content, name, preset=False))
+
+    def _load(self, content: bytes, name: str, *, preset: bool) -> None:
+        warnings = self.session.load(content, name)
+        self.show_loaded(name, uploaded=not preset)
         self.view.tyre_changed(rebuild=True)
         self.view.notify("Loaded", f"{name}: {self.session.model}"
                          + (f", {len(warnings)} warning(s) (File tab)" if warnings else ""))
+
+    def show_loaded(self, name: str, *, uploaded: bool) -> None:
+        """The preset dropdown names what is loaded (an upload as an entry of its own)."""
+        names = list(self.presets) or ["(no presets)"]
+        label = f"{name} (uploaded)" if uploaded else name
+        if label not in names:
+            names.append(label)
+        with self.view.gui_lock:
+            self.preset.options = names
+            self.preset.value = label
+
+    def confirm_discard(self, what: str, verb: str, action) -> None:
+        """Run ``action`` now if there are no edits; else ask first (a modal dialog)."""
+        edits = self.session.edits()
+        if not edits:
+            action()
+            return
+        gui = self.view.client.gui
+        keys = ", ".join(key for key, _old, _new in edits[:8]) + (" …" if len(edits) > 8
+                                                                  else "")
+        n = len(edits)
+        with gui.add_modal(f"Discard {n} edit{'s' if n != 1 else ''}?") as modal:
+            gui.add_markdown(
+                f"{what} replaces the tyre, and its edits ({keys}) are lost: they cannot "
+                "be undone. To keep them, cancel and use **Download edited .tir** first.")
+            go = gui.add_button(f"{verb}, discard the edits", color="red")
+            keep = gui.add_button("Cancel: keep the edits")
+
+        def proceed(_event) -> None:
+            modal.close()
+            action()
+
+        go.on_click(self.view.guard(proceed))
+        keep.on_click(self.view.guard(lambda _event: modal.close()))
 
     def _on_download(self, _event) -> None:
         self.view.client.send_file_download(self.session.export_name(),

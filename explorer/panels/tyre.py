@@ -1,10 +1,17 @@
 """Tyre-dependent controls: the scaling factors (λ) and the parameter editor.
 
 Both are rebuilt when the tyre or its model changes (MF-Tyre 5.2 and MF-MCTyre 1.1 have
-different λ sets, Tables 6–8 and 28–30). Each λ slider is labelled with its file key
-and carries the manual's symbol and explanation as its hint; the editor reaches every
-numeric parameter of the file, filtered by key or meaning. Callbacks go through the
-owning :class:`explorer.view.TabView`'s guard (a panel of explorer.panels).
+different λ sets, Tables 6–8 and 28–30). Each λ slider is labelled with the manual's
+symbol and its file key ("λμy (LMUY)") and carries the explanation as its hint; the
+editor reaches every numeric parameter of the file, filtered by key or meaning.
+
+Exact numbers: viser's slider number box clamps to the slider's range and rounds to its
+step in the browser, before the server sees the value. So each λ has an exact-entry
+text field of its own ("LMUY ="): what is typed there is taken as typed; outside the
+slider's range the slider goes to its end and the tab says "outside the usual range";
+a value the model refuses (e.g. LFZO ≤ 0, (15)) changes nothing and the tab says why.
+Callbacks go through the owning :class:`explorer.view.TabView`'s guard (a panel of
+explorer.panels).
 """
 
 from __future__ import annotations
@@ -12,6 +19,7 @@ from __future__ import annotations
 import functools
 import math
 
+from models.errors import TyreFileError
 from models.schema import ModelKind, find, scaling_factors
 
 LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
@@ -31,6 +39,27 @@ def _si_unit(spec) -> str:
 
 LFZO_MIN = 0.1  # λFz0 slider floor: F'z0 = Fz0·λFz0 (15) divides df_z (14)
 
+
+def symbol_text(symbol: str) -> str:
+    """The schema's symbol as plain label text: 'λ_μy' -> 'λμy'."""
+    return symbol.replace("_", "")
+
+
+def lambda_label(spec) -> str:
+    """The slider label: symbol and key, e.g. 'λμy (LMUY)'."""
+    return f"{symbol_text(spec.symbol)} ({spec.key})" if spec.symbol else spec.key
+
+
+def exact_label(key: str) -> str:
+    """The label of a λ's exact-entry field."""
+    return f"{key} ="
+
+
+def number_text(value: float) -> str:
+    """A value as the exact field shows it (round-trips through float)."""
+    return repr(float(value))
+
+
 class TyreControls:
     """The "Scaling λ" and "Parameters" tabs of one browser tab."""
 
@@ -40,17 +69,24 @@ class TyreControls:
         self.lambda_tab = lambda_tab
         self.param_tab = param_tab
         self.lambdas: dict[str, object] = {}  # key -> slider
+        self.exact: dict[str, object] = {}  # key -> exact-entry text field
+        self.status = None  # markdown: what became of the last exact entry
         self._handles: list[object] = []  # removed on rebuild
         self._param: dict[str, object] = {}
         self._param_keys: list[str] = []
         self.build()
 
-    def set_lambda_values(self, keys) -> None:
-        """Put the sliders of ``keys`` back on the session's values (after a reset)."""
-        for key in keys:
+    def set_lambda_values(self, keys=None) -> None:
+        """Put the sliders and exact fields of ``keys`` (default all) on the session's
+        values (after a reset, an undo, a parameter edit)."""
+        for key in self.lambdas if keys is None else keys:
             handle = self.lambdas.get(key)
             if handle is not None:
-                handle.value = self.session.value(key)
+                value = self.session.value(key)
+                handle.value = min(max(value, handle.min), handle.max)
+                text = number_text(value)
+                if self.exact[key].value != text:
+                    self.exact[key].value = text
 
     def build(self) -> None:
         """(Re)build both tabs for the current tyre and model."""
@@ -59,6 +95,7 @@ class TyreControls:
             handle.remove()
         self._handles = []
         self.lambdas = {}
+        self.exact = {}
         s = self.session
         tyre = s.tyre
         specs = scaling_factors(s.model)
@@ -66,8 +103,10 @@ class TyreControls:
             top = gui.add_markdown(
                 f"Scaling factors of **{s.model}** (manual Tables "
                 f"{'28–30' if s.model == ModelKind.MC11 else '6–8'}); hover a key for its "
-                "meaning. Default 1.")
-            self._handles.append(top)
+                "meaning. Default 1. The field under each slider takes a value exactly as "
+                "typed (the slider's own box rounds to 0.01 and stops at its ends).")
+            self.status = gui.add_markdown("")
+            self._handles += [top, self.status]
             reset_all = gui.add_button("Reset all λ")
             reset_all.on_click(self.view.guard(lambda _e: self._reset_lambdas(None)))
             self._handles.append(reset_all)
@@ -86,11 +125,19 @@ class TyreControls:
                         if spec.key == "LFZO":  # (15): a nominal load must stay positive
                             lo = LFZO_MIN
                         handle = gui.add_slider(
-                            spec.key, min=lo, max=hi, step=0.01, initial_value=value,
-                            hint=f"{spec.symbol}: {spec.explanation}")
+                            lambda_label(spec), min=lo, max=hi, step=0.01,
+                            initial_value=min(max(value, lo), hi),
+                            hint=f"{spec.key}: {spec.explanation}")
                         handle.on_update(self.view.guard(
                             functools.partial(self._on_lambda, spec.key), on_loop=True))
                         self.lambdas[spec.key] = handle
+                        exact = gui.add_text(
+                            exact_label(spec.key), number_text(value),
+                            hint=f"{lambda_label(spec)} exactly as typed (any number the "
+                                 "model takes)")
+                        exact.on_update(self.view.guard(
+                            functools.partial(self._on_exact, spec.key)))
+                        self.exact[spec.key] = exact
                     button = gui.add_button(f"Reset {group} λ")
                     button.on_click(self.view.guard(functools.partial(
                         self._on_reset_group, [m.key for m in members])))
@@ -157,7 +204,41 @@ class TyreControls:
         if not math.isfinite(value):
             raise ValueError(f"{key}: {value} is not a number")
         self.session.edit(key, value)
+        self.exact[key].value = number_text(value)
         self.view.request_redraw()
+
+    def _on_exact(self, key: str, event) -> None:
+        """A value typed into the exact field: taken as typed, or refused (see module)."""
+        text = str(event.target.value).strip()
+        try:
+            value = float(text)
+        except ValueError:
+            self._say(f"**{key}**: `{text}` is not a number (nothing changed).")
+            return
+        if not math.isfinite(value):
+            self._say(f"**{key}**: `{text}` is not a finite number (nothing changed).")
+            return
+        try:
+            self.session.edit(key, value)
+        except TyreFileError as err:
+            self._say(f"⛔ **{key} = {text} refused**: {err.message} "
+                      f"(still {number_text(self.session.value(key))}).")
+            return
+        slider = self.lambdas[key]
+        shown = min(max(value, slider.min), slider.max)
+        with self.view.gui_lock:
+            slider.value = shown
+        if shown != value:
+            self._say(f"**{key} = {text}** taken as typed: outside the usual range "
+                      f"{slider.min:g} … {slider.max:g} of the slider (it stands at its "
+                      "end).")
+        else:
+            self._say("")
+        self.view.request_redraw()
+
+    def _say(self, text: str) -> None:
+        if self.status is not None and self.status.content != text:
+            self.status.content = text
 
     def _reset_lambdas(self, keys: list[str] | None) -> None:
         keys = list(self.lambdas) if keys is None else keys
@@ -175,6 +256,11 @@ class TyreControls:
         dropdown.options = options
         dropdown.value = options[0]
         self._show_param(self._selected_key())
+
+    def show_selected_param(self) -> None:
+        """The parameter editor's text for the session's present values."""
+        if self._param:
+            self._show_param(self._selected_key())
 
     def _on_param_select(self, _event) -> None:
         self._show_param(self._selected_key())

@@ -223,7 +223,7 @@ def main() -> int:
             time.sleep(0.5)
             # λμy moves Fy only (α = 0: Fx does not see it), so only Fy–α is redrawn.
             _report("LMUY slider (scaling factor: Tyre.with_params + curves)",
-                    *_measure(page, server, "LMUY", ["Fy_alpha"], key="ArrowLeft"))
+                    *_measure(page, server, "λμy (LMUY)", ["Fy_alpha"], key="ArrowLeft"))
             page.get_by_role("tab", name="Inputs", exact=True).first.click()
             time.sleep(0.3)
             page.get_by_text("Load family").first.click()

@@ -111,7 +111,7 @@ def test_lmuy_changes_the_peak_by_its_ratio(open_page):
     uuid = _chart(page, "Fy_alpha")
     before = uplot_data(page, uuid)
     _open_tab(page, "Scaling λ")
-    _set_number(page, "LMUY", "0.8")
+    _set_number(page, "λμy (LMUY)", "0.8")
     after = wait_for_uplot_change(page, uuid, before)
     # LVY = 0 in the file: S_Vy = 0 at γ = 0 (39); the peak is |D_y| ∝ λμy (34).
     assert _fy_peak(after) / _fy_peak(before) == pytest.approx(0.8, rel=2e-4)
@@ -123,7 +123,7 @@ def test_lmuy_changes_the_peak_by_its_ratio(open_page):
     restored = wait_for_uplot_change(page, uuid, after)
     assert _fy_peak(restored) == pytest.approx(_fy_peak(before), rel=1e-12)
     assert page.view.session.edits() == []
-    expect(number_box(page, "LMUY")).to_have_value("1")
+    expect(number_box(page, "λμy (LMUY)")).to_have_value("1")
     assert page.errors == []
 
 
@@ -170,7 +170,7 @@ def test_tabs_have_their_own_sessions(open_page):
     _open_tab(first, "Scaling λ")
     uuid = _chart(first, "Fy_alpha")
     before = uplot_data(first, uuid)
-    _set_number(first, "LMUY", "0.5")
+    _set_number(first, "λμy (LMUY)", "0.5")
     wait_for_uplot_change(first, uuid, before)
     assert first.view.session.tyre.params["LMUY"] == 0.5
     assert second.view.session.tyre.params["LMUY"] == 1.0
@@ -216,7 +216,7 @@ def test_downloaded_tir_reloads_to_the_edited_values(open_page, tmp_path):
     uuid = _chart(page, "Fy_alpha")
     before = uplot_data(page, uuid)
     _open_tab(page, "Scaling λ")
-    _set_number(page, "LKY", "1.25")
+    _set_number(page, "λKy (LKY)", "1.25")
     edited = wait_for_uplot_change(page, uuid, before)
     # Any other parameter through the searchable editor: PKY1 (36).
     _open_tab(page, "Parameters")
@@ -252,7 +252,7 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     _set_number(page, "κ (–)", "0.05")
     page.get_by_text("Load family").first.click()
     _open_tab(page, "Scaling λ")
-    _set_number(page, "LMUY", "0.85")
+    _set_number(page, "λμy (LMUY)", "0.85")
     session = page.view.session
     # The server applies the edits on its own event loop: wait for them, not a fixed time.
     _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.85)])
@@ -273,4 +273,83 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     _open_tab(page, "Parameters")
     page.wait_for_timeout(500)
     page.screenshot(path=artifacts_dir / "gui_parameters.png")
+    assert page.errors == []
+
+
+def test_a_typed_lambda_is_kept_exactly_in_the_export(open_page, tmp_path):
+    page = open_page()
+    session = page.view.session
+    _open_tab(page, "Scaling λ")
+    field = labelled(page, "LMUY =")
+    field.fill("0.8123456789")  # the slider box would round this to 0.81
+    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    assert session.tyre.params["LMUY"] == 0.8123456789
+    # Outside the slider's 0…2: taken as typed, the slider at its end, said in the tab.
+    field.fill("2.5")
+    _wait_until(lambda: session.tyre.params["LMUY"] == 2.5)
+    page.get_by_text("outside the usual range").first.wait_for(timeout=10_000)
+    expect(number_box(page, "λμy (LMUY)")).to_have_value("2")
+    # A value the model cannot take is refused, with the reason; nothing changes.
+    lfzo = labelled(page, "LFZO =")
+    lfzo.fill("0")
+    page.get_by_text("LFZO = 0 refused").first.wait_for(timeout=10_000)
+    assert session.tyre.params["LFZO"] == 1.0 and [k for k, *_ in session.edits()] == ["LMUY"]
+    field.fill("0.8123456789")
+    _wait_until(lambda: session.tyre.params["LMUY"] == 0.8123456789)
+    _open_tab(page, "File")
+    with page.expect_download(timeout=15_000) as info:
+        click(page, page.get_by_role("button", name="Download edited .tir"))
+    path = tmp_path / info.value.suggested_filename
+    info.value.save_as(path)
+    text = path.read_text()
+    assert re.search(r"^LMUY\s*=\s*0\.8123456789\b", text, re.M), "the typed digits"
+    assert load_tyre(path).params["LMUY"] == 0.8123456789
+    assert page.errors == []
+
+
+def test_undo_redo_by_button_and_keys(open_page):
+    page = open_page()
+    session = page.view.session
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    _open_tab(page, "Scaling λ")
+    _set_number(page, "λμy (LMUY)", "0.8")
+    edited = wait_for_uplot_change(page, uuid, before)
+    click(page, page.get_by_role("button", name="Undo (1)"))
+    restored = wait_for_uplot_change(page, uuid, edited)
+    assert session.edits() == []
+    np.testing.assert_array_equal(restored, before)
+    expect(number_box(page, "λμy (LMUY)")).to_have_value("1")
+    expect(labelled(page, "LMUY =")).to_have_value("1.0")
+    # Ctrl+Shift+Z redoes, Ctrl+Z undoes (outside a text field).
+    page.locator("body").click(position={"x": 700, "y": 880})
+    page.keyboard.press("Control+Shift+Z")
+    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)])
+    expect(number_box(page, "λμy (LMUY)")).to_have_value("0.8")
+    page.keyboard.press("Control+z")
+    _wait_until(lambda: session.edits() == [])
+    assert page.errors == []
+
+
+def test_loading_a_preset_over_edits_asks_first(open_page):
+    page = open_page()
+    session = page.view.session
+    _open_tab(page, "Scaling λ")
+    _set_number(page, "λμy (LMUY)", "0.8")
+    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)])
+    _open_tab(page, "File")
+    click(page, page.get_by_role("button", name="Load preset"))
+    page.get_by_text("Discard 1 edit?").first.wait_for(timeout=10_000)
+    click(page, page.get_by_role("button", name="Cancel: keep the edits"))
+    expect(page.get_by_text("Discard 1 edit?")).to_have_count(0, timeout=10_000)
+    assert session.edits() == [("LMUY", 1.0, 0.8)]
+    click(page, page.get_by_role("button", name="Load preset"))
+    click(page, page.get_by_role("button", name="Load it, discard the edits"))
+    _wait_until(lambda: session.edits() == [])
+    # An upload is named in the preset dropdown as what is loaded.
+    page.locator("input[type=file]").first.set_input_files(
+        str(PRESETS / "tyres" / "mfmc_120_70R17_front.tir"))
+    _wait_until(lambda: session.tyre.document.name == "mfmc_120_70R17_front.tir")
+    expect(labelled(page, "Preset tyre")).to_have_value(
+        "mfmc_120_70R17_front.tir (uploaded)", timeout=10_000)
     assert page.errors == []
