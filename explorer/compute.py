@@ -31,6 +31,7 @@ from types import MappingProxyType
 import numpy as np
 
 from explorer.batch import Batch
+from explorer.construction import Construction
 from explorer.plot_specs import PLOT_SPECS, PlotSpec
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
@@ -48,7 +49,9 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
+ROLES = ("current", "baseline", "family", "marker", "guide", "level", "origin")
+# "guide": a construction line that does not set the y range; "level": one that does
+# (the peaks and asymptotes of the teaching plot stay inside the axes).
 
 
 
@@ -121,10 +124,11 @@ class Plot:
         raise KeyError(label)
 
     def y_extent(self) -> tuple[float, float]:
-        """Min and max over every series but the guides, NaN ignored; (0, 0) if none.
+        """Min and max over every series but the guides (levels count), NaN ignored;
+        (0, 0) if none.
 
         A series without a finite minimum (maximum) does not count for it."""
-        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]
+        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]  # levels count
         if not ys:
             return (0.0, 0.0)
         # Fast path, same result: if the NaN-skipping min and max over all the series
@@ -412,54 +416,65 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
                 "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
 
 
+def fy_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_y0 curve from the point's coefficients: (12)
+    with (29)–(39) in MF-Tyre 5.2; (128)–(141) in MF-MCTyre 1.1 (no S_Vy, the camber
+    phase φγ inside the sine)."""
+    return Construction(pt["By"], pt["Cy"], pt["Dy"], pt["Ey"], pt["SHy"],
+                        pt.get("SVy", 0.0), camber_phase(pt))
+
+
 def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, Plot]:
-    """Fy0–α at κ = 0 with the construction of (12), and the trail t–α of (42)."""
+    """Fy0–α at κ = 0 with the construction of (12) / (128), and the trail t–α."""
     block = "teach" if "teach" in cur else "alpha"
     x = sw.teach_alpha
     fy, fy_base = cur[block]["Fy"], base[block]["Fy"]
-    D, C, K = pt["Dy"], pt["Cy"], pt["Ky"]
-    SH, SV = pt["SHy"], pt.get("SVy", 0.0)  # MF-MCTyre (128) has no S_Vy
-    phi = camber_phase(pt)  # MF-MCTyre: camber inside the sine of (128); 0 in MF-Tyre 5.2
-    x0 = -SH / DEG  # where α_y = 0 (30): the shifted origin
+    c = fy_construction(pt)
+    mc = "Cgam" in pt
+    x0 = c.origin / DEG  # where α_y = 0 ((30) / (129)): the shifted origin
     right = x >= x0
-    # Each guide is drawn on one side of the shifted origin only (two series per level).
-    # With Y = D·sin(C·arctan(...) + φγ) + S_V: far out arctan → ±π/2, so the asymptotes
-    # are S_V + D·sin(±Cπ/2 + φγ); the value at α_y = 0 is S_V + D·sin φγ and the slope
-    # there K·cos φγ (K = BCD).
-    asym_right = D * math.sin(C * math.pi / 2.0 + phi)
-    asym_left = D * math.sin(-C * math.pi / 2.0 + phi)
-    V0 = SV + D * math.sin(phi)
+    V0, slope_k = c.origin_value, c.slope
 
     def side(level: float, keep: np.ndarray) -> np.ndarray:
         return np.where(keep, level, np.nan)  # a horizontal guide on one side
 
-    slope = V0 + K * math.cos(phi) * (x * DEG + SH)  # K = BCD, the slope at the origin (36)
-    slope = np.where(np.abs(slope - V0) <= 1.15 * abs(D), slope, np.nan)
+    # Each level is drawn on its side of the shifted origin only; a side whose sine
+    # argument never passes ±π/2 has no peak (it rises to its asymptote).
+    levels: list[Series] = []
+    phase = " + φγ" if mc else ""
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 side(s.peak, keep)))
+        angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle}{phase})", "level",
+                             side(s.asymptote, keep)))
+    line = V0 + slope_k * (x * DEG + c.SH)  # tangent at the shifted origin
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
     origin = np.full(len(x), np.nan)
     origin[int(np.argmin(np.abs(x - x0)))] = V0
-    left = ~right
     series = (
         Series("as loaded", "baseline", fy_base),
         Series("Fy0 (κ = 0)", "current", fy),
-        Series("peak D", "guide", side(SV + D, right)),
-        Series("peak −D", "guide", side(SV - D, left)),
-        Series("asymptote D·sin(Cπ/2)", "guide", side(SV + asym_right, right)),
-        Series("asymptote −D·sin(Cπ/2)", "guide", side(SV + asym_left, left)),
-        Series("slope K = BCD", "guide", slope),
-        Series("SV level", "guide", np.full(len(x), SV)),
+        *levels,
+        Series("slope at the shifted origin" + (" K·cos φγ" if mc else " K = BCD"), "guide",
+               line),
+        Series("D·sin φγ level" if mc else "SV level", "guide", np.full(len(x), V0)),
         Series("shifted origin (α_y = 0)", "origin", origin),
         Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach, fy)),
     )
-    fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
-                   "α (deg)", "Fy (N)", x, series)
+    title = ("Magic Formula (128) for Fy0 with the camber phase φγ: peak, slope, asymptotes"
+             if mc else "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts")
+    fy_plot = Plot("teach_Fy", title, "α (deg)", "Fy (N)", x, series)
     t = cur[block]["t"]
     t_series = (
         Series("as loaded", "baseline", base[block]["t"]),
         Series("t", "current", t),
         Series("operating point", "marker", _marker(len(x), sw.i_teach, t)),
     )
-    t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
-                  "α (deg)", "t (m)", x, t_series)
+    t_plot = Plot("teach_t", "Pneumatic trail t " + ("(144)" if mc else "(42)")
+                  + ": cosine version (13)", "α (deg)", "t (m)", x, t_series)
     return fy_plot, t_plot
 
 

@@ -36,14 +36,13 @@ FAMILY = ("#ef6c00", "#2e7d32", "#6a1b9a", "#00838f", "#ad1457", "#827717", "#4e
 # A family member keeps its colour whichever other family is on: loads take the first
 # three colours, cambers the next five (friction-circle α curves count from the first).
 FAMILY_OFFSET = {"Fz": 0, "γ": 3}
-GUIDES = {  # teaching construction: (colour, dash, width)
-    "peak D": ("#2e7d32", [3, 3], 1.5),
-    "peak −D": ("#2e7d32", [3, 3], 1.5),
-    "asymptote D·sin(Cπ/2)": ("#8e24aa", [10, 4, 2, 4], 1.5),
-    "asymptote −D·sin(Cπ/2)": ("#8e24aa", [10, 4, 2, 4], 1.5),
-    "slope K = BCD": ("#ef6c00", None, 1.75),
-    "SV level": ("#9e9e9e", [2, 4], 1.0),
-}
+GUIDES = (  # teaching construction, by label prefix: (colour, dash, width)
+    ("peak", ("#2e7d32", [3, 3], 1.5)),
+    ("asymptote", ("#8e24aa", [10, 4, 2, 4], 1.5)),
+    ("slope", ("#ef6c00", None, 1.75)),
+    ("SV level", ("#9e9e9e", [2, 4], 1.0)),
+    ("D·sin φγ level", ("#9e9e9e", [2, 4], 1.0)),
+)
 Y_AXIS_SIZE = 68  # px: room for "-10,000"
 
 
@@ -66,7 +65,8 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": "#212121", "width": 0,
                 "points": {"show": True, "size": 9, "fill": "#212121", "stroke": "#ffffff",
                            "width": 1}}
-    colour, dash, width = GUIDES.get(label, ("#9e9e9e", [4, 4], 1.0))
+    colour, dash, width = next((style for prefix, style in GUIDES if label.startswith(prefix)),
+                               ("#9e9e9e", [4, 4], 1.0))
     style = {"label": label, "stroke": colour, "width": width, "points": no_points}
     if dash:
         style["dash"] = dash
@@ -107,6 +107,7 @@ class Chart:
                  visible: bool = True):
         self.key = plot.key
         self._layout = plot.layout
+        self._title = plot.title
         self._y_range: tuple[float, float] | None = None
         self._y_range, self._x_range = self._ranges(plot)
         self._sent = (plot.x, *(s.y for s in plot.series))
@@ -146,6 +147,9 @@ class Chart:
         if rebuild:
             self._layout = plot.layout
             self.handle.series = series_config(plot)
+        if plot.title != self._title:  # e.g. the teaching plot of another model
+            self._title = plot.title
+            self.handle.title = plot.title
         if scales_changed or rebuild:
             self.handle.scales = _scales(y_range, x_range)
         data = (plot.x, *(s.y for s in plot.series))

@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from explorer.compute import camber_phase
+from explorer.compute import camber_phase, fy_construction
+from explorer.construction import Construction
 
 
 def fmt(value: float, digits: int = 4) -> str:
@@ -39,56 +40,94 @@ def _row(name: str, eqs: str, x: str, p: Mapping[str, float], s: str, units: dic
             f"{v('E' + s)} | {v('SH' + s)} | {SV} | {K} |")
 
 
+# Equation numbers per model (MF-Tyre 5.2: (12)–(52); MF-MCTyre 1.1: (115)–(153)).
+_EQ = {
+    False: {"Fx0": "(17)–(27)", "Fy0": "(29)–(39)", "trail": "(42)–(52)", "formula": "(12)",
+            "alpha_y": "(30)", "D": "(33)", "mu": "(34)", "K": "(36)", "B": "(37)",
+            "SH": "(38)", "SV": "(39)", "t": "(42)"},
+    True: {"Fx0": "(115)–(126)", "Fy0": "(127)–(141)", "trail": "(144)–(153)",
+           "formula": "(128)", "alpha_y": "(129)", "D": "(132)", "mu": "(133)", "K": "(135)",
+           "B": "(136)", "SH": "(137)", "SV": "", "t": "(144)"},
+}
+
+
+def _side_text(c: Construction, sign: int, x0_deg: float, phase: str) -> str:
+    s = c.side(sign)
+    where = f"α {'>' if sign > 0 else '<'} {fmt(x0_deg)}°"
+    angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
+    if s.peak is not None:
+        peak = (f"peak **S<sub>V</sub> {'+' if s.peak_sign > 0 else '−'} D = "
+                f"{fmt(s.peak)} N**")
+    else:
+        peak = (f"no peak (the sine's argument goes from φγ to {angle}{phase} without "
+                "passing ±π/2)")
+    return (f"- {where}: {peak}; asymptote **S<sub>V</sub> + D·sin({angle}{phase}) = "
+            f"{fmt(s.asymptote)} N**")
+
+
 def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
-    """The formula, the coefficient table and what each coefficient does."""
+    """The formula, the coefficient table and what each coefficient does; the numbers
+    of the construction are those drawn (explorer.construction)."""
+    mc = "Cgam" in p
+    eq = _EQ[mc]
     rows = [
-        _row("F<sub>x0</sub>", "(17)–(27)", "κ + S<sub>Hx</sub>", p, "x",
+        _row("F<sub>x0</sub>", eq["Fx0"], "κ + S<sub>Hx</sub>", p, "x",
              {"Dx": "N", "SVx": "N", "Kx": "N"}),
-        _row("F<sub>y0</sub>", "(29)–(39)", "α + S<sub>Hy</sub>", p, "y",
+        _row("F<sub>y0</sub>", eq["Fy0"], "α + S<sub>Hy</sub>", p, "y",
              {"By": "/rad", "Dy": "N", "SHy": "rad", "SVy": "N", "Ky": "N/rad"}),
-        _row("trail t", "(42)–(52)", "α + S<sub>Ht</sub>", p, "t",
+        _row("trail t", eq["trail"], "α + S<sub>Ht</sub>", p, "t",
              {"Bt": "/rad", "Dt": "m", "SHt": "rad"}),
     ]
-    if "Cgam" in p:  # MF-MCTyre 1.1: the camber force inside the sine of (128)
+    if mc:  # MF-MCTyre 1.1: the camber force inside the sine of (128)
         rows.append(
             f"| **camber part** (128), (138)–(141) | x = γ<sub>y</sub> | {fmt(p['Bgam'])} | "
             f"{fmt(p['Cgam'])} | (D<sub>y</sub>) | {fmt(p['Egam'])} | – | – | "
             f"K<sub>γ</sub> = {fmt(p['Kgam'])} N/rad |")
-    peak = p.get("Dy", math.nan)
-    phase = camber_phase(p)
-    asym = peak * math.sin(p.get("Cy", math.nan) * math.pi / 2.0 + phase)
+    c = fy_construction(p) if all(k in p for k in ("By", "Cy", "Dy", "Ey", "SHy")) else None
+    if mc:
+        formula = [
+            "**MF-MCTyre 1.1 lateral force (128):** F<sub>y0</sub> = D<sub>y</sub>·sin["
+            "C<sub>y</sub>·arctan{B<sub>y</sub>α<sub>y</sub> − E<sub>y</sub>(B<sub>y</sub>"
+            "α<sub>y</sub> − arctan B<sub>y</sub>α<sub>y</sub>)} + φγ], with the camber phase "
+            "φγ = C<sub>γ</sub>·arctan{B<sub>γ</sub>γ<sub>y</sub> − E<sub>γ</sub>(B<sub>γ</sub>"
+            "γ<sub>y</sub> − arctan B<sub>γ</sub>γ<sub>y</sub>)} "
+            f"= {fmt(camber_phase(p))} rad; α<sub>y</sub> = α + S<sub>Hy</sub> (129), "
+            "γ<sub>y</sub> = γ·λ<sub>γy</sub> (130), D<sub>y</sub> = μ<sub>y</sub>F<sub>z</sub> "
+            "(132), B<sub>y</sub> = K<sub>y</sub>/(C<sub>y</sub>D<sub>y</sub>) (136), "
+            "B<sub>γ</sub> = K<sub>γ</sub>/(C<sub>γ</sub>D<sub>y</sub>) (141). No S<sub>Vy</sub>: "
+            "camber acts inside the sine, so slip and camber force saturate together.  ",
+            "**Cosine version (13)** for the pneumatic trail (144): "
+            "t = D<sub>t</sub>·cos[C<sub>t</sub>·arctan{B<sub>t</sub>·α<sub>t</sub> − "
+            "E<sub>t</sub>·(B<sub>t</sub>·α<sub>t</sub> − arctan(B<sub>t</sub>·α<sub>t</sub>))}]"
+            "·cos α",
+        ]
+    else:
+        formula = [
+            "**Sine version (12)** for F<sub>x0</sub> (17) and F<sub>y0</sub> (29): "
+            "Y = D·sin[C·arctan{B·x − E·(B·x − arctan(B·x))}] + S<sub>V</sub>  ",
+            "**Cosine version (13)** for the pneumatic trail (42): "
+            "t = D<sub>t</sub>·cos[C<sub>t</sub>·arctan{B<sub>t</sub>·x − E<sub>t</sub>·"
+            "(B<sub>t</sub>·x − arctan(B<sub>t</sub>·x))}]·cos α",
+        ]
     lines = [
         f"#### Magic Formula at {point_text}",
-        "**Sine version (12)** for F<sub>x0</sub> (17) and F<sub>y0</sub> (29): "
-        "Y = D·sin[C·arctan{B·x − E·(B·x − arctan(B·x))}] + S<sub>V</sub>  ",
-        "**Cosine version (13)** for the pneumatic trail (42): "
-        "t = D<sub>t</sub>·cos[C<sub>t</sub>·arctan{B<sub>t</sub>·x − E<sub>t</sub>·"
-        "(B<sub>t</sub>·x − arctan(B<sub>t</sub>·x))}]·cos α",
+        *formula,
         "",
         "| | input | B | C | D | E | S<sub>H</sub> | S<sub>V</sub> | K = B·C·D |",
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
-        "**Drawn on the F<sub>y0</sub>–α plot below** (κ = 0, so F<sub>y</sub> = "
-        "F<sub>y0</sub>):",
-        f"- peak **D<sub>y</sub> = {fmt(peak)} N** = μ<sub>y</sub>·F<sub>z</sub> "
-        f"(33), μ<sub>y</sub> = {fmt(p.get('muy', math.nan))}",
-        f"- asymptote **D<sub>y</sub>·sin(C<sub>y</sub>π/2"
-        f"{' + φγ' if 'Cgam' in p else ''}) = {fmt(asym)} N**: where the curve goes "
-        "far beyond the peak",
-        f"- slope at the shifted origin **K<sub>y</sub> = B·C·D = "
-        f"{fmt(p.get('Ky', math.nan))} N/rad** = "
-        f"{fmt(p.get('Ky', math.nan) * math.pi / 180.0)} N/deg (36)",
-        f"- shifted origin α = −S<sub>Hy</sub> = {fmt(-math.degrees(p.get('SHy', 0.0)))}°, "
-        f"F<sub>y</sub> = S<sub>Vy</sub> = {fmt(p.get('SVy', 0.0))} N"
-        + (" (MF-MCTyre (128) has no S<sub>Vy</sub>; the camber phase φγ = "
-           f"{fmt(phase)} rad lifts the origin to D<sub>y</sub>·sin φγ)" if "Cgam" in p
-           else " (30), (38), (39)"),
+    ]
+    if c is not None:
+        lines += _drawn(p, c, mc, eq)
+    lines += [
         "",
         "D sets the peak; C how far the force falls after it (C > 1: a peak, then the "
         "asymptote D·sin(Cπ/2)); B = K/(C·D) stretches the slip axis, so that K = B·C·D is "
-        "the slope at the origin; E ≤ 1 ((23), (35)) shapes the curve around the peak; "
-        "S<sub>H</sub> and S<sub>V</sub> move the origin (ply-steer, conicity, camber).",
+        "the slope at the origin; E ≤ 1 shapes the curve around the peak; "
+        "S<sub>H</sub> and S<sub>V</sub> move the origin (ply-steer, conicity, camber)"
+        + ("; in MF-MCTyre the camber phase φγ moves the origin up the sine instead, so "
+           "the slope there is K·cos φγ." if mc else "."),
         "",
         f"**Outputs at the point:** F<sub>x</sub> = {fmt(p.get('Fx', math.nan))} N, "
         f"F<sub>y</sub> = {fmt(p.get('Fy', math.nan))} N, "
@@ -101,3 +140,27 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         f"R<sub>e</sub> = {fmt(p.get('Re', math.nan) * 1000.0)} mm.",
     ]
     return "\n".join(lines)
+
+
+def _drawn(p: Mapping[str, float], c: Construction, mc: bool, eq: dict) -> list[str]:
+    """What the F_y0–α plot draws, with the numbers it is drawn from."""
+    x0 = math.degrees(c.origin)
+    phase = " + φγ" if mc else ""
+    deg = math.pi / 180.0
+    out = [
+        "**Drawn on the F<sub>y0</sub>–α plot below** (κ = 0, so F<sub>y</sub> = "
+        "F<sub>y0</sub>):",
+        f"- shifted origin (α<sub>y</sub> = 0 {eq['alpha_y']}) at **α = −S<sub>Hy</sub> = "
+        f"{fmt(x0)}°, F<sub>y</sub> = {fmt(c.origin_value)} N**"
+        + (" = D<sub>y</sub>·sin φγ" if mc else f" = S<sub>Vy</sub> {eq['SV']}"),
+        f"- slope at the shifted origin **∂F<sub>y0</sub>/∂α = {fmt(c.slope)} N/rad = "
+        f"{fmt(c.slope * deg)} N/deg**"
+        + (f" = B·C·D·cos φγ; B·C·D = K<sub>y</sub> {eq['K']} = {fmt(c.BCD)} N/rad = "
+           f"{fmt(c.BCD * deg)} N/deg is the slip term's stiffness, the slope only where "
+           "φγ = 0 (γ = 0)" if mc else f" = K<sub>y</sub> = B·C·D {eq['K']}"),
+        f"- D<sub>y</sub> = μ<sub>y</sub>·F<sub>z</sub> {eq['D']} = {fmt(c.D)} N, "
+        f"μ<sub>y</sub> = {fmt(p.get('muy', math.nan))} {eq['mu']}",
+        _side_text(c, 1, x0, phase),
+        _side_text(c, -1, x0, phase),
+    ]
+    return out
