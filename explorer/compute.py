@@ -49,7 +49,7 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "family", "marker", "guide", "level", "origin")
+ROLES = ("current", "baseline", "comparison", "family", "marker", "guide", "level", "origin")
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 
@@ -159,6 +159,13 @@ class CurveSet:
     clipped: dict[str, bool]  # which inputs of the operating point the limits changed
     evaluations: int  # Tyre.evaluate calls made for this set (1, or 2 with a new baseline)
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
+    # The comparison tyre (B): its samples and outputs at the point (to cache), or None
+    comparison_samples: tuple | None = field(default=None, repr=False)
+
+    @property
+    def comparison_point(self) -> Mapping[str, float]:
+        """The comparison tyre's outputs at the operating point ({} without one)."""
+        return self.comparison_samples[1] if self.comparison_samples else {}
 
 
 
@@ -509,13 +516,18 @@ def compute_curves(
     *,
     plots: Collection[str] | None = None,
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] | None = None,
+    comparison=None,
+    comparison_label: str = "B",
+    comparison_samples: tuple | None = None,
 ) -> CurveSet:
     """The plots ``plots`` (plot keys; default every plot) for ``tyre`` at ``point``,
     against ``baseline``, and the numbers of the operating point.
 
     One ``tyre.evaluate`` call for the tyre, over the blocks those plots need; a second
     for the baseline unless ``baseline_samples`` (from an earlier set at the same point,
-    settings and plots) is given or the tyre is the baseline itself.
+    settings and plots) is given or the tyre is the baseline itself; a third for the
+    ``comparison`` tyre (B, drawn on every plot as ``comparison_label``) unless its
+    ``comparison_samples`` are given.
     """
     wanted = frozenset(PLOT_KEYS if plots is None else plots)
     blocks, family_blocks = blocks_of(wanted, point.kappa)
@@ -555,13 +567,58 @@ def compute_curves(
     if wanted & TEACHING_PLOTS:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    if comparison is not None:
+        if comparison_samples is None:
+            comp_batch = Batch()
+            _add_blocks(comp_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
+                        all_ellipse_rows=False)
+            samples, comp_pt, _ = comp_batch.evaluate(
+                comparison, settings.use_mode, settings.limits, CURVE_QUANTITIES,
+                point=("point", 0), point_names=OUTPUT_QUANTITIES)
+            comparison_samples = (samples, comp_pt)
+            evaluations += 1
+        out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
+               for key, plot in out.items()}
     return CurveSet(
         plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,
         clipped=clipped,
         evaluations=evaluations,
         baseline_samples=baseline_samples,
+        comparison_samples=comparison_samples,
     )
+
+
+def _with_comparison(plot: Plot, comp, label: str) -> Plot:
+    """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
+    if plot.parametric:  # Fy–Fx: B's constant-α row is one more NaN-separated block
+        bx, by = comp["ellipse"]["Fx"], comp["ellipse"]["Fy"]
+        n = len(bx)
+        x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
+        finite = x[1:-1][np.isfinite(x[1:-1])]
+        if finite.size:
+            lo, hi = float(finite.min()), float(finite.max())
+            pad = 0.005 * max(hi - lo, 1.0)
+            x[0], x[-1] = lo - pad, hi + pad
+        gap = np.full(n, np.nan)
+        old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
+        y = np.full(len(x), np.nan)
+        y[len(plot.x) - 1:-1] = by
+        at = next((i + 1 for i, s in enumerate(old) if s.role == "baseline"), 0)
+        old.insert(at, Series(label, "comparison", y))
+        return replace(plot, x=x, series=tuple(old))
+    spec = PLOT_SPECS[plot.key]
+    if spec.quantity:
+        y = comp[spec.block][spec.quantity]
+        if spec.scale != 1.0:
+            y = y * spec.scale
+    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
+        block = "teach" if "teach" in comp else "alpha"
+        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    series = list(plot.series)
+    at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
+    series.insert(at, Series(label, "comparison", y))
+    return replace(plot, series=tuple(series))
 
 
 def nice_range(lo: float, hi: float, current: tuple[float, float] | None = None,

@@ -31,6 +31,7 @@ from explorer.compute import Plot, nice_range
 CURRENT = "#1565c0"
 BASELINE = "#6b6b6b"
 MARKER = "#d32f2f"
+COMPARISON = "#212121"  # B: black dash-dot, unlike any family colour or the baseline
 FAMILY = ("#ef6c00", "#2e7d32", "#6a1b9a", "#00838f", "#ad1457", "#827717", "#4e342e",
           "#f9a825")  # none close to the current curve's blue
 # A family member keeps its colour whichever other family is on: loads take the first
@@ -53,6 +54,9 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": CURRENT, "width": 2.25, "points": no_points}
     if role == "baseline":
         return {"label": label, "stroke": BASELINE, "width": 1.5, "dash": [7, 5],
+                "points": no_points}
+    if role == "comparison":
+        return {"label": label, "stroke": COMPARISON, "width": 1.75, "dash": [12, 4, 3, 4],
                 "points": no_points}
     if role == "family":
         return {"label": label, "stroke": FAMILY[index % len(FAMILY)], "width": 1.25,

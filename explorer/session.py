@@ -92,6 +92,8 @@ class SessionState:
     settings: Settings
     road: object | None
     version: int
+    comparison: object | None = None  # the comparison tyre (B), or None
+    comparison_label: str = ""
 
 
 class LatestOnly:
@@ -163,6 +165,9 @@ class Session:
         # key's id(baseline) always names a live tyre.
         self._baseline_cache: OrderedDict[tuple, object] = OrderedDict()
         self._baseline_cache_of: object | None = None
+        # The comparison tyre (B) and its legend label; its samples by what they depend on.
+        self._comparison: tuple[object, str] | None = None
+        self._comparison_cache: OrderedDict[tuple, tuple] = OrderedDict()
         self.redraw = LatestOnly()
         # Edit sets before (undo) and after (redo) the present one, newest last; the keys
         # and time of the last recorded change, to merge the steps of a drag.
@@ -220,8 +225,10 @@ class Session:
 
     def snapshot(self) -> SessionState:
         with self._lock:
+            comp = self._comparison
             return SessionState(self._tyre, self._baseline, self._point, self._settings,
-                                self._road, self._version)
+                                self._road, self._version,
+                                comp[0] if comp else None, comp[1] if comp else "")
 
     def ranges(self) -> dict[str, InputRange]:
         """Slider ranges of the operating point (degrees for angles)."""
@@ -257,15 +264,71 @@ class Session:
                 cache.clear()
                 self._baseline_cache_of = s.baseline
             cached = cache.get(key)
+        comp_key = (id(s.comparison), *key[1:]) if s.comparison is not None else None
+        with self._lock:
+            comp_cached = self._comparison_cache.get(comp_key) if comp_key else None
         result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
-                                baseline_samples=cached)
+                                baseline_samples=cached, comparison=s.comparison,
+                                comparison_label=s.comparison_label,
+                                comparison_samples=comp_cached)
         with self._lock:
             if self._baseline_cache_of is s.baseline:
                 cache[key] = result.baseline_samples
                 cache.move_to_end(key)
                 while len(cache) > BASELINE_CACHE:
                     cache.popitem(last=False)
+            comp = self._comparison
+            if comp_key is not None and comp is not None and comp[0] is s.comparison:
+                self._comparison_cache[comp_key] = result.comparison_samples
+                self._comparison_cache.move_to_end(comp_key)
+                while len(self._comparison_cache) > BASELINE_CACHE:
+                    self._comparison_cache.popitem(last=False)
         return result
+
+    # -- comparison (B) ----------------------------------------------------------------
+    @property
+    def comparison(self):
+        """The comparison tyre (B) drawn on every plot, or None."""
+        comp = self._comparison
+        return comp[0] if comp else None
+
+    @property
+    def comparison_label(self) -> str:
+        comp = self._comparison
+        return comp[1] if comp else ""
+
+    def freeze_comparison(self) -> str:
+        """The current tyre with its edits, frozen as the comparison B; its label."""
+        with self._lock:
+            n = len(self._edits)
+            label = (f"B: {self._baseline.document.name}"
+                     + (f" + {n} edit{'s' if n != 1 else ''} (snapshot)" if n else " (snapshot)"))
+            self._set_comparison(self._tyre, label)
+        return label
+
+    def load_comparison(self, content: bytes, name: str) -> str:
+        """A second `.tir` as the comparison B (its own model); its label.
+
+        Raises TyreFileError like :meth:`load`; the comparison is then unchanged."""
+        if len(content) > MAX_UPLOAD_BYTES:
+            raise TyreFileError(
+                f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
+                f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+        tyre = read_tyre(bytes(content), name, None)
+        check_model(tyre)
+        label = f"B: {name}"
+        with self._lock:
+            self._set_comparison(tyre, label)
+        return label
+
+    def clear_comparison(self) -> None:
+        with self._lock:
+            self._set_comparison(None, "")
+
+    def _set_comparison(self, tyre, label: str) -> None:
+        self._comparison = (tyre, label) if tyre is not None else None
+        self._comparison_cache.clear()
+        self._version += 1
 
     # -- operating point and settings --------------------------------------------------
     def set_point(self, **values: float) -> OperatingPoint:

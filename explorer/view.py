@@ -39,6 +39,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from explorer.panels.comparison import ComparisonPanel
 from explorer.panels.curves import CurvesPanel
 from explorer.panels.file import FilePanel
 from explorer.panels.history import HistoryPanel
@@ -133,6 +134,7 @@ class TabView:
             self.curves_panel = CurvesPanel(self, gui, plots)
         with self.plot_panel.add_tab("File"):
             self.file_panel = FilePanel(self, gui)
+            self.comparison = ComparisonPanel(self, gui)
         swift_tab = self.plot_panel.add_tab("SWIFT 3-D")
         with swift_tab:
             self.swift = SwiftTab(self, gui, swift_tab, self.plot_panel)

@@ -754,3 +754,56 @@ def test_the_history_survives_a_model_switch(session):
     session.set_model(ModelKind.MF52)
     assert session.undo() and session.edits() == []
     assert session.model == ModelKind.MF52
+
+
+def test_a_comparison_tyre_is_drawn_on_every_plot(session):
+    other_path = PRESETS / "tyres" / "mfmc_120_70R17_front.tir"
+    label = session.load_comparison(other_path.read_bytes(), other_path.name)
+    assert label == "B: mfmc_120_70R17_front.tir"
+    session.set_point(alpha=math.radians(3.0), gamma=math.radians(2.0), Fz=3500.0)
+    curves = session.curves()
+    other = load_tyre(other_path)
+    p = session.point
+    for key, plot in curves.plots.items():
+        comp = [s for s in plot.series if s.role == "comparison"]
+        assert [s.label for s in comp] == [label], key
+        assert len(comp[0].y) == len(plot.x) and np.isfinite(comp[0].y).sum() > 20, key
+    # B's curve is B's model at the same sweep (evaluated here on its own).
+    plot = curves.plots["Fy_alpha"]
+    expected = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=np.radians(plot.x), gamma=p.gamma,
+                              Vx=p.Vx)["Fy"]
+    np.testing.assert_allclose(plot.series_named(label).y, expected, rtol=1e-12)
+    # The friction circle: B's block lies inside the x range like every other block.
+    fyfx = curves.plots["Fy_Fx"]
+    finite = fyfx.x[1:-1][np.isfinite(fyfx.x[1:-1])]
+    assert fyfx.x[0] < finite.min() and fyfx.x[-1] > finite.max()
+    b = fyfx.series_named(label)
+    assert np.isfinite(b.y).sum() == 61 and np.isfinite(fyfx.x[np.isfinite(b.y)]).all()
+    # Outputs at the point for the difference readout.
+    at = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    assert curves.comparison_point["Fy"] == pytest.approx(float(at["Fy"]), rel=1e-12)
+    # An edit of A re-evaluates A only: B's samples come from the cache.
+    session.curves(plots=("Fy_alpha",))
+    session.edit("LMUY", 0.9)
+    assert session.curves(plots=("Fy_alpha",)).evaluations == 1
+    session.clear_comparison()
+    assert not any(s.role == "comparison" for s in session.curves().plots["Fy_alpha"].series)
+
+
+def test_a_frozen_snapshot_keeps_the_edits_it_was_taken_with(session):
+    session.edit("LMUY", 0.8)
+    label = session.freeze_comparison()
+    assert label == "B: swift_205_60R15_manual.tir + 1 edit (snapshot)"
+    frozen = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].current.y.copy()
+    session.edit("LMUY", 1.1)
+    plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+    np.testing.assert_array_equal(plot.series_named(label).y, frozen)
+    assert not np.array_equal(plot.current.y, frozen)
+
+
+def test_the_comparison_follows_the_baseline_in_every_plot(session):
+    session.freeze_comparison()
+    session.set_settings(load_family=True, camber_family=True)
+    for key, plot in session.curves().plots.items():
+        roles = [s.role for s in plot.series]
+        assert roles[roles.index("baseline") + 1] == "comparison", key

@@ -33,12 +33,22 @@ def header(state) -> str:
             f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
 
 
+READOUT = ("Fx", "Fy", "Mz", "Mx", "My")
+
+
 def readout(state, curves) -> str:
     p = curves.point
-    cells = " | ".join(f"{fmt(p.get(k, math.nan), 4)}" for k in ("Fx", "Fy", "Mz", "Mx",
-                                                                 "My"))
-    table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
-             "|---|---|---|---|---|\n| " + cells + " |")
+    b = curves.comparison_point
+    cells = " | ".join(f"{fmt(p.get(k, math.nan), 4)}" for k in READOUT)
+    if b:  # A, B and the difference A − B at the operating point
+        table = ("| | Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
+                 "|---|---|---|---|---|---|\n| A | " + cells + " |\n| B | "
+                 + " | ".join(fmt(b.get(k, math.nan), 4) for k in READOUT) + " |\n| A − B | "
+                 + " | ".join(fmt(p.get(k, math.nan) - b.get(k, math.nan), 4)
+                              for k in READOUT) + " |")
+    else:
+        table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
+                 "|---|---|---|---|---|\n| " + cells + " |")
     clipped = [name for name, on in curves.clipped.items() if on]
     if clipped:
         note = ("\n\n⚠ **Clipped to the validity range:** "

@@ -353,3 +353,25 @@ def test_loading_a_preset_over_edits_asks_first(open_page):
     expect(labelled(page, "Preset tyre")).to_have_value(
         "mfmc_120_70R17_front.tir (uploaded)", timeout=10_000)
     assert page.errors == []
+
+
+def test_a_comparison_is_drawn_with_its_legend_and_difference(open_page):
+    page = open_page()
+    session = page.view.session
+    uuid = _chart(page, "Fy_alpha")
+    before = uplot_data(page, uuid)
+    _open_tab(page, "Scaling λ")
+    _set_number(page, "λμy (LMUY)", "0.8")
+    edited = wait_for_uplot_change(page, uuid, before)
+    _open_tab(page, "File")
+    click(page, page.get_by_role("button", name="Freeze current as B"))
+    _wait_until(lambda: session.comparison is not None)
+    _open_tab(page, "Plots")
+    drawn = wait_for_uplot_change(page, uuid, edited)
+    assert len(drawn) == len(edited) + 1  # one more series: B
+    label = session.comparison_label
+    expected = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].series_named(label).y
+    np.testing.assert_array_equal(np.asarray(drawn[2], dtype=float), expected)
+    expect(page.locator(".u-legend").first).to_contain_text("B: swift_205_60R15_manual.tir")
+    expect(page.get_by_text("A − B").first).to_be_visible()
+    assert page.errors == []
