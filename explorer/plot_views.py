@@ -63,6 +63,13 @@ class PlotViews:
         """The browser does not show the current view yet."""
         return self._shown != self.current
 
+    def show_all(self) -> None:
+        """Show every element of the current view again (after a single-chart mode)."""
+        self._shown = None
+        for handle in self.members[self.current]:
+            handle.visible = True
+        self.apply()
+
     def apply(self) -> None:
         """Show the current view's elements and hide the others' (changes only)."""
         for name, handles in self.members.items():

@@ -6,10 +6,16 @@ and sends its charts only; each chart's aspect comes from explorer.plot_specs.
 
 from __future__ import annotations
 
+from explorer.export import filename, plot_csv, plot_png
+from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import teaching_markdown
+
+PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
+FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
+FULL_ASPECT = 1.75  # a single chart filling the widened panel at 900 px height
 
 
 class CurvesPanel:
@@ -21,6 +27,13 @@ class CurvesPanel:
         self._last_teaching = ""
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
+        first = plots[VIEWS[DEFAULT_VIEW][0]].title
+        self.export_chart = gui.add_dropdown(
+            "Chart", options=[first], initial_value=first,
+            hint="The chart of this view that the buttons below export or enlarge")
+        self.export_buttons = gui.add_button_group("Export", (PNG, CSV, FULL))
+        self.export_buttons.on_click(view.guard(self._on_export))
+        self.single: str | None = None  # the plot key shown alone (full-window mode)
         self.teaching = gui.add_markdown("", visible=False)
         members: dict[str, list] = {name: [] for name in VIEWS}
         members["Teaching"].append(self.teaching)
@@ -31,10 +44,61 @@ class CurvesPanel:
                 members[name].append(chart.handle)
         self.views = PlotViews(members, DEFAULT_VIEW)
         self.views.apply()
+        self.export_chart.options = [plots[k].title for k in self.views.plots]
+        self.export_chart.value = plots[self.views.plots[0]].title
 
     def _on_view(self, event) -> None:
         if self.views.select(str(event.target.value)):
+            if self.single is not None:
+                self._leave_single()
             self.view.request_redraw()  # the redraw shows the view with its new data
+
+    # -- exports and the single-chart mode -----------------------------------------------
+    def _titles_now(self) -> dict[str, str]:
+        plots = self.view.session.curves(plots=self.views.plots).plots
+        return {plots[key].title: key for key in self.views.plots}
+
+    def _chosen(self) -> str:
+        titles = self._titles_now()
+        key = titles.get(self.export_chart.value)
+        return key if key is not None else self.views.plots[0]
+
+    def _on_export(self, event) -> None:
+        action = str(event.target.value)
+        key = self._chosen()
+        if action in (PNG, CSV):
+            plot = self.view.session.curves(plots=(key,)).plots[key]
+            chart = self.charts.charts[key]
+            if action == PNG:
+                data, name = plot_png(plot, chart.y_range), filename(plot, "png")
+            else:
+                data, name = plot_csv(plot), filename(plot, "csv")
+            self.view.client.send_file_download(name, data, save_immediately=True)
+        elif action == FULL:
+            self._enter_single(key)
+        else:
+            self._leave_single()
+
+    def _enter_single(self, key: str) -> None:
+        with self.view.gui_lock, self.view.client.atomic():
+            self.single = key
+            for other in self.views.plots:
+                self.charts.charts[other].handle.visible = other == key
+            self.teaching.visible = False
+            self.charts.charts[key].handle.aspect = FULL_ASPECT
+            self.export_buttons.options = (PNG, CSV, BACK)
+            self.view.client.gui.main_panel.minimize()
+            self.view.plot_panel.set_width(FULL_WIDTH)
+
+    def _leave_single(self) -> None:
+        key, self.single = self.single, None
+        with self.view.gui_lock, self.view.client.atomic():
+            if key is not None:
+                self.charts.charts[key].handle.aspect = PLOT_SPECS[key].aspect
+            self.views.show_all()
+            self.export_buttons.options = (PNG, CSV, FULL)
+            self.view.client.gui.main_panel.expand()
+            self.view.plot_panel.set_width(PLOT_WIDTH)
 
     @property
     def plots(self) -> tuple[str, ...]:
@@ -49,7 +113,14 @@ class CurvesPanel:
         if switched:
             self.views.apply()
             self.view_buttons.options = button_labels(self.views.current)
+            titles = list(self._titles_of(curves))
+            self.export_chart.options = titles
+            self.export_chart.value = titles[0]
         return switched
+
+    def _titles_of(self, curves) -> dict[str, str]:
+        return {curves.plots[key].title: key for key in self.views.plots
+                if key in curves.plots}
 
     def draw_text(self, curves, point_text: str) -> None:
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)

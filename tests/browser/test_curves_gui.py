@@ -375,3 +375,39 @@ def test_a_comparison_is_drawn_with_its_legend_and_difference(open_page):
     expect(page.locator(".u-legend").first).to_contain_text("B: swift_205_60R15_manual.tir")
     expect(page.get_by_text("A − B").first).to_be_visible()
     assert page.errors == []
+
+
+def test_a_chart_exports_as_png_and_csv_and_fills_the_window(open_page, tmp_path):
+    import csv
+
+    page = open_page()
+    session = page.view.session
+    _open_view(page, "Forces")
+    plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+    with page.expect_download(timeout=30_000) as info:
+        click(page, page.get_by_role("button", name="CSV", exact=True))
+    assert info.value.suggested_filename == "Fy_alpha.csv"
+    path = tmp_path / "Fy_alpha.csv"
+    info.value.save_as(path)
+    rows = list(csv.reader(path.open(encoding="utf-8")))
+    assert rows[0] == ["α [deg]", "as loaded [N]", "Fy [N]", "operating point [N]"]
+    x = np.array([float(r[0]) for r in rows[1:]])
+    fy = np.array([float(r[2]) for r in rows[1:]])
+    np.testing.assert_array_equal(x, plot.x)
+    np.testing.assert_array_equal(fy, plot.current.y)
+    with page.expect_download(timeout=60_000) as info:
+        click(page, page.get_by_role("button", name="PNG", exact=True))
+    png = tmp_path / info.value.suggested_filename
+    info.value.save_as(png)
+    head = png.read_bytes()[:24]
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
+    assert (width, height) == (1500, 840)
+    # Full window: the chart alone, the other chart of the view hidden, then back.
+    fx = page.view.charts.charts["Fx_kappa"].handle
+    click(page, page.get_by_role("button", name="Full window", exact=True))
+    _wait_until(lambda: not fx.visible)
+    expect(page.get_by_role("button", name="Back to the view")).to_be_visible(timeout=10_000)
+    click(page, page.get_by_role("button", name="Back to the view"))
+    _wait_until(lambda: fx.visible)
+    assert page.errors == []
