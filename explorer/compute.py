@@ -65,6 +65,9 @@ CURVE_PLOTS: Mapping[str, PlotSpec] = MappingProxyType(
 PLOT_BLOCKS: Mapping[str, str] = MappingProxyType(
     {key: spec.block for key, spec in PLOT_SPECS.items()})
 PLOT_KEYS = tuple(PLOT_BLOCKS)
+# What "every plot" means when none are named: the plots of the one batch (the
+# Transient view's step responses are time simulations, computed only when asked for).
+DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] != "transient")
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 
 
@@ -520,7 +523,7 @@ def compute_curves(
     comparison_label: str = "B",
     comparison_samples: tuple | None = None,
 ) -> CurveSet:
-    """The plots ``plots`` (plot keys; default every plot) for ``tyre`` at ``point``,
+    """The plots ``plots`` (plot keys; default DEFAULT_PLOTS) for ``tyre`` at ``point``,
     against ``baseline``, and the numbers of the operating point.
 
     One ``tyre.evaluate`` call for the tyre, over the blocks those plots need; a second
@@ -529,7 +532,7 @@ def compute_curves(
     ``comparison`` tyre (B, drawn on every plot as ``comparison_label``) unless its
     ``comparison_samples`` are given.
     """
-    wanted = frozenset(PLOT_KEYS if plots is None else plots)
+    wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
     blocks, family_blocks = blocks_of(wanted, point.kappa)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
@@ -567,6 +570,11 @@ def compute_curves(
     if wanted & TEACHING_PLOTS:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    transient = [k for k in PLOT_KEYS if k in wanted and PLOT_BLOCKS[k] == "transient"]
+    if transient:
+        from explorer.transient_view import transient_plots
+
+        out.update(transient_plots(tyre, baseline, point, settings, transient))
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()
@@ -578,7 +586,7 @@ def compute_curves(
             comparison_samples = (samples, comp_pt)
             evaluations += 1
         out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
-               for key, plot in out.items()}
+               if PLOT_BLOCKS[key] != "transient" else plot for key, plot in out.items()}
     return CurveSet(
         plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,

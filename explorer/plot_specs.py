@@ -28,7 +28,9 @@ class PlotSpec:
 
     view: str
     aspect: float  # chart width / height
-    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach"
+    # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" of the batch;
+    # "transient": a time simulation of its own, not a block of the batch
+    block: str
     quantity: str = ""
     title: str = ""
     x_label: str = ""
@@ -64,6 +66,10 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     # Teaching
     "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
     "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
+    # Transient: step responses of the relaxation model (explorer.transient_view)
+    "tr_Fy": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Mz": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Fx": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
 })
 
 

@@ -42,7 +42,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from explorer.compute import (
-    PLOT_KEYS,
+    DEFAULT_PLOTS,
     CurveSet,
     OperatingPoint,
     Settings,
@@ -256,7 +256,7 @@ class Session:
         The baseline part is cached (for the last BASELINE_CACHE points, settings and
         plot sets of the same baseline tyre)."""
         s = state or self.snapshot()
-        wanted = frozenset(PLOT_KEYS if plots is None else plots)
+        wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
         key = baseline_key(s.point, s.settings, s.baseline, wanted)
         cache = self._baseline_cache
         with self._lock:

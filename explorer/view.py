@@ -39,6 +39,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from explorer.compute import PLOT_KEYS
 from explorer.panels.comparison import ComparisonPanel
 from explorer.panels.curves import CurvesPanel
 from explorer.panels.file import FilePanel
@@ -126,7 +127,7 @@ class TabView:
                                           tabs.add_tab("Parameters"))
 
     def _build_plots(self, gui) -> None:
-        plots = self.session.curves().plots
+        plots = self.session.curves(plots=PLOT_KEYS).plots
         self.plot_panel = gui.add_panel()
         # One tab of plots whose view the server chooses (see explorer.plot_views); views
         # of two or three plots each, so a view's curves are seen at once at 1400×900.

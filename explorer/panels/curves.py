@@ -28,10 +28,12 @@ class CurvesPanel:
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
         first = plots[VIEWS[DEFAULT_VIEW][0]].title
-        self.export_chart = gui.add_dropdown(
-            "Chart", options=[first], initial_value=first,
-            hint="The chart of this view that the buttons below export or enlarge")
-        self.export_buttons = gui.add_button_group("Export", (PNG, CSV, FULL))
+        # Folded by default: the charts keep the height the view was laid out for.
+        with gui.add_folder("Export · full window", expand_by_default=False):
+            self.export_chart = gui.add_dropdown(
+                "Chart", options=[first], initial_value=first,
+                hint="The chart of this view that the buttons below export or enlarge")
+            self.export_buttons = gui.add_button_group("Export", (PNG, CSV, FULL))
         self.export_buttons.on_click(view.guard(self._on_export))
         self.single: str | None = None  # the plot key shown alone (full-window mode)
         self.teaching = gui.add_markdown("", visible=False)

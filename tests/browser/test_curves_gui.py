@@ -383,6 +383,7 @@ def test_a_chart_exports_as_png_and_csv_and_fills_the_window(open_page, tmp_path
     page = open_page()
     session = page.view.session
     _open_view(page, "Forces")
+    click(page, page.get_by_text("Export · full window", exact=True))
     plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
     with page.expect_download(timeout=30_000) as info:
         click(page, page.get_by_role("button", name="CSV", exact=True))
@@ -410,4 +411,19 @@ def test_a_chart_exports_as_png_and_csv_and_fills_the_window(open_page, tmp_path
     expect(page.get_by_role("button", name="Back to the view")).to_be_visible(timeout=10_000)
     click(page, page.get_by_role("button", name="Back to the view"))
     _wait_until(lambda: fx.visible)
+    assert page.errors == []
+
+
+def test_the_transient_view_draws_the_step_responses(open_page):
+    page = open_page()
+    view = page.view
+    _open_view(page, "Transient")
+    uuid = _chart(page, "tr_Fy")
+    expected = view.session.curves(plots=("tr_Fy",)).plots["tr_Fy"]
+    page.wait_for_function(
+        "([id, n]) => window.__viserTestpoints?.uplots?.[id]?.chart.data[0].length === n",
+        arg=[uuid, len(expected.x)], timeout=30_000)
+    data = uplot_data(page, uuid)
+    np.testing.assert_allclose(np.asarray(data[2], dtype=float), expected.current.y, rtol=1e-12)
+    expect(page.get_by_text(re.compile(r"σα = \d+ mm")).first).to_be_visible(timeout=10_000)
     assert page.errors == []
