@@ -32,7 +32,7 @@ import numpy as np
 
 from explorer.batch import Batch
 from explorer.construction import Construction
-from explorer.plot_specs import PLOT_SPECS, PlotSpec
+from explorer.plot_specs import OWN_BLOCKS, PLOT_SPECS, PlotSpec
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
@@ -67,7 +67,7 @@ PLOT_BLOCKS: Mapping[str, str] = MappingProxyType(
 PLOT_KEYS = tuple(PLOT_BLOCKS)
 # What "every plot" means when none are named: the plots of the one batch (the
 # Transient view's step responses are time simulations, computed only when asked for).
-DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] != "transient")
+DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 
 
@@ -91,6 +91,8 @@ class Settings:
     beyond: bool = False  # sliders and sweeps go beyond the validity range
     load_family: bool = False
     camber_family: bool = False
+    sensitivity_key: str = "LMUY"  # the parameter of the Sensitivity view's fan
+    sensitivity_plot: str = "Fy_alpha"  # the plot it fans
 
 
 @dataclass(frozen=True, slots=True)
@@ -575,6 +577,11 @@ def compute_curves(
         from explorer.transient_view import transient_plots
 
         out.update(transient_plots(tyre, baseline, point, settings, transient))
+    if "sens" in wanted:
+        from explorer.sensitivity import fan_plot
+
+        out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
+                               settings.sensitivity_plot)
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()
@@ -586,7 +593,7 @@ def compute_curves(
             comparison_samples = (samples, comp_pt)
             evaluations += 1
         out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
-               if PLOT_BLOCKS[key] != "transient" else plot for key, plot in out.items()}
+               if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(
         plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,

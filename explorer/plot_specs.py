@@ -29,7 +29,7 @@ class PlotSpec:
     view: str
     aspect: float  # chart width / height
     # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" of the batch;
-    # "transient": a time simulation of its own, not a block of the batch
+    # "transient", "sensitivity" (OWN_BLOCKS): computed by a module of their own
     block: str
     quantity: str = ""
     title: str = ""
@@ -70,7 +70,12 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     "tr_Fy": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
     "tr_Mz": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
     "tr_Fx": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    # Sensitivity: a fan of one plot for one parameter (explorer.sensitivity)
+    "sens": PlotSpec("Sensitivity", PAIR_ASPECT, "sensitivity"),
 })
+
+# Blocks that are not sweeps of the one batch (computed by their own modules).
+OWN_BLOCKS = frozenset({"transient", "sensitivity"})
 
 
 def views_of(specs: Mapping[str, PlotSpec]) -> dict[str, tuple[str, ...]]:

@@ -225,6 +225,7 @@ class TabView:
             if rebuild:
                 self.tyre_controls.build()
             self.inputs.refresh()
+            self.curves_panel.sensitivity.refresh()
             self.swift.refresh()
         self.request_redraw()
 

@@ -427,3 +427,19 @@ def test_the_transient_view_draws_the_step_responses(open_page):
     np.testing.assert_allclose(np.asarray(data[2], dtype=float), expected.current.y, rtol=1e-12)
     expect(page.get_by_text(re.compile(r"σα = \d+ mm")).first).to_be_visible(timeout=10_000)
     assert page.errors == []
+
+
+def test_the_sensitivity_view_draws_the_fan_and_ranks_what_moves(open_page):
+    page = open_page()
+    view = page.view
+    _open_view(page, "Sensitivity")
+    uuid = _chart(page, "sens")
+    expected = view.session.curves(plots=("sens",)).plots["sens"]
+    page.wait_for_function(
+        "([id, n]) => window.__viserTestpoints?.uplots?.[id]?.chart.data.length === n",
+        arg=[uuid, len(expected.series) + 1], timeout=30_000)
+    expect(page.locator(".u-legend").filter(has_text="LMUY = 1.25 (+25 %)").first
+           ).to_be_visible(timeout=10_000)
+    click(page, page.get_by_role("button", name="Rank the λ"))
+    expect(page.get_by_text("parameters ranked").first).to_be_visible(timeout=30_000)
+    assert page.errors == []
