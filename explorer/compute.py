@@ -93,6 +93,9 @@ class Settings:
     camber_family: bool = False
     sensitivity_key: str = "LMUY"  # the parameter of the Sensitivity view's fan
     sensitivity_plot: str = "Fy_alpha"  # the plot it fans
+    # The playground's B, C, D, E, SH, SV (explorer.playground) and the previous setting
+    playground: tuple[float, ...] = (10.0, 1.9, 1.0, 0.97, 0.0, 0.0)
+    playground_previous: tuple[float, ...] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -582,6 +585,10 @@ def compute_curves(
 
         out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
                                settings.sensitivity_plot)
+    if "play" in wanted:
+        from explorer.playground import playground_plot
+
+        out["play"] = playground_plot(settings.playground, settings.playground_previous)
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()

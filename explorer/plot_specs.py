@@ -29,7 +29,7 @@ class PlotSpec:
     view: str
     aspect: float  # chart width / height
     # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" of the batch;
-    # "transient", "sensitivity" (OWN_BLOCKS): computed by a module of their own
+    # "transient", "sensitivity", "playground" (OWN_BLOCKS): computed by their modules
     block: str
     quantity: str = ""
     title: str = ""
@@ -72,10 +72,12 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     "tr_Fx": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
     # Sensitivity: a fan of one plot for one parameter (explorer.sensitivity)
     "sens": PlotSpec("Sensitivity", PAIR_ASPECT, "sensitivity"),
+    # Playground: the Magic Formula from six numbers, no tyre (explorer.playground)
+    "play": PlotSpec("Playground", 2.0, "playground"),
 })
 
 # Blocks that are not sweeps of the one batch (computed by their own modules).
-OWN_BLOCKS = frozenset({"transient", "sensitivity"})
+OWN_BLOCKS = frozenset({"transient", "sensitivity", "playground"})
 
 
 def views_of(specs: Mapping[str, PlotSpec]) -> dict[str, tuple[str, ...]]:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from explorer.export import filename, plot_csv, plot_png
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
+from explorer.panels.playground import PlaygroundPanel
 from explorer.panels.sensitivity import SensitivityPanel
 from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
@@ -43,12 +44,15 @@ class CurvesPanel:
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
+        self.playground = PlaygroundPanel(view)
+        members["Playground"] += self.playground.build_controls(gui)
         for name, keys in VIEWS.items():
             for key in keys:
                 chart = self.charts.add(gui, plots[key], aspect=PLOT_SPECS[key].aspect,
                                         visible=name == DEFAULT_VIEW)
                 members[name].append(chart.handle)
         members["Sensitivity"] += self.sensitivity.build_table(gui)
+        members["Playground"] += self.playground.build_text(gui)
         self.views = PlotViews(members, DEFAULT_VIEW)
         self.views.apply()
         self.export_chart.options = [plots[k].title for k in self.views.plots]

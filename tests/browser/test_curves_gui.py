@@ -443,3 +443,25 @@ def test_the_sensitivity_view_draws_the_fan_and_ranks_what_moves(open_page):
     click(page, page.get_by_role("button", name="Rank the λ"))
     expect(page.get_by_text("parameters ranked").first).to_be_visible(timeout=30_000)
     assert page.errors == []
+
+
+def test_the_playground_redraws_from_its_sliders_without_a_tyre(open_page):
+    page = open_page()
+    view = page.view
+    _open_view(page, "Playground")
+    uuid = _chart(page, "play")
+    page.wait_for_function(
+        "(id) => window.__viserTestpoints?.uplots?.[id]?.chart.data[0].length === 401",
+        arg=uuid, timeout=30_000)
+    before = uplot_data(page, uuid)
+    _set_number(page, "C (playground)", "1.3")
+    after = wait_for_uplot_change(page, uuid, before)
+    assert view.session.settings.playground[1] == 1.3
+    assert view.session.edits() == []  # the tyre is untouched
+    from explorer.playground import curve
+
+    np.testing.assert_allclose(np.asarray(after[2], dtype=float),
+                               curve(view.session.settings.playground), rtol=1e-12)
+    np.testing.assert_allclose(np.asarray(after[1], dtype=float),  # "previous"
+                               np.asarray(before[2], dtype=float), rtol=1e-12)
+    assert page.errors == []
