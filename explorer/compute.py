@@ -31,6 +31,8 @@ from types import MappingProxyType
 import numpy as np
 
 from explorer.batch import Batch
+from explorer.construction import Construction
+from explorer.plot_specs import OWN_BLOCKS, PLOT_SPECS, PlotSpec
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
@@ -47,52 +49,25 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
+ROLES = ("current", "baseline", "comparison", "family", "marker", "guide", "level", "origin")
+# "guide": a construction line that does not set the y range; "level": one that does
+# (the peaks and asymptotes of the teaching plot stay inside the axes).
 
 
 
-@dataclass(frozen=True, slots=True)
-class CurvePlot:
-    """A plot of one quantity along one sweep (the block of that name; see _Sweeps)."""
-
-    title: str
-    x_label: str
-    y_label: str
-    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load"
-    quantity: str
-    families: str = ""  # "load+camber", "load" (no camber family of Fy–γ), "": none
-    scale: float = 1.0  # plot units per SI unit
-
-
-CURVE_PLOTS: Mapping[str, CurvePlot] = MappingProxyType({
-    "Fy_alpha": CurvePlot("Lateral force Fy–α", "α (deg)", "Fy (N)", "alpha", "Fy",
-                          "load+camber"),
-    "Fx_kappa": CurvePlot("Longitudinal force Fx–κ", "κ (–)", "Fx (N)", "kappa", "Fx",
-                          "load+camber"),
-    "Mz_alpha": CurvePlot("Aligning moment Mz–α", "α (deg)", "Mz (N·m)", "alpha", "Mz",
-                          "load+camber"),
-    "Mx_alpha": CurvePlot("Overturning moment Mx–α", "α (deg)", "Mx (N·m)", "alpha", "Mx",
-                          "load+camber"),
-    "My_Vx": CurvePlot("Rolling resistance moment My–Vx (84)", "Vx (m/s)", "My (N·m)",
-                       "speed", "My"),
-    "Fy_gamma": CurvePlot("Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "gamma", "Fy",
-                          "load"),
-    "Re_Fz": CurvePlot("Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", "load",
-                       "Re", scale=1000.0),
-    "Gxa_alpha": CurvePlot("Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)",
-                           "alpha", "Gxa"),
-    "Gyk_kappa": CurvePlot("Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)",
-                           "kappa", "Gyk"),
-})
-
-# The blocks of the batch each plot is drawn from, and the plots that show the families
-# (each family block is a copy of its plot's block at another load or camber). Only the
-# blocks of the plots asked for are evaluated: the GUI asks for the plots on screen.
-PLOT_BLOCKS: Mapping[str, str] = MappingProxyType({
-    **{key: c.block for key, c in CURVE_PLOTS.items()},
-    "Fy_Fx": "ellipse", "teach_Fy": "teach", "teach_t": "teach",
-})
+# The plots (view, aspect, block, quantity, labels: explorer.plot_specs, one table).
+# A plain curve is one quantity along one sweep block (see _Sweeps); the blocks of the
+# plots asked for are the only ones evaluated (the GUI asks for the plots on screen),
+# and each family block is a copy of its plot's block at another load or camber.
+CurvePlot = PlotSpec  # a plot spec with a quantity
+CURVE_PLOTS: Mapping[str, PlotSpec] = MappingProxyType(
+    {key: spec for key, spec in PLOT_SPECS.items() if spec.quantity})
+PLOT_BLOCKS: Mapping[str, str] = MappingProxyType(
+    {key: spec.block for key, spec in PLOT_SPECS.items()})
 PLOT_KEYS = tuple(PLOT_BLOCKS)
+# What "every plot" means when none are named: the plots of the one batch (the
+# Transient view's step responses are time simulations, computed only when asked for).
+DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 
 
@@ -116,6 +91,11 @@ class Settings:
     beyond: bool = False  # sliders and sweeps go beyond the validity range
     load_family: bool = False
     camber_family: bool = False
+    sensitivity_key: str = "LMUY"  # the parameter of the Sensitivity view's fan
+    sensitivity_plot: str = "Fy_alpha"  # the plot it fans
+    # The playground's B, C, D, E, SH, SV (explorer.playground) and the previous setting
+    playground: tuple[float, ...] = (10.0, 1.9, 1.0, 0.97, 0.0, 0.0)
+    playground_previous: tuple[float, ...] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -152,10 +132,11 @@ class Plot:
         raise KeyError(label)
 
     def y_extent(self) -> tuple[float, float]:
-        """Min and max over every series but the guides, NaN ignored; (0, 0) if none.
+        """Min and max over every series but the guides (levels count), NaN ignored;
+        (0, 0) if none.
 
         A series without a finite minimum (maximum) does not count for it."""
-        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]
+        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]  # levels count
         if not ys:
             return (0.0, 0.0)
         # Fast path, same result: if the NaN-skipping min and max over all the series
@@ -186,6 +167,13 @@ class CurveSet:
     clipped: dict[str, bool]  # which inputs of the operating point the limits changed
     evaluations: int  # Tyre.evaluate calls made for this set (1, or 2 with a new baseline)
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
+    # The comparison tyre (B): its samples and outputs at the point (to cache), or None
+    comparison_samples: tuple | None = field(default=None, repr=False)
+
+    @property
+    def comparison_point(self) -> Mapping[str, float]:
+        """The comparison tyre's outputs at the operating point ({} without one)."""
+        return self.comparison_samples[1] if self.comparison_samples else {}
 
 
 
@@ -443,54 +431,65 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
                 "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
 
 
+def fy_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_y0 curve from the point's coefficients: (12)
+    with (29)–(39) in MF-Tyre 5.2; (128)–(141) in MF-MCTyre 1.1 (no S_Vy, the camber
+    phase φγ inside the sine)."""
+    return Construction(pt["By"], pt["Cy"], pt["Dy"], pt["Ey"], pt["SHy"],
+                        pt.get("SVy", 0.0), camber_phase(pt))
+
+
 def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, Plot]:
-    """Fy0–α at κ = 0 with the construction of (12), and the trail t–α of (42)."""
+    """Fy0–α at κ = 0 with the construction of (12) / (128), and the trail t–α."""
     block = "teach" if "teach" in cur else "alpha"
     x = sw.teach_alpha
     fy, fy_base = cur[block]["Fy"], base[block]["Fy"]
-    D, C, K = pt["Dy"], pt["Cy"], pt["Ky"]
-    SH, SV = pt["SHy"], pt.get("SVy", 0.0)  # MF-MCTyre (128) has no S_Vy
-    phi = camber_phase(pt)  # MF-MCTyre: camber inside the sine of (128); 0 in MF-Tyre 5.2
-    x0 = -SH / DEG  # where α_y = 0 (30): the shifted origin
+    c = fy_construction(pt)
+    mc = "Cgam" in pt
+    x0 = c.origin / DEG  # where α_y = 0 ((30) / (129)): the shifted origin
     right = x >= x0
-    # Each guide is drawn on one side of the shifted origin only (two series per level).
-    # With Y = D·sin(C·arctan(...) + φγ) + S_V: far out arctan → ±π/2, so the asymptotes
-    # are S_V + D·sin(±Cπ/2 + φγ); the value at α_y = 0 is S_V + D·sin φγ and the slope
-    # there K·cos φγ (K = BCD).
-    asym_right = D * math.sin(C * math.pi / 2.0 + phi)
-    asym_left = D * math.sin(-C * math.pi / 2.0 + phi)
-    V0 = SV + D * math.sin(phi)
+    V0, slope_k = c.origin_value, c.slope
 
     def side(level: float, keep: np.ndarray) -> np.ndarray:
         return np.where(keep, level, np.nan)  # a horizontal guide on one side
 
-    slope = V0 + K * math.cos(phi) * (x * DEG + SH)  # K = BCD, the slope at the origin (36)
-    slope = np.where(np.abs(slope - V0) <= 1.15 * abs(D), slope, np.nan)
+    # Each level is drawn on its side of the shifted origin only; a side whose sine
+    # argument never passes ±π/2 has no peak (it rises to its asymptote).
+    levels: list[Series] = []
+    phase = " + φγ" if mc else ""
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 side(s.peak, keep)))
+        angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle}{phase})", "level",
+                             side(s.asymptote, keep)))
+    line = V0 + slope_k * (x * DEG + c.SH)  # tangent at the shifted origin
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
     origin = np.full(len(x), np.nan)
     origin[int(np.argmin(np.abs(x - x0)))] = V0
-    left = ~right
     series = (
         Series("as loaded", "baseline", fy_base),
         Series("Fy0 (κ = 0)", "current", fy),
-        Series("peak D", "guide", side(SV + D, right)),
-        Series("peak −D", "guide", side(SV - D, left)),
-        Series("asymptote D·sin(Cπ/2)", "guide", side(SV + asym_right, right)),
-        Series("asymptote −D·sin(Cπ/2)", "guide", side(SV + asym_left, left)),
-        Series("slope K = BCD", "guide", slope),
-        Series("SV level", "guide", np.full(len(x), SV)),
+        *levels,
+        Series("slope at the shifted origin" + (" K·cos φγ" if mc else " K = BCD"), "guide",
+               line),
+        Series("D·sin φγ level" if mc else "SV level", "guide", np.full(len(x), V0)),
         Series("shifted origin (α_y = 0)", "origin", origin),
         Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach, fy)),
     )
-    fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
-                   "α (deg)", "Fy (N)", x, series)
+    title = ("Magic Formula (128) for Fy0 with the camber phase φγ: peak, slope, asymptotes"
+             if mc else "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts")
+    fy_plot = Plot("teach_Fy", title, "α (deg)", "Fy (N)", x, series)
     t = cur[block]["t"]
     t_series = (
         Series("as loaded", "baseline", base[block]["t"]),
         Series("t", "current", t),
         Series("operating point", "marker", _marker(len(x), sw.i_teach, t)),
     )
-    t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
-                  "α (deg)", "t (m)", x, t_series)
+    t_plot = Plot("teach_t", "Pneumatic trail t " + ("(144)" if mc else "(42)")
+                  + ": cosine version (13)", "α (deg)", "t (m)", x, t_series)
     return fy_plot, t_plot
 
 
@@ -525,15 +524,20 @@ def compute_curves(
     *,
     plots: Collection[str] | None = None,
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] | None = None,
+    comparison=None,
+    comparison_label: str = "B",
+    comparison_samples: tuple | None = None,
 ) -> CurveSet:
-    """The plots ``plots`` (plot keys; default every plot) for ``tyre`` at ``point``,
+    """The plots ``plots`` (plot keys; default DEFAULT_PLOTS) for ``tyre`` at ``point``,
     against ``baseline``, and the numbers of the operating point.
 
     One ``tyre.evaluate`` call for the tyre, over the blocks those plots need; a second
     for the baseline unless ``baseline_samples`` (from an earlier set at the same point,
-    settings and plots) is given or the tyre is the baseline itself.
+    settings and plots) is given or the tyre is the baseline itself; a third for the
+    ``comparison`` tyre (B, drawn on every plot as ``comparison_label``) unless its
+    ``comparison_samples`` are given.
     """
-    wanted = frozenset(PLOT_KEYS if plots is None else plots)
+    wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
     blocks, family_blocks = blocks_of(wanted, point.kappa)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
@@ -571,13 +575,72 @@ def compute_curves(
     if wanted & TEACHING_PLOTS:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    transient = [k for k in PLOT_KEYS if k in wanted and PLOT_BLOCKS[k] == "transient"]
+    if transient:
+        from explorer.transient_view import transient_plots
+
+        out.update(transient_plots(tyre, baseline, point, settings, transient))
+    if "sens" in wanted:
+        from explorer.sensitivity import fan_plot
+
+        out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
+                               settings.sensitivity_plot)
+    if "play" in wanted:
+        from explorer.playground import playground_plot
+
+        out["play"] = playground_plot(settings.playground, settings.playground_previous)
+    if comparison is not None:
+        if comparison_samples is None:
+            comp_batch = Batch()
+            _add_blocks(comp_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
+                        all_ellipse_rows=False)
+            samples, comp_pt, _ = comp_batch.evaluate(
+                comparison, settings.use_mode, settings.limits, CURVE_QUANTITIES,
+                point=("point", 0), point_names=OUTPUT_QUANTITIES)
+            comparison_samples = (samples, comp_pt)
+            evaluations += 1
+        out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
+               if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(
         plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,
         clipped=clipped,
         evaluations=evaluations,
         baseline_samples=baseline_samples,
+        comparison_samples=comparison_samples,
     )
+
+
+def _with_comparison(plot: Plot, comp, label: str) -> Plot:
+    """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
+    if plot.parametric:  # Fy–Fx: B's constant-α row is one more NaN-separated block
+        bx, by = comp["ellipse"]["Fx"], comp["ellipse"]["Fy"]
+        n = len(bx)
+        x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
+        finite = x[1:-1][np.isfinite(x[1:-1])]
+        if finite.size:
+            lo, hi = float(finite.min()), float(finite.max())
+            pad = 0.005 * max(hi - lo, 1.0)
+            x[0], x[-1] = lo - pad, hi + pad
+        gap = np.full(n, np.nan)
+        old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
+        y = np.full(len(x), np.nan)
+        y[len(plot.x) - 1:-1] = by
+        at = next((i + 1 for i, s in enumerate(old) if s.role == "baseline"), 0)
+        old.insert(at, Series(label, "comparison", y))
+        return replace(plot, x=x, series=tuple(old))
+    spec = PLOT_SPECS[plot.key]
+    if spec.quantity:
+        y = comp[spec.block][spec.quantity]
+        if spec.scale != 1.0:
+            y = y * spec.scale
+    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
+        block = "teach" if "teach" in comp else "alpha"
+        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    series = list(plot.series)
+    at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
+    series.insert(at, Series(label, "comparison", y))
+    return replace(plot, series=tuple(series))
 
 
 def nice_range(lo: float, hi: float, current: tuple[float, float] | None = None,
