@@ -47,6 +47,7 @@ class ExplorerApp:
         host: str = "127.0.0.1",
         port: int = 8080,
         verbose: bool = True,
+        data_path: str | Path | None = None,
     ) -> None:
         import viser
 
@@ -58,6 +59,12 @@ class ExplorerApp:
         if road_path is None and DEFAULT_ROAD.is_file():
             road_path = DEFAULT_ROAD
         self.road = read_rdf(Path(road_path)) if road_path is not None else None
+        # Measured data given to `serve --data`: read once (a bad file fails here).
+        self.data = None
+        if data_path is not None:
+            from models.measured import read_data
+
+            self.data = (Path(data_path), read_data(Path(data_path)))
         self.presets = _files(PRESET_TYRES, "*.tir")
         if tyre_path.name not in self.presets:
             self.presets = {tyre_path.name: tyre_path, **self.presets}
@@ -85,7 +92,7 @@ class ExplorerApp:
         try:
             session = Session(self.tyre, road=self.road)
             view = TabView(client, session, presets=self.presets, roads=self.roads,
-                           timings=self.timings)
+                           timings=self.timings, data=self.data)
         except Exception as err:  # never a traceback from a connecting tab
             log.error("building the GUI of tab %s failed: %s: %s", client.client_id,
                       type(err).__name__, err)

@@ -42,7 +42,9 @@ from pathlib import Path
 from explorer.compute import PLOT_KEYS
 from explorer.panels.comparison import ComparisonPanel
 from explorer.panels.curves import CurvesPanel
+from explorer.panels.data import DataPanel
 from explorer.panels.file import FilePanel
+from explorer.panels.fit import FitPanel
 from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
@@ -86,8 +88,10 @@ class TabView:
     """Builds and drives the GUI of one client (browser tab) around its own Session."""
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
-                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+                 roads: dict[str, Path], timings: Timings | None = None,
+                 data=None) -> None:
         self.client = client
+        self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
         self.session = session
         self.presets = presets
         self.roads = roads
@@ -136,6 +140,10 @@ class TabView:
         with self.plot_panel.add_tab("File"):
             self.file_panel = FilePanel(self, gui)
             self.comparison = ComparisonPanel(self, gui)
+        with self.plot_panel.add_tab("Data"):
+            self.data_panel = DataPanel(self, gui, initial=self.initial_data)
+            self.fit_panel = FitPanel(self, gui, self.data_panel)
+            self.fit_panel.data_changed()
         swift_tab = self.plot_panel.add_tab("SWIFT 3-D")
         with swift_tab:
             self.swift = SwiftTab(self, gui, swift_tab, self.plot_panel)
@@ -238,8 +246,9 @@ class TabView:
         self.request_redraw()
 
     def close(self) -> None:
-        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
+        """The tab is gone: stop what runs on its behalf (SWIFT playback, a fit)."""
         self.swift.close()
+        self.fit_panel.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
@@ -290,6 +299,7 @@ class TabView:
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
         self.curves_panel.draw_text(curves, point_text(state))
         self.history.draw_text()
+        self.data_panel.draw_text(state)
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)

@@ -1,0 +1,285 @@
+"""The Data tab: measured data (upload or ``serve --data PATH``), its summary, the measured
+points of the group nearest the operating point against the model at the measured inputs,
+the residuals (measured − model) and the RMS / normalised RMS per channel.
+
+The tab keeps its data set (per browser tab, like the Session's tyre); its charts follow
+every redraw (``draw_text``): the model is evaluated at the measured inputs of the group on
+screen (at most ``SHOWN_POINTS`` of them, evenly taken), so tuning a λ by eye has a score.
+The data set for the whole file is scored at the same time when it has at most
+``ALL_DATA_LIVE`` rows, else on the button "Score all data".
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from models.errors import TyreFileError
+
+DATA_UPLOAD_BYTES = 64 * 2**20   # the data upload's own cap (a .tir upload has 5 MiB)
+SHOWN_POINTS = 1500              # measured points drawn per chart
+ALL_DATA_LIVE = 10_000           # all-data RMS on every redraw up to this many rows
+
+# Chart choices: (label, measured x channel, x scale to the axis unit, axis label, y).
+VIEWS = {
+    "Fy – α": ("alpha", 180 / math.pi, "α [deg]", "Fy"),
+    "Fx – κ": ("kappa", 1.0, "κ [-]", "Fx"),
+    "Mz – α": ("alpha", 180 / math.pi, "α [deg]", "Mz"),
+    "Mx – α": ("alpha", 180 / math.pi, "α [deg]", "Mx"),
+}
+_ROWS = {"Fy": "lateral", "Mz": "lateral", "Mx": "lateral", "Fx": "longitudinal"}
+_UNITS = {"Fx": "N", "Fy": "N", "Mx": "Nm", "My": "Nm", "Mz": "Nm"}
+
+
+def _series(label: str, colour: str, *, dots: bool) -> dict:
+    if dots:  # points only: no line between measured samples
+        return {"label": label, "stroke": colour, "width": 0,
+                "points": {"show": True, "size": 4, "fill": colour, "stroke": colour}}
+    return {"label": label, "stroke": colour, "width": 2, "points": {"show": False}}
+
+
+class DataPanel:
+    """The Data tab's controls, charts and text (built in the current container)."""
+
+    def __init__(self, view, gui, *, initial=None) -> None:
+        self.view = view
+        self.session = view.session
+        self.data = None
+        self.sweeps = None
+        self.supports = []
+        self._group = None
+        self._sent: dict[int, tuple[dict, tuple]] = {}  # scales and axes sent, per chart
+        guard = view.guard
+        self.upload = gui.add_upload_button(
+            "Upload measured data", mime_type="*/*",
+            hint=f"TYDEX .tdx, CSV/TSV or MATLAB .mat, at most {DATA_UPLOAD_BYTES // 2**20} "
+                 "MiB (larger files: tyre-explorer serve --data PATH)")
+        self.upload.on_upload(guard(self._on_upload))
+        self.convention = gui.add_dropdown(
+            "Sign convention", options=["iso", "sae", "adapted-sae"], initial_value="iso",
+            hint="iso = TYDEX W-axis (the models' axes); SAE data is converted on reading")
+        self.convention.on_update(guard(self._on_convention))
+        self.chart_choice = gui.add_dropdown("Measured vs model", options=list(VIEWS),
+                                             initial_value="Fy – α")
+        self.chart_choice.on_update(guard(lambda _e: self.view.request_redraw()))
+        snap = gui.add_button("Snap operating point to the nearest group",
+                              hint="Fz and γ (and Vx) of the nearest steady-state group")
+        snap.on_click(guard(self._on_snap))
+        self.readout = gui.add_markdown("No measured data: upload a file.")
+        x = np.array([0.0, 1.0])
+        self.chart = gui.add_uplot(
+            data=(x, x * np.nan, x * np.nan), title="measured (dots) and model",
+            series=({"label": "x"}, _series("measured", "#9e9e9e", dots=True),
+                    _series("model at the measured inputs", "#1565c0", dots=False)),
+            scales={"x": {"time": False, "auto": True}, "y": {"auto": True}},
+            axes=({"label": "α [deg]"}, {"label": "Fy [N]"}), aspect=2.0,
+            legend={"live": False})
+        self.residual_chart = gui.add_uplot(
+            data=(x, x * np.nan), title="residual: measured − model",
+            series=({"label": "x"}, _series("residual", "#c62828", dots=True)),
+            scales={"x": {"time": False, "auto": True}, "y": {"auto": True}},
+            axes=({"label": "α [deg]"}, {"label": "ΔFy [N]"}), aspect=2.6,
+            legend={"live": False})
+        score = gui.add_button("Score all data", hint="RMS per channel over every row")
+        score.on_click(guard(self._on_score_all))
+        self.all_md = gui.add_markdown("")
+        self.summary_folder = gui.add_folder("Data summary: channels, groups, fits",
+                                             expand_by_default=False)
+        with self.summary_folder:
+            self.summary_md = gui.add_markdown("")
+        self._raw: tuple[bytes | Path, str] | None = None
+        if initial is not None:  # `serve --data PATH`: read once by the app
+            path, data = initial
+            self._adopt(data, (Path(path), Path(path).name))
+
+    # -- loading --------------------------------------------------------------------------
+    def _on_upload(self, event) -> None:
+        uploaded = event.target.value
+        name = Path(str(uploaded.name or "data.csv")).name
+        content = bytes(uploaded.content)
+        if len(content) > DATA_UPLOAD_BYTES:
+            raise TyreFileError(
+                f"{len(content) / 2**20:.1f} MiB: a data upload is limited to "
+                f"{DATA_UPLOAD_BYTES // 2**20} MiB (larger files: serve --data PATH)",
+                file=name)
+        self._read(content, name)
+        self.view.notify("Data loaded", f"{name}: {len(self.data)} rows, "
+                         f"{len(self.sweeps.groups)} group(s)")
+
+    def _on_convention(self, _event) -> None:
+        if self._raw is not None:
+            self._read(*self._raw)
+
+    def _read(self, content: bytes | Path, name: str) -> None:
+        """Read ``content``; on a bad file the current data stays (the error is said)."""
+        from models.measured import read_data
+
+        data = read_data(content, name=name, convention=self.convention.value)
+        self._adopt(data, (content, name))
+
+    def _adopt(self, data, raw) -> None:
+        from models.measured import split_sweeps, supported_fits
+
+        sweeps = split_sweeps(data)
+        self.data, self.sweeps = data, sweeps
+        self.supports = supported_fits(data, sweeps)
+        self._raw = raw
+        with self.view.gui_lock:
+            self.summary_md.content = summary_markdown(data, sweeps, self.supports)
+            self.all_md.content = ""
+        fit_panel = getattr(self.view, "fit_panel", None)
+        if fit_panel is not None:
+            fit_panel.data_changed()
+        self.view.request_redraw()
+
+    def _on_snap(self, _event) -> None:
+        if self.sweeps is None or not self.sweeps.groups:
+            raise ValueError("no measured data with steady-state groups")
+        group = self._nearest()
+        values = {"Fz": group.Fz, "gamma": group.gamma}
+        if group.Vx is not None:
+            values["Vx"] = group.Vx
+        self.session.set_point(**values)
+        with self.view.gui_lock:
+            self.view.inputs.refresh()
+        self.view.request_redraw()
+
+    def _on_score_all(self, _event) -> None:
+        if self.data is None:
+            raise ValueError("no measured data")
+        with self.view.gui_lock:
+            self.all_md.content = self._all_data_text(self.session.tyre)
+
+    # -- drawing --------------------------------------------------------------------------
+    def _nearest(self):
+        p = self.session.point
+        return self.sweeps.nearest(p.Fz, p.gamma, None, p.Vx if "Vx" in self.data else None)
+
+    def draw_text(self, state) -> None:
+        """The group on screen against the present tyre (called after every redraw)."""
+        if self.data is None or self.sweeps is None or not self.sweeps.groups:
+            return
+        group = self._nearest()
+        view = VIEWS[self.chart_choice.value]
+        x_key, x_scale, x_label, channel = view
+        rows_kind = _ROWS[channel]
+        rows = group.rows
+        from models.measured.sweeps import pure_lateral, pure_longitudinal
+
+        mask = (pure_lateral if rows_kind == "lateral" else pure_longitudinal)(
+            self.data.subset(rows))
+        rows = rows[mask]
+        text = [f"**Group on screen:** {group.describe()}"]
+        if channel not in self.data or rows.size == 0:
+            text.append(f"\nNo {channel} rows of {'α' if x_key == 'alpha' else 'κ'} sweeps "
+                        "in this group.")
+            self.readout.content = "\n".join(text)
+            return
+        # One evaluation at the group's rows (evenly thinned to SHOWN_POINTS) for every
+        # channel: the model at the measured inputs.
+        group_rows = group.rows[np.unique(np.linspace(
+            0, group.rows.size - 1, min(group.rows.size, 4 * SHOWN_POINTS)).astype(int))]
+        result = self._evaluate(state.tyre, group_rows)
+        where = {int(r): i for i, r in enumerate(group_rows)}
+        rows = np.array([r for r in rows if int(r) in where], dtype=np.int64)
+        shown = rows[np.unique(np.linspace(0, rows.size - 1,
+                                           min(rows.size, SHOWN_POINTS)).astype(int))]
+        order = np.argsort(self.data[x_key][shown], kind="stable")
+        shown = shown[order]
+        index = np.array([where[int(r)] for r in shown], dtype=np.int64)
+        measured = self.data[channel][shown]
+        model = np.asarray(result[channel], dtype=float)[index]
+        x = self.data[x_key][shown] * x_scale
+        residual = measured - model
+        self._set(self.chart, (x, measured, model), x_label,
+                  f"{channel} [{_UNITS[channel]}]", np.r_[measured, model])
+        self._set(self.residual_chart, (x, residual), x_label,
+                  f"Δ{channel} [{_UNITS[channel]}]", residual)
+        text.append("\n| channel | points | RMS | RMS / peak |\n|---|---|---|---|")
+        sub_data = self.data.subset(group_rows)
+        for name in ("Fx", "Fy", "Mz", "Mx"):
+            if name not in self.data:
+                continue
+            kind = _ROWS[name]
+            mask = (pure_lateral if kind == "lateral" else pure_longitudinal)(sub_data)
+            if not mask.any():
+                continue
+            measured_c = self.data[name][group_rows][mask]
+            res = measured_c - np.asarray(result[name], dtype=float)[mask]
+            rms = float(np.sqrt(np.mean(res ** 2)))
+            peak = float(np.max(np.abs(measured_c))) or math.nan
+            text.append(f"| {name} | {int(mask.sum())} | {rms:.4g} {_UNITS[name]} | "
+                        f"{rms / peak:.2%} |")
+        self.readout.content = "\n".join(text)
+        if len(self.data) <= ALL_DATA_LIVE:
+            self.all_md.content = self._all_data_text(state.tyre)
+
+    def _set(self, chart, data, x_label: str, y_label: str, y: np.ndarray) -> None:
+        """Data, axis labels and ranges of one chart (ranges and labels sent only when
+        they change; uPlot keeps the scales it was given)."""
+        x = data[0]
+        finite = y[np.isfinite(y)]
+        lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+        pad = 0.05 * max(hi - lo, 1e-9)
+        scales = {"x": {"time": False, "range": [float(x.min()), float(x.max())]},
+                  "y": {"range": [lo - pad, hi + pad]}}
+        axes = ({"label": x_label}, {"label": y_label})
+        sent = self._sent.get(id(chart))
+        if sent is None or sent[0] != scales:
+            chart.scales = scales
+        if sent is None or sent[1] != axes:
+            chart.axes = axes
+        self._sent[id(chart)] = (scales, axes)
+        chart.data = data
+
+    def _evaluate(self, tyre, rows: np.ndarray):
+        from models.fit.problem import evaluate
+
+        d = self.data
+        inputs = {k: d[k][rows] for k in ("Fz", "kappa", "alpha", "gamma")}
+        inputs["Vx"] = d["Vx"][rows] if "Vx" in d else None
+        inputs["pressure"] = d["pressure"][rows] if "pressure" in d else None
+        return evaluate(tyre, inputs, 4)
+
+    def _all_data_text(self, tyre) -> str:
+        d = self.data
+        lines = ["**All data** (every row in a group):", "",
+                 "| channel | RMS | RMS / peak |", "|---|---|---|"]
+        rows = np.flatnonzero(self.sweeps.labels >= 0)
+        result = self._evaluate(tyre, rows)
+        for name in d.outputs:
+            res = d[name][rows] - np.asarray(result[name], dtype=float)
+            rms = float(np.sqrt(np.mean(res ** 2)))
+            peak = float(np.max(np.abs(d[name][rows]))) or math.nan
+            lines.append(f"| {name} | {rms:.4g} {_UNITS[name]} | {rms / peak:.2%} |")
+        return "\n".join(lines)
+
+
+def summary_markdown(data, sweeps, supports) -> str:
+    from models.measured.channels import CHANNELS
+
+    lines = [f"### {data.name}",
+             f"{len(data)} rows" + (f", {data.dropped_nan} with missing values dropped"
+                                    if data.dropped_nan else "")
+             + f" · convention **{data.convention}** · {len(sweeps.groups)} steady-state "
+               "group(s)" + (f", {sweeps.transitional} rows between levels"
+                             if sweeps.transitional else ""),
+             "", "| channel | from | range (SI) |", "|---|---|---|"]
+    for key, values in data.channels.items():
+        source = data.source_units.get(key, "assumed" if key in data.assumed else "")
+        lines.append(f"| {key} ({CHANNELS[key].description}) | {source} | "
+                     f"{float(np.min(values)):.4g} … {float(np.max(values)):.4g} "
+                     f"{CHANNELS[key].si_unit} |")
+    lines += ["", "**Fits the data supports:**", ""]
+    for s in supports:
+        lines.append(f"- `{s.mode}`: {'**yes**' if s.supported else 'no'} — {s.reason}")
+    lines += ["", "**Groups:**", ""]
+    lines += [f"{g.index + 1}. {g.describe()}" for g in sweeps.groups[:30]]
+    if len(sweeps.groups) > 30:
+        lines.append(f"- … and {len(sweeps.groups) - 30} more")
+    if data.warnings:
+        lines += ["", "**Notes on reading the file:**", ""]
+        lines += [f"- `{w}`" for w in data.warnings[:20]]
+    return "\n".join(lines)

@@ -1,0 +1,165 @@
+"""The Fit panel (in the Data tab): mode, parameters, Fit, Cancel, progress, restore.
+
+A fit runs in a thread of its own (``models.fit.fit`` on the present tyre, with its edits,
+and the Data tab's data set); a few times a second its best values so far become the
+session's edits, so the curves follow the fit; Cancel stops it at its next evaluation
+(the best values reached stay, said). "Restore pre-fit state" puts back the edits as they
+were when Fit was pressed, in one click. The dashed baseline stays the file as loaded.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import threading
+import time
+
+from models.fit import MODES, ORDER
+
+PROGRESS_INTERVAL = 0.3  # s between curve updates during a fit
+
+
+class FitPanel:
+    """Fit controls (built in the current container, below the Data panel)."""
+
+    def __init__(self, view, gui, data_panel) -> None:
+        self.view = view
+        self.session = view.session
+        self.data_panel = data_panel
+        self._thread: threading.Thread | None = None
+        self._cancel = threading.Event()
+        self._before: dict[str, float] | None = None
+        guard = view.guard
+        with gui.add_folder("Fit"):
+            self.mode = gui.add_dropdown("Fit mode", options=list(ORDER),
+                                         initial_value="pure-fy")
+            self.mode.on_update(guard(self._on_mode))
+            self.lambdas = gui.add_checkbox("λ only", initial_value=True,
+                                            hint="fit the mode's scaling factors only")
+            self.lambdas.on_update(guard(self._on_mode))
+            self.params = gui.add_text("Parameters", initial_value="",
+                                       hint="comma-separated keys to fit (the mode's set)")
+            self.fit_button = gui.add_button("Fit", color="blue")
+            self.fit_button.on_click(guard(self._on_fit))
+            self.cancel_button = gui.add_button("Cancel fit", disabled=True)
+            self.cancel_button.on_click(guard(self._on_cancel))
+            self.progress = gui.add_progress_bar(0.0, animated=False)
+            self.restore_button = gui.add_button("Restore pre-fit state", disabled=True)
+            self.restore_button.on_click(guard(self._on_restore))
+            self.status = gui.add_markdown("Load measured data to fit.")
+        self._on_mode(None)
+
+    # -- controls -------------------------------------------------------------------------
+    def _on_mode(self, _event) -> None:
+        mode = MODES[self.mode.value]
+        keys = mode.lambdas if self.lambdas.value else mode.coefficients
+        present = [k for k in keys if k in self.session.tyre.params]
+        with self.view.gui_lock:
+            self.params.value = ",".join(present)
+
+    def data_changed(self) -> None:
+        with self.view.gui_lock:
+            supported = {s.mode for s in self.data_panel.supports if s.supported}
+            self.status.content = ("Fits the data supports: " + ", ".join(
+                f"`{m}`" for m in ORDER if m in supported)) if supported else \
+                "The data supports no fit (see the summary)."
+
+    @property
+    def running(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    def _on_fit(self, _event) -> None:
+        if self.running:
+            raise ValueError("a fit is running: cancel it first")
+        data = self.data_panel.data
+        if data is None:
+            raise ValueError("no measured data: upload a file in the Data tab")
+        keys = [k.strip().upper() for k in self.params.value.split(",") if k.strip()]
+        if not keys:
+            raise ValueError("no parameters to fit")
+        self._before = {k: new for k, _old, new in self.session.edits()}
+        self._cancel.clear()
+        tyre = self.session.tyre
+        with self.view.gui_lock:
+            self.fit_button.disabled = True
+            self.cancel_button.disabled = False
+            self.restore_button.disabled = False
+            self.progress.value = 0.0
+            self.progress.animated = True
+            self.status.content = f"Fitting {', '.join(keys)} ({self.mode.value}) …"
+        mode = self.mode.value
+        self._thread = threading.Thread(
+            target=self._run, args=(tyre, data, mode, keys), daemon=True,
+            name="fit")
+        self._thread.start()
+
+    def _run(self, tyre, data, mode, keys) -> None:
+        from models.errors import TyreFileError
+        from models.fit import fit
+
+        start = time.perf_counter()
+
+        def progress(p) -> None:
+            self.session.edit_many(p.values)
+            fraction = min(0.95, p.evaluations / (p.evaluations + 20.0))
+            with self.view.gui_lock:
+                self.progress.value = 100.0 * fraction
+                self.status.content = (f"Fitting … {p.evaluations} evaluations, "
+                                       f"cost {p.cost:.4g}, {p.elapsed:.1f} s")
+            self.view.edits_changed()
+
+        try:
+            result = fit(tyre, data, mode=mode, params=keys, progress=progress,
+                         progress_interval=PROGRESS_INTERVAL, cancel=self._cancel)
+        except TyreFileError as err:
+            self._finish(f"**Not fitted:** {err}")
+            return
+        except Exception as err:  # keep the tab alive; say what happened
+            self._finish(f"**Fit failed:** {type(err).__name__}: {err}")
+            return
+        self.session.edit_many(result.edits)
+        self.view.edits_changed()
+        report = result.report
+        lines = [f"**Fit {report.mode}: {report.status}** ({report.message}) — "
+                 f"{report.evaluations} evaluations, {time.perf_counter() - start:.2f} s", "",
+                 "| channel | points | RMS before | after | after / peak |",
+                 "|---|---|---|---|---|"]
+        for c in report.rms_after:
+            lines.append(f"| {c} | {report.points[c]} | {report.rms_before[c]:.4g} | "
+                         f"{report.rms_after[c]:.4g} | {report.nrms()[c]:.2%} |")
+        lines += ["", "| parameter | before | after | ± s.e. |", "|---|---|---|---|"]
+        for p in report.parameters:
+            se = "—" if p.standard_error != p.standard_error else f"{p.standard_error:.3g}"
+            lines.append(f"| `{p.key}` | {p.initial:.6g} | **{p.value:.6g}** | {se} |")
+        warnings = report.warnings()
+        if warnings:
+            lines += ["", "**Warnings:**", ""] + [f"- {w}" for w in warnings[:20]]
+        self._finish("\n".join(lines))
+
+    def _finish(self, text: str) -> None:
+        with self.view.gui_lock:
+            self.progress.value = 100.0
+            self.progress.animated = False
+            self.fit_button.disabled = False
+            self.cancel_button.disabled = True
+            self.status.content = text
+        with contextlib.suppress(Exception):  # the tab may be gone
+            self.view.client.flush()
+
+    def _on_cancel(self, _event) -> None:
+        self._cancel.set()
+
+    def _on_restore(self, _event) -> None:
+        if self.running:
+            self._cancel.set()
+            self._thread.join(timeout=10.0)
+        before = self._before or {}
+        self.session.reset()
+        if before:
+            self.session.edit_many(before)
+        self.view.edits_changed()
+        with self.view.gui_lock:
+            self.status.content = "Restored the edits as they were before the fit."
+            self.restore_button.disabled = True
+
+    def close(self) -> None:
+        self._cancel.set()
