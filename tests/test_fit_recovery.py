@@ -179,6 +179,16 @@ def test_data_that_cannot_feed_the_mode_is_refused(car):
         fit(car, lateral, mode="pure-fy")
 
 
+def test_parameters_the_data_cannot_tell_apart_are_left_out(car):
+    # one speed: QSY3·|Vx/Vref| and QSY4·(Vx/Vref)⁴ act on My exactly as QSY1 does
+    data = _clean(car.with_params(QSY1=0.012))
+    result = fit(car, data, mode="mx-my", params=["QSY1", "QSY3", "QSY4"])
+    assert [p.key for p in result.report.parameters] == ["QSY1"]
+    assert result.edits["QSY1"] == pytest.approx(0.012, abs=1e-6)
+    assert any("QSY3 acts on these data as a combination of QSY1" in w
+               for w in result.report.warnings())
+
+
 def test_every_mode_runs_on_the_shipped_kind_of_data(car):
     data = synthetic_measurement(car.with_params(LMUY=0.95, LMUX=1.05), seed=5)
     for name, mode in MODES.items():

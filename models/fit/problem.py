@@ -372,9 +372,12 @@ def _step(value: float) -> float:
 
 def _influential(problem: Problem, keys: list[str], notes: list[str],
                  user_keys: list[str]) -> list[str]:
-    """The keys whose small change moves at least one compared channel."""
+    """The keys whose small change moves at least one compared channel, and in a way the
+    keys before them do not (a key whose effect on these data is a combination of theirs,
+    e.g. QSY3 beside QSY1 at one speed, cannot be identified: left as it is, said)."""
     base = problem.model_outputs(problem.tyre)
-    kept = []
+    kept: list[str] = []
+    basis = np.zeros((sum(v.size for v in base.values()), 0))
     for key in keys:
         value = float(problem.tyre.params.get(key, _default(key)))
         try:
@@ -382,12 +385,26 @@ def _influential(problem: Problem, keys: list[str], notes: list[str],
         except TyreFileError:
             kept.append(key)
             continue
-        if any(np.any(np.abs(moved[c] - base[c]) > 1e-12 * problem.scale[c]) for c in base):
-            kept.append(key)
-        elif key in user_keys:
-            notes.append(f"{key} does not change {', '.join(base)} on these data: not fitted")
-        else:
-            notes.append(f"{key} has no effect on {', '.join(base)} here: not fitted")
+        if not any(np.any(np.abs(moved[c] - base[c]) > 1e-12 * problem.scale[c]) for c in base):
+            if key in user_keys:
+                notes.append(f"{key} does not change {', '.join(base)} on these data: "
+                             "not fitted")
+            else:
+                notes.append(f"{key} has no effect on {', '.join(base)} here: not fitted")
+            continue
+        column = np.concatenate([(moved[c] - base[c]) / problem.scale[c] for c in base])
+        column /= np.linalg.norm(column)
+        if basis.shape[1]:
+            left = column - basis @ (basis.T @ column)  # what the kept keys cannot do
+            if np.linalg.norm(left) < 1e-6:
+                alike = [kept[i] for i in np.flatnonzero(np.abs(basis.T @ column) > 0.05)]
+                notes.append(f"{key} acts on these data as a combination of "
+                             f"{', '.join(alike) or 'the others'}: not identifiable, "
+                             "not fitted")
+                continue
+            column = left / np.linalg.norm(left)
+        basis = np.column_stack([basis, column])
+        kept.append(key)
     return kept
 
 
