@@ -64,9 +64,11 @@ class DataPanel:
         self.chart_choice = gui.add_dropdown("Measured vs model", options=list(VIEWS),
                                              initial_value="Fy – α")
         self.chart_choice.on_update(guard(lambda _e: self.view.request_redraw()))
-        snap = gui.add_button("Snap operating point to the nearest group",
-                              hint="Fz and γ (and Vx) of the nearest steady-state group")
-        snap.on_click(guard(self._on_snap))
+        self.snap = gui.add_checkbox(
+            "Snap to groups", initial_value=False,
+            hint="Keep the operating point's Fz and γ (and Vx) at the nearest steady-state "
+                 "group of the data")
+        self.snap.on_update(guard(self._on_snap))
         self.readout = gui.add_markdown("No measured data: upload a file.")
         x = np.array([0.0, 1.0])
         self.chart = gui.add_uplot(
@@ -135,16 +137,28 @@ class DataPanel:
         self.view.request_redraw()
 
     def _on_snap(self, _event) -> None:
-        if self.sweeps is None or not self.sweeps.groups:
-            raise ValueError("no measured data with steady-state groups")
+        if self.snap.value and (self.sweeps is None or not self.sweeps.groups):
+            with self.view.gui_lock:
+                self.snap.value = False
+            raise ValueError("no measured data with steady-state groups to snap to")
+        self._snap_point()
+
+    def _snap_point(self) -> bool:
+        """With the switch on: the point moved to the nearest group (True if it moved)."""
+        if not self.snap.value or self.sweeps is None or not self.sweeps.groups:
+            return False
         group = self._nearest()
+        p = self.session.point
         values = {"Fz": group.Fz, "gamma": group.gamma}
         if group.Vx is not None:
             values["Vx"] = group.Vx
+        if all(abs(getattr(p, k) - v) <= 1e-9 * max(1.0, abs(v)) for k, v in values.items()):
+            return False
         self.session.set_point(**values)
         with self.view.gui_lock:
-            self.view.inputs.refresh()
+            self.view.inputs.sync_sliders()
         self.view.request_redraw()
+        return True
 
     def _on_score_all(self, _event) -> None:
         if self.data is None:
@@ -161,6 +175,8 @@ class DataPanel:
         """The group on screen against the present tyre (called after every redraw)."""
         if self.data is None or self.sweeps is None or not self.sweeps.groups:
             return
+        if self._snap_point():
+            return  # the redraw at the group's point draws this panel again
         group = self._nearest()
         view = VIEWS[self.chart_choice.value]
         x_key, x_scale, x_label, channel = view

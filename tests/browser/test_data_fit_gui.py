@@ -5,6 +5,7 @@ restore the pre-fit state."""
 from __future__ import annotations
 
 import re
+import time
 
 import numpy as np
 import pytest
@@ -51,6 +52,15 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     assert np.all(np.diff(x) >= 0) and np.nanmax(np.abs(measured)) > 1000
     assert np.all(np.isfinite(model))
     page.screenshot(path=str(artifacts_dir / "data-tab.png"), full_page=True)
+
+    # the switch snaps the operating point to the nearest group (here γ = 0, Fz ≈ 4 kN)
+    click(page, page.get_by_label("Snap to groups"))
+    deadline = time.monotonic() + 30
+    while abs(view.session.point.Fz - group.Fz) > 1e-6 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert view.session.point.Fz == pytest.approx(group.Fz, abs=1e-6)
+    assert view.session.point.gamma == pytest.approx(group.gamma, abs=1e-12)
+    click(page, page.get_by_label("Snap to groups"))  # off again
 
     # a λ-only fit (the default): runs in the background, ends converged, curves follow
     dismiss_notifications(page)
