@@ -13,7 +13,7 @@ import pytest
 
 from explorer import cli
 
-SEVEN = {"check", "edit", "eval", "serve", "envelope", "swift", "transient"}
+COMMANDS = {"check", "edit", "eval", "serve", "envelope", "swift", "transient", "data", "fit"}
 
 
 def _listed_commands(help_text: str) -> set[str]:
@@ -21,12 +21,12 @@ def _listed_commands(help_text: str) -> set[str]:
     return set(re.findall(r"^    ([a-z]+)(?= |$)", help_text, re.MULTILINE))
 
 
-def test_help_lists_all_seven_subcommands(capsys) -> None:
+def test_help_lists_every_subcommand(capsys) -> None:
     with pytest.raises(SystemExit) as exit_:
         cli.main(["--help"])
     assert exit_.value.code == 0
     out = capsys.readouterr().out
-    assert _listed_commands(out) == SEVEN
+    assert _listed_commands(out) == COMMANDS
 
 
 def test_installed_entry_point_lists_them_too() -> None:
@@ -36,7 +36,7 @@ def test_installed_entry_point_lists_them_too() -> None:
     exe = str(script) if script.exists() else shutil.which("tyre-explorer")
     done = subprocess.run([exe, "--help"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
-    assert _listed_commands(done.stdout) == SEVEN
+    assert _listed_commands(done.stdout) == COMMANDS
 
 
 def test_a_missing_command_module_is_an_error(monkeypatch) -> None:
