@@ -249,6 +249,7 @@ class TabView:
         """The tab is gone: stop what runs on its behalf (SWIFT playback, a fit)."""
         self.swift.close()
         self.fit_panel.close()
+        self.data_panel.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:

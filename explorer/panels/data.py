@@ -4,23 +4,28 @@ the residuals (measured − model) and the RMS / normalised RMS per channel.
 
 The tab keeps its data set (per browser tab, like the Session's tyre); its charts follow
 every redraw (``draw_text``): the model is evaluated at the measured inputs of the group on
-screen (at most ``SHOWN_POINTS`` of them, evenly taken), so tuning a λ by eye has a score.
-The data set for the whole file is scored at the same time when it has at most
-``ALL_DATA_LIVE`` rows, else on the button "Score all data".
+screen (at most ``2 × SHOWN_POINTS`` of them, evenly taken; one evaluation), so tuning a λ
+by eye has a score. The whole data set is scored once a drag stops (``ALL_DATA_DELAY``
+without a redraw) when it has at most ``ALL_DATA_LIVE`` rows, else on "Score all data".
 """
 
 from __future__ import annotations
 
+import logging
 import math
+import threading
 from pathlib import Path
 
 import numpy as np
 
 from models.errors import TyreFileError
 
+log = logging.getLogger(__name__)
+
 DATA_UPLOAD_BYTES = 64 * 2**20   # the data upload's own cap (a .tir upload has 5 MiB)
 SHOWN_POINTS = 1500              # measured points drawn per chart
-ALL_DATA_LIVE = 10_000           # all-data RMS on every redraw up to this many rows
+ALL_DATA_LIVE = 200_000          # all-data RMS after each drag up to this many rows
+ALL_DATA_DELAY = 0.4             # s without a redraw: the drag has stopped
 
 # Chart choices: (label, measured x channel, x scale to the axis unit, axis label, y).
 VIEWS = {
@@ -51,6 +56,7 @@ class DataPanel:
         self.supports = []
         self._group = None
         self._sent: dict[int, tuple[dict, tuple]] = {}  # scales and axes sent, per chart
+        self._timer: threading.Timer | None = None
         guard = view.guard
         self.upload = gui.add_upload_button(
             "Upload measured data", mime_type="*/*",
@@ -97,6 +103,10 @@ class DataPanel:
             self._adopt(data, (Path(path), Path(path).name))
 
     # -- loading --------------------------------------------------------------------------
+    def close(self) -> None:
+        if self._timer is not None:
+            self._timer.cancel()
+
     def _on_upload(self, event) -> None:
         uploaded = event.target.value
         name = Path(str(uploaded.name or "data.csv")).name
@@ -196,7 +206,7 @@ class DataPanel:
         # One evaluation at the group's rows (evenly thinned to SHOWN_POINTS) for every
         # channel: the model at the measured inputs.
         group_rows = group.rows[np.unique(np.linspace(
-            0, group.rows.size - 1, min(group.rows.size, 4 * SHOWN_POINTS)).astype(int))]
+            0, group.rows.size - 1, min(group.rows.size, 2 * SHOWN_POINTS)).astype(int))]
         result = self._evaluate(state.tyre, group_rows)
         where = {int(r): i for i, r in enumerate(group_rows)}
         rows = np.array([r for r in rows if int(r) in where], dtype=np.int64)
@@ -230,7 +240,24 @@ class DataPanel:
                         f"{rms / peak:.2%} |")
         self.readout.content = "\n".join(text)
         if len(self.data) <= ALL_DATA_LIVE:
-            self.all_md.content = self._all_data_text(state.tyre)
+            self._score_when_still(state.tyre)
+
+    def _score_when_still(self, tyre) -> None:
+        """All-data RMS once no redraw came for ALL_DATA_DELAY (the drag has stopped)."""
+        if self._timer is not None:
+            self._timer.cancel()
+        self._timer = threading.Timer(ALL_DATA_DELAY, self._score_later, args=(tyre,))
+        self._timer.daemon = True
+        self._timer.start()
+
+    def _score_later(self, tyre) -> None:
+        try:
+            text = self._all_data_text(tyre)
+            with self.view.gui_lock:
+                self.all_md.content = text
+            self.view.client.flush()
+        except Exception as err:  # the tab may be gone; never a traceback in the log
+            log.debug("all-data score not shown: %s", err)
 
     def _set(self, chart, data, x_label: str, y_label: str, y: np.ndarray) -> None:
         """Data, axis labels and ranges of one chart (ranges and labels sent only when

@@ -51,6 +51,9 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     assert abs(group.Fz - view.session.point.Fz) < 2500
     assert np.all(np.diff(x) >= 0) and np.nanmax(np.abs(measured)) > 1000
     assert np.all(np.isfinite(model))
+    # the whole data set is scored once the redraws stop
+    page.get_by_text("All data").first.wait_for(timeout=30_000)
+    assert "| Fy |" in panel.all_md.content
     page.screenshot(path=str(artifacts_dir / "data-tab.png"), full_page=True)
 
     # the switch snaps the operating point to the nearest group (here γ = 0, Fz ≈ 4 kN)
