@@ -41,6 +41,7 @@ from models.measured.sweeps import (
     split_sweeps,
 )
 from models.schema import find
+from models.tyre import Tyre
 
 PENALTY_WEIGHT = 10.0
 LOWER_POSITIVE = 1e-6
@@ -53,6 +54,14 @@ def takes_pressure(tyre) -> bool:
     except (TypeError, ValueError):  # pragma: no cover - builtins only
         return False
     return "pressure" in names
+
+
+def required(inputs: dict[str, np.ndarray | None], key: str) -> np.ndarray:
+    """``inputs[key]``, a column every fit has (Fz, κ, α, γ; only V and p may be absent)."""
+    value = inputs[key]
+    if value is None:  # pragma: no cover - build_problem always fills these
+        raise KeyError(f"the fit's inputs have no {key}")
+    return value
 
 
 def evaluate(tyre, inputs: dict[str, np.ndarray | None], use_mode: int, *, limits=True):
@@ -68,7 +77,7 @@ def evaluate(tyre, inputs: dict[str, np.ndarray | None], use_mode: int, *, limit
 class Problem:
     """Everything a solver needs, built once by :func:`build_problem`."""
 
-    tyre: object
+    tyre: Tyre
     mode: FitMode | None
     keys: list[str]
     x0: np.ndarray
@@ -112,9 +121,10 @@ class Problem:
         return out
 
     def _penalties(self, tyre) -> np.ndarray:
+        assert self.corners is not None and self.mode is not None  # checked by the caller
         result = evaluate(tyre, self.corners, self.use_mode)
         out = []
-        fz = np.abs(self.corners["Fz"])
+        fz = np.abs(required(self.corners, "Fz"))
         for name in self.mode.positive:
             if name in result:
                 out.append(self.penalty_weight * np.maximum(
@@ -132,8 +142,9 @@ class Problem:
     def size(self) -> int:
         n = sum(len(r) for r in self.channel_rows.values())
         if self.penalties and self.corners is not None and self.mode is not None:
-            n += len(self.corners["Fz"]) * (len(self.mode.positive) + len(self.signs or {})
-                                             + len(self.mode.at_most_one))
+            per_corner = (len(self.mode.positive) + len(self.signs or {})
+                          + len(self.mode.at_most_one))
+            n += len(required(self.corners, "Fz")) * per_corner
         return n
 
     def constraint_violations(self, tyre) -> list[str]:
@@ -288,8 +299,8 @@ def build_problem(
     scale = {c: max(float(np.max(np.abs(v))), 1e-9) for c, v in measured.items()}
 
     # Terms the data cannot identify: one load level or one camber level.
-    gamma_levels = int(np.max(levels(inputs["gamma"], tolerances.gamma, 1))) + 1
-    load_levels = int(np.max(levels(inputs["Fz"], tolerances.Fz, 1))) + 1
+    gamma_levels = int(np.max(levels(required(inputs, "gamma"), tolerances.gamma, 1))) + 1
+    load_levels = int(np.max(levels(required(inputs, "Fz"), tolerances.Fz, 1))) + 1
     if fit_mode is not None and not user_keys:
         if gamma_levels < 2:
             dropped = [k for k in keys if k in fit_mode.camber]
@@ -346,11 +357,11 @@ def build_problem(
         problem.corners = _corners(inputs)
         # The sign D has in the tyre as loaded, at the centre of the data (mean load,
         # no camber): the side of zero the fit keeps it on.
-        centre = {k: (None if v is None else v[:1] * 0.0 + float(np.mean(inputs[k])))
+        centre = {k: (None if v is None else v[:1] * 0.0 + float(np.mean(required(inputs, k))))
                   for k, v in problem.corners.items() if k not in ("gamma", "kappa")}
         centre["gamma"] = np.zeros(1)
         centre["kappa"] = np.zeros(1)
-        centre["alpha"] = np.full(1, float(np.max(np.abs(inputs["alpha"]))) or 0.1)
+        centre["alpha"] = np.full(1, float(np.max(np.abs(required(inputs, "alpha")))) or 0.1)
         start = evaluate(tyre, centre, use_mode)
         problem.signs = {}
         for name in fit_mode.signed:
@@ -428,16 +439,16 @@ def _influenced_channels(problem: Problem, notes: list[str]):
 
 def _corners(inputs: dict[str, np.ndarray | None]) -> dict[str, np.ndarray | None]:
     """Load and camber extremes × both slip signs: where E ≤ 1, C > 0, D > 0 are held."""
-    fz = (float(np.min(inputs["Fz"])), float(np.max(inputs["Fz"])))
-    ga = (float(np.min(inputs["gamma"])), float(np.max(inputs["gamma"])))
-    amax = max(float(np.max(np.abs(inputs["alpha"]))), 1e-3)
-    kmax = max(float(np.max(np.abs(inputs["kappa"]))), 1e-3)
+    Fz, gamma = required(inputs, "Fz"), required(inputs, "gamma")
+    fz = (float(np.min(Fz)), float(np.max(Fz)))
+    ga = (float(np.min(gamma)), float(np.max(gamma)))
+    amax = max(float(np.max(np.abs(required(inputs, "alpha")))), 1e-3)
+    kmax = max(float(np.max(np.abs(required(inputs, "kappa")))), 1e-3)
     grid = np.array(np.meshgrid(fz, ga, (-amax, amax), (-kmax, kmax), indexing="ij"))
     grid = grid.reshape(4, -1)
     out: dict[str, np.ndarray | None] = {"Fz": grid[0], "gamma": grid[1], "alpha": grid[2],
                                          "kappa": grid[3]}
-    out["Vx"] = (None if inputs.get("Vx") is None
-                 else np.full(grid.shape[1], float(np.mean(inputs["Vx"]))))
-    out["pressure"] = (None if inputs.get("pressure") is None
-                       else np.full(grid.shape[1], float(np.mean(inputs["pressure"]))))
+    for key in ("Vx", "pressure"):
+        column = inputs.get(key)
+        out[key] = None if column is None else np.full(grid.shape[1], float(np.mean(column)))
     return out

@@ -25,6 +25,7 @@ from scipy.optimize import least_squares
 from models.fit.problem import PENALTY_WEIGHT, Problem, build_problem
 from models.measured.data import MeasuredData
 from models.measured.sweeps import Tolerances
+from models.tyre import Tyre
 
 CORRELATION_WARNING = 0.95
 
@@ -132,13 +133,23 @@ class FitReport:
 
 @dataclass
 class FitResult:
-    tyre: object          # the fitted Tyre
-    initial: object       # the tyre before the fit
+    tyre: Tyre            # the fitted Tyre
+    initial: Tyre         # the tyre before the fit
     edits: dict[str, float]
     report: FitReport
 
     def to_tir(self) -> bytes:
         return self.tyre.to_tir()
+
+
+@dataclass
+class _State:
+    """What the residual function has seen: evaluations, the best point, last report."""
+
+    x: np.ndarray
+    n: int = 0
+    best: float = math.inf
+    last: float = 0.0
 
 
 def _cancelled(cancel) -> bool:
@@ -150,7 +161,7 @@ def _cancelled(cancel) -> bool:
 
 
 def fit(
-    tyre,
+    tyre: Tyre,
     data: MeasuredData,
     *,
     mode: str | None = None,
@@ -171,21 +182,21 @@ def fit(
     started = time.perf_counter()
     problem = build_problem(tyre, data, mode=mode, params=params, lambdas=lambdas,
                             tolerances=tolerances, within_validity=within_validity)
-    state = {"n": 0, "best": math.inf, "x": problem.x0.copy(), "last": 0.0}
+    state = _State(x=problem.x0.copy())
 
     def fun(x: np.ndarray) -> np.ndarray:
         if _cancelled(cancel):
             raise FitCancelledError
         r = problem.residuals(x)
-        state["n"] += 1
+        state.n += 1
         cost = float(r @ r)
-        if cost < state["best"]:
-            state["best"], state["x"] = cost, x.copy()
+        if cost < state.best:
+            state.best, state.x = cost, x.copy()
         now = time.perf_counter()
-        if progress is not None and now - state["last"] >= progress_interval:
-            state["last"] = now
-            progress(FitProgress(state["n"], state["best"] / 2,
-                                 dict(zip(problem.keys, map(float, state["x"]), strict=True)),
+        if progress is not None and now - state.last >= progress_interval:
+            state.last = now
+            progress(FitProgress(state.n, state.best / 2,
+                                 dict(zip(problem.keys, map(float, state.x), strict=True)),
                                  now - started))
         return r
 
@@ -213,7 +224,7 @@ def fit(
             m = sum(len(r) for r in problem.channel_rows.values())
             problem.penalty_weight = PENALTY_WEIGHT * math.sqrt(m)
             for _ in range(4):
-                state["best"] = math.inf
+                state.best = math.inf
                 result = solve(np.clip(result.x, problem.lower, problem.upper))
                 njev += int(result.njev or 0)
                 if not problem.constraint_violations(problem.tyre_at(result.x)):
@@ -226,7 +237,7 @@ def fit(
         elif result.status < 0:  # pragma: no cover - improper input, caught above
             status = "failed"
     except FitCancelledError:
-        x, status, message = state["x"], "cancelled", "cancelled by the user"
+        x, status, message = state.x, "cancelled", "cancelled by the user"
     fitted = problem.tyre_at(x)
     after = problem.model_outputs(fitted)
     se, unidentifiable, correlated = _uncertainty(problem, jac, x)
@@ -240,11 +251,11 @@ def fit(
         rms_after={c: _rms(after[c] - problem.measured[c]) for c in problem.channel_rows},
         peak={c: float(np.max(np.abs(problem.measured[c]))) for c in problem.channel_rows},
         points={c: len(r) for c, r in problem.channel_rows.items()},
-        excluded=dict(problem.excluded), evaluations=state["n"], jacobians=njev,
+        excluded=dict(problem.excluded), evaluations=state.n, jacobians=njev,
         seconds=time.perf_counter() - started, status=status, message=message, notes=notes,
         unidentifiable=unidentifiable, correlated=correlated, loss=loss)
     if progress is not None:
-        progress(FitProgress(state["n"], state["best"] / 2,
+        progress(FitProgress(state.n, state.best / 2,
                              dict(zip(problem.keys, map(float, x), strict=True)),
                              report.seconds))
     edits = {k: float(fitted.params[k]) for k in problem.keys}
