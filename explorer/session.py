@@ -22,9 +22,10 @@ session's lock, and readers take a consistent :meth:`snapshot`.
 
 Undo / redo: every change of the edit set (edit, reset, undo, redo) is one step of
 :meth:`Session.undo` / :meth:`Session.redo`; the steps of one slider drag (the same keys
-changed again within UNDO_MERGE_SECONDS) are one step. Loading another tyre starts a
-new history (the GUI asks before it discards edits); a model switch keeps the edits and
-their history.
+changed again within UNDO_MERGE_SECONDS) are one step; so are all the changes inside
+``with session.one_step():`` (a fit's progress updates and its result). Loading another
+tyre starts a new history (the GUI asks before it discards edits); a model switch keeps
+the edits and their history.
 
 Coalescing: :class:`LatestOnly` runs the newest of the jobs submitted while one is
 running and drops the others, so a dragged slider never builds a backlog.
@@ -32,6 +33,7 @@ running and drops the others, so a dragged slider never builds a backlog.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import math
 import threading
@@ -174,6 +176,10 @@ class Session:
         self._undo: list[dict[str, float]] = []
         self._redo: list[dict[str, float]] = []
         self._last_change: tuple[frozenset[str], float] | None = None
+        # Inside one_step(): how deep, and the edit set it started from (None once a new
+        # tyre replaced the history it belonged to).
+        self._step_depth = 0
+        self._step_before: dict[str, float] | None = None
         self.clock: Callable[[], float] = time.monotonic
 
     # -- construction ------------------------------------------------------------------
@@ -399,8 +405,37 @@ class Session:
         if record and merged != before:
             self._record(before, merged)
 
+    @contextlib.contextmanager
+    def one_step(self):
+        """The edit changes made inside are ONE undo step (from the edit set at entry to
+        the one at exit): a fit's many progress updates undo at once. Undo and redo are
+        refused inside (the next update would overwrite them); nests."""
+        with self._lock:
+            self._step_depth += 1
+            if self._step_depth == 1:
+                self._step_before = dict(self._edits)
+        try:
+            yield self
+        finally:
+            with self._lock:
+                self._step_depth -= 1
+                if self._step_depth == 0:
+                    before, self._step_before = self._step_before, None
+                    if before is not None and before != self._edits:
+                        self._undo.append(before)
+                        del self._undo[:-UNDO_DEPTH]
+                        self._redo.clear()
+                    self._last_change = None  # the next edit is a step of its own
+
+    @property
+    def in_step(self) -> bool:
+        """True inside :meth:`one_step` (a fit is applying its values)."""
+        return self._step_depth > 0
+
     def _record(self, before: dict[str, float], after: dict[str, float]) -> None:
         """One undo step from ``before`` (merged with the last one within a drag)."""
+        if self._step_depth:
+            return  # one_step() records the whole change when it ends
         changed = frozenset(k for k in before.keys() | after.keys()
                             if before.get(k) != after.get(k))
         now = self.clock()
@@ -431,7 +466,7 @@ class Session:
 
     def _step(self, source: list, target: list) -> bool:
         with self._lock:
-            if not source:
+            if not source or self._step_depth:
                 return False
             present = self._edits
             self._set_edits(source[-1], record=False)  # raises (nothing changed) if refused
@@ -487,6 +522,7 @@ class Session:
             self._edits = {}
             self._undo.clear()  # a new tyre, a new history
             self._redo.clear()
+            self._step_before = None  # a step begun on the old tyre records nothing
             self._last_change = None
             ranges = slider_ranges(tyre.params, beyond=self._settings.beyond)
             point = default_point(tyre)

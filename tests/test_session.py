@@ -737,6 +737,65 @@ def test_one_slider_drag_is_one_undo_step(session):
     assert session.edits() == [("LMUY", 1.0, 0.8)]
 
 
+def test_edits_inside_one_step_undo_and_redo_at_once(session):
+    clock = _Clock()
+    session.clock = clock
+    session.edit("LMUY", 0.9)
+    clock.now += 5.0
+    with session.one_step():
+        for value in (1.1, 1.2, 1.3):  # different keys, far apart in time: still one
+            session.edit_many({"LKY": value, "LCY": value})
+            clock.now += 5.0
+        assert session.in_step and not session.undo()  # refused while the step is open
+    assert not session.in_step and session.can_undo == 2
+    assert session.undo() and session.edits() == [("LMUY", 1.0, 0.9)]
+    assert session.redo() and session.edits() == [
+        ("LCY", 1.0, 1.3), ("LKY", 1.0, 1.3), ("LMUY", 1.0, 0.9)]
+    with session.one_step():  # no change: no step
+        pass
+    assert session.can_undo == 2 and session.can_redo == 0
+
+
+def test_a_whole_fit_is_one_undo_step_and_a_cancelled_one_too():
+    from explorer.panels.fit import fit_as_one_step
+    from models.measured.synthetic import synthetic_measurement
+
+    car = load_tyre(PRESETS / "tyres" / "mf52_205_60R15_car.tir")
+    data = synthetic_measurement(car.with_params(LMUY=0.9, LKY=1.1), noise=0.0, drift=0.0)
+    session = Session(car)
+    session.clock = _Clock()
+    session.edit("LCX", 1.05)  # an edit the fit does not touch
+    updates = []
+    result = fit_as_one_step(session, data, mode="pure-fy", keys=["LMUY", "LKY"],
+                             progress=lambda p: updates.append(session.can_undo),
+                             progress_interval=0.0)
+    assert result.report.status == "converged" and len(updates) > 3
+    assert set(updates) == {1}  # no step recorded while the fit ran
+    fitted = session.edits()
+    assert session.value("LMUY") == pytest.approx(0.9, abs=1e-6)
+    assert session.can_undo == 2
+    assert session.undo() and session.edits() == [("LCX", 1.0, 1.05)]  # the pre-fit edits
+    assert session.redo() and session.edits() == fitted  # the fitted values again
+
+    # Cancelled after a few updates: the values reached at cancel stay, as one step.
+    session.undo()
+    stop = threading.Event()
+    reached = []
+
+    def progress(p):
+        reached.append(dict(p.values))
+        if len(reached) >= 10:  # a few iterations in: the values have moved
+            stop.set()
+
+    result = fit_as_one_step(session, data, mode="pure-fy", keys=["LMUY", "LKY"],
+                             progress=progress, cancel=stop, progress_interval=0.0)
+    assert result.report.status == "cancelled"
+    assert session.value("LMUY") == pytest.approx(result.edits["LMUY"], abs=0)
+    assert session.value("LMUY") != 1.0 and session.value("LCX") == 1.05
+    assert session.can_undo == 2 and session.can_redo == 0
+    assert session.undo() and session.edits() == [("LCX", 1.0, 1.05)]
+
+
 def test_a_refused_value_changes_nothing_and_records_no_step(session):
     session.edit("LMUY", 0.9)
     with pytest.raises(TyreFileError, match="LFZO"):
