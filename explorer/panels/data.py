@@ -63,6 +63,9 @@ class DataPanel:
             hint=f"TYDEX .tdx, CSV/TSV or MATLAB .mat, at most {DATA_UPLOAD_BYTES // 2**20} "
                  "MiB (larger files: tyre-explorer serve --data PATH)")
         self.upload.on_upload(guard(self._on_upload))
+        # Shown while a file is read: the readers report the fraction of rows parsed.
+        self.read_status = gui.add_markdown("", visible=False)
+        self.read_progress = gui.add_progress_bar(0.0, visible=False, color="teal")
         self.convention = gui.add_dropdown(
             "Sign convention", options=["iso", "sae", "adapted-sae"], initial_value="iso",
             hint="iso = TYDEX W-axis (the models' axes); SAE data is converted on reading")
@@ -128,8 +131,31 @@ class DataPanel:
         """Read ``content``; on a bad file the current data stays (the error is said)."""
         from models.measured import read_data
 
-        data = read_data(content, name=name, convention=self.convention.value)
+        bar = self.read_progress
+
+        def progress(fraction: float) -> None:  # at most CHUNKS (20) calls per file
+            with self.view.gui_lock:
+                bar.value = round(100.0 * fraction, 1)
+            self._flush()
+
+        with self.view.gui_lock:
+            self.read_status.content = f"Reading *{name}* …"
+            bar.value = 0.0
+            self.read_status.visible = bar.visible = True
+        self._flush()
+        try:
+            data = read_data(content, name=name, convention=self.convention.value,
+                             progress=progress)
+        finally:
+            with self.view.gui_lock:
+                self.read_status.visible = bar.visible = False
         self._adopt(data, (content, name))
+
+    def _flush(self) -> None:
+        try:
+            self.view.client.flush()
+        except Exception as err:  # the tab may be gone
+            log.debug("not flushed: %s", err)
 
     def _adopt(self, data, raw) -> None:
         from models.measured import split_sweeps, supported_fits

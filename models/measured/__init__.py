@@ -10,6 +10,7 @@ line.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 from models.errors import TyreFileError
@@ -21,8 +22,10 @@ from models.measured.tydex import read_tydex, write_tydex
 
 
 def read_data(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
-              mapping: str | dict | None = None, convention: str = "iso") -> MeasuredData:
-    """Read measured data from a path or bytes (see the module text)."""
+              mapping: str | dict | None = None, convention: str = "iso",
+              progress: Callable[[float], object] | None = None) -> MeasuredData:
+    """Read measured data from a path or bytes (see the module text); ``progress``
+    (optional) hears the fraction of the rows parsed, ending at 1.0."""
     if convention not in CONVENTIONS:
         raise TyreFileError(f"unknown sign convention {convention!r}; one of "
                             f"{', '.join(CONVENTIONS)}", file=name)
@@ -36,18 +39,23 @@ def read_data(source: str | os.PathLike[str] | bytes, *, name: str | None = None
         label = name or "<data>"
         head = raw[:256].lstrip()
         if label.lower().endswith(".tdx") or head.startswith(b"**"):
-            return read_tydex(raw, name=label, convention=convention)
+            return read_tydex(raw, name=label, convention=convention, progress=progress)
         if label.lower().endswith(".mat") or head.startswith(b"MATLAB"):
-            return read_mat(raw, name=label, mapping=mapping, convention=convention)
-        return read_text_table(raw, name=label, mapping=mapping, convention=convention)
+            return read_mat(raw, name=label, mapping=mapping, convention=convention,
+                        progress=progress)
+        return read_text_table(raw, name=label, mapping=mapping, convention=convention,
+                        progress=progress)
     path = Path(os.fspath(source))
     label = name or str(path)
     suffix = path.suffix.lower()
     if suffix == ".tdx":
-        return read_tydex(path, name=label, convention=convention)
+        return read_tydex(path, name=label, convention=convention,
+                          progress=progress)
     if suffix == ".mat":
-        return read_mat(path, name=label, mapping=mapping, convention=convention)
-    return read_text_table(path, name=label, mapping=mapping, convention=convention)
+        return read_mat(path, name=label, mapping=mapping, convention=convention,
+                        progress=progress)
+    return read_text_table(path, name=label, mapping=mapping, convention=convention,
+                        progress=progress)
 
 
 __all__ = [

@@ -21,6 +21,7 @@ import numpy as np
 
 from models.errors import TyreFileError
 from models.measured.channels import CHANNELS, RIG_NAMES, TYDEX_NAMES, unit_factor
+from models.measured.chunks import Progress, load_block
 from models.measured.data import MeasuredData, finalise, flipped_channels
 from models.measured.tydex import NUMBER
 
@@ -105,9 +106,10 @@ def _is_number(cell: str) -> bool:
 
 
 def read_text_table(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
-                    mapping: Mapping_ | None = None, convention: str = "iso"
-                    ) -> MeasuredData:
-    """Read a CSV / TSV table (header row, optional units row) into :class:`MeasuredData`."""
+                    mapping: Mapping_ | None = None, convention: str = "iso",
+                    progress: Progress | None = None) -> MeasuredData:
+    """Read a CSV / TSV table (header row, optional units row) into :class:`MeasuredData`
+    (``progress(fraction)`` is called as the rows are parsed, see ``chunks``)."""
     flipped_channels(convention)
     if isinstance(source, bytes | bytearray | memoryview):
         raw, name = bytes(source), name or "<table>"
@@ -159,7 +161,7 @@ def read_text_table(source: str | os.PathLike[str] | bytes, *, name: str | None 
             if lines[n].strip() and not lines[n].lstrip().startswith("#")]
     if not body:
         raise TyreFileError("no data rows below the header", file=name, line=start + 1)
-    table = _parse(body, delimiter, header, [i for i, _ in chosen.values()], name)
+    table = _parse(body, delimiter, header, [i for i, _ in chosen.values()], name, progress)
     channels = {}
     for position, (channel, _) in enumerate(chosen.items()):
         channels[channel] = table[:, position] * factors[channel]
@@ -174,19 +176,16 @@ def _split(line: str, delimiter: str | None) -> list[str]:
 
 
 def _parse(body: list[tuple[int, str]], delimiter: str | None, header: list[str],
-           wanted: list[int], name: str) -> np.ndarray:
+           wanted: list[int], name: str, progress: Progress | None = None) -> np.ndarray:
     """The wanted columns as floats: numpy's C parser on the whole body (it checks every
     row's width) when the text is plain ASCII; else, or when it fails, a pass over the
     lines (empty cells NaN) naming the first bad cell."""
     width = len(header)
     text = "\n".join(t for _, t in body)
     if text.isascii() and '"' not in text:
-        try:
-            table = np.loadtxt(io.StringIO(text), dtype=float, ndmin=2, comments=None,
-                               delimiter=delimiter)
-        except ValueError:
-            table = None  # an empty or bad cell, or a row of another width: said below
-        if table is not None and table.shape == (len(body), width):
+        # None for an empty or bad cell, or a row of another width: said below
+        table = load_block(text, len(body), width, delimiter, progress)
+        if table is not None:
             return table[:, wanted]
     out = np.empty((len(body), len(wanted)))
     for row, (line_no, line) in enumerate(body):
@@ -207,8 +206,10 @@ def _parse(body: list[tuple[int, str]], delimiter: str | None, header: list[str]
 
 
 def read_mat(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
-             mapping: Mapping_ | None = None, convention: str = "iso") -> MeasuredData:
-    """A MATLAB v5/v7 ``.mat`` file holding the channels as vectors of one length."""
+             mapping: Mapping_ | None = None, convention: str = "iso",
+             progress: Progress | None = None) -> MeasuredData:
+    """A MATLAB v5/v7 ``.mat`` file holding the channels as vectors of one length
+    (``progress`` hears only 1.0, once it is read: scipy reads it in one call)."""
 
     import scipy.io
 
@@ -252,6 +253,8 @@ def read_mat(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
     if not channels:
         raise TyreFileError(f"no known variable (e.g. SA, SL, IA, FZ, FX, FY, MZ); the file "
                             f"has: {', '.join(header) or 'none'}", file=name)
+    if progress is not None:
+        progress(1.0)
     source_units = {c: f"{header[i]} [{u or '-'}]" for c, (i, u) in chosen.items()}
     return finalise(name, channels, convention=convention, source_units=source_units,
                     warnings=notes)

@@ -36,6 +36,7 @@ from models.measured.channels import (
     TYDEX_NAMES,
     unit_factor,
 )
+from models.measured.chunks import Progress, load_block
 from models.measured.data import MeasuredData, finalise, flipped_channels
 
 # A number as a data file writes it (ASCII digits; nan and inf read, then dropped).
@@ -74,8 +75,9 @@ def _numbers(text: str, count: int | None, what: str, name: str, line: int) -> l
 
 
 def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
-               convention: str = "iso") -> MeasuredData:
-    """Read a TYDEX 1.3 file (path or bytes) into SI, ISO-axis :class:`MeasuredData`."""
+               convention: str = "iso", progress: Progress | None = None) -> MeasuredData:
+    """Read a TYDEX 1.3 file (path or bytes) into SI, ISO-axis :class:`MeasuredData`
+    (``progress(fraction)`` is called as the rows are parsed, see ``chunks``)."""
     flipped_channels(convention)
     if isinstance(source, bytes | bytearray | memoryview):
         raw, name = bytes(source), name or "<tydex>"
@@ -205,7 +207,7 @@ def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = Non
         line_numbers = np.arange(first + 1, end + 1, dtype=np.int64)
     if not line_numbers.size:
         raise TyreFileError("**MEASURDATA has no rows", file=name, line=spans["MEASURDATA"][0])
-    table, line_numbers = _parse_rows(text_block, line_numbers, len(columns), name)
+    table, line_numbers = _parse_rows(text_block, line_numbers, len(columns), name, progress)
     channels: dict[str, np.ndarray] = {}
     for index, (channel, factor, m_off, p_off, si, _key) in enumerate(columns):
         if channel is None:
@@ -216,8 +218,8 @@ def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = Non
                     comments=comments, blocks=kept)
 
 
-def _parse_rows(text: str, line_numbers: np.ndarray, width: int, name: str
-                ) -> tuple[np.ndarray, np.ndarray]:
+def _parse_rows(text: str, line_numbers: np.ndarray, width: int, name: str,
+                progress: Progress | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The data block as an (n, width) float array: numpy's C parser on the whole text
     (it checks every row's width); only when that fails, a pass over the lines to name
     the first bad one. Non-ASCII text always takes the pass (Python's float() reads
@@ -226,11 +228,8 @@ def _parse_rows(text: str, line_numbers: np.ndarray, width: int, name: str
     if "NOTAVAIL" in text.upper():
         text = re.sub(r"(?i)\bNOTAVAIL\b", "nan", text)
     if text.isascii():
-        try:
-            table = np.loadtxt(io.StringIO(text), dtype=float, ndmin=2, comments=None)
-        except ValueError:
-            table = None
-        if table is not None and table.shape == (rows, width):
+        table = load_block(text, rows, width, None, progress)
+        if table is not None:
             return table, line_numbers
     pairs = [(n, t) for n, t in zip(line_numbers.tolist(), text.split("\n"), strict=True)
              if t.strip()]  # slow path: find the row at fault (blank lines skipped)
