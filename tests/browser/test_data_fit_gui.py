@@ -4,7 +4,6 @@ restore the pre-fit state."""
 
 from __future__ import annotations
 
-import re
 import time
 
 import numpy as np
@@ -52,7 +51,8 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     assert np.all(np.diff(x) >= 0) and np.nanmax(np.abs(measured)) > 1000
     assert np.all(np.isfinite(model))
     # the whole data set is scored once the redraws stop
-    page.get_by_text("All data").first.wait_for(timeout=30_000)
+    # (not "All data": that also matches the "Score all data" button, always there)
+    page.get_by_text("(every row in a group)").first.wait_for(timeout=30_000)
     assert "| Fy |" in panel.all_md.content
     page.screenshot(path=str(artifacts_dir / "data-tab.png"), full_page=True)
 
@@ -80,13 +80,66 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     # a coefficient fit, cancelled while it runs
     click(page, page.get_by_label("λ only"))
     expect(page.get_by_label("λ only")).not_to_be_checked(timeout=10_000)
-    # the parameter list follows: the mode's coefficients
-    expect(labelled(page, "Parameters")).to_have_value(
-        re.compile(r"^PCY1,PDY1,.*PVY4"), timeout=10_000)
+    # the checklist follows: one box per coefficient of the mode's set, all ticked
+    fit_panel = view.fit_panel
+    expect(page.get_by_label("PVY4", exact=True)).to_be_checked(timeout=10_000)
+    assert list(fit_panel.checks)[:2] == ["PCY1", "PDY1"] and "PVY4" in fit_panel.checks
+    assert all(handle.value for handle in fit_panel.checks.values())
+    assert page.get_by_label("LMUY", exact=True).locator("visible=true").count() == 0
+    # the user narrows: PVY4 off, and an extra key typed in
+    click(page, page.get_by_label("PVY4", exact=True))
+    expect(page.get_by_label("PVY4", exact=True)).not_to_be_checked(timeout=10_000)
+    labelled(page, "Other keys").fill("LMUY")
+    labelled(page, "Other keys").press("Enter")
+    deadline = time.monotonic() + 30
+    while fit_panel.other_keys.value != "LMUY" and time.monotonic() < deadline:
+        time.sleep(0.05)
+    keys = fit_panel.selected_keys()
+    assert "PVY4" not in keys and keys[0] == "PCY1" and keys[-1] == "LMUY"
+    page.screenshot(path=str(artifacts_dir / "fit-panel-checklist.png"), full_page=True)
     click(page, _button(page, "Fit"))
     page.get_by_text("Fitting").first.wait_for(timeout=30_000)
+    assert "PVY4" not in fit_panel.status.content and "LMUY" in fit_panel.status.content
     click(page, _button(page, "Cancel fit"))
     page.get_by_text("cancelled").first.wait_for(timeout=120_000)
     assert "cancelled" in view.fit_panel.status.content
+    assert "best values reached are kept" in view.fit_panel.status.content
     page.screenshot(path=str(artifacts_dir / "data-fit-cancelled.png"), full_page=True)
+    assert page.errors == []
+
+
+def test_a_large_data_file_shows_read_progress(open_page, tmp_path):
+    """A file of more than CHUNKED_ROWS rows: the Data tab's bar rises while it is read
+    (every value the browser's progress bars take is recorded), then hides."""
+    from models.measured.chunks import CHUNKED_ROWS
+
+    lines = DATA.read_text().splitlines()
+    start = next(i for i, t in enumerate(lines) if t.startswith("ET,")) + 2
+    copies = CHUNKED_ROWS // (len(lines) - start) + 2
+    big = tmp_path / "big.csv"
+    big.write_text("\n".join(lines[:start] + lines[start:] * copies) + "\n")
+    rows = (len(lines) - start) * copies
+    page = open_page()
+    _open_tab(page, "Data")
+    page.evaluate("""() => {
+        window.__barValues = [];
+        const seen = (bar) => window.__barValues.push(
+            Number(bar.getAttribute('aria-valuenow')));
+        new MutationObserver((records) => { for (const r of records) {
+            const bar = r.target.closest?.('[role=progressbar]');
+            if (bar) seen(bar);
+            for (const node of r.addedNodes) {
+                if (node.querySelectorAll) node.querySelectorAll('[role=progressbar]')
+                    .forEach(seen);
+            }
+        } }).observe(document.body, {subtree: true, childList: true, attributes: true,
+                                     attributeFilter: ['aria-valuenow', 'style']});
+    }""")
+    _upload_input(page, "Upload measured data").set_input_files(str(big))
+    page.get_by_text("Fits the data supports: pure-fx").locator("visible=true").first.wait_for(
+        timeout=120_000)
+    assert len(page.view.data_panel.data) == rows
+    values = page.evaluate("() => window.__barValues")
+    assert any(0 < v < 100 for v in values), values  # seen part-way
+    assert not page.view.data_panel.read_progress.visible
     assert page.errors == []
