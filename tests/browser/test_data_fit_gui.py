@@ -105,6 +105,12 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     assert "cancelled" in view.fit_panel.status.content
     assert "best values reached are kept" in view.fit_panel.status.content
     page.screenshot(path=str(artifacts_dir / "data-fit-cancelled.png"), full_page=True)
+    # another mode: a fresh checklist of its coefficients, all ticked again
+    click(page, labelled(page, "Fit mode"))  # a Mantine combobox: open it, pick the option
+    click(page, page.get_by_role("option", name="pure-fx", exact=True).first)
+    expect(page.get_by_label("PCX1", exact=True)).to_be_checked(timeout=10_000)
+    assert page.get_by_label("PCY1", exact=True).count() == 0
+    assert "PCY1" not in fit_panel.checks and all(h.value for h in fit_panel.checks.values())
     assert page.errors == []
 
 
