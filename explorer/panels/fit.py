@@ -83,6 +83,15 @@ class FitPanel:
             self.restore_button.on_click(guard(self._on_restore))
             self.status = gui.add_markdown("Load measured data to fit.")
         self._on_mode(None)
+        # Another tyre may have other keys: the checklist is rebuilt when the file changes
+        # (not on edits: a fit's own updates must not reset the user's ticks).
+        self._checked_for = self.session.baseline
+        self._unsubscribe = self.session.subscribe(self._on_session)
+
+    def _on_session(self, session) -> None:
+        if session.baseline is not self._checked_for:
+            self._checked_for = session.baseline
+            self._on_mode(None)
 
     # -- controls -------------------------------------------------------------------------
     def _on_mode(self, _event) -> None:
@@ -215,3 +224,4 @@ class FitPanel:
 
     def close(self) -> None:
         self._cancel.set()
+        self._unsubscribe()

@@ -111,6 +111,13 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     expect(page.get_by_label("PCX1", exact=True)).to_be_checked(timeout=10_000)
     assert page.get_by_label("PCY1", exact=True).count() == 0
     assert "PCY1" not in fit_panel.checks and all(h.value for h in fit_panel.checks.values())
+    # the user's ticks stay through edits, and the list is rebuilt for another file
+    click(page, page.get_by_label("PCX1", exact=True))
+    expect(page.get_by_label("PCX1", exact=True)).not_to_be_checked(timeout=10_000)
+    view.session.edit("LMUX", 0.9)
+    assert not fit_panel.checks["PCX1"].value
+    view.session.load_path(PRESETS / "tyres" / "mf52_205_60R15_car.tir")
+    expect(page.get_by_label("PCX1", exact=True)).to_be_checked(timeout=10_000)
     assert page.errors == []
 
 
