@@ -2,8 +2,13 @@
 
 ``ExplorerApp(tyre_path, road_path=None, host="127.0.0.1", port=8080)`` loads the tyre
 once (a bad file fails here, before any server starts), starts viser bound to ``host``
-(viser's own default would be every interface) and builds each browser tab's GUI in
-``on_client_connect`` on ``client.gui``, so tabs never share state.
+(viser's own default would be every interface) behind :mod:`explorer.server_guard`
+(requests from elsewhere refused; a per-launch token, on by default for a host that is
+not loopback) and builds each browser tab's GUI in ``on_client_connect`` on
+``client.gui``, so tabs never share state.
+
+The presets are package data: ``explorer/presets/`` of an installed wheel (setup.py maps
+the repository's ``presets/`` there), else ``presets/`` of the source tree.
 """
 
 from __future__ import annotations
@@ -14,14 +19,23 @@ import threading
 import time
 from pathlib import Path
 
+from explorer.server_guard import Access, guarded_server, is_loopback, new_token
 from explorer.session import Session, check_model, read_tyre
 from explorer.view import TabView, Timings
 
 log = logging.getLogger(__name__)
 
 ROOT = Path(__file__).resolve().parents[1]
-PRESET_TYRES = ROOT / "presets" / "tyres"
-PRESET_ROADS = ROOT / "presets" / "roads"
+
+
+def _presets_root() -> Path:
+    installed = Path(__file__).resolve().parent / "presets"  # a wheel's package data
+    return installed if installed.is_dir() else ROOT / "presets"  # the repository's
+
+
+PRESETS = _presets_root()
+PRESET_TYRES = PRESETS / "tyres"
+PRESET_ROADS = PRESETS / "roads"
 DEFAULT_TYRE = PRESET_TYRES / "swift_205_60R15_manual.tir"
 DEFAULT_ROAD = PRESET_ROADS / "cleat_10x50mm.rdf"
 
@@ -47,9 +61,10 @@ class ExplorerApp:
         host: str = "127.0.0.1",
         port: int = 8080,
         verbose: bool = True,
+        token: bool | str | None = None,
     ) -> None:
-        import viser
-
+        """``token``: None (default) — a new token when ``host`` is not loopback; True — a
+        new token anyway; False — none; a string — that token."""
         from models.rdf import read_rdf
 
         tyre_path = Path(tyre_path)
@@ -68,7 +83,11 @@ class ExplorerApp:
         self.timings = Timings()
         self.views: dict[int, TabView] = {}
         self._lock = threading.Lock()
-        self.server = viser.ViserServer(host=host, port=port, verbose=verbose)
+        if token is None:
+            token = not is_loopback(host)
+        self.token = new_token() if token is True else (token or None)
+        self.server, self.guard = guarded_server(Access(host, self.token), host=host,
+                                                 port=port, verbose=verbose)
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
 
@@ -78,14 +97,17 @@ class ExplorerApp:
 
     @property
     def url(self) -> str:
+        """The address to open (with the token, when there is one)."""
         host = self.server.get_host()
-        return f"http://{'127.0.0.1' if host in ('0.0.0.0', '::') else host}:{self.port}"
+        host = "127.0.0.1" if host in ("0.0.0.0", "::", "") else host
+        host = f"[{host}]" if ":" in host else host
+        return f"http://{host}:{self.port}/" + (f"?token={self.token}" if self.token else "")
 
     def _on_connect(self, client) -> None:
         try:
             session = Session(self.tyre, road=self.road)
             view = TabView(client, session, presets=self.presets, roads=self.roads,
-                           timings=self.timings)
+                           timings=self.timings, loop=self.server.get_event_loop())
         except Exception as err:  # never a traceback from a connecting tab
             log.error("building the GUI of tab %s failed: %s: %s", client.client_id,
                       type(err).__name__, err)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import math
 
+from explorer.markup import md_text
 from models.schema import ModelKind, find, scaling_factors
 
 LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
@@ -143,7 +144,7 @@ class TyreControls:
         s = self.session
         now = s.value(key)
         loaded = s.baseline.params.get(key)
-        lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
+        lines = [f"**{md_text(key)}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
         if spec:
             lines.append(spec.explanation)
         unit = _si_unit(spec)

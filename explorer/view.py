@@ -38,8 +38,10 @@ from pathlib import Path
 
 from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
 from explorer.controls import TyreControls
+from explorer.markup import md_code, md_text
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
+from explorer.server_guard import set_upload_cap
 from explorer.session import MAX_UPLOAD_BYTES, Session
 from explorer.teaching import fmt, teaching_markdown
 from models.errors import TyreFileError
@@ -111,7 +113,8 @@ class TabView:
     """Builds and drives the GUI of one client (browser tab) around its own Session."""
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
-                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+                 roads: dict[str, Path], timings: Timings | None = None,
+                 loop: asyncio.AbstractEventLoop | None = None) -> None:
         self.client = client
         self.session = session
         self.presets = presets
@@ -119,9 +122,9 @@ class TabView:
         self.timings = timings
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
-        # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
-        # redraw runs in the calling thread, as before)
-        self._loop: asyncio.AbstractEventLoop | None = getattr(client.gui, "_event_loop", None)
+        # viser's event loop (ViserServer.get_event_loop(); without it the redraw runs in
+        # the session's redraw thread)
+        self._loop = loop
         self._redraw_lock = threading.Lock()
         self._redraw_pending = False
         self._last_tyre = None
@@ -317,6 +320,7 @@ class TabView:
         self.upload = gui.add_upload_button(
             "Upload .tir", mime_type="*/*",
             hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // 2**20} MiB")
+        set_upload_cap(self.upload, MAX_UPLOAD_BYTES)  # refused while it arrives
         self.upload.on_upload(self.guard(self._on_upload))
         download = gui.add_button("Download edited .tir",
                                   hint="The loaded file with only the edited values changed")
@@ -352,7 +356,8 @@ class TabView:
         elif not is_swift:
             self.swift_note.content = (
                 "SWIFT needs a SWIFT-Tyre file (PROPERTY_FILE_FORMAT = 'SWIFT-TYRE'); "
-                f"**{self.session.baseline.document.name}** is {self.session.detected_model}.")
+                f"**{md_text(self.session.baseline.document.name)}** is "
+                f"{self.session.detected_model}.")
         elif self._swift_panel is None:
             self.swift_note.content = (
                 "SWIFT-Tyre 1.0 rigid ring over the road of the File tab. The 3-D scene "
@@ -573,7 +578,7 @@ class TabView:
         tyre = state.tyre
         n = len(tyre.edits)
         edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
-        return (f"**{tyre.document.name}**  \n{tyre.model} · FNOMIN "
+        return (f"**{md_text(tyre.document.name)}**  \n{tyre.model} · FNOMIN "
                 f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
                 f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
 
@@ -597,7 +602,7 @@ class TabView:
 
     def _file_info(self, state) -> str:
         tyre = state.tyre
-        lines = [f"### {tyre.document.name}",
+        lines = [f"### {md_text(tyre.document.name)}",
                  f"Detected model **{self.session.detected_model}**, evaluated as "
                  f"**{tyre.model}** · USE_MODE {tyre.use_mode} · FNOMIN "
                  f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
@@ -605,7 +610,7 @@ class TabView:
         warnings = tyre.warnings
         if warnings:
             lines.append(f"\n**{len(warnings)} note(s) on reading the file:**\n")
-            lines += [f"- `{w}`" for w in warnings[:30]]
+            lines += [f"- {md_code(w)}" for w in warnings[:30]]
             if len(warnings) > 30:
                 lines.append(f"- … and {len(warnings) - 30} more")
         return "\n".join(lines)
@@ -618,6 +623,6 @@ class TabView:
                 "| key | symbol | as loaded | now |", "|---|---|---|---|"]
         for key, old, new in edits:
             spec = find(key)
-            rows.append(f"| `{key}` | {spec.symbol if spec else ''} | {fmt(old, 6)} | "
+            rows.append(f"| {md_text(key)} | {spec.symbol if spec else ''} | {fmt(old, 6)} | "
                         f"**{fmt(new, 6)}** |")
         return "\n".join(rows)

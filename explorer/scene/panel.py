@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 from viser import uplot
 
+from explorer.markup import md_text
 from explorer.scene import plots
 from explorer.scene import poses as p
 from explorer.scene import recording as rec
@@ -331,14 +332,14 @@ class SwiftPanel:
             prepared = prepare(tyre, road, inputs)
         except TyreFileError as exc:  # e.g. a tyre without rigid-ring data: said in the tab
             log.warning("SWIFT run not possible: %s", exc)
-            self.status.content = (f"**No SWIFT run:** {exc}. The scene below is the last "
+            self.status.content = (f"**No SWIFT run:** {md_text(exc)}. The scene below is the last "
                                    "run's; load a SWIFT-Tyre file to run again.")
             self.progress.visible = False
             self.set_playing(False)
             return
         except Exception as exc:  # shown to the user; the previous run stays on screen
             log.exception("SWIFT run failed")
-            self.status.content = f"**Run failed:** {exc}"
+            self.status.content = f"**Run failed:** {md_text(exc)}"
             self.progress.visible = False
             return
         self.last_run_seconds = time.perf_counter() - started
@@ -350,7 +351,7 @@ class SwiftPanel:
         self.progress.visible = False
         d = prepared.anim.data
         self.status.content = (
-            f"**{prepared.road_name}** at {inputs.speed:g} m/s — {len(d)} samples over "
+            f"**{md_text(prepared.road_name)}** at {inputs.speed:g} m/s — {len(d)} samples over "
             f"{prepared.anim.duration:.3f} s, simulated in {self.last_run_seconds:.2f} s. "
             f"Peak Fz {d['Fz'].max() / 1000:.2f} kN, Fx {d['Fx'].min() / 1000:+.2f} … "
             f"{d['Fx'].max() / 1000:+.2f} kN.")

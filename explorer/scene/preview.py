@@ -13,9 +13,9 @@ from pathlib import Path
 
 import viser
 
+from explorer.app import DEFAULT_TYRE
 from explorer.scene.panel import SwiftPanel
-
-DEFAULT_TYRE = Path(__file__).resolve().parents[2] / "presets/tyres/swift_205_60R15_manual.tir"
+from explorer.server_guard import Access, guarded_server, is_loopback, new_token
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -31,7 +31,11 @@ def main(argv: list[str] | None = None) -> int:
 
     road = read_rdf(Path(args.road)) if args.road else None
     session = Session.from_file(args.tyre, road=road)
-    server = viser.ViserServer(host=args.host, port=args.port, label="SWIFT 3-D preview")
+    token = None if is_loopback(args.host) else new_token()
+    server, _guard = guarded_server(Access(args.host, token), host=args.host, port=args.port,
+                                    label="SWIFT 3-D preview")
+    if token:
+        print(f"open http://127.0.0.1:{server.get_port()}/?token={token}", flush=True)
     panels: dict[int, SwiftPanel] = {}
 
     @server.on_client_connect
