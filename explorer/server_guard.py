@@ -36,6 +36,7 @@ viser has no hook for any of this, so this module is the one place (with
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import dataclasses
 import hmac
@@ -318,12 +319,15 @@ class Guard:
         if state is None:
             return True  # not a transfer viser knows: it ignores the part
         state.received += len(message.content)
+        last = len(state.seen) + 1 == state.parts
         reason = None
         if not 0 <= message.part_index < state.parts or message.part_index in state.seen:
             reason = f"part {message.part_index} is out of order"
-        elif state.received > state.size:
-            reason = (f"more than the {state.size} bytes it announced arrived "
-                      f"({state.received} so far)")
+        elif state.received > state.size or (state.received == state.size) != last:
+            # also the bytes complete before the parts (viser would acknowledge the total,
+            # and the browser say "uploaded"), or the parts before the bytes
+            reason = (f"its parts do not add up to the {state.size} bytes it announced "
+                      f"({state.received} in {len(state.seen) + 1} of {state.parts} parts)")
         if reason is not None:
             del conn.transfers[transfer]
             self._refuse_upload(conn, transfer, state.component, state.filename,
@@ -336,7 +340,6 @@ class Guard:
 
     def _refuse_upload(self, conn: GuardedConnection, transfer: str, component: str,
                        filename: str, size: int, reason: str) -> None:
-        from viser import _messages
 
         self.refusals += 1
         conn.remember_refused(transfer)
@@ -344,6 +347,16 @@ class Guard:
         client = self._client(conn)
         if client is None:
             return
+        # After viser's tasks for the frames already passed on (they were created before
+        # this call and run first), so that its state of this upload exists to be dropped
+        # and its last acknowledgement precedes ours.
+        asyncio.get_running_loop().call_soon(
+            self._close_upload, client, transfer, component, filename, size, reason)
+
+    def _close_upload(self, client, transfer: str, component: str, filename: str,
+                      size: int, reason: str) -> None:
+        from viser import _messages
+
         # Drop what viser buffered of it (nothing for a refusal at the start).
         for gui in (client.gui, self.server.gui):
             gui._current_file_upload_states.pop(transfer, None)
