@@ -161,7 +161,7 @@ def test_a_wildcard_host_needs_the_token_and_accepts_any_host_name():
 # -- what a connected client may send ----------------------------------------------------------
 def test_malformed_frames_and_share_requests_are_one_log_line_each(app, caplog, capfd):
     tab, view = open_tab(app)
-    fz = uuid_of(view.sliders["Fz"])
+    fz = uuid_of(view.inputs.sliders["Fz"])
     caplog.clear()
     with caplog.at_level(logging.WARNING):
         tab.send_raw("a text frame")
@@ -190,7 +190,7 @@ def test_malformed_frames_and_share_requests_are_one_log_line_each(app, caplog, 
 @pytest.mark.parametrize("value", [1e9, -5.0, math.nan, math.inf, "4000", True])
 def test_a_value_outside_its_controls_range_is_refused_with_a_message(app, value, caplog):
     tab, view = open_tab(app)
-    slider = view.sliders["Fz"]
+    slider = view.inputs.sliders["Fz"]
     before = view.session.point.Fz
     with caplog.at_level(logging.WARNING):
         tab.send("GuiUpdateMessage", uuid=uuid_of(slider), updates={"value": value})
@@ -207,9 +207,9 @@ def test_a_value_outside_its_controls_range_is_refused_with_a_message(app, value
 
 def test_a_crafted_swift_distance_is_refused_before_any_run(app):
     tab, view = open_tab(app)
-    tab.send("GuiUpdateMessage", uuid=uuid_of(view.swift_open), updates={"value": True})
-    wait_until(lambda: view._swift_panel is not None, timeout=60, what="the SWIFT panel")
-    panel = view._swift_panel
+    tab.send("GuiUpdateMessage", uuid=uuid_of(view.swift.open_button), updates={"value": True})
+    wait_until(lambda: view.swift.scene_panel is not None, timeout=60, what="the SWIFT panel")
+    panel = view.swift.scene_panel
     tab.send("GuiUpdateMessage", uuid=uuid_of(panel.distance), updates={"value": 4000.0})
     tab.wait_for(lambda m: m.get("type") == "NotificationShowMessage"
                  and "Distance [m]" in m["props"]["body"])
@@ -268,7 +268,7 @@ def assert_refused_once(tab: RawTab, transfer: str, size: int) -> None:
 
 def test_an_upload_announced_too_large_is_refused_at_once_and_memory_stays_flat(app):
     tab, view = open_tab(app)
-    component = uuid_of(view.upload)
+    component = uuid_of(view.file_panel.upload)
     tyre = view.session.tyre
     start = rss()
     transfer = start_upload(tab, component, 150 * 10**6)
@@ -277,7 +277,7 @@ def test_an_upload_announced_too_large_is_refused_at_once_and_memory_stays_flat(
     send_parts(tab, component, transfer, 120, MiB)  # what the client sends anyway: dropped
     wait_until(lambda: app.guard.refusals and not view.client.gui._current_file_upload_states,
                what="no upload state")
-    tab.send("GuiUpdateMessage", uuid=uuid_of(view.sliders["Fz"]), updates={"value": 4100.0})
+    tab.send("GuiUpdateMessage", uuid=uuid_of(view.inputs.sliders["Fz"]), updates={"value": 4100.0})
     wait_until(lambda: view.session.point.Fz == 4100.0, what="the parts to be consumed")
     assert rss() - start < 40 * MiB, f"memory grew {(rss() - start) / MiB:.0f} MiB"
     assert view.session.tyre is tyre  # the tyre is kept
@@ -286,13 +286,13 @@ def test_an_upload_announced_too_large_is_refused_at_once_and_memory_stays_flat(
 
 def test_a_never_finishing_upload_is_refused_when_it_passes_its_size(app):
     tab, view = open_tab(app)
-    component = uuid_of(view.upload)
+    component = uuid_of(view.file_panel.upload)
     start = rss()
     transfer = start_upload(tab, component, 4 * MiB, parts=8)  # within the cap
     send_parts(tab, component, transfer, 8, 3 * MiB // 2)  # parts three times their size
     assert_refused_once(tab, transfer, 4 * MiB)
     send_parts(tab, component, transfer, 150, MiB)  # and on and on
-    tab.send("GuiUpdateMessage", uuid=uuid_of(view.sliders["Fz"]), updates={"value": 4200.0})
+    tab.send("GuiUpdateMessage", uuid=uuid_of(view.inputs.sliders["Fz"]), updates={"value": 4200.0})
     wait_until(lambda: view.session.point.Fz == 4200.0, what="the parts to be consumed")
     assert not view.client.gui._current_file_upload_states, "the partial data are dropped"
     assert rss() - start < 40 * MiB, f"memory grew {(rss() - start) / MiB:.0f} MiB"
@@ -302,7 +302,7 @@ def test_a_never_finishing_upload_is_refused_when_it_passes_its_size(app):
 
 def test_protocol_breaking_uploads_are_refused(app):
     tab, view = open_tab(app)
-    component = uuid_of(view.upload)
+    component = uuid_of(view.file_panel.upload)
     bad = start_upload(tab, component, MiB, parts=10**6)  # a million parts for 1 MiB
     tab.wait_for(lambda m: m.get("type") == "NotificationShowMessage"
                  and "not possible" in m["props"]["body"])
@@ -317,18 +317,18 @@ def test_protocol_breaking_uploads_are_refused(app):
 
 def test_each_upload_control_has_its_own_cap(app):
     tab, view = open_tab(app)
-    assert upload_cap(uuid_of(view.upload)) == 5 * MiB
+    assert upload_cap(uuid_of(view.file_panel.upload)) == 5 * MiB
     assert upload_cap("no-such-control") == DEFAULT_UPLOAD_CAP
-    set_upload_cap(view.upload, 64 * MiB)
+    set_upload_cap(view.file_panel.upload, 64 * MiB)
     try:
-        transfer = start_upload(tab, uuid_of(view.upload), 10 * MiB)
-        send_parts(tab, uuid_of(view.upload), transfer, 1, 512 * 1024)
+        transfer = start_upload(tab, uuid_of(view.file_panel.upload), 10 * MiB)
+        send_parts(tab, uuid_of(view.file_panel.upload), transfer, 1, 512 * 1024)
         ack = tab.wait_for(lambda m: m.get("type") == "FileTransferPartAck"
                            and m["transfer_uuid"] == transfer)
         assert ack["transferred_bytes"] == 512 * 1024  # under its own cap: accepted
         assert not tab.notifications("Upload refused")
     finally:
-        set_upload_cap(view.upload, 5 * MiB)
+        set_upload_cap(view.file_panel.upload, 5 * MiB)
     tab.close()
 
 
@@ -337,14 +337,14 @@ def test_a_good_upload_still_loads(app):
 
     tab, view = open_tab(app)
     content = (PRESETS / "tyres" / "mf52_205_60R15_car.tir").read_bytes()
-    transfer = start_upload(tab, uuid_of(view.upload), len(content), parts=1,
+    transfer = start_upload(tab, uuid_of(view.file_panel.upload), len(content), parts=1,
                             name="<img src=x>.tir")
-    tab.send("FileTransferPart", source_component_uuid=uuid_of(view.upload),
+    tab.send("FileTransferPart", source_component_uuid=uuid_of(view.file_panel.upload),
              transfer_uuid=transfer, part_index=0, content=content)
     wait_until(lambda: view.session.tyre.document.name == "<img src=x>.tir",
                what="the upload to load")
-    wait_until(lambda: "img" in view.file_info.content, what="the file info")
+    wait_until(lambda: "img" in view.file_panel.file_info.content, what="the file info")
     # user text in markdown is text: no tag survives (see test_markup for the rules)
-    for markdown in (view.file_info.content, view.header.content):
+    for markdown in (view.file_panel.file_info.content, view.summary.header.content):
         assert "<img" not in markdown and "&#60;img src&#61;x&#62;" in markdown
     tab.close()

@@ -42,22 +42,22 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
 
         content = (PRESETS / "tyres" / "swift_205_60R15_manual.tir").read_bytes()
         transfer = str(uuid.uuid4())
-        tab.send("FileTransferStartUpload", source_component_uuid=uuid_of(view.upload),
+        tab.send("FileTransferStartUpload", source_component_uuid=uuid_of(view.file_panel.upload),
                  transfer_uuid=transfer, filename="uploaded.tir", mime_type="",
                  part_count=1, size_bytes=len(content))
-        tab.send("FileTransferPart", source_component_uuid=uuid_of(view.upload),
+        tab.send("FileTransferPart", source_component_uuid=uuid_of(view.file_panel.upload),
                  transfer_uuid=transfer, part_index=0, content=content)
         wait_until(lambda: view.session.tyre.document.name == "uploaded.tir"
                    and "LMUY" in view.tyre_controls.lambdas
                    and view.tyre_controls.lambdas["LMUY"]._impl.removed is False, what="upload")
         time.sleep(0.3)  # the controls of the new tyre are in place
-        set_value(view.sliders["alpha"], 3.0)
-        set_value(view.sliders["Fz"], 4500.0)
+        set_value(view.inputs.sliders["alpha"], 3.0)
+        set_value(view.inputs.sliders["Fz"], 4500.0)
         set_value(view.tyre_controls.lambdas["LMUY"], 0.8)
         wait_until(lambda: view.session.edits(), what="the λ edit")
-        set_value(view.swift_open, True)
-        wait_until(lambda: view._swift_panel is not None, timeout=60, what="SWIFT panel")
-        panel = view._swift_panel
+        set_value(view.swift.open_button, True)
+        wait_until(lambda: view.swift.scene_panel is not None, timeout=60, what="SWIFT panel")
+        panel = view.swift.scene_panel
         set_value(panel.speed, 12.0)
         wait_until(lambda: panel._prepared is not None
                    and panel._prepared.inputs.speed == 12.0, timeout=90, what="SWIFT run")
@@ -65,7 +65,7 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
             set_value(button, True)
         wait_until(lambda: len(tab.messages("FileTransferStartDownload")) >= 2, timeout=90,
                    what="the SWIFT downloads")
-        set_value(view.preset, "mf52_205_60R15_car.tir")
+        set_value(view.file_panel.preset, "mf52_205_60R15_car.tir")
         download = next(h for h in view.client.gui._gui_input_handle_from_uuid.values()
                     if getattr(h._impl.props, "label", "") == "Download edited .tir")
         set_value(download, True)
