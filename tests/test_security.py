@@ -348,3 +348,55 @@ def test_a_good_upload_still_loads(app):
     for markdown in (view.file_panel.file_info.content, view.summary.header.content):
         assert "<img" not in markdown and "&#60;img src&#61;x&#62;" in markdown
     tab.close()
+
+
+# -- the serve command -----------------------------------------------------------------------
+@pytest.fixture
+def serve_once(monkeypatch):
+    """Run `tyre-explorer serve ...` until the app would serve forever; the app is kept."""
+    started = []
+
+    def stop_instead(self):
+        started.append(self)
+        self.stop()
+
+    monkeypatch.setattr(ExplorerApp, "serve_forever", stop_instead)
+
+    def run(*argv: str):
+        from explorer.cli import main
+
+        assert main(["serve", *argv]) == 0
+        return started[-1]
+
+    return run
+
+
+def test_serve_on_every_interface_warns_and_prints_the_address_with_the_token(
+        serve_once, capsys):
+    app = serve_once("--host", "0.0.0.0", "--port", "0")
+    out, err = capsys.readouterr()
+    assert "reachable from the network" in err
+    assert app.token and f"/?token={app.token}" in out
+    assert f"http://127.0.0.1:{app.port}/?token={app.token}" in out
+
+
+def test_serve_on_loopback_needs_no_token_unless_asked(serve_once, capsys):
+    app = serve_once("--port", "0")
+    out, err = capsys.readouterr()
+    assert app.token is None and "token" not in out and "warning" not in err
+    app = serve_once("--port", "0", "--token")
+    out, _err = capsys.readouterr()
+    assert app.token and f"?token={app.token}" in out
+
+
+def test_a_frame_larger_than_any_the_gui_sends_closes_that_connection_only(app, capfd):
+    tab, view = open_tab(app)
+    other, other_view = open_tab(app)
+    tab.send_raw(b"\x00" * (3 * MiB))  # over the 2 MiB frame limit
+    wait_until(lambda: view.client.client_id not in app.server.get_clients(),
+               what="the connection to close")
+    other.send("GuiUpdateMessage", uuid=uuid_of(other_view.inputs.sliders["Fz"]),
+               updates={"value": 3900.0})
+    wait_until(lambda: other_view.session.point.Fz == 3900.0, what="the other tab")
+    assert "Traceback" not in capfd.readouterr().err
+    other.close()
