@@ -308,7 +308,8 @@ class Guard:
         if reason is not None:
             self._refuse_upload(conn, transfer, uuid, message.filename, size, reason)
             return False
-        conn.transfers[transfer] = _Transfer(uuid, message.filename, size, parts, cap)
+        if parts:  # (an empty file is complete at its start)
+            conn.transfers[transfer] = _Transfer(uuid, message.filename, size, parts, cap)
         return True
 
     def _admit_upload_part(self, conn: GuardedConnection, message) -> bool:

@@ -315,6 +315,19 @@ def test_protocol_breaking_uploads_are_refused(app):
     tab.close()
 
 
+def test_empty_uploads_take_no_upload_slot(app):
+    tab, view = open_tab(app)
+    component = uuid_of(view.file_panel.upload)
+    for _ in range(6):  # more than MAX_TRANSFERS
+        start_upload(tab, component, 0, parts=0, name="empty.tir")
+    transfer = start_upload(tab, component, 1000, parts=1)
+    send_parts(tab, component, transfer, 1, 1000)
+    tab.wait_for(lambda m: m.get("type") == "FileTransferPartAck"
+                 and m["transfer_uuid"] == transfer and m["transferred_bytes"] == 1000)
+    assert not tab.notifications("Upload refused")
+    tab.close()
+
+
 def test_each_upload_control_has_its_own_cap(app):
     tab, view = open_tab(app)
     assert upload_cap(uuid_of(view.file_panel.upload)) == 5 * MiB
