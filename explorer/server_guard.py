@@ -58,6 +58,8 @@ log = logging.getLogger(__name__)
 
 MiB = 2**20
 DEFAULT_UPLOAD_CAP = 5 * MiB  # an upload control without its own cap (.tir, .rdf)
+TYRE_FILE_CAP = 5 * MiB  # .tir and .rdf uploads
+MEASURED_DATA_CAP = 64 * MiB  # a measured-data upload (CSV)
 MAX_FRAME_BYTES = 2 * MiB  # one websocket frame; viser's client sends uploads in 512 KiB parts
 MIN_PART_BYTES = 16 * 1024  # an announced part count above size / this is not viser's client
 MAX_TRANSFERS = 4  # uploads in flight per tab
@@ -201,12 +203,10 @@ class Guard:
             reason = f"Origin {headers.get('Origin')!r} is not this server's"
         upgrade = (headers.get("Upgrade") or "").lower() == "websocket"
         query_token = None if upgrade else _query_token(request.path)
-        token_ok = True
         if reason is None and self.access.token is not None:
             cookie = self.access.cookie_token(headers.get("Cookie"), port)
-            token_ok = self.access.token_matches(cookie) or (
-                not upgrade and self.access.token_matches(query_token))
-            if not token_ok:
+            if not (self.access.token_matches(cookie)
+                    or (not upgrade and self.access.token_matches(query_token))):
                 reason = "no valid token (open the address printed when the server started)"
         if reason is not None:
             self.refusals += 1
@@ -243,7 +243,11 @@ class Guard:
         if cls is None:
             return self._drop(conn, f"unknown message type {kind[:40]!r}")
         fields = {k: v for k, v in mapping.items() if k != "type"}
-        try:
+        try:  # as viser will read it (it fails on e.g. an unknown field) ...
+            Message.deserialize(raw)
+        except Exception as err:
+            return self._drop(conn, f"a malformed {kind} ({type(err).__name__}: {err})")
+        try:  # ... and with the field types it declares (viser does not check them)
             message = msgspec.convert(fields, cls)
         except (msgspec.ValidationError, TypeError, ValueError) as err:
             return self._drop(conn, f"a malformed {kind} ({err})")

@@ -170,6 +170,7 @@ def test_malformed_frames_and_share_requests_are_one_log_line_each(app, caplog, 
         tab.send("NoSuchMessage")
         tab.send("GuiUpdateMessage", uuid=5, updates=1)
         tab.send("GuiUpdateMessage", uuid=fz, updates={"no_such_prop": 1})
+        tab.send("GuiUpdateMessage", uuid=fz, updates={"value": 1.0}, no_such_field=1)
         tab.send("FileTransferPart", source_component_uuid=None, transfer_uuid="t",
                  part_index="x", content=b"")
         tab.send("ShareUrlRequest")
@@ -178,7 +179,7 @@ def test_malformed_frames_and_share_requests_are_one_log_line_each(app, caplog, 
         tab.send("GuiUpdateMessage", uuid=fz, updates={"value": 3210.0})
         wait_until(lambda: view.session.point.Fz == 3210.0, what="the valid update")
     guard_lines = [r for r in caplog.records if r.name == GUARD_LOG]
-    assert len(guard_lines) == 9, [r.getMessage() for r in guard_lines]
+    assert len(guard_lines) == 10, [r.getMessage() for r in guard_lines]
     assert all(r.exc_info is None for r in caplog.records)
     assert sum("ShareUrl" in r.getMessage() for r in guard_lines) == 2
     assert app.server._share_tunnel is None  # no tunnel process was started
