@@ -110,3 +110,23 @@ def test_html_in_a_file_name_is_shown_as_text(open_page, tmp_path):
     assert page.locator("img[src='x']").count() == 0
     assert page.evaluate("() => window.__xss") is None
     assert not [u for u in requests if u.rstrip("/").endswith("/x")]
+
+
+def test_a_typed_value_beyond_the_slider_is_refused_not_clamped(open_page):
+    from tests.browser.conftest import number_box
+
+    page = open_page()
+    view = page.view
+    page.evaluate(RECORD_NOTIFICATIONS)
+    before = view.session.point.Fz
+    box = number_box(page, "Fz (N)")
+    box.fill(str(int(view.inputs.sliders["Fz"].max) + 3000))
+    box.press("Enter")
+    page.wait_for_function(
+        "() => Array.from(window.__notes).some(t => t.includes('Value refused'))",
+        timeout=30_000)
+    assert any("Fz (N)" in t and "outside its range" in t for t in notes(page))
+    page.wait_for_function(
+        "([el, v]) => Number(el.value) === v", arg=[box.element_handle(), before],
+        timeout=10_000)  # the box shows the value the server keeps
+    assert view.session.point.Fz == before
