@@ -73,6 +73,14 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
         load = next(h for h in view.client.gui._gui_input_handle_from_uuid.values()
                 if getattr(h._impl.props, "label", "") == "Load preset")
         set_value(load, True)
+
+        def discard_button():  # the tyre has edits: the File tab asks first
+            return next((h for h in list(view.client.gui._gui_input_handle_from_uuid.values())
+                         if str(getattr(h._impl.props, "label", "")).endswith(
+                             "discard the edits") and not h._impl.removed), None)
+
+        wait_until(lambda: discard_button() is not None, what="the confirmation")
+        set_value(discard_button(), True)
         wait_until(lambda: view.session.tyre.document.name == "mf52_205_60R15_car.tir",
                    what="the preset")
         time.sleep(0.5)

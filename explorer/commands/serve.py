@@ -1,4 +1,5 @@
-"""`tyre-explorer serve [TYRE.tir] [--road ROAD.rdf] [--host 127.0.0.1] [--port 8080] [--token]`.
+"""`tyre-explorer serve [TYRE.tir] [--road ROAD.rdf] [--data PATH] [--host 127.0.0.1]
+[--port 8080] [--token]`.
 
 Starts the browser explorer (explorer.app) on the given tyre — by default the manual's
 SWIFT-Tyre example preset — and road (by default the 10 mm cleat preset, when present),
@@ -33,6 +34,8 @@ def register(subparsers) -> None:
                         help="a .rdf road for the SWIFT view (default: the 10 mm cleat)")
     parser.add_argument("--host", default="127.0.0.1",
                         help="interface to bind (default 127.0.0.1; 0.0.0.0 for all)")
+    parser.add_argument("--data", default=None, metavar="PATH",
+                        help="measured data (.tdx, .csv, .mat) for the Data tab, any size")
     parser.add_argument("--port", type=int, default=8080,
                         help="port (default 8080; a busy port moves to the next free one)")
     parser.add_argument("--token", action=argparse.BooleanOptionalAction, default=None,
@@ -45,7 +48,7 @@ def run(args: argparse.Namespace) -> int:
     from explorer.app import ExplorerApp
     from explorer.server_guard import is_loopback, is_wildcard
 
-    for path in (args.tyre, args.road):
+    for path in (args.tyre, args.road, args.data):
         if path is not None and not Path(path).is_file():
             raise TyreFileError("no such file", file=str(path))
     if not 0 <= args.port <= 65535:
@@ -53,7 +56,8 @@ def run(args: argparse.Namespace) -> int:
     if args.token is False and not is_loopback(args.host):
         print(f"warning: --no-token with --host {args.host}: anyone who can reach this "
               "machine can use the explorer and download the loaded tyre", file=sys.stderr)
-    app = ExplorerApp(args.tyre, args.road, host=args.host, port=args.port, token=args.token)
+    app = ExplorerApp(args.tyre, args.road, host=args.host, port=args.port,
+                      data_path=args.data, token=args.token)
     if is_wildcard(args.host):
         print(f"warning: --host {args.host!r} makes the explorer reachable from the network "
               "(every interface of this machine); it requires the token in the address below",
