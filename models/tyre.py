@@ -40,10 +40,6 @@ MF6X_NOTE = (
 )
 
 
-class _BackendUnavailableError(TyreFileError):
-    """The model's module cannot be imported (the tyre still loads, for viewing)."""
-
-
 def _backend_module(model: ModelKind):
     """The module implementing ``prepare``/``evaluate`` for ``model``."""
     if model in _MF52_FAMILY:
@@ -51,12 +47,7 @@ def _backend_module(model: ModelKind):
 
         return mf52
     if model == ModelKind.MC11:
-        try:
-            return importlib.import_module("models.mfmc")
-        except ImportError as err:  # pragma: no cover - only while mfmc is being written
-            raise _BackendUnavailableError(
-                f"the MF-MCTyre 1.1 model is not available: {err}"
-            ) from None
+        return importlib.import_module("models.mfmc")
     raise TyreFileError(f"no steady-state model for {model}")
 
 
@@ -100,6 +91,19 @@ class Tyre:
         "params",
         "use_mode",
     )
+    _asked: bool
+    _backend: Any
+    _edits: Any
+    _file_notes: tuple[str, ...]
+    _loaded: Mapping[str, float]
+    _notes: tuple[str, ...]
+    _numeric_keys: frozenset[str]
+    _prepared: Any
+    _warnings: tuple[str, ...]
+    document: Any
+    model: ModelKind
+    params: Mapping[str, float]
+    use_mode: int
 
     def __init__(
         self,
@@ -117,6 +121,7 @@ class Tyre:
         changed = _changed_values(base, document, model, _changed)
         prepared = None
         if changed is not None:
+            assert base is not None  # (_changed_values gives None without a base)
             # Values of keys the file has changed, nothing else: the base tyre's
             # parameters, notes and numeric keys with those values, and its prepared
             # coefficients edited rather than rebuilt (the GUI's λ sliders land here).
@@ -166,7 +171,7 @@ class Tyre:
         set_(self, "_file_notes", file_notes)
         set_(self, "_numeric_keys", numeric_keys)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
-        set_(self, "_backend", base._backend if prepared is not None else None)
+        set_(self, "_backend", base._backend if prepared is not None and base else None)
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
         if model == ModelKind.MF6X and not asked:
@@ -176,8 +181,6 @@ class Tyre:
             # Built once, here, so a bad parameter fails at load with file and key.
             try:
                 backend, prepared = self._prepare()
-            except _BackendUnavailableError as err:  # evaluate() will say so again
-                warnings.append(f"{document.name}: {err.message}")
             except TyreFileError as err:
                 raise _located(err, document) from None
             else:
@@ -321,11 +324,14 @@ def load_tyre(
     *,
     name: str | None = None,
     model: ModelKind | str | None = None,
+    strict: bool = True,
 ) -> Tyre:
     """Read a `.tir` file (path, or its bytes) and make the :class:`Tyre`.
 
     ``model`` overrides the detected model (e.g. to evaluate an MF-Tyre 6.x file with the
-    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file.
+    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file, and for a
+    parameter set that cannot be right (models.param_checks); ``strict=False`` loads the
+    latter anyway, each substitution listed in the warnings.
     """
     from models.tir import detect_model, read_tir
 
@@ -336,7 +342,7 @@ def load_tyre(
     document = read_tir(source, name=name)
     detected, notes = detect_model(document)
     if model is None:
-        return Tyre(document, detected, asked=False, notes=list(notes))
+        return _checked(document, detected, False, list(notes), strict)
     try:
         kind = ModelKind(model)
     except ValueError:
@@ -345,4 +351,15 @@ def load_tyre(
     notes = list(notes)
     if kind != detected:
         notes.append(f"{document.name}: detected {detected}, evaluated as {kind} as asked")
-    return Tyre(document, kind, asked=True, notes=notes)
+    return _checked(document, kind, True, notes, strict)
+
+
+def _checked(document: Any, model: ModelKind, asked: bool, notes: list[str],
+             strict: bool) -> Tyre:
+    """The Tyre, after the parameter-set checks (models.param_checks) before and after."""
+    from models import param_checks
+
+    notes = [*notes, *param_checks.check_file(document, model, strict=strict)]
+    tyre = Tyre(document, model, asked=asked, notes=notes)
+    extra = param_checks.check_outputs(tyre, strict=strict)
+    return Tyre(document, model, asked=asked, notes=notes + extra) if extra else tyre

@@ -47,7 +47,7 @@ class SlipForces:
         self.J = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂F/∂(Fz, κ, α)
         self.H = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ½·∂²F/∂(Fz², κ², α²)
         self.K = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂²F/∂(Fz∂κ, Fz∂α, κ∂α)
-        self.tol = (0.0, 0.0, 0.0)
+        self.tol: tuple[float, ...] = (0.0, 0.0, 0.0)
         self.kappa_sl = self.alpha_sl = 1.0
         self.m = 1.0
         self.refreshes = 0
@@ -62,6 +62,9 @@ class SlipForces:
                 f"α {alpha:g}): the state left the model's range")
         dF = max(dF, 1e-9 * Fz)  # a load step that survives rounding at any load
         lo = max(Fz - dF, 0.0)
+        if not Fz + dF > lo:  # Fz so large (or inf/NaN) that the step dF vanishes in it
+            raise ValueError(f"vertical load Fz = {Fz:.3g} N is beyond any tyre (the road "
+                             "rises far into the wheel?): the run is stopped")
         fz = np.array([Fz, Fz + dF, lo, Fz, Fz, Fz, Fz, Fz + dF, Fz + dF, Fz])
         k = np.array([kappa, kappa, kappa, kappa + dk, kappa - dk, kappa, kappa, kappa + dk,
                       kappa, kappa + dk])
