@@ -182,7 +182,7 @@ class Guard:
 
     def __init__(self, access: Access) -> None:
         self.access = access
-        self.server = None  # the ViserServer, once constructed (attach)
+        self.server: Any = None  # the ViserServer, once constructed (attach)
         self.engaged = False  # the serve() call was wrapped
         self.refusals = 0  # requests and messages refused (for tests)
 
@@ -248,7 +248,7 @@ class Guard:
         except Exception as err:
             return self._drop(conn, f"a malformed {kind} ({type(err).__name__}: {err})")
         try:  # ... and with the field types it declares (viser does not check them)
-            message = msgspec.convert(fields, cls)
+            message: Any = msgspec.convert(fields, cls)
         except (msgspec.ValidationError, TypeError, ValueError) as err:
             return self._drop(conn, f"a malformed {kind} ({err})")
         if kind == "GuiUpdateMessage":
@@ -547,11 +547,11 @@ def _wrapping_serve(guard: Guard) -> Iterator[None]:
         return original(guarded_handler, *args, process_request=guarded_request, **kwargs)
 
     with _install_lock:
-        ws_server.serve = serve
+        ws_server.serve = serve  # type: ignore[misc, assignment]
         try:
             yield
         finally:
-            ws_server.serve = original
+            ws_server.serve = original  # type: ignore[misc]
 
 
 def guarded_server(access: Access, **viser_kwargs):
