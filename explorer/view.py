@@ -89,7 +89,7 @@ class TabView:
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
                  roads: dict[str, Path], timings: Timings | None = None,
-                 data=None) -> None:
+                 loop: asyncio.AbstractEventLoop | None = None, data=None) -> None:
         self.client = client
         self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
         self.session = session
@@ -98,9 +98,9 @@ class TabView:
         self.timings = timings
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
-        # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
-        # redraw runs in the calling thread, as before)
-        self._loop: asyncio.AbstractEventLoop | None = getattr(client.gui, "_event_loop", None)
+        # viser's event loop (ViserServer.get_event_loop(); without it the redraw runs in
+        # the session's redraw thread)
+        self._loop = loop
         self._redraw_lock = threading.Lock()
         self._redraw_pending = False
         self._last_tyre = None

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from explorer.markup import md_text
 from explorer.teaching import fmt
 
 CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "Fz_high": "Fz > FZMAX",
@@ -28,7 +29,7 @@ def header(state) -> str:
     tyre = state.tyre
     n = len(tyre.edits)
     edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
-    return (f"**{tyre.document.name}**  \n{tyre.model} · FNOMIN "
+    return (f"**{md_text(tyre.document.name)}**  \n{tyre.model} · FNOMIN "
             f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
             f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
 

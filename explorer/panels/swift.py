@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.util
 import logging
 
+from explorer.markup import md_text
 from explorer.panels.layout import PLOT_WIDTH, PLOT_WIDTH_WITH_SCENE
 from models.schema import ModelKind
 
@@ -41,7 +42,7 @@ class SwiftTab:
         elif not is_swift:
             self.note.content = (
                 "SWIFT needs a SWIFT-Tyre file (PROPERTY_FILE_FORMAT = 'SWIFT-TYRE'); "
-                f"**{s.baseline.document.name}** is {s.detected_model}.")
+                f"**{md_text(s.baseline.document.name)}** is {s.detected_model}.")
         elif self.scene_panel is None:
             self.note.content = (
                 "SWIFT-Tyre 1.0 rigid ring over the road of the File tab. The 3-D scene "

@@ -19,6 +19,7 @@ from __future__ import annotations
 import functools
 import math
 
+from explorer.markup import md_text
 from models.errors import TyreFileError
 from models.schema import ModelKind, find, scaling_factors
 
@@ -190,7 +191,7 @@ class TyreControls:
         s = self.session
         now = s.value(key)
         loaded = s.baseline.params.get(key)
-        lines = [f"**{key}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
+        lines = [f"**{md_text(key)}**" + (f" ({spec.symbol}), [{spec.section}]" if spec else "")]
         if spec:
             lines.append(spec.explanation)
         unit = _si_unit(spec)
