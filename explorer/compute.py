@@ -49,7 +49,8 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "comparison", "family", "marker", "guide", "level", "origin")
+ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
+         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 
@@ -185,11 +186,15 @@ POINT_QUANTITIES = (
     "Bt", "Ct", "Dt", "Et", "SHt", "alpha_t", "t", "Mzr", "Dr", "Br",
     "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
     "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
+    "Fy_prime", "s", "Fy0_gamma0",  # the M_z parts (76), (143)
+    "Bxa", "Cxa", "Exa", "SHxa", "Byk", "Cyk", "Eyk", "SHyk", "DVyk",  # (56)–(75)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
 )
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
-TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t"})
+TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t", "teach_Fx", "teach_Mz"})
+# Read for the M_z parts: (76) −t·F'_y + M_zr + s·F_x; (41) / (143) −t·F_y0 + M_zr.
+MZ_PART_QUANTITIES = ("Mzr", "Fy_prime", "s", "Fy0", "Fy0_gamma0")
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
 
 
@@ -333,6 +338,8 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                   alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    if "teachx" in blocks and p.alpha != 0.0:  # pure slip (α = 0); else the κ block is it
+        batch.add("teachx", Fz=p.Fz, kappa=sw.kappa, alpha=0.0, gamma=p.gamma, Vx=p.Vx)
     # Each family curve is its plot's sweep at another load or camber (like= its block).
     sweeps = {"alpha": dict(kappa=p.kappa, alpha=a), "kappa": dict(kappa=sw.kappa, alpha=p.alpha),
               "gamma": dict(kappa=p.kappa, alpha=p.alpha)}
@@ -350,14 +357,17 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                               Vx=p.Vx, **sweeps[block])
 
 
-def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
-    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ."""
+def blocks_of(plots: frozenset[str], kappa: float, alpha: float = 0.0
+              ) -> tuple[frozenset[str], frozenset[str]]:
+    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ and α."""
     unknown = plots - PLOT_BLOCKS.keys()
     if unknown:
         raise KeyError(f"no plot {sorted(unknown)[0]!r}")
     blocks = {PLOT_BLOCKS[k] for k in plots}
     if "teach" in blocks and kappa == 0.0:
         blocks.add("alpha")  # at κ = 0 the α sweep is the pure-slip curve
+    if "teachx" in blocks and alpha == 0.0:
+        blocks.add("kappa")  # at α = 0 the κ sweep is the pure-slip curve
     return frozenset(blocks), frozenset(PLOT_BLOCKS[k] for k in plots & FAMILY_PLOTS)
 
 
@@ -493,6 +503,80 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     return fy_plot, t_plot
 
 
+def fx_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_x0 curve: (12) with (17)–(27) (MF-MCTyre
+    (115)–(126), the same form); x = κ + S_Hx, K_x = B_x·C_x·D_x (21)."""
+    return Construction(pt["Bx"], pt["Cx"], pt["Dx"], pt["Ex"], pt["SHx"], pt.get("SVx", 0.0))
+
+
+def _teaching_fx_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float]) -> Plot:
+    """Fx0–κ at α = 0 with the construction of (12): peaks, asymptotes, slope K_x."""
+    block = "teachx" if "teachx" in cur else "kappa"
+    x = sw.kappa
+    fx, fx_base = cur[block]["Fx"], base[block]["Fx"]
+    c = fx_construction(pt)
+    right = x >= c.origin
+    levels: list[Series] = []
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 np.where(keep, s.peak, np.nan)))
+        angle = ("" if s.angle >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle})", "level",
+                             np.where(keep, s.asymptote, np.nan)))
+    V0 = c.origin_value
+    line = V0 + c.slope * (x - c.origin)
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
+    origin = np.full(len(x), np.nan)
+    origin[int(np.argmin(np.abs(x - c.origin)))] = V0
+    marker = _marker(len(x), sw.i_kappa, fx)
+    series = (
+        Series("as loaded", "baseline", fx_base),
+        Series("Fx0 (α = 0)", "current", fx),
+        *levels,
+        Series("slope at the shifted origin Kx = BCD", "guide", line),
+        Series("SV level", "guide", np.full(len(x), c.SV)),
+        Series("shifted origin (κ_x = 0)", "origin", origin),
+        Series("operating point (α = 0)", "marker", marker),
+    )
+    return Plot("teach_Fx", "Magic Formula (12) for Fx0: peak, slope Kx, asymptote, shifts",
+                "κ (–)", "Fx (N)", x, series)
+
+
+def combined_mode(tyre, settings: Settings) -> bool:
+    """Whether the curves are evaluated with combined slip (USE_MODE 4)."""
+    from models.use_mode import parse_use_mode
+
+    mode = tyre.use_mode if settings.use_mode is None else settings.use_mode
+    return parse_use_mode(mode).combined
+
+
+def _mz_parts_plot(sw: _Sweeps, cur, base, combined: bool) -> Plot:
+    """M_z–α at κ = 0 drawn as its parts: −t·F_y (the pneumatic trail's moment) and the
+    residual torque M_zr (and s·F_x in combined slip): (76) M_z = −t·F'_y + M_zr + s·F_x;
+    without combined slip (41) M_z0 = −t·F_y0 + M_zr (MF-MCTyre (143): F_y0 at γ = 0)."""
+    block = "teach" if "teach" in cur else "alpha"
+    q = cur[block]
+    x = sw.teach_alpha
+    if combined and "Fy_prime" in q:
+        force, force_name = q["Fy_prime"], "F′y"
+    else:
+        force, force_name = (q["Fy0_gamma0"], "Fy0,γ=0") if "Fy0_gamma0" in q else (
+            q["Fy0"], "Fy0")
+    series = [Series("as loaded", "baseline", base[block]["Mz"]),
+              Series(f"−t·{force_name}", "part", -q["t"] * force),
+              Series("Mzr (residual torque)", "part", q["Mzr"])]
+    if combined and "s" in q:
+        series.append(Series("s·Fx", "part", q["s"] * q["Fx"]))
+    series += [Series("Mz", "current", q["Mz"]),
+               Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach,
+                                                                   q["Mz"]))]
+    title = ("Mz = −t·F′y + Mzr + s·Fx (76) as its parts, κ = 0" if combined
+             else "Mz0 = −t·Fy + Mzr (41) as its parts, κ = 0")
+    return Plot("teach_Mz", title, "α (deg)", "Mz (N·m)", x, tuple(series))
+
+
 def camber_phase(pt: Mapping[str, float]) -> float:
     """φγ = Cγ·arctan{Bγ·γy − Eγ·(Bγ·γy − arctan(Bγ·γy))} of MF-MCTyre (128); else 0."""
     if "Cgam" not in pt:
@@ -538,7 +622,7 @@ def compute_curves(
     ``comparison_samples`` are given.
     """
     wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
-    blocks, family_blocks = blocks_of(wanted, point.kappa)
+    blocks, family_blocks = blocks_of(wanted, point.kappa, point.alpha)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
@@ -548,8 +632,9 @@ def compute_curves(
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
         else OUTPUT_QUANTITIES
+    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
-                                      CURVE_QUANTITIES, point=("point", 0),
+                                      quantities, point=("point", 0),
                                       point_names=point_names)
     evaluations = 1
     if baseline_samples is None:
@@ -572,9 +657,13 @@ def compute_curves(
         out[key] = _curve_plot(key, c, sw, cur, base, families)
     if "Fy_Fx" in wanted:
         out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)
-    if wanted & TEACHING_PLOTS:
+    if wanted & {"teach_Fy", "teach_t"}:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    if "teach_Fx" in wanted:
+        out["teach_Fx"] = _teaching_fx_plot(sw, cur, base, pt)
+    if "teach_Mz" in wanted:
+        out["teach_Mz"] = _mz_parts_plot(sw, cur, base, combined_mode(tyre, settings))
     transient = [k for k in PLOT_KEYS if k in wanted and PLOT_BLOCKS[k] == "transient"]
     if transient:
         from explorer.transient_view import transient_plots

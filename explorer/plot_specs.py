@@ -28,7 +28,8 @@ class PlotSpec:
 
     view: str
     aspect: float  # chart width / height
-    # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" of the batch;
+    # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" (κ = 0, α
+    # sweep) | "teachx" (α = 0, κ sweep) of the batch;
     # "transient", "sensitivity", "playground" (OWN_BLOCKS): computed by their modules
     block: str
     quantity: str = ""
@@ -66,6 +67,9 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     # Teaching
     "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
     "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
+    # Fx0 & Mz: the formula taught for F_x0 (Fx–κ at α = 0) and M_z as its parts (κ = 0)
+    "teach_Fx": PlotSpec("Fx0 & Mz", PAIR_ASPECT, "teachx"),
+    "teach_Mz": PlotSpec("Fx0 & Mz", PAIR_ASPECT, "teach"),
     # Transient: step responses of the relaxation model (explorer.transient_view)
     "tr_Fy": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
     "tr_Mz": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),

@@ -55,6 +55,10 @@ def series_style(label: str, role: str, index: int) -> dict:
     if role == "baseline":
         return {"label": label, "stroke": BASELINE, "width": 1.5, "dash": [7, 5],
                 "points": no_points}
+    if role == "part":  # a term of the current curve's sum (the Mz parts)
+        colour = {"−": FAMILY[0], "M": FAMILY[1], "s": FAMILY[2]}.get(label[:1], FAMILY[3])
+        return {"label": label, "stroke": colour, "width": 1.5, "dash": [6, 3],
+                "points": no_points}
     if role == "comparison":
         return {"label": label, "stroke": COMPARISON, "width": 1.75, "dash": [12, 4, 3, 4],
                 "points": no_points}

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from explorer.compute import camber_phase, fy_construction
+from explorer.compute import camber_phase, fx_construction, fy_construction
 from explorer.construction import Construction
 
 
@@ -164,3 +164,67 @@ def _drawn(p: Mapping[str, float], c: Construction, mc: bool, eq: dict) -> list[
         _side_text(c, -1, x0, phase),
     ]
     return out
+
+
+def fx_mz_markdown(p: Mapping[str, float], point_text: str, combined: bool) -> str:
+    """The "Fx0 & Mz" view's text: F_x0's construction, M_z's parts at the point and
+    what B, C, E of the weighting functions (56)–(75) do, with the point's numbers."""
+    mc = "Cgam" in p
+    eq = _EQ[mc]
+    v = lambda key: fmt(p.get(key, math.nan))  # noqa: E731
+    lines = [f"#### F<sub>x0</sub>, M<sub>z</sub> and the weighting functions at {point_text}"]
+    if all(k in p for k in ("Bx", "Cx", "Dx", "Ex", "SHx")):
+        c = fx_construction(p)
+        pos, neg = c.side(1), c.side(-1)
+        lines += [
+            f"**F<sub>x0</sub> {eq['Fx0']}**, sine version (12) with x = κ + S<sub>Hx</sub>: "
+            f"B<sub>x</sub> = {v('Bx')}, C<sub>x</sub> = {v('Cx')}, D<sub>x</sub> = {v('Dx')} N, "
+            f"E<sub>x</sub> = {v('Ex')}, S<sub>Hx</sub> = {v('SHx')}, S<sub>Vx</sub> = "
+            f"{v('SVx')} N. Drawn on the F<sub>x0</sub>–κ plot (α = 0):",
+            f"- slope at the shifted origin κ = {fmt(c.origin)}: **K<sub>x</sub> = B·C·D = "
+            f"{fmt(c.slope)} N** per unit κ ({fmt(c.slope / 100.0)} N per % slip)",
+            f"- κ > {fmt(c.origin)}: " + (f"peak **{fmt(pos.peak)} N**; " if pos.peak is not None
+                                         else "no peak; ")
+            + f"asymptote **{fmt(pos.asymptote)} N**",
+            f"- κ < {fmt(c.origin)}: " + (f"peak **{fmt(neg.peak)} N**; " if neg.peak is not None
+                                         else "no peak; ")
+            + f"asymptote **{fmt(neg.asymptote)} N**",
+            "",
+        ]
+    force = "F′<sub>y</sub>" if combined else ("F<sub>y0,γ=0</sub>" if mc else "F<sub>y0</sub>")
+    f_value = p.get("Fy_prime" if combined else ("Fy0_gamma0" if mc else "Fy0"), math.nan)
+    t, mzr = p.get("t", math.nan), p.get("Mzr", math.nan)
+    if combined:
+        s_fx = p.get("s", math.nan) * p.get("Fx", math.nan)
+        lines.append(
+            f"**M<sub>z</sub> = −t·F′<sub>y</sub> + M<sub>zr</sub> + s·F<sub>x</sub> (76)** at "
+            f"the point: −({fmt(t)} m)·({fmt(f_value)} N) + {fmt(mzr)} N·m + "
+            f"({v('s')} m)·({v('Fx')} N) = {fmt(-t * f_value)} + {fmt(mzr)} + {fmt(s_fx)} = "
+            f"**{fmt(-t * f_value + mzr + s_fx)} N·m** (M<sub>z</sub> = {v('Mz')} N·m). The "
+            "plot draws the parts at κ = 0: the trail's moment −t·F′<sub>y</sub> is most of "
+            "M<sub>z</sub> at small α and falls as the trail t (cosine version (13)) shrinks; "
+            "M<sub>zr</sub> (residual torque) stays.")
+    else:
+        eqn = "(143)" if mc else "(41)"
+        lines.append(
+            f"**M<sub>z0</sub> = −t·{force} + M<sub>zr</sub> {eqn}** at the point: "
+            f"−({fmt(t)} m)·({fmt(f_value)} N) + {fmt(mzr)} N·m = "
+            f"**{fmt(-t * f_value + mzr)} N·m** (M<sub>z</sub> = {v('Mz')} N·m).")
+    if "Bxa" in p:
+        lines += [
+            "",
+            f"**Weighting functions**: F<sub>x</sub> = F<sub>x0</sub>·G<sub>xα</sub>, "
+            f"G<sub>xα</sub> = cos[C<sub>xα</sub>·arctan{{B<sub>xα</sub>·α<sub>S</sub> − "
+            f"E<sub>xα</sub>(B<sub>xα</sub>α<sub>S</sub> − arctan B<sub>xα</sub>α<sub>S</sub>)}}]"
+            f" / cos[… at S<sub>Hxα</sub>], α<sub>S</sub> = α + S<sub>Hxα</sub> "
+            f"{'(158)–(166)' if mc else '(56)–(64)'}: B<sub>xα</sub> = {v('Bxa')} (how fast "
+            f"F<sub>x</sub> falls as α grows; it shrinks with κ), C<sub>xα</sub> = {v('Cxa')} "
+            f"(the width of the bell), E<sub>xα</sub> = {v('Exa')} (its flanks), "
+            f"S<sub>Hxα</sub> = {v('SHxa')}; G<sub>xα</sub> = {v('Gxa')} here. "
+            f"F<sub>y</sub> = F<sub>y0</sub>·G<sub>yκ</sub> + S<sub>Vyκ</sub> "
+            f"{'(167)–(177)' if mc else '(65)–(75)'}: B<sub>yκ</sub> = {v('Byk')}, "
+            f"C<sub>yκ</sub> = {v('Cyk')}, E<sub>yκ</sub> = {v('Eyk')}, S<sub>Hyκ</sub> = "
+            f"{v('SHyk')}, D<sub>Vyκ</sub> = {v('DVyk')} N; G<sub>yκ</sub> = {v('Gyk')} here "
+            "(the Combined view plots both).",
+        ]
+    return "\n".join(lines)

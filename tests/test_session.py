@@ -130,6 +130,7 @@ class CountingTyre:
 
     def __init__(self, tyre):
         self._tyre, self.params, self.calls = tyre, tyre.params, []
+        self.use_mode = tyre.use_mode
 
     def evaluate(self, *args, **kwargs):
         self.calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
@@ -145,10 +146,10 @@ def test_one_vectorised_call_per_tyre():
     assert len(calls) == 1 and curves.evaluations == 1
     # Every curve, family and marker in that one call: the operating point itself (1);
     # each sweep has the point's own x inserted (+1); the friction circle is 7
-    # constant-α rows; κ ≠ 0 adds the κ = 0 teaching sweep; 3 loads × (α, κ, γ sweeps)
-    # and 5 cambers × (α, κ sweeps).
+    # constant-α rows; κ ≠ 0 adds the κ = 0 teaching sweep (α), α ≠ 0 the α = 0 one (κ,
+    # the Fx0 teaching plot); 3 loads × (α, κ, γ sweeps) and 5 cambers × (α, κ sweeps).
     na, nk, ng = N_ALPHA + 1, N_KAPPA + 1, N_GAMMA + 1
-    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na
+    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na + nk
     families = 3 * (na + nk + ng) + 5 * (na + nk)
     assert calls[0] == (main + families,)
 

@@ -103,3 +103,41 @@ def test_the_motorcycle_text_is_its_own_formula_and_names_bcd_apart():
     assert not any(label == "slope K = BCD" for label in labels)
     # This side's sine argument never reaches −π/2: no peak line is drawn there.
     assert [label for label in labels if label.startswith("peak")] == ["peak D"]
+
+
+@pytest.mark.parametrize("name", TYRES)
+@pytest.mark.parametrize("use_mode", [None, 3])
+def test_the_mz_parts_sum_to_the_plotted_mz(name, use_mode):
+    """(76) M_z = −t·F'_y + M_zr + s·F_x in combined slip; (41) / (143) without it."""
+    session = Session.from_file(PRESETS / "tyres" / name)
+    session.set_settings(use_mode=use_mode)
+    for gamma in (0.0, 0.5 * session.ranges()["gamma"].hi):
+        session.set_point(gamma=gamma * DEG, alpha=2 * DEG, kappa=0.03)
+        plot = session.curves(plots=("teach_Mz",)).plots["teach_Mz"]
+        parts = [s.y for s in plot.series if s.role == "part"]
+        assert len(parts) == (2 if use_mode == 3 else 3)
+        np.testing.assert_allclose(np.sum(parts, axis=0), plot.current.y, rtol=1e-9,
+                                   atol=1e-9 * np.abs(plot.current.y).max())
+        # The curve is the model's M_z at κ = 0 (the pure-slip cut).
+        fresh = session.tyre.evaluate(Fz=session.point.Fz, kappa=0.0, alpha=plot.x * DEG,
+                                      gamma=gamma * DEG, Vx=session.point.Vx,
+                                      use_mode=use_mode)
+        np.testing.assert_allclose(plot.current.y, fresh["Mz"], rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", TYRES)
+def test_the_fx0_slope_line_is_tangent_at_the_shifted_origin(name):
+    session = Session.from_file(PRESETS / "tyres" / name)
+    tyre = session.tyre
+    for gamma, fz, alpha in _grid(session):
+        session.set_point(gamma=gamma * DEG, Fz=fz, alpha=alpha * DEG, kappa=0.01)
+        curves = session.curves(plots=("teach_Fx",))
+        p, plot = curves.point, curves.plots["teach_Fx"]
+        line = next(s for s in plot.series if s.label.startswith("slope at the shifted"))
+        i, j = np.flatnonzero(np.isfinite(line.y))[[0, -1]]
+        drawn = (line.y[j] - line.y[i]) / (plot.x[j] - plot.x[i])
+        k0 = -p["SHx"]
+        h = 1e-7
+        fx = np.asarray(tyre.evaluate(Fz=fz, kappa=np.array([k0 - h, k0 + h]), alpha=0.0,
+                                      gamma=gamma * DEG, Vx=session.point.Vx)["Fx"])
+        assert drawn == pytest.approx((fx[1] - fx[0]) / (2 * h), rel=5e-3), (gamma, fz)

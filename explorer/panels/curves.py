@@ -6,6 +6,7 @@ and sends its charts only; each chart's aspect comes from explorer.plot_specs.
 
 from __future__ import annotations
 
+from explorer.compute import combined_mode
 from explorer.export import filename, plot_csv, plot_png
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.playground import PlaygroundPanel
@@ -13,7 +14,7 @@ from explorer.panels.sensitivity import SensitivityPanel
 from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
-from explorer.teaching import teaching_markdown
+from explorer.teaching import fx_mz_markdown, teaching_markdown
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -41,6 +42,9 @@ class CurvesPanel:
         self.teaching = gui.add_markdown("", visible=False)
         members: dict[str, list] = {name: [] for name in VIEWS}
         members["Teaching"].append(self.teaching)
+        self.fx_mz = gui.add_markdown("", visible=False)
+        members["Fx0 & Mz"].append(self.fx_mz)
+        self._last_fx_mz = ""
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
@@ -134,6 +138,12 @@ class CurvesPanel:
                 if key in curves.plots}
 
     def draw_text(self, curves, point_text: str) -> None:
+        if "teach_Fx" in curves.plots:  # the "Fx0 & Mz" view
+            s = self.view.session.snapshot()
+            text = fx_mz_markdown(curves.point, point_text, combined_mode(s.tyre, s.settings))
+            if text != self._last_fx_mz:
+                self.fx_mz.content = text
+                self._last_fx_mz = text
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
             text = teaching_markdown(curves.point, point_text)
             if text != self._last_teaching:
