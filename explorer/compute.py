@@ -42,8 +42,10 @@ N_KAPPA = 181  # points of a κ sweep (denser near κ = 0)
 N_GAMMA = 91
 N_LOAD = 91
 N_SPEED = 61
-N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
+N_ELLIPSE = 61  # κ (α) points of each constant-α (κ) curve of the friction circles
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
+ELLIPSE_KAPPAS = (-0.1, -0.05, -0.02, 0.02, 0.05, 0.1)  # constant-κ curves of Fy–Fx–α
+N_ELLIPSE_RING = 97  # points of the friction ellipse
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
 CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
@@ -307,6 +309,16 @@ class _Sweeps:
         """deg, the current α last."""
         return (*ELLIPSE_ALPHAS_DEG, self._point.alpha / DEG)
 
+    @property
+    def ellipse_alpha(self) -> np.ndarray:
+        """deg: the α sweep of each constant-κ curve."""
+        return _grid(self._ranges["alpha"], N_ELLIPSE)
+
+    @property
+    def ellipse_kappas(self) -> tuple[float, ...]:
+        """The constant κ of the α sweeps, the current κ last."""
+        return (*ELLIPSE_KAPPAS, self._point.kappa)
+
 
 def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
     return _Sweeps(point, ranges)
@@ -336,6 +348,11 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
         ea = np.asarray(sw.ellipse_alphas if all_ellipse_rows else sw.ellipse_alphas[-1:])
         batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
                   alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
+    if "ellipse_a" in blocks:
+        # Friction circle: α sweeps at constant κ (rows), the current κ last.
+        ek = np.asarray(sw.ellipse_kappas if all_ellipse_rows else sw.ellipse_kappas[-1:])
+        batch.add("ellipse_a", Fz=p.Fz, kappa=ek[:, None],
+                  alpha=sw.ellipse_alpha[None, :] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
     if "teachx" in blocks and p.alpha != 0.0:  # pure slip (α = 0); else the κ block is it
@@ -403,15 +420,25 @@ def _curve_plot(key: str, c: CurvePlot, sw: _Sweeps, cur, base,
     return Plot(key, c.title, c.x_label, c.y_label, x, tuple(series))
 
 
-def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool) -> Plot:
-    """Fy–Fx: constant-α curves while κ sweeps, each a NaN-separated block (see module)."""
-    n = len(sw.ellipse_kappa)
-    rows_x = cur["ellipse"]["Fx"].reshape(-1, n)
-    rows_y = cur["ellipse"]["Fy"].reshape(-1, n)
-    base_x = base["ellipse"]["Fx"].reshape(-1, n)[-1]
-    base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
+def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool,
+                  key: str = "Fy_Fx") -> Plot:
+    """Fy–Fx (parametric, see module): constant-α curves while κ sweeps ("Fy_Fx") or
+    constant-κ curves while α sweeps ("Fy_Fx_alpha"), each a NaN-separated block, and the
+    friction ellipse (|μx|·Fz, |μy|·Fz) = (|D_x|, |D_y|) of (20), (33) at the point."""
+    if key == "Fy_Fx":
+        block, n, values = "ellipse", len(sw.ellipse_kappa), sw.ellipse_alphas
+        labels = [f"α = {a:+.0f}°" for a in values[:-1]]
+        current, title = "Fy at current α", "Friction circle: Fy–Fx, κ sweeping at constant α"
+    else:
+        block, n, values = "ellipse_a", len(sw.ellipse_alpha), sw.ellipse_kappas
+        labels = [f"κ = {k:+.2f}" for k in values[:-1]]
+        current, title = "Fy at current κ", "Friction circle: Fy–Fx, α sweeping at constant κ"
+    rows_x = cur[block]["Fx"].reshape(-1, n)
+    rows_y = cur[block]["Fy"].reshape(-1, n)
+    base_x = base[block]["Fx"].reshape(-1, n)[-1]
+    base_y = base[block]["Fy"].reshape(-1, n)[-1]
     point_x, point_y = pt["Fx"], pt["Fy"]
-    # x: [pad] rows of the κ sweeps, the baseline row, the point [pad]; each series is
+    # x: [pad] rows of the sweeps, the baseline row, the point [pad]; each series is
     # NaN but for its own block (one row of a NaN-filled array).
     rows = len(rows_x)
     total = (rows + 1) * n + 1
@@ -420,10 +447,7 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     xs[:rows * n] = rows_x.reshape(-1)
     xs[rows * n:-1] = base_x
     xs[-1] = point_x
-    finite = xs[np.isfinite(xs)]
-    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
-    pad = 0.005 * max(hi - lo, 1.0)
-    x[0], x[-1] = lo - pad, hi + pad
+    _pad_ends(x)
     ys = np.full((rows + 2, total + 2), np.nan)  # family rows…, current, baseline, point
     for k in range(rows):
         ys[k, 1 + k * n:1 + (k + 1) * n] = rows_y[k]
@@ -431,14 +455,41 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     ys[rows + 1, total] = point_y
 
     series: list[Series] = []
-    labels = [f"α = {a:+.0f}°" for a in sw.ellipse_alphas[:-1]] if families else []
-    for k, label in enumerate(labels):
+    for k, label in enumerate(labels if families else []):
         series.append(Series(label, "family", ys[k]))
     series.append(Series("as loaded", "baseline", ys[rows]))
-    series.append(Series("Fy at current α", "current", ys[rows - 1]))
+    series.append(Series(current, "current", ys[rows - 1]))
     series.append(Series("operating point", "marker", ys[rows + 1]))
-    return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
-                "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    plot = Plot(key, title, "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    theta = np.linspace(0.0, 2.0 * math.pi, N_ELLIPSE_RING)
+    ax, ay = abs(pt.get("Dx", math.nan)), abs(pt.get("Dy", math.nan))
+    return _append_parametric(plot, ax * np.cos(theta), ay * np.sin(theta),
+                              "friction ellipse (|μx|·Fz, |μy|·Fz)", "level", after="marker")
+
+
+def _pad_ends(x: np.ndarray) -> None:
+    """The unplotted first and last x just beyond the data (the x range covers it)."""
+    inner = x[1:-1]
+    finite = inner[np.isfinite(inner)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+    pad = 0.005 * max(hi - lo, 1.0)
+    x[0], x[-1] = lo - pad, hi + pad
+
+
+def _append_parametric(plot: Plot, bx: np.ndarray, by: np.ndarray, label: str, role: str,
+                       *, after: str) -> Plot:
+    """A parametric plot with one more NaN-separated block (bx, by), its series placed
+    after the first series of role ``after``."""
+    n = len(bx)
+    x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
+    _pad_ends(x)
+    gap = np.full(n, np.nan)
+    old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
+    y = np.full(len(x), np.nan)
+    y[len(plot.x) - 1:-1] = by
+    at = next((i + 1 for i, s in enumerate(old) if s.role == after), len(old))
+    old.insert(at, Series(label, role, y))
+    return replace(plot, x=x, series=tuple(old))
 
 
 def fy_construction(pt: Mapping[str, float]) -> Construction:
@@ -631,7 +682,8 @@ def compute_curves(
                 all_ellipse_rows=True)
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
-        else OUTPUT_QUANTITIES
+        else OUTPUT_QUANTITIES + (("Dx", "Dy", "mux", "muy")  # the friction ellipse
+                                  if wanted & {"Fy_Fx", "Fy_Fx_alpha"} else ())
     quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
                                       quantities, point=("point", 0),
@@ -655,8 +707,9 @@ def compute_curves(
         families = _family_series(cur, c.block, c.quantity, settings, fz0, ranges["gamma"],
                                   camber="camber" in c.families) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
-    if "Fy_Fx" in wanted:
-        out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)
+    for key in ("Fy_Fx", "Fy_Fx_alpha"):
+        if key in wanted:
+            out[key] = _ellipse_plot(sw, cur, base, pt, families=True, key=key)
     if wanted & {"teach_Fy", "teach_t"}:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
@@ -702,22 +755,10 @@ def compute_curves(
 
 def _with_comparison(plot: Plot, comp, label: str) -> Plot:
     """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
-    if plot.parametric:  # Fy–Fx: B's constant-α row is one more NaN-separated block
-        bx, by = comp["ellipse"]["Fx"], comp["ellipse"]["Fy"]
-        n = len(bx)
-        x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
-        finite = x[1:-1][np.isfinite(x[1:-1])]
-        if finite.size:
-            lo, hi = float(finite.min()), float(finite.max())
-            pad = 0.005 * max(hi - lo, 1.0)
-            x[0], x[-1] = lo - pad, hi + pad
-        gap = np.full(n, np.nan)
-        old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
-        y = np.full(len(x), np.nan)
-        y[len(plot.x) - 1:-1] = by
-        at = next((i + 1 for i, s in enumerate(old) if s.role == "baseline"), 0)
-        old.insert(at, Series(label, "comparison", y))
-        return replace(plot, x=x, series=tuple(old))
+    if plot.parametric:  # Fy–Fx: B's current row is one more NaN-separated block
+        block = PLOT_SPECS[plot.key].block
+        return _append_parametric(plot, comp[block]["Fx"], comp[block]["Fy"], label,
+                                  "comparison", after="baseline")
     spec = PLOT_SPECS[plot.key]
     if spec.quantity:
         y = comp[spec.block][spec.quantity]

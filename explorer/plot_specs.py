@@ -53,12 +53,14 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
                          "α (deg)", "Mx (N·m)", "load+camber"),
     "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
                       "Vx (m/s)", "My (N·m)"),
-    # Combined
-    "Fy_Fx": PlotSpec("Combined", 1.3, "ellipse"),
-    "Gxa_alpha": PlotSpec("Combined", TRIPLE_ASPECT, "alpha", "Gxa",
+    # Combined: the weighting functions
+    "Gxa_alpha": PlotSpec("Combined", PAIR_ASPECT, "alpha", "Gxa",
                           "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
-    "Gyk_kappa": PlotSpec("Combined", TRIPLE_ASPECT, "kappa", "Gyk",
+    "Gyk_kappa": PlotSpec("Combined", PAIR_ASPECT, "kappa", "Gyk",
                           "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
+    # Friction: Fy–Fx with κ sweeping at constant α, and α sweeping at constant κ
+    "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse"),
+    "Fy_Fx_alpha": PlotSpec("Friction", PAIR_ASPECT, "ellipse_a"),
     # Camber & load
     "Fy_gamma": PlotSpec("Camber & load", PAIR_ASPECT, "gamma", "Fy",
                          "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "load"),

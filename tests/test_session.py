@@ -145,11 +145,12 @@ def test_one_vectorised_call_per_tyre():
     curves = compute_curves(tyre, tyre, point, settings)
     assert len(calls) == 1 and curves.evaluations == 1
     # Every curve, family and marker in that one call: the operating point itself (1);
-    # each sweep has the point's own x inserted (+1); the friction circle is 7
-    # constant-α rows; κ ≠ 0 adds the κ = 0 teaching sweep (α), α ≠ 0 the α = 0 one (κ,
-    # the Fx0 teaching plot); 3 loads × (α, κ, γ sweeps) and 5 cambers × (α, κ sweeps).
+    # each sweep has the point's own x inserted (+1); the friction circles are 7
+    # constant-α rows (κ sweeps) and 7 constant-κ rows (α sweeps); κ ≠ 0 adds the κ = 0
+    # teaching sweep (α), α ≠ 0 the α = 0 one (κ, the Fx0 teaching plot); 3 loads × (α,
+    # κ, γ sweeps) and 5 cambers × (α, κ sweeps).
     na, nk, ng = N_ALPHA + 1, N_KAPPA + 1, N_GAMMA + 1
-    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na + nk
+    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 2 * 7 * N_ELLIPSE + na + nk
     families = 3 * (na + nk + ng) + 5 * (na + nk)
     assert calls[0] == (main + families,)
 
@@ -271,7 +272,8 @@ def test_a_subset_of_plots_equals_the_same_plots_of_the_full_set(session):
     full = session.curves()
     for keys in (("Fy_alpha", "Fx_kappa"), ("Mz_alpha", "Mx_alpha", "My_Vx"),
                  ("Fy_Fx", "Gxa_alpha", "Gyk_kappa"), ("Fy_gamma", "Re_Fz"),
-                 ("teach_Fy", "teach_t")):
+                 ("teach_Fy", "teach_t"), ("Fy_Fx", "Fy_Fx_alpha"),
+                 ("teach_Fx", "teach_Mz")):
         part = session.curves(plots=keys)
         assert set(part.plots) == set(keys)
         for key in keys:
@@ -808,3 +810,28 @@ def test_the_comparison_follows_the_baseline_in_every_plot(session):
     for key, plot in session.curves().plots.items():
         roles = [s.role for s in plot.series]
         assert roles[roles.index("baseline") + 1] == "comparison", key
+
+
+def test_the_alpha_sweep_friction_circle_and_the_friction_ellipse(session):
+    session.set_point(alpha=math.radians(3.0), kappa=0.04, Fz=3500.0)
+    curves = session.curves(plots=("Fy_Fx_alpha", "Fy_Fx"))
+    plot = curves.plots["Fy_Fx_alpha"]
+    p = session.point
+    current = plot.series_named("Fy at current κ")
+    ok = np.isfinite(current.y)
+    # The current row: α sweeping at the point's κ, as the model gives it.
+    alphas = np.radians(np.linspace(session.ranges()["alpha"].lo, session.ranges()["alpha"].hi,
+                                    61))
+    r = session.tyre.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=alphas, gamma=p.gamma, Vx=p.Vx)
+    np.testing.assert_allclose(plot.x[ok], r["Fx"], rtol=1e-12)
+    np.testing.assert_allclose(current.y[ok], r["Fy"], rtol=1e-12)
+    # The ellipse (|Dx|, |Dy|) = (|μx|·Fz, |μy|·Fz), (20), (33), on both friction plots.
+    for key in ("Fy_Fx", "Fy_Fx_alpha"):
+        ring = curves.plots[key].series_named("friction ellipse (|μx|·Fz, |μy|·Fz)")
+        on = np.isfinite(ring.y)
+        ex, ey = curves.plots[key].x[on], ring.y[on]
+        radius = (ex / (abs(curves.point["mux"]) * p.Fz)) ** 2 + (
+            ey / (abs(curves.point["muy"]) * p.Fz)) ** 2
+        np.testing.assert_allclose(radius, 1.0, rtol=1e-9)
+        finite = curves.plots[key].x[1:-1][np.isfinite(curves.plots[key].x[1:-1])]
+        assert curves.plots[key].x[0] < finite.min() and curves.plots[key].x[-1] > finite.max()
