@@ -67,7 +67,7 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     "Re_Fz": PlotSpec("Camber & load", PAIR_ASPECT, "load", "Re",
                       "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", scale=1000.0),
     # Teaching
-    "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
+    "teach_Fy": PlotSpec("Teaching", 2.6, "teach"),
     "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
     # Fx0 & Mz: the formula taught for F_x0 (Fx–κ at α = 0) and M_z as its parts (κ = 0)
     "teach_Fx": PlotSpec("Fx0 & Mz", PAIR_ASPECT, "teachx"),

@@ -16,8 +16,12 @@ Readings of viser 1.1.1 / uPlot 1.6 that the charts rely on (one place):
   :func:`send_data` stores and queues them as that setter does for a tuple, minus the
   cast (viser is pinned to 1.1.1; it falls back to the setter if the internals differ);
 - the friction-circle chart has an unsorted x (constant-α blocks, see compute): its
-  x range must be explicit and contain every point, and its legend cannot show live
-  values at the cursor (they would be read at the wrong index).
+  x range must be explicit and contain every point;
+- the legend shows no live values and the cursor no hover points: every chart has
+  series that are NaN almost everywhere (the operating-point marker, the one-sided
+  construction lines), and uPlot would list them as "NaN" at the cursor and draw their
+  hover points outside the plot area (the readout gives the point's values, the CSV
+  export every value).
 """
 
 from __future__ import annotations
@@ -127,9 +131,9 @@ class Chart:
             title=plot.title,
             aspect=aspect,
             height=height,
-            legend={"live": not plot.parametric},
+            legend={"live": False},  # see the module docstring: no "operating point: NaN"
             padding=(14, 24, 0, 4),
-            cursor={"drag": {"x": True, "y": False}},
+            cursor={"drag": {"x": True, "y": False}, "points": {"show": False}},
             visible=visible,
         )
 

@@ -58,6 +58,16 @@ def _angle(params, lo_key, hi_key, span):
     return lo_deg, hi_deg
 
 
+def _inward(span: tuple[float, float], step: float) -> tuple[float, float]:
+    """An angle range in round numbers of ``step`` (deg), rounded inward so the slider
+    stays inside the file's validity range (CAMMIN = −0.26191 rad: ±15.0°, not ±15.006°)."""
+    lo = math.ceil(span[0] / step - 1e-6) * step
+    hi = math.floor(span[1] / step + 1e-6) * step
+    if not lo < hi:  # a range narrower than one step stays as it is
+        return round(span[0], 3), round(span[1], 3)
+    return round(lo, 6), round(hi, 6)
+
+
 def slider_ranges(params: Mapping[str, float], *, beyond: bool = False) -> dict[str, InputRange]:
     """Ranges of the five operating-point sliders: alpha, kappa, gamma (deg), Fz (N), Vx."""
     fz0 = nominal_load(params)
@@ -82,9 +92,9 @@ def slider_ranges(params: Mapping[str, float], *, beyond: bool = False) -> dict[
         vx = (0.0, vx[1] * BEYOND)
     fz_step = 10.0 ** math.floor(math.log10(max(fz_hi, 100.0) / 500.0))
     return {
-        "alpha": InputRange(round(alpha[0], 3), round(alpha[1], 3), 0.1),
+        "alpha": InputRange(*_inward(alpha, 0.1), 0.1),
         "kappa": InputRange(round(kappa[0], 4), round(kappa[1], 4), 0.005),
-        "gamma": InputRange(round(gamma[0], 3), round(gamma[1], 3), 0.1),
+        "gamma": InputRange(*_inward(gamma, 0.1), 0.1),
         "Fz": InputRange(math.floor(fz_lo), math.ceil(fz_hi), fz_step),
         "Vx": InputRange(0.0, round(vx[1], 1), 0.1),
     }

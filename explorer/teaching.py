@@ -68,6 +68,13 @@ def _side_text(c: Construction, sign: int, x0_deg: float, phase: str) -> str:
 def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
     """The formula, the coefficient table and what each coefficient does; the numbers
     of the construction are those drawn (explorer.construction)."""
+    return "\n\n".join(teaching_parts(p, point_text))
+
+
+def teaching_parts(p: Mapping[str, float], point_text: str) -> tuple[str, str]:
+    """(formula and table, what is drawn and what each coefficient does): the view
+    shows the first above the F_y0 plot and the second below it, so the table and the
+    plot are seen together at 1400×900."""
     mc = "Cgam" in p
     eq = _EQ[mc]
     rows = [
@@ -116,8 +123,9 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         "| | input | B | C | D | E | S<sub>H</sub> | S<sub>V</sub> | K = B·C·D |",
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
-        "",
     ]
+    head = "\n".join(lines)
+    lines = []
     if c is not None:
         lines += _drawn(p, c, mc, eq)
     lines += [
@@ -139,7 +147,7 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         f"G<sub>yκ</sub> = {fmt(p.get('Gyk', math.nan))}, "
         f"R<sub>e</sub> = {fmt(p.get('Re', math.nan) * 1000.0)} mm.",
     ]
-    return "\n".join(lines)
+    return head, "\n".join(lines)
 
 
 def _drawn(p: Mapping[str, float], c: Construction, mc: bool, eq: dict) -> list[str]:
@@ -148,7 +156,7 @@ def _drawn(p: Mapping[str, float], c: Construction, mc: bool, eq: dict) -> list[
     phase = " + φγ" if mc else ""
     deg = math.pi / 180.0
     out = [
-        "**Drawn on the F<sub>y0</sub>–α plot below** (κ = 0, so F<sub>y</sub> = "
+        "**Drawn on the F<sub>y0</sub>–α plot** (κ = 0, so F<sub>y</sub> = "
         "F<sub>y0</sub>):",
         f"- shifted origin (α<sub>y</sub> = 0 {eq['alpha_y']}) at **α = −S<sub>Hy</sub> = "
         f"{fmt(x0)}°, F<sub>y</sub> = {fmt(c.origin_value)} N**"

@@ -14,7 +14,7 @@ from explorer.panels.sensitivity import SensitivityPanel
 from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
-from explorer.teaching import fx_mz_markdown, teaching_markdown
+from explorer.teaching import fx_mz_markdown, teaching_parts
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -27,7 +27,7 @@ class CurvesPanel:
     def __init__(self, view, gui, plots) -> None:
         self.view = view
         self.charts = Charts()
-        self._last_teaching = ""
+        self._last_teaching: tuple[str, str] = ("", "")
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
         first = plots[VIEWS[DEFAULT_VIEW][0]].title
@@ -55,6 +55,9 @@ class CurvesPanel:
                 chart = self.charts.add(gui, plots[key], aspect=PLOT_SPECS[key].aspect,
                                         visible=name == DEFAULT_VIEW)
                 members[name].append(chart.handle)
+                if key == "teach_Fy":  # the rest of the teaching text below its plot
+                    self.teaching_below = gui.add_markdown("", visible=False)
+                    members[name].append(self.teaching_below)
         members["Sensitivity"] += self.sensitivity.build_table(gui)
         members["Playground"] += self.playground.build_text(gui)
         self.views = PlotViews(members, DEFAULT_VIEW)
@@ -97,9 +100,9 @@ class CurvesPanel:
     def _enter_single(self, key: str) -> None:
         with self.view.gui_lock, self.view.client.atomic():
             self.single = key
-            for other in self.views.plots:
-                self.charts.charts[other].handle.visible = other == key
-            self.teaching.visible = False
+            shown = self.charts.charts[key].handle
+            for handle in self.views.members[self.views.current]:  # text, controls too
+                handle.visible = handle is shown
             self.charts.charts[key].handle.aspect = FULL_ASPECT
             self.export_buttons.options = (PNG, CSV, BACK)
             self.view.client.gui.main_panel.minimize()
@@ -145,7 +148,7 @@ class CurvesPanel:
                 self.fx_mz.content = text
                 self._last_fx_mz = text
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
-            text = teaching_markdown(curves.point, point_text)
-            if text != self._last_teaching:
-                self.teaching.content = text
-                self._last_teaching = text
+            parts = teaching_parts(curves.point, point_text)
+            if parts != self._last_teaching:
+                self.teaching.content, self.teaching_below.content = parts
+                self._last_teaching = parts

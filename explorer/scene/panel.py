@@ -115,6 +115,7 @@ class SwiftPanel:
         self._stop = threading.Event()
         self._wake = threading.Event()
         self._runs = LatestOnly()  # the newest inputs win; .pending: a newer run is due
+        self._unrunnable: str | None = None  # why the last run was not possible (logged once)
         self._camera_set = False
         self._last_plot = 0.0
         self._last_slider = 0.0
@@ -330,7 +331,10 @@ class SwiftPanel:
             road = make_road(inputs, road_file)
             prepared = prepare(tyre, road, inputs)
         except TyreFileError as exc:  # e.g. a tyre without rigid-ring data: said in the tab
-            log.warning("SWIFT run not possible: %s", exc)
+            # Once per reason, not on every change while the tyre stays unrunnable.
+            log_once = log.warning if str(exc) != self._unrunnable else log.debug
+            log_once("SWIFT run not possible: %s", exc)
+            self._unrunnable = str(exc)
             self.status.content = (f"**No SWIFT run:** {exc}. The scene below is the last "
                                    "run's; load a SWIFT-Tyre file to run again.")
             self.progress.visible = False
@@ -341,6 +345,7 @@ class SwiftPanel:
             self.status.content = f"**Run failed:** {exc}"
             self.progress.visible = False
             return
+        self._unrunnable = None
         self.last_run_seconds = time.perf_counter() - started
         if self._stop.is_set():
             return  # the tab closed while this ran

@@ -465,3 +465,35 @@ def test_the_playground_redraws_from_its_sliders_without_a_tyre(open_page):
     np.testing.assert_allclose(np.asarray(after[1], dtype=float),  # "previous"
                                np.asarray(before[2], dtype=float), rtol=1e-12)
     assert page.errors == []
+
+
+def test_hovering_a_chart_shows_no_nan_and_no_stray_marker(open_page):
+    page = open_page()
+    _open_view(page, "Forces")
+    over = page.locator(".u-over").first
+    box = over.bounding_box()
+    page.mouse.move(box["x"] + 0.3 * box["width"], box["y"] + 0.5 * box["height"])
+    page.wait_for_timeout(300)  # a hover has no server event to wait on
+    legend = page.locator(".u-legend").first.inner_text()
+    assert "NaN" not in legend and "operating point" in legend
+    # No hover point anywhere (uPlot would put the marker's outside the plot area).
+    visible = page.evaluate("""() => Array.from(document.querySelectorAll('.u-cursor-pt'))
+        .filter(e => getComputedStyle(e).display !== 'none' && e.offsetWidth > 0).length""")
+    assert visible == 0
+    assert page.errors == []
+
+
+def test_the_teaching_table_and_its_plot_are_seen_together(open_page):
+    page = open_page()
+    _open_view(page, "Teaching")
+    table = page.get_by_text("K = B·C·D", exact=True).first
+    table.wait_for(timeout=15_000)
+    uuid = _chart(page, "teach_Fy")
+    page.wait_for_function("(id) => !!window.__viserTestpoints?.uplots?.[id]", arg=uuid)
+    title = page.get_by_text(re.compile(r"^Magic Formula \(12\) for Fy0")).first
+    expect(title).to_be_visible(timeout=15_000)
+    viewport = page.viewport_size["height"]
+    assert table.bounding_box()["y"] + table.bounding_box()["height"] < viewport
+    plot_box = page.locator(".u-over").filter(visible=True).first.bounding_box()  # Fy0's
+    assert plot_box["y"] + plot_box["height"] <= viewport, plot_box
+    assert page.errors == []
