@@ -17,7 +17,8 @@ Over 50 slider changes each (arrow key on a focused slider thumb, one change at 
 
 Targets on this machine (issue 4): server ≤ 5 ms at p95, end to end ≤ 150 ms at p95,
 for the operating-point slider (Fz) with the default curves. The λ slider (LMUY) and the
-load + camber families are measured too and reported against the same targets.
+load + camber families, a comparison tyre (B) and the Sensitivity view's fan are measured
+too and reported against the same targets (the fan may take the browser's budget).
 """
 
 from __future__ import annotations
@@ -104,6 +105,13 @@ for line in sys.stdin:
         print(json.dumps(app.timings.snapshot()), flush=True)
     elif command == "probes":
         print(json.dumps([received, written]), flush=True)
+    elif command == "compare":  # a comparison tyre (B) drawn on every plot
+        view = app.wait_for_tab()
+        path = app.presets["mf52_205_60R15_car.tir"]
+        view.session.load_comparison(path.read_bytes(), path.name)
+        view.comparison.refresh()
+        view.request_redraw()
+        print(json.dumps({"ok": True}), flush=True)
 
     elif command == "quit":
         break
@@ -231,6 +239,18 @@ def main() -> int:
             time.sleep(1.0)
             _report("Fz slider with load and camber families on",
                     *_measure(page, server, "Fz (N)", forces, key="ArrowLeft"))
+            page.get_by_text("Load family").first.click()
+            page.get_by_text("Camber family").first.click()
+            server.ask("compare")
+            time.sleep(1.0)
+            _report("Fz slider with a comparison tyre (B) on every plot",
+                    *_measure(page, server, "Fz (N)", forces))
+            page.get_by_role("button", name="○ Sensitivity").first.click()
+            time.sleep(1.5)
+            print("(the Sensitivity view: the fan is five evaluations of edited tyres; "
+                  "the issue lets it follow within the browser budget)")
+            _report("Fz slider on the Sensitivity view (fan of Fy–α for LMUY)",
+                    *_measure(page, server, "Fz (N)", ["sens"], key="ArrowLeft"))
             context.close()
     finally:
         server.close()
