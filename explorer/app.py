@@ -14,6 +14,7 @@ import threading
 import time
 from pathlib import Path
 
+from explorer.panels.persistence import TabStore
 from explorer.session import Session, check_model, read_tyre
 from explorer.view import TabView, Timings
 
@@ -66,6 +67,7 @@ class ExplorerApp:
             self.roads = {Path(road_path).name: Path(road_path), **self.roads}
         sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         self.timings = Timings()
+        self.store = TabStore()  # what a reloaded tab gets back (explorer.panels.persistence)
         self.views: dict[int, TabView] = {}
         self._lock = threading.Lock()
         self.server = viser.ViserServer(host=host, port=port, verbose=verbose)
@@ -85,7 +87,7 @@ class ExplorerApp:
         try:
             session = Session(self.tyre, road=self.road)
             view = TabView(client, session, presets=self.presets, roads=self.roads,
-                           timings=self.timings)
+                           timings=self.timings, store=self.store)
         except Exception as err:  # never a traceback from a connecting tab
             log.error("building the GUI of tab %s failed: %s: %s", client.client_id,
                       type(err).__name__, err)

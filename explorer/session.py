@@ -508,6 +508,23 @@ class Session:
         stem = Path(self._baseline.document.name).stem or "tyre"
         return f"{stem}_edited.tir" if self._edits else f"{stem}.tir"
 
+    def adopt(self, other: Session) -> None:
+        """Take over another session's whole state (a tab reloaded: see
+        explorer.panels.persistence): tyre, edits and their history, point, settings,
+        road and comparison."""
+        with other._lock:
+            state = (other._detected, other._baseline, other._tyre, dict(other._edits),
+                     other._point, other._settings, other._road, other._comparison,
+                     list(other._undo), list(other._redo))
+        with self._lock:
+            (self._detected, self._baseline, self._tyre, self._edits, self._point,
+             self._settings, self._road, self._comparison, self._undo, self._redo) = state
+            self._last_change = None
+            self._baseline_cache.clear()
+            self._comparison_cache.clear()
+            self._version += 1
+        self._notify()
+
     # -- the road ----------------------------------------------------------------------
     def set_road(self, road) -> None:
         with self._lock:

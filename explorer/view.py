@@ -46,6 +46,7 @@ from explorer.panels.file import FilePanel
 from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
+from explorer.panels.persistence import TabKeyPanel, TabStore
 from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
@@ -86,12 +87,15 @@ class TabView:
     """Builds and drives the GUI of one client (browser tab) around its own Session."""
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
-                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+                 roads: dict[str, Path], timings: Timings | None = None,
+                 store: TabStore | None = None) -> None:
         self.client = client
         self.session = session
         self.presets = presets
         self.roads = roads
         self.timings = timings
+        self.store = store
+        self.tab_key: TabKeyPanel | None = None
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
         # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
@@ -125,6 +129,8 @@ class TabView:
             self.inputs = InputsPanel(self, gui)
         self.tyre_controls = TyreControls(self, tabs.add_tab("Scaling λ"),
                                           tabs.add_tab("Parameters"))
+        if self.store is not None:  # edits survive a reload (explorer.panels.persistence)
+            self.tab_key = TabKeyPanel(self, gui, self.store)
 
     def _build_plots(self, gui) -> None:
         plots = self.session.curves(plots=PLOT_KEYS).plots
@@ -237,9 +243,39 @@ class TabView:
             self.tyre_controls.show_selected_param()
         self.request_redraw()
 
+    def restore(self, session: Session, view_name: str) -> None:
+        """A reloaded tab: take the state it left and show it in every control."""
+        from explorer.panels.inputs import USE_MODES
+
+        self.session.adopt(session)
+        s = self.session
+        settings = s.settings
+        self.tyre_changed(rebuild=True)  # λ, parameters, model, sliders, sensitivity keys
+        with self.gui_lock, self.client.atomic():
+            inputs = self.inputs
+            inputs.beyond.value, inputs.limits.value = settings.beyond, settings.limits
+            inputs.load_family.value = settings.load_family
+            inputs.camber_family.value = settings.camber_family
+            label = next((k for k, v in USE_MODES.items() if v == settings.use_mode), None)
+            if label is not None:
+                inputs.use_mode.value = label
+            name = Path(s.baseline.document.name).name
+            self.file_panel.show_loaded(name, uploaded=name not in self.presets)
+            self.comparison.refresh()
+            self.curves_panel.restore(settings)
+            self.views.select(view_name)
+        s.set_settings(sensitivity_key=settings.sensitivity_key,
+                       sensitivity_plot=settings.sensitivity_plot)  # refresh() reset them
+        self.request_redraw()
+        self.notify("Restored", f"{name}: {len(s.edits())} edit(s), the operating point "
+                    "and the view of this tab before the reload")
+
     def close(self) -> None:
-        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
+        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread) and
+        keep its state under its key (a reload gets it back)."""
         self.swift.close()
+        if self.tab_key is not None:
+            self.tab_key.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:

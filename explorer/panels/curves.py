@@ -65,6 +65,16 @@ class CurvesPanel:
         self.export_chart.options = [plots[k].title for k in self.views.plots]
         self.export_chart.value = plots[self.views.plots[0]].title
 
+    def restore(self, settings) -> None:
+        """The playground's and the sensitivity's controls from restored settings."""
+        for name, value in zip(("B", "C", "D", "E", "SH", "SV"), settings.playground,
+                               strict=True):
+            self.playground.sliders[name].value = value
+        if settings.sensitivity_key in self.sensitivity.parameter.options:
+            self.sensitivity.parameter.value = settings.sensitivity_key
+        titles = {k: t for t, k in self.sensitivity._plots.items()}
+        self.sensitivity.plot.value = titles[settings.sensitivity_plot]
+
     def _on_view(self, event) -> None:
         if self.views.select(str(event.target.value)):
             if self.single is not None:

@@ -497,3 +497,34 @@ def test_the_teaching_table_and_its_plot_are_seen_together(open_page):
     plot_box = page.locator(".u-over").filter(visible=True).first.bounding_box()  # Fy0's
     assert plot_box["y"] + plot_box["height"] <= viewport, plot_box
     assert page.errors == []
+
+
+def test_a_reload_brings_back_the_tabs_edits_point_and_view(open_page, explorer_app):
+    page = open_page()
+    first = page.view
+    _wait_until(lambda: first.tab_key.key is not None)
+    key = first.tab_key.key
+    _open_tab(page, "Scaling λ")
+    labelled(page, "LMUY =").fill("0.8123456789")
+    _wait_until(lambda: first.session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    first.session.set_point(alpha=math.radians(3.0))
+    _open_view(page, "Teaching")
+    before = set(explorer_app.views)
+    page.reload()
+    from tests.browser.conftest import _wait_for_new_view
+
+    second = _wait_for_new_view(explorer_app, before)
+    assert second is not first
+    _wait_until(lambda: second.tab_key is not None and second.tab_key.key == key)
+    _wait_until(lambda: second.session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    assert second.session.point.alpha == pytest.approx(math.radians(3.0))
+    _wait_until(lambda: second.views.current == "Teaching")
+    expect(_view_button(page, "Teaching")).to_have_text("● Teaching", timeout=15_000)
+    _open_tab(page, "Scaling λ")
+    expect(labelled(page, "LMUY =")).to_have_value("0.8123456789", timeout=15_000)
+    assert second.session.undo() and second.session.edits() == []  # the history came too
+    # Another tab has its own key and its own state.
+    other = open_page()
+    _wait_until(lambda: other.view.tab_key.key is not None)
+    assert other.view.tab_key.key != key and other.view.session.edits() == []
+    assert page.errors == [] and other.errors == []
