@@ -27,6 +27,13 @@ def fmt(value: float, digits: int = 4) -> str:
     return text.replace(",", "\u202f")  # narrow no-break space groups thousands
 
 
+def point_text(state) -> str:
+    """The operating point of a session state, as headings name it."""
+    p = state.point
+    return (f"α = {math.degrees(p.alpha):.2f}°, κ = {p.kappa:.3f}, "
+            f"γ = {math.degrees(p.gamma):.2f}°, Fz = {p.Fz:.0f} N, Vx = {p.Vx:.1f} m/s")
+
+
 def _row(name: str, eqs: str, x: str, p: Mapping[str, float], s: str, units: dict) -> str:
     def v(key: str) -> str:
         if key not in p:

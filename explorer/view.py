@@ -33,7 +33,6 @@ from __future__ import annotations
 import asyncio
 import functools
 import logging
-import math
 import threading
 import time
 from collections.abc import Callable
@@ -51,6 +50,7 @@ from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
 from explorer.session import Session
+from explorer.teaching import point_text
 from models.errors import TyreFileError
 
 log = logging.getLogger(__name__)
@@ -329,9 +329,3 @@ class TabView:
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)
-
-
-def point_text(state) -> str:
-    p = state.point
-    return (f"α = {math.degrees(p.alpha):.2f}°, κ = {p.kappa:.3f}, "
-            f"γ = {math.degrees(p.gamma):.2f}°, Fz = {p.Fz:.0f} N, Vx = {p.Vx:.1f} m/s")

@@ -43,8 +43,9 @@ KEY_HOOK = """<img alt="" src="data:," style="display:none" onerror="
     setter.call(input, value);
     input.dispatchEvent(new Event('input', {bubbles: true}));
   }
-  var sent = false;
+  var sent = false, after = 0;
   var timer = setInterval(function () {
+    if (sent && ++after > 40) { clearInterval(timer); return; }  // 10 s for a fresh key
     var input = field();
     if (!input) return;
     var key = sessionStorage.getItem(NAME);

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from explorer.compute import CURVE_PLOTS
 from explorer.sensitivity import FAN_PLOTS, what_moves, what_moves_markdown
+from explorer.teaching import point_text
 from models.schema import scaling_factors
 
 RANK_LAMBDAS, RANK_ALL = "Rank the λ", "Rank every parameter"
@@ -73,6 +74,4 @@ class SensitivityPanel:
                 if event.target.value == RANK_LAMBDAS else self._keys())
         self.table.content = f"Ranking {len(keys)} parameters …"
         rows = what_moves(s.tyre, s.point, s.settings, keys)
-        from explorer.view import point_text
-
         self.table.content = what_moves_markdown(rows, point_text(s))
