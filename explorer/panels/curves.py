@@ -36,7 +36,7 @@ class CurvesPanel:
             self.export_chart = gui.add_dropdown(
                 "Chart", options=[first], initial_value=first,
                 hint="The chart of this view that the buttons below export or enlarge")
-            self.export_buttons = gui.add_button_group("Export", (PNG, CSV, FULL))
+            self.export_buttons = gui.add_button_group("Save · enlarge", (PNG, CSV, FULL))
         self.export_buttons.on_click(view.guard(self._on_export))
         self.single: str | None = None  # the plot key shown alone (full-window mode)
         self.teaching = gui.add_markdown("", visible=False)
