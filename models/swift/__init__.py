@@ -8,7 +8,7 @@
   :func:`effective_q_v2`: the coefficient of |Ω̄| in (220) the model uses (the ruling on
   SWIFT-Tyre 1.0 files' Q_V2), to show beside the file's Q_V2.
 
-Readings of what the manual leaves open follow ../shared/notes/swift.md; each is a named
+Readings of what the manual leaves open follow docs/readings.md; each is a named
 constant or function in the module that uses it.
 """
 

@@ -1,7 +1,7 @@
 """Every reading of SWIFT-Tyre 1.0 that the manual leaves open, in one list for the UI.
 
 Each entry names the constant or function that implements it (change it there); the
-reasons are in the comments next to them and in ../shared/notes/swift.md. The guards (where
+reasons are in the comments next to them and in docs/readings.md. The guards (where
 the model departs from an equation to stay defined) are in :mod:`models.swift.guards`:
 each reported in the run's notes with the time spans where it acted, or exempt with its
 reason; :data:`READINGS` lists them too.
