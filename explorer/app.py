@@ -19,6 +19,7 @@ import threading
 import time
 from pathlib import Path
 
+from explorer.panels.persistence import TabStore
 from explorer.server_guard import Access, guarded_server, is_loopback, new_token
 from explorer.session import Session, check_model, read_tyre
 from explorer.view import TabView, Timings
@@ -88,6 +89,7 @@ class ExplorerApp:
             self.roads = {Path(road_path).name: Path(road_path), **self.roads}
         sys.setswitchinterval(GIL_SWITCH_INTERVAL)
         self.timings = Timings()
+        self.store = TabStore()  # what a reloaded tab gets back (explorer.panels.persistence)
         self.views: dict[int, TabView] = {}
         self._lock = threading.Lock()
         if token is None:
@@ -115,7 +117,7 @@ class ExplorerApp:
             session = Session(self.tyre, road=self.road)
             view = TabView(client, session, presets=self.presets, roads=self.roads,
                            timings=self.timings, loop=self.server.get_event_loop(),
-                           data=self.data)
+                           store=self.store, data=self.data)
         except Exception as err:  # never a traceback from a connecting tab
             log.error("building the GUI of tab %s failed: %s: %s", client.client_id,
                       type(err).__name__, err)

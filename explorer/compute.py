@@ -42,14 +42,17 @@ N_KAPPA = 181  # points of a κ sweep (denser near κ = 0)
 N_GAMMA = 91
 N_LOAD = 91
 N_SPEED = 61
-N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
+N_ELLIPSE = 61  # κ (α) points of each constant-α (κ) curve of the friction circles
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
+ELLIPSE_KAPPAS = (-0.1, -0.05, -0.02, 0.02, 0.05, 0.1)  # constant-κ curves of Fy–Fx–α
+N_ELLIPSE_RING = 97  # points of the friction ellipse
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
 CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "comparison", "family", "marker", "guide", "level", "origin")
+ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
+         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 
@@ -185,11 +188,15 @@ POINT_QUANTITIES = (
     "Bt", "Ct", "Dt", "Et", "SHt", "alpha_t", "t", "Mzr", "Dr", "Br",
     "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
     "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
+    "Fy_prime", "s", "Fy0_gamma0",  # the M_z parts (76), (143)
+    "Bxa", "Cxa", "Exa", "SHxa", "Byk", "Cyk", "Eyk", "SHyk", "DVyk",  # (56)–(75)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
 )
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
-TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t"})
+TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t", "teach_Fx", "teach_Mz"})
+# Read for the M_z parts: (76) −t·F'_y + M_zr + s·F_x; (41) / (143) −t·F_y0 + M_zr.
+MZ_PART_QUANTITIES = ("Mzr", "Fy_prime", "s", "Fy0", "Fy0_gamma0")
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
 
 
@@ -302,6 +309,16 @@ class _Sweeps:
         """deg, the current α last."""
         return (*ELLIPSE_ALPHAS_DEG, self._point.alpha / DEG)
 
+    @property
+    def ellipse_alpha(self) -> np.ndarray:
+        """deg: the α sweep of each constant-κ curve."""
+        return _grid(self._ranges["alpha"], N_ELLIPSE)
+
+    @property
+    def ellipse_kappas(self) -> tuple[float, ...]:
+        """The constant κ of the α sweeps, the current κ last."""
+        return (*ELLIPSE_KAPPAS, self._point.kappa)
+
 
 def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
     return _Sweeps(point, ranges)
@@ -331,8 +348,15 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
         ea = np.asarray(sw.ellipse_alphas if all_ellipse_rows else sw.ellipse_alphas[-1:])
         batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
                   alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
+    if "ellipse_a" in blocks:
+        # Friction circle: α sweeps at constant κ (rows), the current κ last.
+        ek = np.asarray(sw.ellipse_kappas if all_ellipse_rows else sw.ellipse_kappas[-1:])
+        batch.add("ellipse_a", Fz=p.Fz, kappa=ek[:, None],
+                  alpha=sw.ellipse_alpha[None, :] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    if "teachx" in blocks and p.alpha != 0.0:  # pure slip (α = 0); else the κ block is it
+        batch.add("teachx", Fz=p.Fz, kappa=sw.kappa, alpha=0.0, gamma=p.gamma, Vx=p.Vx)
     # Each family curve is its plot's sweep at another load or camber (like= its block).
     sweeps = {"alpha": dict(kappa=p.kappa, alpha=a), "kappa": dict(kappa=sw.kappa, alpha=p.alpha),
               "gamma": dict(kappa=p.kappa, alpha=p.alpha)}
@@ -350,14 +374,17 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                               Vx=p.Vx, **sweeps[block])
 
 
-def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
-    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ."""
+def blocks_of(plots: frozenset[str], kappa: float, alpha: float = 0.0
+              ) -> tuple[frozenset[str], frozenset[str]]:
+    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ and α."""
     unknown = plots - PLOT_BLOCKS.keys()
     if unknown:
         raise KeyError(f"no plot {sorted(unknown)[0]!r}")
     blocks = {PLOT_BLOCKS[k] for k in plots}
     if "teach" in blocks and kappa == 0.0:
         blocks.add("alpha")  # at κ = 0 the α sweep is the pure-slip curve
+    if "teachx" in blocks and alpha == 0.0:
+        blocks.add("kappa")  # at α = 0 the κ sweep is the pure-slip curve
     return frozenset(blocks), frozenset(PLOT_BLOCKS[k] for k in plots & FAMILY_PLOTS)
 
 
@@ -393,15 +420,25 @@ def _curve_plot(key: str, c: CurvePlot, sw: _Sweeps, cur, base,
     return Plot(key, c.title, c.x_label, c.y_label, x, tuple(series))
 
 
-def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool) -> Plot:
-    """Fy–Fx: constant-α curves while κ sweeps, each a NaN-separated block (see module)."""
-    n = len(sw.ellipse_kappa)
-    rows_x = cur["ellipse"]["Fx"].reshape(-1, n)
-    rows_y = cur["ellipse"]["Fy"].reshape(-1, n)
-    base_x = base["ellipse"]["Fx"].reshape(-1, n)[-1]
-    base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
+def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool,
+                  key: str = "Fy_Fx") -> Plot:
+    """Fy–Fx (parametric, see module): constant-α curves while κ sweeps ("Fy_Fx") or
+    constant-κ curves while α sweeps ("Fy_Fx_alpha"), each a NaN-separated block, and the
+    friction ellipse (|μx|·Fz, |μy|·Fz) = (|D_x|, |D_y|) of (20), (33) at the point."""
+    if key == "Fy_Fx":
+        block, n, values = "ellipse", len(sw.ellipse_kappa), sw.ellipse_alphas
+        labels = [f"α = {a:+.0f}°" for a in values[:-1]]
+        current, title = "Fy at current α", "Friction circle: Fy–Fx, κ sweeping at constant α"
+    else:
+        block, n, values = "ellipse_a", len(sw.ellipse_alpha), sw.ellipse_kappas
+        labels = [f"κ = {k:+.2f}" for k in values[:-1]]
+        current, title = "Fy at current κ", "Friction circle: Fy–Fx, α sweeping at constant κ"
+    rows_x = cur[block]["Fx"].reshape(-1, n)
+    rows_y = cur[block]["Fy"].reshape(-1, n)
+    base_x = base[block]["Fx"].reshape(-1, n)[-1]
+    base_y = base[block]["Fy"].reshape(-1, n)[-1]
     point_x, point_y = pt["Fx"], pt["Fy"]
-    # x: [pad] rows of the κ sweeps, the baseline row, the point [pad]; each series is
+    # x: [pad] rows of the sweeps, the baseline row, the point [pad]; each series is
     # NaN but for its own block (one row of a NaN-filled array).
     rows = len(rows_x)
     total = (rows + 1) * n + 1
@@ -410,10 +447,7 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     xs[:rows * n] = rows_x.reshape(-1)
     xs[rows * n:-1] = base_x
     xs[-1] = point_x
-    finite = xs[np.isfinite(xs)]
-    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
-    pad = 0.005 * max(hi - lo, 1.0)
-    x[0], x[-1] = lo - pad, hi + pad
+    _pad_ends(x)
     ys = np.full((rows + 2, total + 2), np.nan)  # family rows…, current, baseline, point
     for k in range(rows):
         ys[k, 1 + k * n:1 + (k + 1) * n] = rows_y[k]
@@ -421,14 +455,41 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     ys[rows + 1, total] = point_y
 
     series: list[Series] = []
-    labels = [f"α = {a:+.0f}°" for a in sw.ellipse_alphas[:-1]] if families else []
-    for k, label in enumerate(labels):
+    for k, label in enumerate(labels if families else []):
         series.append(Series(label, "family", ys[k]))
     series.append(Series("as loaded", "baseline", ys[rows]))
-    series.append(Series("Fy at current α", "current", ys[rows - 1]))
+    series.append(Series(current, "current", ys[rows - 1]))
     series.append(Series("operating point", "marker", ys[rows + 1]))
-    return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
-                "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    plot = Plot(key, title, "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    theta = np.linspace(0.0, 2.0 * math.pi, N_ELLIPSE_RING)
+    ax, ay = abs(pt.get("Dx", math.nan)), abs(pt.get("Dy", math.nan))
+    return _append_parametric(plot, ax * np.cos(theta), ay * np.sin(theta),
+                              "friction ellipse (|μx|·Fz, |μy|·Fz)", "level", after="marker")
+
+
+def _pad_ends(x: np.ndarray) -> None:
+    """The unplotted first and last x just beyond the data (the x range covers it)."""
+    inner = x[1:-1]
+    finite = inner[np.isfinite(inner)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+    pad = 0.005 * max(hi - lo, 1.0)
+    x[0], x[-1] = lo - pad, hi + pad
+
+
+def _append_parametric(plot: Plot, bx: np.ndarray, by: np.ndarray, label: str, role: str,
+                       *, after: str) -> Plot:
+    """A parametric plot with one more NaN-separated block (bx, by), its series placed
+    after the first series of role ``after``."""
+    n = len(bx)
+    x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
+    _pad_ends(x)
+    gap = np.full(n, np.nan)
+    old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
+    y = np.full(len(x), np.nan)
+    y[len(plot.x) - 1:-1] = by
+    at = next((i + 1 for i, s in enumerate(old) if s.role == after), len(old))
+    old.insert(at, Series(label, role, y))
+    return replace(plot, x=x, series=tuple(old))
 
 
 def fy_construction(pt: Mapping[str, float]) -> Construction:
@@ -493,6 +554,80 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     return fy_plot, t_plot
 
 
+def fx_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_x0 curve: (12) with (17)–(27) (MF-MCTyre
+    (115)–(126), the same form); x = κ + S_Hx, K_x = B_x·C_x·D_x (21)."""
+    return Construction(pt["Bx"], pt["Cx"], pt["Dx"], pt["Ex"], pt["SHx"], pt.get("SVx", 0.0))
+
+
+def _teaching_fx_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float]) -> Plot:
+    """Fx0–κ at α = 0 with the construction of (12): peaks, asymptotes, slope K_x."""
+    block = "teachx" if "teachx" in cur else "kappa"
+    x = sw.kappa
+    fx, fx_base = cur[block]["Fx"], base[block]["Fx"]
+    c = fx_construction(pt)
+    right = x >= c.origin
+    levels: list[Series] = []
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 np.where(keep, s.peak, np.nan)))
+        angle = ("" if s.angle >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle})", "level",
+                             np.where(keep, s.asymptote, np.nan)))
+    V0 = c.origin_value
+    line = V0 + c.slope * (x - c.origin)
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
+    origin = np.full(len(x), np.nan)
+    origin[int(np.argmin(np.abs(x - c.origin)))] = V0
+    marker = _marker(len(x), sw.i_kappa, fx)
+    series = (
+        Series("as loaded", "baseline", fx_base),
+        Series("Fx0 (α = 0)", "current", fx),
+        *levels,
+        Series("slope at the shifted origin Kx = BCD", "guide", line),
+        Series("SV level", "guide", np.full(len(x), c.SV)),
+        Series("shifted origin (κ_x = 0)", "origin", origin),
+        Series("operating point (α = 0)", "marker", marker),
+    )
+    return Plot("teach_Fx", "Magic Formula (12) for Fx0: peak, slope Kx, asymptote, shifts",
+                "κ (–)", "Fx (N)", x, series)
+
+
+def combined_mode(tyre, settings: Settings) -> bool:
+    """Whether the curves are evaluated with combined slip (USE_MODE 4)."""
+    from models.use_mode import parse_use_mode
+
+    mode = tyre.use_mode if settings.use_mode is None else settings.use_mode
+    return parse_use_mode(mode).combined
+
+
+def _mz_parts_plot(sw: _Sweeps, cur, base, combined: bool) -> Plot:
+    """M_z–α at κ = 0 drawn as its parts: −t·F_y (the pneumatic trail's moment) and the
+    residual torque M_zr (and s·F_x in combined slip): (76) M_z = −t·F'_y + M_zr + s·F_x;
+    without combined slip (41) M_z0 = −t·F_y0 + M_zr (MF-MCTyre (143): F_y0 at γ = 0)."""
+    block = "teach" if "teach" in cur else "alpha"
+    q = cur[block]
+    x = sw.teach_alpha
+    if combined and "Fy_prime" in q:
+        force, force_name = q["Fy_prime"], "F′y"
+    else:
+        force, force_name = (q["Fy0_gamma0"], "Fy0,γ=0") if "Fy0_gamma0" in q else (
+            q["Fy0"], "Fy0")
+    series = [Series("as loaded", "baseline", base[block]["Mz"]),
+              Series(f"−t·{force_name}", "part", -q["t"] * force),
+              Series("Mzr (residual torque)", "part", q["Mzr"])]
+    if combined and "s" in q:
+        series.append(Series("s·Fx", "part", q["s"] * q["Fx"]))
+    series += [Series("Mz", "current", q["Mz"]),
+               Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach,
+                                                                   q["Mz"]))]
+    title = ("Mz = −t·F′y + Mzr + s·Fx (76) as its parts, κ = 0" if combined
+             else "Mz0 = −t·Fy + Mzr (41) as its parts, κ = 0")
+    return Plot("teach_Mz", title, "α (deg)", "Mz (N·m)", x, tuple(series))
+
+
 def camber_phase(pt: Mapping[str, float]) -> float:
     """φγ = Cγ·arctan{Bγ·γy − Eγ·(Bγ·γy − arctan(Bγ·γy))} of MF-MCTyre (128); else 0."""
     if "Cgam" not in pt:
@@ -538,7 +673,7 @@ def compute_curves(
     ``comparison_samples`` are given.
     """
     wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
-    blocks, family_blocks = blocks_of(wanted, point.kappa)
+    blocks, family_blocks = blocks_of(wanted, point.kappa, point.alpha)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
@@ -547,9 +682,11 @@ def compute_curves(
                 all_ellipse_rows=True)
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
-        else OUTPUT_QUANTITIES
+        else OUTPUT_QUANTITIES + (("Dx", "Dy", "mux", "muy")  # the friction ellipse
+                                  if wanted & {"Fy_Fx", "Fy_Fx_alpha"} else ())
+    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
-                                      CURVE_QUANTITIES, point=("point", 0),
+                                      quantities, point=("point", 0),
                                       point_names=point_names)
     evaluations = 1
     if baseline_samples is None:
@@ -570,11 +707,16 @@ def compute_curves(
         families = _family_series(cur, c.block, c.quantity, settings, fz0, ranges["gamma"],
                                   camber="camber" in c.families) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
-    if "Fy_Fx" in wanted:
-        out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)
-    if wanted & TEACHING_PLOTS:
+    for key in ("Fy_Fx", "Fy_Fx_alpha"):
+        if key in wanted:
+            out[key] = _ellipse_plot(sw, cur, base, pt, families=True, key=key)
+    if wanted & {"teach_Fy", "teach_t"}:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    if "teach_Fx" in wanted:
+        out["teach_Fx"] = _teaching_fx_plot(sw, cur, base, pt)
+    if "teach_Mz" in wanted:
+        out["teach_Mz"] = _mz_parts_plot(sw, cur, base, combined_mode(tyre, settings))
     transient = [k for k in PLOT_KEYS if k in wanted and PLOT_BLOCKS[k] == "transient"]
     if transient:
         from explorer.transient_view import transient_plots
@@ -613,22 +755,10 @@ def compute_curves(
 
 def _with_comparison(plot: Plot, comp, label: str) -> Plot:
     """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
-    if plot.parametric:  # Fy–Fx: B's constant-α row is one more NaN-separated block
-        bx, by = comp["ellipse"]["Fx"], comp["ellipse"]["Fy"]
-        n = len(bx)
-        x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
-        finite = x[1:-1][np.isfinite(x[1:-1])]
-        if finite.size:
-            lo, hi = float(finite.min()), float(finite.max())
-            pad = 0.005 * max(hi - lo, 1.0)
-            x[0], x[-1] = lo - pad, hi + pad
-        gap = np.full(n, np.nan)
-        old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
-        y = np.full(len(x), np.nan)
-        y[len(plot.x) - 1:-1] = by
-        at = next((i + 1 for i, s in enumerate(old) if s.role == "baseline"), 0)
-        old.insert(at, Series(label, "comparison", y))
-        return replace(plot, x=x, series=tuple(old))
+    if plot.parametric:  # Fy–Fx: B's current row is one more NaN-separated block
+        block = PLOT_SPECS[plot.key].block
+        return _append_parametric(plot, comp[block]["Fx"], comp[block]["Fy"], label,
+                                  "comparison", after="baseline")
     spec = PLOT_SPECS[plot.key]
     if spec.quantity:
         y = comp[spec.block][spec.quantity]

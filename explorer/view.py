@@ -33,7 +33,6 @@ from __future__ import annotations
 import asyncio
 import functools
 import logging
-import math
 import threading
 import time
 from collections.abc import Callable
@@ -48,10 +47,12 @@ from explorer.panels.fit import FitPanel
 from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
+from explorer.panels.persistence import TabKeyPanel, TabStore
 from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
 from explorer.session import Session
+from explorer.teaching import point_text
 from models.errors import TyreFileError
 
 log = logging.getLogger(__name__)
@@ -89,13 +90,16 @@ class TabView:
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
                  roads: dict[str, Path], timings: Timings | None = None,
-                 loop: asyncio.AbstractEventLoop | None = None, data=None) -> None:
+                 loop: asyncio.AbstractEventLoop | None = None,
+                 store: TabStore | None = None, data=None) -> None:
         self.client = client
         self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
         self.session = session
         self.presets = presets
         self.roads = roads
         self.timings = timings
+        self.store = store
+        self.tab_key: TabKeyPanel | None = None
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
         # viser's event loop (ViserServer.get_event_loop(); without it the redraw runs in
@@ -129,6 +133,8 @@ class TabView:
             self.inputs = InputsPanel(self, gui)
         self.tyre_controls = TyreControls(self, tabs.add_tab("Scaling λ"),
                                           tabs.add_tab("Parameters"))
+        if self.store is not None:  # edits survive a reload (explorer.panels.persistence)
+            self.tab_key = TabKeyPanel(self, gui, self.store)
 
     def _build_plots(self, gui) -> None:
         plots = self.session.curves(plots=PLOT_KEYS).plots
@@ -245,11 +251,41 @@ class TabView:
             self.tyre_controls.show_selected_param()
         self.request_redraw()
 
+    def restore(self, session: Session, view_name: str) -> None:
+        """A reloaded tab: take the state it left and show it in every control."""
+        from explorer.panels.inputs import USE_MODES
+
+        self.session.adopt(session)
+        s = self.session
+        settings = s.settings
+        self.tyre_changed(rebuild=True)  # λ, parameters, model, sliders, sensitivity keys
+        with self.gui_lock, self.client.atomic():
+            inputs = self.inputs
+            inputs.beyond.value, inputs.limits.value = settings.beyond, settings.limits
+            inputs.load_family.value = settings.load_family
+            inputs.camber_family.value = settings.camber_family
+            label = next((k for k, v in USE_MODES.items() if v == settings.use_mode), None)
+            if label is not None:
+                inputs.use_mode.value = label
+            name = Path(s.baseline.document.name).name
+            self.file_panel.show_loaded(name, uploaded=name not in self.presets)
+            self.comparison.refresh()
+            self.curves_panel.restore(settings)
+            self.views.select(view_name)
+        s.set_settings(sensitivity_key=settings.sensitivity_key,
+                       sensitivity_plot=settings.sensitivity_plot)  # refresh() reset them
+        self.request_redraw()
+        self.notify("Restored", f"{name}: {len(s.edits())} edit(s), the operating point "
+                    "and the view of this tab before the reload")
+
     def close(self) -> None:
-        """The tab is gone: stop what runs on its behalf (SWIFT playback, a fit)."""
+        """The tab is gone: stop what runs on its behalf (SWIFT playback, a fit) and
+        keep its state under its key (a reload gets it back)."""
         self.swift.close()
         self.fit_panel.close()
         self.data_panel.close()
+        if self.tab_key is not None:
+            self.tab_key.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
@@ -304,9 +340,3 @@ class TabView:
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)
-
-
-def point_text(state) -> str:
-    p = state.point
-    return (f"α = {math.degrees(p.alpha):.2f}°, κ = {p.kappa:.3f}, "
-            f"γ = {math.degrees(p.gamma):.2f}°, Fz = {p.Fz:.0f} N, Vx = {p.Vx:.1f} m/s")
