@@ -159,8 +159,14 @@ def test_frame_state_places_wheel_and_belt():
     state = p.frame_state(s, flat_construction(s["x"]), DIMS, exaggeration=10.0, fz0=4000.0)
     wheel = state.poses[p.WHEEL]
     assert wheel.position == pytest.approx([0.0, 0.0, 0.29])  # x(0.05) = −0.5 + 0.5
-    # Belt offset = exaggeration·(ρbx, ρby, ρbz); rotation = spin + exaggeration·ρbθ.
+    # The synthetic ρ are constant: all static, drawn true whatever the exaggeration.
     belt = state.poses[p.BELT]
+    assert belt.position == pytest.approx([0.001, 0.0, 0.0025])
+    assert belt.wxyz == pytest.approx(p.quat_axis(1, 32.0 * 0.05 + 0.002))
+    # Measured from zero (a Sample without reference), the whole ρ is magnified.
+    s0 = p.Sample(t=s.t, values=s.values, spin=s.spin, axle_z=s.axle_z)
+    belt = p.frame_state(s0, flat_construction(s["x"]), DIMS, exaggeration=10.0,
+                         fz0=4000.0).poses[p.BELT]
     assert belt.position == pytest.approx([0.01, 0.0, 0.025])
     assert belt.wxyz == pytest.approx(p.quat_axis(1, 32.0 * 0.05 + 10 * 0.002))
     assert state.poses[p.RIM].wxyz == pytest.approx(p.quat_axis(1, 32.0 * 0.05))
@@ -299,14 +305,18 @@ def test_poses_follow_the_run(prepared):
     # The wheel centre is the run's axle: x(t), z_axle(t).
     assert state.poses[p.WHEEL].position == pytest.approx(
         [data["x"][i], 0.0, data["z_axle"][i]])
-    # The belt is offset by exaggeration·ρ and turned by θ + exaggeration·ρbθ.
+    # The belt is offset by ρ0 + exaggeration·(ρ − ρ0), ρ0 the run's start (its steady
+    # state), and turned by θ + ρbθ0 + exaggeration·(ρbθ − ρbθ0).
+    def drawn(name):
+        return data[name][0] + 7.0 * (data[name][i] - data[name][0])
+
     assert state.poses[p.BELT].position == pytest.approx(
-        7.0 * np.array([data["rho_bx"][i], data["rho_by"][i], data["rho_bz"][i]]))
+        [drawn("rho_bx"), drawn("rho_by"), drawn("rho_bz")])
     q = state.poses[p.BELT].wxyz
     assert q == pytest.approx(p.quat_mul(
-        p.quat_axis(2, 7.0 * data["rho_bpsi"][i]),
-        p.quat_mul(p.quat_axis(0, 7.0 * data["rho_bgamma"][i]),
-                   p.quat_axis(1, data["theta"][i] + 7.0 * data["rho_btheta"][i]))))
+        p.quat_axis(2, drawn("rho_bpsi")),
+        p.quat_mul(p.quat_axis(0, drawn("rho_bgamma")),
+                   p.quat_axis(1, data["theta"][i] + drawn("rho_btheta")))))
     # The follower points are the simulation's: under the belt centre x + ρbx, with the
     # run's own contact length a (EffectiveRoad.construction_at with a=).
     c = prepared.effective_road.construction_at(data["x"][i] + data["rho_bx"][i],
@@ -451,3 +461,42 @@ def test_the_panel_tells_what_swift_leaves_out() -> None:
     assert "rolling-radius variation over obstacles" in text
     assert "phase-leading" in text
     assert "λ_RIGID" in text
+
+
+@pytest.mark.parametrize("axle", ["height", "load"])
+def test_exaggeration_magnifies_only_the_motion_on_a_flat_road(axle):
+    """At ×50 on a level road (steady rolling, nothing dynamic) the tyre is drawn with its
+    true static deflection: the tread's lowest point is below the road by no more than
+    the tyre's deflection R0 − (axle height) and not above it, and the rim stays well
+    above the road. Exaggerating the whole ρbz (≈ −3 mm at FNOMIN) would sink the belt
+    150 mm and push the rim through the road."""
+    from explorer.scene.runs import RunInputs, make_road, prepare
+    from models import load_tyre
+    from tests.conftest import MANUAL_TYRE
+
+    inputs = RunInputs(road_kind="step", obstacle_height=0.0, obstacle_start=1.7,
+                       speed=10.0, distance=1.0, axle_mode=axle)
+    run = prepare(load_tyre(MANUAL_TYRE), make_road(inputs), inputs)
+    data, dims = run.run.data, run.dims
+    assert abs(data["rho_bz"][0]) > 1e-3  # a real static belt deflection to get wrong
+    for i in (len(data) // 3, len(data) - 1):
+        sample, _, state = run.frame(float(data["t"][i]), exaggeration=50.0)
+        wheel = state.poses[p.WHEEL].position
+        belt_z = wheel[2] + state.poses[p.BELT].position[2]
+        deflection = dims.unloaded_radius - sample.axle_z
+        tread_bottom = belt_z - dims.unloaded_radius
+        assert -deflection - 1e-3 <= tread_bottom <= 1e-4  # on the road, not floating
+        assert wheel[2] - dims.rim_radius > 0.05  # the rim clear of the road
+        # and the patch under the belt is where the run puts it (ρrx true at steady state)
+        assert state.poses[p.CONTACT].position[0] == pytest.approx(
+            sample["x"] + sample["rho_bx"] + sample["rho_rx"], abs=2e-4)
+
+
+def test_exaggeration_applies_to_the_change_since_the_start():
+    data = synthetic_data()
+    data["rho_bz"] = np.linspace(-0.003, -0.001, len(data))  # 2 mm of dynamic motion
+    anim = p.Animation(data, axle_z=0.29)
+    s = anim.sample(0.2)
+    assert s.reference["rho_bz"] == pytest.approx(-0.003)
+    assert p.belt_pose(s, 10.0).position[2] == pytest.approx(-0.003 + 10 * 0.002)
+    assert p.belt_pose(s, 1.0).position[2] == pytest.approx(-0.001)

@@ -60,8 +60,10 @@ FORCE_ARROW_PER_FZ0 = 0.45
 # Fy is drawn when it exceeds this fraction of Fz0 (with a slip angle or camber).
 LATERAL_SHOWN = 0.005
 
-# Displacement fields of the rigid ring (manual Table 50) that the view exaggerates.
+# Displacement fields of the rigid ring (manual Table 50) and the residual slip ρrx that
+# the view exaggerates: only their dynamic part, relative to the run's start.
 BELT_FIELDS = ("rho_bx", "rho_by", "rho_bz", "rho_btheta", "rho_bgamma", "rho_bpsi")
+EXAGGERATED_FIELDS = (*BELT_FIELDS, "rho_rx")
 
 
 @dataclass(frozen=True)
@@ -141,9 +143,17 @@ class Sample:
     values: Mapping[str, float]
     spin: float  # rim spin angle θ = ∫Ω dt, radians
     axle_z: float
+    # The steady state the run starts in (its first sample) of EXAGGERATED_FIELDS:
+    # the view magnifies only the motion about it (see :func:`exaggerated`).
+    reference: Mapping[str, float] = field(default_factory=dict)
 
     def __getitem__(self, key: str) -> float:
         return float(self.values.get(key, 0.0))
+
+    def exaggerated(self, key: str, factor: float) -> float:
+        """ρ_ref + factor·(ρ − ρ_ref): the static part true, the dynamic part magnified."""
+        ref = float(self.reference.get(key, 0.0))
+        return ref + factor * (self[key] - ref)
 
 
 class Animation:
@@ -173,6 +183,9 @@ class Animation:
             self.axle_z = np.broadcast_to(np.asarray(axle_z, dtype=float), self.t.shape)
         else:
             raise ValueError("the run has no axle height: pass axle_z")
+        # The run starts in steady state (models.swift.simulate): its first sample.
+        self.reference = {name: float(data[name][0]) for name in EXAGGERATED_FIELDS
+                          if name in names}
 
     @property
     def duration(self) -> float:
@@ -190,7 +203,8 @@ class Animation:
         t = float(np.clip(t, self.t[0], self.t[-1]))
         values = {name: float(np.interp(t, self.t, self.data[name])) for name in self.fields}
         return Sample(t=t, values=values, spin=float(np.interp(t, self.t, self.spin)),
-                      axle_z=float(np.interp(t, self.t, self.axle_z)))
+                      axle_z=float(np.interp(t, self.t, self.axle_z)),
+                      reference=self.reference)
 
 
 @dataclass
@@ -212,14 +226,18 @@ FY_COLOR = (30, 160, 60)
 def belt_pose(sample: Sample, exaggeration: float) -> Pose:
     """The belt (rigid ring) relative to the wheel frame at the axle.
 
-    Translations ρbx, ρby, ρbz and rotations ρbθ, ρbγ, ρbψ are drawn ``exaggeration``
-    times their size; the spin angle θ itself is not exaggerated.
+    Translations ρbx, ρby, ρbz and rotations ρbθ, ρbγ, ρbψ are drawn with their part
+    at the run's start (the static deflection) true and their change since then
+    ``exaggeration`` times its size, so a magnified view neither lifts the tyre off a
+    level road nor pushes the rim through it; the spin angle θ is not exaggerated.
     """
-    e = exaggeration
-    offset = e * np.array([sample["rho_bx"], sample["rho_by"], sample["rho_bz"]])
-    q = quat_mul(quat_axis(2, e * sample["rho_bpsi"]),
-                 quat_mul(quat_axis(0, e * sample["rho_bgamma"]),
-                          quat_axis(1, sample.spin + e * sample["rho_btheta"])))
+    def e(key: str) -> float:
+        return sample.exaggerated(key, exaggeration)
+
+    offset = np.array([e("rho_bx"), e("rho_by"), e("rho_bz")])
+    q = quat_mul(quat_axis(2, e("rho_bpsi")),
+                 quat_mul(quat_axis(0, e("rho_bgamma")),
+                          quat_axis(1, sample.spin + e("rho_btheta"))))
     return Pose(offset, q)
 
 
@@ -323,7 +341,7 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     foot = belt_centre - float(np.dot(belt_centre - on_plane, normal)) * normal
     foot[1] = 0.0
     tangent = np.array([np.cos(beta), 0.0, np.sin(beta)])
-    shift = exaggeration * sample["rho_rx"]
+    shift = sample.exaggerated("rho_rx", exaggeration)
     patch = foot + shift * tangent
     state.poses[CONTACT] = Pose(patch, plane_q)
 
