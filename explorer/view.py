@@ -335,13 +335,15 @@ class TabView:
     def _build_swift_tab(self, gui) -> None:
         available = importlib.util.find_spec("explorer.scene.panel") is not None
         self.swift_note = gui.add_markdown("")
-        self.swift_open = gui.add_button("Open the 3-D view", visible=False,
-                                         hint="Builds the SWIFT scene and narrows the plots")
+        self.swift_open = gui.add_button(
+            "Open the 3-D view", visible=False,
+            hint="Builds the SWIFT scene; the control panel folds away and the plots narrow "
+                 "so the scene gets the screen")
         self.swift_open.on_click(self.guard(self._on_swift_open))
-        self.swift_wide = gui.add_checkbox(
-            "Room for the 3-D scene", initial_value=False, visible=False,
-            hint="Narrow the plot panel so the 3-D canvas beside it is large")
-        self.swift_wide.on_update(self.guard(self._on_swift_room))
+        self.swift_close = gui.add_button(
+            "Close the 3-D view", visible=False,
+            hint="Removes the scene and gives the controls and plots their room back")
+        self.swift_close.on_click(self.guard(self._on_swift_close))
         self._swift_available = available
         self._update_swift_tab()
 
@@ -361,7 +363,7 @@ class TabView:
             self.swift_note.content = ""
         self.swift_open.visible = (self._swift_available and is_swift
                                    and self._swift_panel is None)
-        self.swift_wide.visible = self._swift_panel is not None
+        self.swift_close.visible = self._swift_panel is not None
 
     # -- operating point -----------------------------------------------------------------
     def _point_value(self, name: str) -> float:
@@ -474,12 +476,19 @@ class TabView:
             if self._swift_panel is None:
                 with self.swift_tab:
                     self._swift_panel = SwiftPanel(self.client, self.session)
+                # The scene gets the screen: controls folded to their rail, plots narrow.
+                self.client.gui.main_panel.minimize()
                 self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE)
-                self.swift_wide.value = True
             self._update_swift_tab()
 
-    def _on_swift_room(self, event) -> None:
-        self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE if event.target.value else PLOT_WIDTH)
+    def _on_swift_close(self, _event) -> None:
+        with self.gui_lock:
+            panel, self._swift_panel = self._swift_panel, None
+            if panel is not None:
+                panel.remove()
+            self.client.gui.main_panel.expand()
+            self.plot_panel.set_width(PLOT_WIDTH)
+            self._update_swift_tab()
 
     def close(self) -> None:
         """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""

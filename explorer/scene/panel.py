@@ -21,10 +21,12 @@ from pathlib import Path
 import numpy as np
 from viser import uplot
 
+from explorer.scene import layers as ly
 from explorer.scene import plots
 from explorer.scene import poses as p
 from explorer.scene import recording as rec
 from explorer.scene import scene as sc
+from explorer.scene.road_upload import read_uploaded_road
 from explorer.scene.runs import (
     Prepared,
     RunInputs,
@@ -61,15 +63,12 @@ def _session_road_label(road) -> str:
     return SESSION_ROAD + Path(str(getattr(road, "name", "road"))).name
 
 
-def _repo_static() -> Path:
-    """``static/`` of the source tree when run from it, else of the working directory."""
-    root = Path(__file__).resolve().parents[2]
-    if (root / "pyproject.toml").is_file():
-        return root / "static"
-    return Path.cwd() / "static"
-
-
-RECORDINGS_DIR = _repo_static() / "recordings"
+def notes_markdown(notes) -> str:
+    """The run's own notes (guards that acted, the increment used, contact lost)."""
+    notes = [str(n) for n in notes or ()]
+    if not notes:
+        return ""
+    return "**This run:**\n\n" + "\n".join(f"- {n}" for n in notes)
 
 
 def _axis(label: str, *, side: int = 3, scale: str | None = None, size: int = 52):
@@ -82,9 +81,10 @@ def _axis(label: str, *, side: int = 3, scale: str | None = None, size: int = 52
 
 
 def _line(label: str, color: str, *, scale: str = "y", width: float = 1.6,
-          dash: tuple[float, ...] | None = None, points: bool = False) -> uplot.Series:
+          dash: tuple[float, ...] | None = None, points: bool = False,
+          span_gaps: bool = True) -> uplot.Series:
     series: dict = {"label": label, "stroke": color, "width": width, "scale": scale,
-                    "spanGaps": True}
+                    "spanGaps": span_gaps}
     if dash:
         series["dash"] = dash
     if points:
@@ -102,11 +102,9 @@ X_SERIES: uplot.Series = {"label": "x [m]"}
 class SwiftPanel:
     """Everything SWIFT in one tab. Build it inside the tab's GUI container."""
 
-    def __init__(self, client, session, *, recordings_dir: Path | None = None,
-                 autoplay: bool = True) -> None:
+    def __init__(self, client, session, *, autoplay: bool = True) -> None:
         self.client = client
         self.session = session
-        self.recordings_dir = Path(recordings_dir or RECORDINGS_DIR)
         self._lock = threading.RLock()
         self._prepared: Prepared | None = None
         self._scene: sc.SwiftScene | None = None
@@ -123,6 +121,9 @@ class SwiftPanel:
         self._camera_pose = (np.zeros(3), np.zeros(3))  # (position, look_at) we last set
         self._camera_set_at = -math.inf
         self._camera_aspect = 1.0
+        self._camera_preset = "side"  # or "closeup": what _set_camera frames
+        self._layers = {layer.key: True for layer in ly.LAYERS}
+        self._handles: list = []  # the panel's top-level GUI elements (for remove)
         self.frames_sent = 0  # for the benchmark
         self.last_run_seconds = math.nan
         self._build_gui()
@@ -135,11 +136,27 @@ class SwiftPanel:
     # -- GUI ----------------------------------------------------------------------------
     def _build_gui(self) -> None:
         gui = self.client.gui
+        keep = self._handles.append
         self.status = gui.add_markdown("Simulating …")
+        keep(self.status)
         # A full, striped (animated) bar while a run is under way.
         self.progress = gui.add_progress_bar(100.0, animated=True, visible=False)
+        keep(self.progress)
+        self.notes = gui.add_markdown("")
+        keep(self.notes)
 
-        with gui.add_folder("Playback"):
+        with gui.add_folder("Key and layers") as folder:
+            keep(folder)
+            self.legend = gui.add_html(ly.legend_html())
+            self.layer_boxes = {}
+            for layer in ly.LAYERS:
+                box = gui.add_checkbox(layer.label, initial_value=True,
+                                       hint=f"Show or hide: {layer.meaning}")
+                box.on_update(lambda e, key=layer.key: self._on_layer(key, e))
+                self.layer_boxes[layer.key] = box
+
+        with gui.add_folder("Playback") as folder:
+            keep(folder)
             self.play_button = gui.add_button("Pause" if self._playing else "Play",
                                               hint="Play or pause the animation")
             self.play_button.on_click(lambda _e: self.set_playing(not self._playing))
@@ -157,9 +174,15 @@ class SwiftPanel:
             self.exaggeration.on_update(lambda _e: self._redraw())
             self.follow = gui.add_checkbox("Camera follows wheel", initial_value=True)
             self.view_button = gui.add_button("Side view", hint="Reset the camera")
-            self.view_button.on_click(lambda _e: self._set_camera())
+            self.view_button.on_click(lambda _e: self._set_camera("side"))
+            self.closeup_button = gui.add_button(
+                "Construction close-up",
+                hint="From the side, close on the contact region: road, basic functions, "
+                     "followers, effective plane and patch")
+            self.closeup_button.on_click(lambda _e: self._set_camera("closeup"))
 
-        with gui.add_folder("Road"):
+        with gui.add_folder("Road") as folder:
+            keep(folder)
             options = list(ROAD_CHOICES)
             if self.session.road is not None:
                 options.insert(0, _session_road_label(self.session.road))
@@ -175,9 +198,14 @@ class SwiftPanel:
                                         step=0.05, initial_value=0.7)
             for handle in (self.road_kind, self.height, self.length, self.start):
                 handle.on_update(self._on_input)
+            self.road_upload = gui.add_upload_button(
+                "Upload .rdf", mime_type="*/*",
+                hint="A road file (TNO .rdf) of at most 5 MiB; it becomes the tab's road")
+            self.road_upload.on_upload(self._on_road_upload)
             self._sync_road_controls()
 
-        with gui.add_folder("Run"):
+        with gui.add_folder("Run") as folder:
+            keep(folder)
             params = self.session.tyre.params
             fz0 = float(params.get("FNOMIN") or 4000.0)
             self.speed = gui.add_slider("Speed [m/s]", min=1.0, max=40.0, step=0.5,
@@ -210,10 +238,12 @@ class SwiftPanel:
                            self.inertia, self.distance, self.slip_angle, self.camber):
                 handle.on_update(self._on_input)
 
-        with gui.add_folder("Plots"):
+        with gui.add_folder("Plots") as folder:
+            keep(folder)
             self._build_plots()
 
-        with gui.add_folder("Export", expand_by_default=False):
+        with gui.add_folder("Export", expand_by_default=False) as folder:
+            keep(folder)
             self.csv_button = gui.add_button("Download CSV", hint="The run, every field, SI")
             self.csv_button.on_click(lambda e: self._download_csv())
             self.viser_button = gui.add_button(
@@ -221,11 +251,14 @@ class SwiftPanel:
                                                   "by viser's client")
             self.viser_button.on_click(lambda e: self._download_recording())
             self.save_button = gui.add_button(
-                "Save replay page", hint=f"Recording + static page under {self.recordings_dir}")
-            self.save_button.on_click(lambda e: self._save_replay())
+                "Download replay page",
+                hint="One zip: the .viser recording, a page that replays it and viser's "
+                     "client; unzip and serve the folder with any static web server")
+            self.save_button.on_click(lambda e: self._download_replay())
             self.export_note = gui.add_markdown("")
 
-        with gui.add_folder("What this SWIFT assumes", expand_by_default=False):
+        with gui.add_folder("What this SWIFT assumes", expand_by_default=False) as folder:
+            keep(folder)
             gui.add_markdown(readings_markdown())
 
     def _build_plots(self) -> None:
@@ -254,15 +287,20 @@ class SwiftPanel:
             (X_SERIES, _line("Δω [rad/s]", "#2a9d4a", width=2.0), CURSOR),
             title="Rim spin fluctuation Ω − Ω(0)", scales={**x_scale, "y": {"auto": True}},
             axes=(_axis("x [m]", side=2), _axis("rad/s")), aspect=1.6)
+        even, odd = (ly.css(c) for c in ly.BASIC_FUNCTION_COLORS)
         self.plot_side = gui.add_uplot(
-            (x, z, z, z, z, z, z),
+            (x, z, z, z, z, z, z, z, z),
             (X_SERIES, _line("road", "#555555", width=2.0),
-             _line("sampled", "#999999", dash=(3, 3)),
+             _line("sampled", ly.css(ly.SAMPLED_ROAD_COLOR), dash=(3, 3)),
              _line("basic curve", sc_color(sc.BASIC_CURVE_COLOR), width=2.0),
              _line("effective plane", sc_color(sc.PLANE_COLOR), width=3.0),
              _line("followers", sc_color(sc.FOLLOWER_COLOR), points=True),
-             _line("tyre", "#222222", width=1.2)),
-            title="Side view: road, basic curve, followers, plane, tyre",
+             _line("tyre", "#222222", width=1.2),
+             # one curve per step, alternating colours (as in 3-D); not spanned across
+             # the gaps between steps (plots.side_view fills each within its range)
+             _line("basic fn (steps 0, 2, …)", even, width=3.5, span_gaps=False),
+             _line("basic fn (steps 1, 3, …)", odd, width=3.5, span_gaps=False)),
+            title="Side view: road, basic functions and curve, followers, plane, tyre",
             scales={**x_scale, "y": {"auto": True}},
             axes=(_axis("from the wheel centre [m]", side=2), _axis("mm")), aspect=1.4)
 
@@ -348,6 +386,7 @@ class SwiftPanel:
         if self._runs.pending:
             return  # a newer run follows at once: keep the indicator up
         self.progress.visible = False
+        self.notes.content = notes_markdown(getattr(prepared.run, "notes", ()))
         d = prepared.anim.data
         self.status.content = (
             f"**{prepared.road_name}** at {inputs.speed:g} m/s — {len(d)} samples over "
@@ -358,6 +397,8 @@ class SwiftPanel:
     def _install(self, prepared: Prepared) -> None:
         """Make a finished run the current one: scene, plots, position range."""
         with self._lock:
+            if self._stop.is_set():
+                return  # the view was closed meanwhile
             old = self._prepared
             self._prepared = prepared
             scene = self._scene
@@ -367,6 +408,9 @@ class SwiftPanel:
                 scene = sc.SwiftScene(self.client.scene, prepared.dims, prepared.road_x,
                                       prepared.road_z, plane_length=prepared.plane_length)
                 self._scene = scene
+                for key, on in self._layers.items():
+                    if not on:
+                        scene.set_layer(key, False)
                 scene.set_basic_curves(*prepared.overview())
             else:
                 if (old is None or not np.array_equal(old.road_x, prepared.road_x)
@@ -506,7 +550,10 @@ class SwiftPanel:
         aspect = self.client.camera.aspect
         return abs(aspect / self._camera_aspect - 1.0) > 0.15
 
-    def _set_camera(self) -> None:
+    def _set_camera(self, preset: str | None = None) -> None:
+        """Frame the preset view ("side": the whole tyre; "closeup": the construction)."""
+        if preset is not None:
+            self._camera_preset = preset
         if not self._camera_known():
             return  # the playback loop tries again
         with self._lock:
@@ -516,8 +563,13 @@ class SwiftPanel:
             s = prepared.anim.sample(self._t)
             aspect = self.client.camera.aspect
             self._camera_aspect = aspect
-            position, look_at = sc.side_view_camera(prepared.dims, s["x"], s.axle_z,
-                                                    aspect=aspect)
+            if self._camera_preset == "closeup":
+                position, look_at = sc.closeup_camera(
+                    prepared.dims, s["x"] + s["rho_bx"], float(s["w"]),
+                    prepared.plane_length, aspect=aspect)
+            else:
+                position, look_at = sc.side_view_camera(prepared.dims, s["x"], s.axle_z,
+                                                        aspect=aspect)
             self._last_wheel_x = s["x"]
             self._look_ahead = float(look_at[0] - s["x"])
         camera = self.client.camera
@@ -606,24 +658,69 @@ class SwiftPanel:
             f"`{name}.viser` ({len(data) / 1e6:.2f} MB). Replay it with **Save replay "
             "page**, or open viser's client with `?playbackPath=` pointing at it.")
 
-    def _save_replay(self) -> None:
+    def _download_replay(self) -> None:
+        """The recording and the page that replays it, as one zip sent to the browser
+        (nothing is written on the server)."""
         prepared = self._current()
         if prepared is None:
             return
         rate = slow_motion_factors().get(self.rate.value, 0.05)
         data = self._recording(prepared)
-        files = rec.save_replay(prepared, self.recordings_dir,
-                                f"swift_{prepared.road_name}_{prepared.inputs.speed:g}mps",
-                                exaggeration=float(self.exaggeration.value), rate=rate,
-                                recording=data)
-        page = files["page"]
+        name = rec.safe_name(f"swift_{prepared.road_name}_{prepared.inputs.speed:g}mps")
+        files = rec.replay_files(prepared, name, exaggeration=float(self.exaggeration.value),
+                                 rate=rate, recording=data)
+        archive = rec.replay_zip(files, name)
+        self.client.send_file_download(f"{name}.zip", archive, save_immediately=True)
         self.export_note.content = (
-            f"Saved `{page}` and `{files['recording'].name}` "
-            f"({len(data) / 1e6:.2f} MB). Serve the folder with any static server, e.g. "
-            f"`python -m http.server -d {page.parent}`, then open "
-            f"`http://localhost:8000/{page.name}`.")
+            f"`{name}.zip` ({len(archive) / 1e6:.2f} MB): unzip it, serve the folder with "
+            f"any static server, e.g. `python -m http.server -d {name}`, then open "
+            f"`http://localhost:8000/{name}.html`.")
+
+    # -- layers and roads ----------------------------------------------------------------
+    def _on_layer(self, key: str, event) -> None:
+        on = bool(event.target.value)
+        with self._lock:
+            self._layers[key] = on
+            if self._scene is not None:
+                self._scene.set_layer(key, on)
+
+    def _on_road_upload(self, event) -> None:
+        """A road from the browser: read (size cap, then the reader) and made the tab's
+        road; a bad file is one notification and the current road and run stay."""
+        uploaded = event.target.value
+        try:
+            road = read_uploaded_road(uploaded.content, uploaded.name)
+        except TyreFileError as exc:
+            self.client.add_notification("Road not loaded", str(exc), color="red",
+                                         auto_close_seconds=None)
+            return
+        except Exception as exc:  # not expected from the reader: said, and the road kept
+            log.warning("road upload failed: %s: %s", type(exc).__name__, exc)
+            self.client.add_notification(
+                "Road not loaded", f"{Path(str(uploaded.name)).name}: {exc}", color="red",
+                auto_close_seconds=None)
+            return
+        self.session.set_road(road)  # the panel follows (_on_session_change)
+        self.client.add_notification("Road loaded", f"{road.name}: it is the tab's road now",
+                                     color="blue", auto_close_seconds=2.5)
 
     # -- lifetime ----------------------------------------------------------------------
+    def remove(self) -> None:
+        """Stop, and take the panel's GUI and its 3-D scene off the page (the view is
+        closed: nothing of it stays in the middle of the page)."""
+        self.close()
+        with self._lock:
+            scene, self._scene = self._scene, None
+            self._prepared = None
+        if scene is not None:
+            scene.remove()
+        for handle in self._handles:
+            try:
+                handle.remove()
+            except Exception:
+                log.debug("removing a SWIFT GUI element failed", exc_info=True)
+        self._handles.clear()
+
     def close(self) -> None:
         """Stop the playback thread and drop the subscription (on tab disconnect)."""
         self._stop.set()

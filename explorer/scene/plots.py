@@ -73,9 +73,13 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
     x is in metres from ``origin`` (the wheel centre, so the chart's x range is fixed
     while the wheel rolls); ``belt_centre`` is (x, z) in road axes, true to scale.
 
-    Returns (x, road, sampled road, basic curve, effective plane, followers, tyre);
-    each series is NaN where it has no point (lines span the gaps). The tyre's outline
-    is kept below ``top`` [m] (default: a little above the construction).
+    Returns (x, road, sampled road, basic curve, effective plane, followers, tyre,
+    basic functions of even steps, of odd steps); each series is NaN where it has no
+    point (lines span the gaps), except the two basic-function series: each function is
+    filled in over the whole grid within its own range and NaN outside, so that drawn
+    without spanning gaps (:data:`BASIC_FUNCTION_SERIES`) each step's function is its own
+    curve. The tyre's outline is kept below ``top`` [m] (default: a little above the
+    construction).
     """
     curves: list[np.ndarray] = []
     road = c.road if c.road is not None else c.basic_curve[:0]
@@ -99,13 +103,22 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
         top = float(heights.max()) + max(0.01, 0.6 * float(np.ptp(heights)))
     arc = arc[arc[:, 1] <= top]
     curves.append(arc if len(arc) else arc.reshape(0, 2))
-    xs = np.concatenate([cv[:, 0] for cv in curves])
+    functions = [f for f in c.basic_functions if len(f) >= 2]
+    xs = np.concatenate([cv[:, 0] for cv in curves] + [f[:, 0] for f in functions])
     order = np.argsort(xs, kind="stable")
-    out = [xs[order] - origin]
+    grid = xs[order]
+    out = [grid - origin]
     offset = 0
     for cv in curves:
         column = np.full(xs.shape, np.nan)
         column[offset:offset + len(cv)] = 1000.0 * cv[:, 1]
         out.append(column[order])
         offset += len(cv)
+    parity = [np.full(grid.shape, np.nan), np.full(grid.shape, np.nan)]
+    for f, step in zip(c.basic_functions, c.step_numbers(), strict=True):
+        if len(f) < 2:
+            continue
+        inside = (grid >= f[0, 0]) & (grid <= f[-1, 0])
+        parity[step % 2][inside] = 1000.0 * np.interp(grid[inside], f[:, 0], f[:, 1])
+    out.extend(parity)
     return tuple(out)

@@ -25,6 +25,8 @@ from explorer.scene.geometry import TyreDimensions
 # the belt (rigid ring) hang under it, so the belt's pose is relative to the rim axle.
 ROOT = "/swift"
 ROAD = f"{ROOT}/road"
+ROAD_PROFILE = f"{ROOT}/road_profile"
+ROAD_TICKS = f"{ROOT}/road_ticks"
 WHEEL = f"{ROOT}/wheel"
 RIM = f"{WHEEL}/rim"
 BELT = f"{WHEEL}/belt"
@@ -33,6 +35,7 @@ PATCH = f"{CONTACT}/patch"
 SPRING = f"{CONTACT}/spring"  # the residual spring, contact patch to belt
 CONSTRUCTION = f"{ROOT}/construction"
 PLANE = f"{CONSTRUCTION}/plane"
+SAMPLED_ROAD = f"{CONSTRUCTION}/sampled_road"
 BASIC_FUNCTIONS = f"{CONSTRUCTION}/basic_functions"
 BASIC_CURVE = f"{CONSTRUCTION}/basic_curve"
 FOLLOWER_REAR = f"{CONSTRUCTION}/follower_rear"
@@ -118,21 +121,33 @@ class ConstructionView:
     # Not part of the drawing in 3-D, but of the 2-D side view.
     sampled: np.ndarray | None = None  # (n, 2): the zero-order-hold road SWIFT sees
     road: np.ndarray | None = None  # (n, 2): the road as given
+    # Each basic function's step, counted along the whole road (its colour's parity);
+    # None: counted within this view.
+    steps: tuple[int, ...] | None = None
+
+    def step_numbers(self) -> tuple[int, ...]:
+        return self.steps if self.steps is not None else tuple(range(len(self.basic_functions)))
 
     @property
     def centre(self) -> np.ndarray:
         return self.followers.mean(axis=0)
 
     @classmethod
-    def from_construction(cls, c) -> ConstructionView:
-        """From ``models.swift.road.Construction`` (``EffectiveRoad.construction_at``)."""
+    def from_construction(cls, c, step_x: np.ndarray | None = None) -> ConstructionView:
+        """From ``models.swift.road.Construction`` (``EffectiveRoad.construction_at``);
+        ``step_x``: the x of every step of the road (``EffectiveRoad.steps.x``), to
+        number the basic functions along the whole road."""
+        steps = None
+        if step_x is not None and len(step_x):
+            xs = np.asarray(step_x, dtype=float)
+            steps = tuple(int(np.argmin(np.abs(xs - f.step_x))) for f in c.basic_functions)
         return cls(
             basic_functions=tuple(np.stack([f.x, f.z], -1) for f in c.basic_functions),
             basic_curve=np.stack([c.basic_x, c.basic_z], -1),
             followers=np.array([c.rear, c.front], dtype=float),
             w=float(c.w), beta=float(c.beta), a=float(c.a),
             sampled=np.stack([c.sampled_x, c.sampled_z], -1),
-            road=np.stack([c.road_x, c.road_z], -1))
+            road=np.stack([c.road_x, c.road_z], -1), steps=steps)
 
 
 @dataclass(frozen=True)
@@ -288,15 +303,27 @@ def residual_spring(gap: float, rho_rz: float, dims: TyreDimensions) -> tuple[fl
     return coils, gap - coils
 
 
-def basic_segments(construction: ConstructionView, y: float) -> tuple[np.ndarray, np.ndarray]:
-    """The basic functions and the basic curve as line segments in the overlay plane.
+def basic_segments(construction: ConstructionView, y: float
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The construction's road-fixed curves as line segments in the overlay plane:
+    (basic-function segments, the step number of each segment, basic-curve segments,
+    sampled-road segments).
 
     They depend on the road only, not on the wheel's position: the view draws them once
     per run, for the whole stretch (:meth:`explorer.scene.runs.Prepared.overview`).
     """
-    bfs = [_polyline(_at_overlay(c, y)) for c in construction.basic_functions if len(c) >= 2]
+    bfs, numbers = [], []
+    for curve, step in zip(construction.basic_functions, construction.step_numbers(),
+                           strict=True):
+        if len(curve) >= 2:
+            bfs.append(_polyline(_at_overlay(curve, y)))
+            numbers.append(np.full(len(curve) - 1, step))
+    sampled = construction.sampled
+    sampled_segments = (_polyline(_at_overlay(sampled, y)) if sampled is not None
+                        and len(sampled) >= 2 else np.zeros((0, 2, 3)))
     return (np.concatenate(bfs) if bfs else np.zeros((0, 2, 3)),
-            _polyline(_at_overlay(construction.basic_curve, y)))
+            np.concatenate(numbers) if numbers else np.zeros(0, dtype=int),
+            _polyline(_at_overlay(construction.basic_curve, y)), sampled_segments)
 
 
 def wheel_orientation(slip_angle: float, camber: float) -> np.ndarray:
@@ -375,9 +402,9 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
             state.arrows[node] = np.stack([np.zeros(3), tip])
         state.labels[label] = (f"{name} {value / 1000:+.2f} kN", origin + tip)
 
-    text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
-            f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")
-    # Above the tyre: in the side view's frame on narrow canvases too.
-    state.labels[LABEL_STATE] = (text, centre + np.array([0.0, y_overlay,
-                                                          dims.unloaded_radius + 0.09]))
+    # w and β by the effective plane, just ahead of the front follower and above it.
+    text = f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°"
+    front = followers[1]
+    state.labels[LABEL_STATE] = (text, np.array([front[0] + 0.02, y_overlay,
+                                                 front[2] + 0.035]))
     return state

@@ -9,15 +9,18 @@ Replay (viser 1.1.1, client/src/App.tsx and FilePlayback.tsx): viser's bundled c
 page (``viser/client/build/index.html``, self-contained) plays a recording when opened
 with ``?playbackPath=<url of the .viser file>``; ``initialCameraPosition``,
 ``initialCameraLookAt`` and ``initialCameraFov`` set the view. It fetches the file, so
-it needs a web server (any static one), not ``file://``. :func:`save_replay` writes that
-client as ``viewer.html`` next to the recording, plus a small page that opens it.
+it needs a web server (any static one), not ``file://``. :func:`replay_files` gives that
+client as ``viewer.html`` next to the recording, plus a small page that opens it; the
+explorer sends them to the browser as one zip (:func:`replay_zip`) and writes nothing.
 """
 
 from __future__ import annotations
 
 import html
+import io
 import math
 import re
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -127,24 +130,47 @@ scrubs. Serve this folder with any static web server (e.g.
 """
 
 
-def save_replay(prepared: Prepared, directory: Path, name: str, *, exaggeration: float,
-                rate: float, recording: bytes | None = None) -> dict[str, Path]:
-    """Write ``NAME.viser``, ``NAME.html`` and the shared ``viewer.html`` to ``directory``."""
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
+def replay_files(prepared: Prepared, name: str, *, exaggeration: float, rate: float,
+                 recording: bytes | None = None) -> dict[str, bytes]:
+    """File name → content: ``NAME.viser``, the page ``NAME.html`` that replays it, and
+    viser's client as ``viewer.html`` (which the page opens)."""
     stem = safe_name(name)
     data = recording if recording is not None else record(
         prepared, exaggeration=exaggeration, rate=rate)
-    files = {"recording": directory / f"{stem}.viser", "page": directory / f"{stem}.html",
-             "viewer": directory / VIEWER_NAME}
-    files["recording"].write_bytes(data)
-    viewer = viewer_html()
-    if not files["viewer"].exists() or files["viewer"].read_bytes() != viewer:
-        files["viewer"].write_bytes(viewer)
     i = prepared.inputs
     description = (f"SWIFT-Tyre rolling over {prepared.road_name} at {i.speed:g} m/s, "
-                   f"shown at {rate:g}× real time, belt displacements ×{exaggeration:g}.")
-    files["page"].write_text(replay_page(f"SWIFT-Tyre: {prepared.road_name}",
-                                         replay_query(prepared, files["recording"].name),
-                                         description), encoding="utf-8")
-    return files
+                   f"shown at {rate:g}× real time, belt motion ×{exaggeration:g} about its "
+                   "steady state.")
+    page = replay_page(f"SWIFT-Tyre: {prepared.road_name}",
+                       replay_query(prepared, f"{stem}.viser"), description)
+    return {f"{stem}.viser": data, f"{stem}.html": page.encode("utf-8"),
+            VIEWER_NAME: viewer_html()}
+
+
+def replay_zip(files: dict[str, bytes], folder: str) -> bytes:
+    """The replay files in one zip, under ``folder/`` (what the browser downloads)."""
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        for file_name, content in files.items():
+            archive.writestr(f"{folder}/{file_name}", content)
+    return buffer.getvalue()
+
+
+def save_replay(prepared: Prepared, directory: Path, name: str, *, exaggeration: float,
+                rate: float, recording: bytes | None = None) -> dict[str, Path]:
+    """Write the replay files into ``directory`` (for a page kept in the repository, e.g.
+    ``static/recordings/``; the explorer itself never writes: it sends :func:`replay_zip`
+    to the browser)."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    files = replay_files(prepared, name, exaggeration=exaggeration, rate=rate,
+                         recording=recording)
+    paths = {}
+    for file_name, content in files.items():
+        path = directory / file_name
+        if not (file_name == VIEWER_NAME and path.exists() and path.read_bytes() == content):
+            path.write_bytes(content)
+        kind = ("viewer" if file_name == VIEWER_NAME
+                else "recording" if file_name.endswith(".viser") else "page")
+        paths[kind] = path
+    return paths

@@ -112,7 +112,7 @@ class Prepared:
         # at one x (Construction.road_z samples Road.height there, which is
         # right-continuous, so both points of an edge get the upper height).
         road = np.stack(g.road_window(self.road_x, self.road_z, *c.window), -1)
-        view = dataclasses.replace(p.ConstructionView.from_construction(c), road=road)
+        view = dataclasses.replace(self._view(c), road=road)
         with self._lock:
             if len(self._cache) > 4096:
                 self._cache.clear()
@@ -125,15 +125,21 @@ class Prepared:
         return (self.anim.time_at_distance(self.focus_x - before),
                 self.anim.time_at_distance(self.focus_x + after))
 
-    def overview(self) -> tuple[np.ndarray, np.ndarray]:
-        """Basic functions and basic curve over the whole drawn stretch, as overlay
-        segments (they belong to the road, so they are drawn once per run)."""
+    def overview(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Basic functions (with each segment's step number), basic curve and sampled
+        road over the whole drawn stretch, as overlay segments (:func:`poses.basic_segments`;
+        they belong to the road, so they are drawn once per run)."""
         lo, hi = float(self.road_x[0]), float(self.road_x[-1])
         n = min(int((hi - lo) / 0.002) + 1, 20001)  # 2 mm: smooth at any zoom
         c = self.effective_road.construction_at(0.5 * (lo + hi), self.fz0,
                                                 half_width=0.5 * (hi - lo), samples=n)
         y = -(self.dims.width / 2 + p.OVERLAY_GAP)
-        return p.basic_segments(p.ConstructionView.from_construction(c), y)
+        return p.basic_segments(self._view(c), y)
+
+    def _view(self, c) -> p.ConstructionView:
+        steps = getattr(self.effective_road, "steps", None)
+        return p.ConstructionView.from_construction(
+            c, step_x=None if steps is None else np.asarray(steps.x, dtype=float))
 
     def frame(self, t: float, exaggeration: float) -> tuple[p.Sample, p.ConstructionView,
                                                             p.FrameState]:

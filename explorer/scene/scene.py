@@ -11,17 +11,18 @@ import trimesh
 import viser
 
 from explorer.scene import geometry as g
+from explorer.scene import layers as ly
 from explorer.scene import poses as p
 
-PLANE_COLOR = (60, 170, 235)
+PLANE_COLOR = ly.PLANE_COLOR
 PLANE_OPACITY = 0.5
-PATCH_COLOR = (255, 140, 0)
+PATCH_COLOR = ly.PATCH_COLOR
 RING_COLOR = (70, 130, 190)
-SPRING_COLOR = (0, 120, 110)
-BASIC_FUNCTION_COLOR = (175, 140, 230)
-BASIC_CURVE_COLOR = (100, 50, 200)
-FOLLOWER_COLOR = (225, 50, 40)
+SPRING_COLOR = ly.SPRING_COLOR
+BASIC_CURVE_COLOR = ly.BASIC_CURVE_COLOR
+FOLLOWER_COLOR = ly.FOLLOWER_COLOR
 PROFILE_COLOR = (60, 60, 56)
+OVERLAY_LIFT = 0.001  # m: road-fixed overlay curves drawn this much above their height
 TICK_COLOR = (235, 235, 230)
 
 
@@ -50,6 +51,23 @@ def side_view_camera(dims: g.TyreDimensions, x: float, z_axle: float, *,
     return look_at + offset, look_at
 
 
+def closeup_camera(dims: g.TyreDimensions, x_contact: float, w: float,
+                   plane_length: float, *, aspect: float = 1.6
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Camera position and look-at for the construction close-up: straight from the −y
+    side, a little above the road, framing the contact region (the effective plane's
+    length and the lower part of the tyre) around the belt centre's x."""
+    r0 = dims.unloaded_radius
+    look_at = np.array([x_contact, -(dims.width / 2 + p.OVERLAY_GAP), w + 0.22 * r0])
+    half_width = 0.5 * plane_length + 0.12 * r0
+    half_height = 0.42 * r0
+    tan_v = np.tan(CAMERA_FOV / 2)
+    distance = max(half_height / tan_v, half_width / (tan_v * max(aspect, 0.2)))
+    elevation = np.radians(6.0)
+    offset = distance * np.array([0.0, -np.cos(elevation), np.sin(elevation)])
+    return look_at + offset, look_at
+
+
 def _add_part(scene: viser.SceneApi, name: str, mesh: trimesh.Trimesh, *,
               color: g.Color | None = None, **kwargs):
     return scene.add_mesh_simple(name, np.asarray(mesh.vertices), np.asarray(mesh.faces),
@@ -69,7 +87,9 @@ class SwiftScene:
         self.dims = dims
         self.handles: dict[str, viser.SceneNodeHandle] = {}
         self._road_handles: list[viser.SceneNodeHandle] = []
-        self._visible: dict[str, bool] = {}
+        self._visible: dict[str, bool] = {}  # as sent to the browser
+        self._wanted: dict[str, bool] = {}  # as the frame wants it (before the layers)
+        self._layers_off: set[str] = set()
         self._texts: dict[str, str] = {}
         self._build_wheel()
         self._build_construction(plane_length)
@@ -105,10 +125,13 @@ class SwiftScene:
                                        cast_shadow=False, receive_shadow=False)
         self.set_plane_length(plane_length)
         empty = np.zeros((1, 2, 3))
+        h[p.SAMPLED_ROAD] = s.add_line_segments(p.SAMPLED_ROAD, empty, ly.SAMPLED_ROAD_COLOR,
+                                                thickness=0.002)
         h[p.BASIC_FUNCTIONS] = s.add_line_segments(p.BASIC_FUNCTIONS, empty,
-                                                   BASIC_FUNCTION_COLOR, thickness=0.0025)
+                                                   ly.BASIC_FUNCTION_COLORS[0],
+                                                   thickness=0.006)
         h[p.BASIC_CURVE] = s.add_line_segments(p.BASIC_CURVE, empty, BASIC_CURVE_COLOR,
-                                               thickness=0.005)
+                                               thickness=0.004)
         for name in (p.FOLLOWER_REAR, p.FOLLOWER_FRONT):
             h[name] = s.add_icosphere(name, radius=0.007, color=FOLLOWER_COLOR,
                                       subdivisions=2, cast_shadow=False)
@@ -135,7 +158,7 @@ class SwiftScene:
         mesh = g.road_mesh(road_x, road_z, width=width)
         road = s.add_mesh_trimesh(p.ROAD, mesh, cast_shadow=False)
         edge = np.stack([road_x, np.full(len(road_x), -width / 2 - 0.001), road_z], -1)
-        profile = s.add_line_segments(f"{p.ROAD}_profile", g.polyline_segments(edge),
+        profile = s.add_line_segments(p.ROAD_PROFILE, g.polyline_segments(edge),
                                       PROFILE_COLOR, thickness=0.004)
         # Transverse ticks every 0.1 m (every metre longer) so rolling reads as motion.
         ticks_x = np.arange(np.ceil(road_x[0] * 10), np.floor(road_x[-1] * 10) + 1) / 10
@@ -145,27 +168,69 @@ class SwiftScene:
         ticks = np.stack([np.stack([ticks_x, -half, tz], -1),
                           np.stack([ticks_x, -half + np.where(major, 0.25, 0.06) * width,
                                     tz], -1)], axis=1)
-        tick_handle = s.add_line_segments(f"{p.ROAD}_ticks", ticks, TICK_COLOR,
+        tick_handle = s.add_line_segments(p.ROAD_TICKS, ticks, TICK_COLOR,
                                           thickness=0.004)
         self._road_handles = [road, profile, tick_handle]
-        self.handles[p.ROAD] = road
+        for name, handle in zip((p.ROAD, p.ROAD_PROFILE, p.ROAD_TICKS), self._road_handles,
+                                strict=True):
+            self.handles[name] = handle
+            self._visible.pop(name, None)
+            self._wanted[name] = True
+            if "road" in self._layers_off:
+                self._apply(name)
 
-    # -- per frame ----------------------------------------------------------------
-    def set_basic_curves(self, basic_functions: np.ndarray, basic_curve: np.ndarray) -> None:
-        """Draw the basic functions and the basic curve (road-fixed: once per run)."""
-        for name, segments in ((p.BASIC_FUNCTIONS, basic_functions),
-                               (p.BASIC_CURVE, basic_curve)):
-            handle = self.handles[name]
-            if len(segments):
-                handle.points = np.asarray(segments, dtype=np.float32)
-            self._set_visible(name, len(segments) > 0)
+    # -- layers (the switches of the legend) ----------------------------------------
+    def set_layer(self, key: str, on: bool) -> None:
+        """Show or hide one layer of :data:`explorer.scene.layers.LAYERS`."""
+        layer = next(layer for layer in ly.LAYERS if layer.key == key)
+        if on:
+            self._layers_off.discard(key)
+        else:
+            self._layers_off.add(key)
+        for name in layer.nodes:
+            if name in self.handles:
+                self._apply(name)
 
-    def _set_visible(self, name: str, visible: bool) -> None:
+    def layer_on(self, key: str) -> bool:
+        return key not in self._layers_off
+
+    def shown(self, name: str) -> bool:
+        """Whether node ``name`` is shown (its frame wants it and its layer is on)."""
+        return self._visible.get(name, True)
+
+    def _apply(self, name: str) -> None:
+        visible = self._wanted.get(name, True) and (
+            ly.LAYER_OF_NODE.get(name) not in self._layers_off)
         # Only on change: every assignment is a message, and the browser's scene tree
         # recomputes visibility for each.
         if self._visible.get(name) != visible:
             self.handles[name].visible = visible
             self._visible[name] = visible
+
+    # -- per frame ----------------------------------------------------------------
+    def set_basic_curves(self, basic_functions: np.ndarray, steps: np.ndarray,
+                         basic_curve: np.ndarray, sampled: np.ndarray) -> None:
+        """Draw the basic functions (each step's in its colour), the basic curve and the
+        sampled road (road-fixed: once per run; :meth:`Prepared.overview`)."""
+        lift = np.array([0.0, 0.0, OVERLAY_LIFT], dtype=np.float32)
+        for name, segments in ((p.BASIC_FUNCTIONS, basic_functions),
+                               (p.BASIC_CURVE, basic_curve), (p.SAMPLED_ROAD, sampled)):
+            if len(segments) and name == p.BASIC_FUNCTIONS:
+                # Points and per-segment colours change length together: a new node
+                # (same name: it replaces the old one) rather than two updates.
+                palette = np.asarray(ly.BASIC_FUNCTION_COLORS, dtype=np.uint8)
+                colors = palette[np.asarray(steps, dtype=int) % len(palette)]
+                self.handles[name] = self.scene.add_line_segments(
+                    name, np.asarray(segments, dtype=np.float32) + lift,
+                    np.repeat(colors[:, None, :], 2, axis=1), thickness=0.006)
+                self._visible.pop(name, None)
+            elif len(segments):
+                self.handles[name].points = np.asarray(segments, dtype=np.float32) + lift
+            self._set_visible(name, len(segments) > 0)
+
+    def _set_visible(self, name: str, visible: bool) -> None:
+        self._wanted[name] = visible
+        self._apply(name)
 
     def update(self, state: p.FrameState, *, half_length: float) -> None:
         """Copy one frame onto the nodes (viser merges updates: no backlog builds up)."""
@@ -199,9 +264,9 @@ class SwiftScene:
     def remove(self) -> None:
         for handle in self._road_handles:
             handle.remove()
-        for name in (p.WHEEL, p.CONTACT, p.PLANE, p.BASIC_FUNCTIONS, p.BASIC_CURVE,
-                     p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES, p.LABEL_STATE,
-                     p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
+        for name in (p.WHEEL, p.CONTACT, p.PLANE, p.SAMPLED_ROAD, p.BASIC_FUNCTIONS,
+                     p.BASIC_CURVE, p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES,
+                     p.LABEL_STATE, p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
             handle = self.handles.get(name)
             if handle is not None:
                 handle.remove()
