@@ -22,6 +22,7 @@ import numpy as np
 from viser import uplot
 
 from explorer.scene import layers as ly
+from explorer.scene import overlays as ov
 from explorer.scene import plots
 from explorer.scene import poses as p
 from explorer.scene import recording as rec
@@ -97,6 +98,43 @@ def _line(label: str, color: str, *, scale: str = "y", width: float = 1.6,
 
 CURSOR = _line("now", "rgba(0,0,0,0.55)", width=1.2, dash=(4, 3))
 X_SERIES: uplot.Series = {"label": "x [m]"}
+FZ_RGB, FX_RGB, FY_RGB, W_RGB = (31, 111, 208), (208, 48, 48), (30, 158, 60), (31, 111, 208)
+UNUSED: uplot.Series = {"label": "", "show": False, "points": {"show": False}}  # type: ignore
+
+
+def _rgba(rgb: tuple[int, int, int], alpha: float) -> str:
+    return f"rgba({rgb[0]},{rgb[1]},{rgb[2]},{alpha})"
+
+
+def _previous_series(labels: list[str], quantities: tuple[tuple[str, tuple], ...]
+                     ) -> list[uplot.Series]:
+    """Faint lines of the previous runs (newest first), one per quantity, labelled with
+    what differed; unused slots hidden."""
+    out: list[uplot.Series] = []
+    for k in range(ov.MAX_PREVIOUS):
+        for name, rgb in quantities:
+            if k < len(labels):
+                out.append(_line(f"{name}: {labels[k]}", _rgba(rgb, ov.PREVIOUS_ALPHA[k]),
+                                 width=1.2))
+            else:
+                out.append(UNUSED)
+    return out
+
+
+def road_series(labels: list[str]) -> tuple[uplot.Series, ...]:
+    return (X_SERIES, _line("road [mm]", "#777777"),
+            _line("w [mm]", "#1f6fd0", width=2.0), _line("β [°]", "#e08a00", scale="deg"),
+            *_previous_series(labels, (("w", W_RGB),)), CURSOR)
+
+
+def force_series(labels: list[str], mf: bool) -> tuple[uplot.Series, ...]:
+    mf_series = ([_line("MF steady Fz", _rgba(FZ_RGB, 0.9), width=1.4, dash=(8, 4)),
+                  _line("MF steady Fx", _rgba(FX_RGB, 0.9), width=1.4, dash=(8, 4)),
+                  _line("MF steady Fy", _rgba(FY_RGB, 0.9), width=1.4, dash=(8, 4))]
+                 if mf else [UNUSED] * 3)
+    return (X_SERIES, _line("Fz [kN]", "#1f6fd0", width=2.0),
+            _line("Fx [kN]", "#d03030", width=2.0), _line("Fy [kN]", "#1e9e3c", width=1.6),
+            *_previous_series(labels, (("Fz", FZ_RGB), ("Fx", FX_RGB))), *mf_series, CURSOR)
 
 
 class SwiftPanel:
@@ -124,6 +162,9 @@ class SwiftPanel:
         self._camera_preset = "side"  # or "closeup": what _set_camera frames
         self._layers = {layer.key: True for layer in ly.LAYERS}
         self._handles: list = []  # the panel's top-level GUI elements (for remove)
+        self._previous = ov.PreviousRuns()
+        self._overlay: dict[str, list[np.ndarray]] = {}
+        self._series_labels: tuple | None = None
         self.frames_sent = 0  # for the benchmark
         self.last_run_seconds = math.nan
         self._build_gui()
@@ -267,20 +308,15 @@ class SwiftPanel:
         z = np.zeros(2)
         x_scale = {"x": {"time": False, "auto": True}}
         self.plot_road = gui.add_uplot(
-            (x, z, z, z, z),
-            (X_SERIES, _line("road [mm]", "#777777"),
-             _line("w [mm]", "#1f6fd0", width=2.0), _line("β [°]", "#e08a00", scale="deg"),
-             CURSOR),
+            (x, *[z] * (4 + ov.MAX_PREVIOUS)), road_series([]),
             title="Road height, effective height w and angle β",
             scales={**x_scale, "y": {"auto": True}, "deg": {"auto": True}},
             axes=(_axis("x [m]", side=2), _axis("mm"), _axis("°", side=1, scale="deg")),
             aspect=1.6)
         self.plot_forces = gui.add_uplot(
-            (x, z, z, z, z),
-            (X_SERIES, _line("Fz [kN]", "#1f6fd0", width=2.0),
-             _line("Fx [kN]", "#d03030", width=2.0), _line("Fy [kN]", "#1e9e3c", width=1.6),
-             CURSOR),
-            title="Forces on the tyre", scales={**x_scale, "y": {"auto": True}},
+            (x, *[z] * (7 + 2 * ov.MAX_PREVIOUS)), force_series([], False),
+            title="Forces on the tyre (faint: earlier runs; dashed: MF steady state on "
+                  "the level stretches)", scales={**x_scale, "y": {"auto": True}},
             axes=(_axis("x [m]", side=2), _axis("kN")), aspect=1.6)
         self.plot_spin = gui.add_uplot(
             (x, z, z),
@@ -367,6 +403,8 @@ class SwiftPanel:
         try:
             road = make_road(inputs, road_file)
             prepared = prepare(tyre, road, inputs)
+            mf = ov.mf_steady_state(tyre, prepared.run.data, speed=inputs.speed,
+                                    slip_angle=inputs.slip_angle, camber=inputs.camber)
         except TyreFileError as exc:  # e.g. a tyre without rigid-ring data: said in the tab
             log.warning("SWIFT run not possible: %s", exc)
             self.status.content = (f"**No SWIFT run:** {exc}. The scene below is the last "
@@ -382,7 +420,7 @@ class SwiftPanel:
         self.last_run_seconds = time.perf_counter() - started
         if self._stop.is_set():
             return  # the tab closed while this ran
-        self._install(prepared)
+        self._install(prepared, mf)
         if self._runs.pending:
             return  # a newer run follows at once: keep the indicator up
         self.progress.visible = False
@@ -394,8 +432,10 @@ class SwiftPanel:
             f"Peak Fz {d['Fz'].max() / 1000:.2f} kN, Fx {d['Fx'].min() / 1000:+.2f} … "
             f"{d['Fx'].max() / 1000:+.2f} kN.")
 
-    def _install(self, prepared: Prepared) -> None:
-        """Make a finished run the current one: scene, plots, position range."""
+    def _install(self, prepared: Prepared, mf: tuple[float, float, float] | None = None
+                 ) -> None:
+        """Make a finished run the current one: scene, plots, position range; ``mf``:
+        the Magic Formula's steady state (Fz, Fx, Fy) at the run's start."""
         with self._lock:
             if self._stop.is_set():
                 return  # the view was closed meanwhile
@@ -425,7 +465,10 @@ class SwiftPanel:
                 self._t = anim.time_at_distance(x_now)
             else:
                 self._t = float(anim.t[0])
+            if old is not None:
+                self._previous.push(ov.Trace.of(old, self._history))
             self._history = plots.history(anim)
+            self._set_overlays(prepared, mf)
             self._set_plot_ranges(prepared)
             rig = getattr(prepared.run, "rig", None)
             if rig is not None and prepared.inputs.axle_mode == "height":
@@ -581,6 +624,28 @@ class SwiftPanel:
         self._camera_set_at = time.perf_counter()
         self._camera_set = True
 
+    def _set_overlays(self, prepared: Prepared, mf) -> None:
+        """The previous runs on this run's grid, and the MF steady state on the level
+        stretches; the series' labels say what each earlier run differed in."""
+        h = self._history
+        current = ov.Trace.of(prepared, h)
+        previous = list(self._previous)
+        labels = [ov.difference(trace, current) for trace in previous]
+        on_grid = [trace.on(h["x"]) for trace in previous]
+        blank = np.full(h["x"].shape, np.nan)
+        pad = ov.MAX_PREVIOUS - len(previous)
+        self._overlay["w"] = [g["w_mm"] for g in on_grid] + [blank] * pad
+        self._overlay["forces"] = [v for g in on_grid for v in (g["Fz_kN"], g["Fx_kN"])] + (
+            [blank, blank] * pad)
+        level = h["level"]
+        self._overlay["mf"] = ([np.where(level, value / 1000.0, np.nan) for value in mf]
+                               if mf is not None else [blank] * 3)
+        key = (tuple(labels), mf is not None)
+        if key != self._series_labels:
+            self._series_labels = key
+            self.plot_road.series = road_series(labels)
+            self.plot_forces.series = force_series(labels, mf is not None)
+
     def _set_plot_ranges(self, prepared: Prepared) -> None:
         """Fixed y ranges per run. uPlot's auto-range cannot skip the NaN gaps of the
         cursor and side-view series (it takes min/max over them and gets NaN)."""
@@ -591,8 +656,9 @@ class SwiftPanel:
         r0 = prepared.dims.unloaded_radius
         x_side = {"time": False, "range": (-r0, r0)}
         self._ranges = {
-            "road": plots.padded_range(h["road_mm"], h["w_mm"]),
-            "forces": plots.padded_range(h["Fz_kN"], h["Fx_kN"], h["Fy_kN"]),
+            "road": plots.padded_range(h["road_mm"], h["w_mm"], *self._overlay["w"]),
+            "forces": plots.padded_range(h["Fz_kN"], h["Fx_kN"], h["Fy_kN"],
+                                         *self._overlay["forces"]),
             "spin": plots.padded_range(h["domega"]),
         }
         z = 1000.0 * prepared.road_z
@@ -610,10 +676,12 @@ class SwiftPanel:
     def _update_plots(self, prepared: Prepared, sample: p.Sample,
                       construction: p.ConstructionView, state: p.FrameState) -> None:
         h, x, r = self._history, sample["x"], self._ranges
+        o = self._overlay
         self.plot_road.data = plots.with_cursor(
-            h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"]], x, *r["road"])
+            h["x"], [h["road_mm"], h["w_mm"], h["beta_deg"], *o["w"]], x, *r["road"])
         self.plot_forces.data = plots.with_cursor(
-            h["x"], [h["Fz_kN"], h["Fx_kN"], h["Fy_kN"]], x, *r["forces"])
+            h["x"], [h["Fz_kN"], h["Fx_kN"], h["Fy_kN"], *o["forces"], *o["mf"]], x,
+            *r["forces"])
         self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, *r["spin"])
         # True to scale here (no exaggeration): the belt centre is axle + ρ.
         belt = (sample["x"] + sample["rho_bx"], sample.axle_z + sample["rho_bz"])

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from explorer.scene.overlays import level_mask
 from explorer.scene.poses import Animation, ConstructionView
 
 MAX_POINTS = 600  # per series: plenty for a 400 px wide chart
@@ -34,6 +35,9 @@ def history(anim: Animation) -> dict[str, np.ndarray]:
         "Fy_kN": np.asarray(d["Fy"], dtype=float)[i] / 1000.0,
         # Fluctuation about the steady spin at the start of the run (before the obstacle).
         "domega": (omega - omega[0])[i],
+        # level stretches (w, β and road as at the steady start): where the MF's steady
+        # state is drawn beside the run
+        "level": level_mask(d)[i],
     }
 
 

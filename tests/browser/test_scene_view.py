@@ -12,7 +12,6 @@ import zipfile
 import pytest
 
 from explorer.scene import layers as ly
-from explorer.scene import poses as p
 from tests.browser.conftest import VIEWPORT, _wait_for_new_view, dismiss_notifications
 from tests.browser.test_scene_gui import _open_swift
 from tests.conftest import ROOT
@@ -76,8 +75,12 @@ def test_the_scene_gets_at_least_half_the_window(view_page, artifacts_dir):
         f".map(c => c.getBoundingClientRect().width)) >= {VIEWPORT['width'] / 2}",
         timeout=20_000)
     assert _canvas_width(page) >= VIEWPORT["width"] / 2
-    page.screenshot(path=str(artifacts_dir / "swift_layout.png"))
+    page.screenshot(path=str(artifacts_dir / "swift_layout.png"), timeout=120_000)
     assert page.errors == []
+    # The rest of the module works on a still picture: software WebGL on a large canvas
+    # takes the browser's time while the wheel rolls.
+    press(page, page.get_by_role("button", name="Pause"))
+    assert _wait(lambda: not view_page[1]._playing)
 
 
 def test_the_key_names_every_construction_element(view_page):
@@ -107,8 +110,9 @@ def test_each_layer_switches_off_and_on(view_page, layer):
         "(n) => window.__viserMutable.nodeRefFromName[n]?.visible === false", arg=node,
         timeout=20_000)
     assert not panel._scene.layer_on(layer)
-    # Frames keep coming (the view plays) and do not switch it back on.
-    page.wait_for_timeout(600)
+    # A new frame (here: a jump along the run) does not switch it back on.
+    panel.show_time(float(panel._prepared.anim.t[len(panel._prepared.anim.t) // 2]))
+    page.wait_for_timeout(1000)
     assert _node_visible(page, node) is False
     press(page, box)
     page.wait_for_function(
@@ -119,30 +123,31 @@ def test_each_layer_switches_off_and_on(view_page, layer):
 
 def test_construction_close_up(view_page, artifacts_dir):
     page, panel = view_page
-    press(page, page.get_by_role("button", name="Pause"))
-    assert _wait(lambda: not panel._playing)
+    assert not panel._playing
     far = panel.client.camera.position[1]
     press(page, page.get_by_role("button", name="Construction close-up"))
     assert _wait(lambda: panel._camera_preset == "closeup")
-    # The browser reports the new camera: much nearer the sidewall, straight from the side.
-    assert _wait(lambda: abs(panel.client.camera.position[1]) < 0.6 * abs(far), 20)
-    look_at = panel.client.camera.look_at
+    # The browser reports the new camera: much nearer the sidewall, looking at the
+    # contact under the belt centre.
     s = panel._prepared.anim.sample(panel._t)
-    assert abs(look_at[0] - (s["x"] + s["rho_bx"])) < 0.02
+    camera = panel.client.camera
+    assert _wait(lambda: abs(camera.position[1]) < 0.6 * abs(far)
+                 and abs(camera.look_at[0] - (s["x"] + s["rho_bx"])) < 0.01, 30), (
+        camera.position, camera.look_at, s["x"])
     page.wait_for_timeout(2500)
-    page.screenshot(path=str(artifacts_dir / "swift_closeup.png"))
+    page.screenshot(path=str(artifacts_dir / "swift_closeup.png"), timeout=120_000)
     press(page, page.get_by_role("button", name="Side view"))
     assert _wait(lambda: panel._camera_preset == "side")
-    press(page, page.get_by_role("button", name="Play"))
     assert page.errors == []
 
 
 def _upload_input(page):
-    """The file input of the SWIFT tab's "Upload .rdf" button."""
-    button = page.get_by_role("button", name="Upload .rdf")
-    button.wait_for(timeout=10_000)
-    return button.locator("xpath=ancestor::*[.//input[@type='file']][1]").locator(
-        "input[type=file]").first
+    """The file input of the SWIFT tab's "Upload .rdf" button (the File tab's .tir upload
+    is not in the page while that tab is closed)."""
+    page.get_by_role("button", name="Upload .rdf").wait_for(state="attached", timeout=10_000)
+    inputs = page.locator("input[type=file]")
+    assert inputs.count() == 1
+    return inputs.first
 
 
 def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
@@ -216,13 +221,21 @@ def test_closing_the_view_leaves_no_scene(view_page, artifacts_dir):
     page, panel = view_page
     view = page.view
     press(page, page.get_by_role("button", name="Close the 3-D view"))
+    # No node of the view is left in the drawn scene graph (the page's name → node map
+    # keeps stale entries: what is drawn is what hangs from the scene).
     page.wait_for_function(
-        f"() => window.__viserMutable.nodeRefFromName['{p.WHEEL}'] === undefined"
-        f" && window.__viserMutable.nodeRefFromName['{p.ROAD}'] === undefined",
-        timeout=20_000)
+        """() => {
+            const m = window.__viserMutable;
+            return Object.entries(m.nodeRefFromName).every(([name, node]) => {
+                if (!name.startsWith('/swift') || !node) return true;
+                let o = node;
+                while (o.parent) o = o.parent;
+                return o !== m.scene;
+            });
+        }""", timeout=120_000)
     assert view._swift_panel is None
     assert panel._stop.is_set()
     assert page.get_by_role("button", name="Open the 3-D view").is_visible()
     page.wait_for_timeout(1000)
-    page.screenshot(path=str(artifacts_dir / "swift_closed.png"))
+    page.screenshot(path=str(artifacts_dir / "swift_closed.png"), timeout=120_000)
     assert page.errors == []
