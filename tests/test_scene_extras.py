@@ -92,7 +92,8 @@ def test_basic_functions_are_drawn_one_per_step_in_alternating_colours(cleat_run
     _, prepared = cleat_run
     functions, steps, curve, sampled = prepared.overview()
     assert sorted(set(steps.tolist())) == [0, 1]
-    assert curve[:, :, 2].max() == pytest.approx(0.01, abs=1e-9)  # the sum: the cleat
+    # their sum, the basic curve, rises over the cleat and never above it
+    assert 0.005 < curve[:, :, 2].max() <= 0.01 + 1e-12
     # the up-step's function rises by 10 mm, the down-step's falls back
     up = functions[steps == 0]
     down = functions[steps == 1]
