@@ -217,3 +217,18 @@ def test_run_notes_are_shown():
     assert notes_markdown(()) == ""
     text = notes_markdown(("the tyre lost contact with the road during the run",))
     assert "This run" in text and "- the tyre lost contact" in text
+
+
+def test_parameters_panel_shows_the_effective_q_v2():
+    """Q_V2 = 2.4892 of the manual's SWIFT-Tyre 1.0 file enters (220) as Q_V2/Ω0,
+    Ω0 = LONGVL/UNLOADED_RADIUS (../shared/notes/swift.md, ruling on the speed term)."""
+    from explorer.panels.tyre import model_reading
+    from models import load_tyre
+    from tests.conftest import MANUAL_TYRE
+
+    tyre = load_tyre(MANUAL_TYRE)
+    omega0 = tyre.params["LONGVL"] / tyre.params["UNLOADED_RADIUS"]
+    text = model_reading("Q_V2", tyre)
+    assert f"`{tyre.params['Q_V2'] / omega0:.6g}`" in text
+    assert "kept as written" in text
+    assert model_reading("QSY1", tyre) == ""

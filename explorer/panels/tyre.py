@@ -10,9 +10,12 @@ owning :class:`explorer.view.TabView`'s guard (a panel of explorer.panels).
 from __future__ import annotations
 
 import functools
+import logging
 import math
 
 from models.schema import ModelKind, find, scaling_factors
+
+log = logging.getLogger(__name__)
 
 LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
 
@@ -149,6 +152,9 @@ class TyreControls:
         unit = _si_unit(spec)
         lines.append(f"as loaded: `{loaded:.10g}` {unit}, now: `{now:.10g}` {unit}"
                      if loaded is not None else f"not in the file; now `{now:.10g}` {unit}")
+        reading = model_reading(key, s.tyre)
+        if reading:
+            lines.append(reading)
         self._param["info"].content = "  \n".join(lines)
         self._param["value"].value = repr(now)
 
@@ -202,3 +208,22 @@ class TyreControls:
             self._show_param(key)
             self.set_lambda_values([key])
         self.view.request_redraw()
+
+
+def model_reading(key: str, tyre) -> str:
+    """What the model uses for ``key`` where that is not the value itself: Q_V2 of a
+    SWIFT-Tyre 1.0 file enters (220) as Q_V2/Ω0 (models.swift.effective_q_v2)."""
+    if key != "Q_V2" or tyre.params.get("Q_V2") is None:
+        return ""
+    try:
+        from models.swift import effective_q_v2
+
+        used = float(effective_q_v2(tyre))
+    except Exception as err:  # a file without what the reading needs: nothing to add
+        log.debug("effective Q_V2 not available: %s", err)
+        return ""
+    written = float(tyre.params["Q_V2"])
+    if used == written:
+        return f"SWIFT uses it in (220) as written: `{used:.6g}`"
+    return (f"SWIFT uses `{used:.6g}` in (220): Q_V2/Ω0 with Ω0 = LONGVL/UNLOADED_RADIUS "
+            "(the SWIFT-Tyre 1.0 reading; the file's value is kept as written)")

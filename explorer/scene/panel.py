@@ -42,7 +42,8 @@ from models.swift.readings import READINGS
 
 log = logging.getLogger(__name__)
 
-FPS = 60.0  # frames per second aimed at while playing (issue 6: ≥ 30 sent on this machine)
+FPS = 40.0  # frames aimed at while playing (issue 6: ≥ 30 sent); the scene now has a large
+# canvas, which software WebGL redraws on every update: 40, not 60, leaves the browser time
 PLOT_HZ = 8.0  # plot cursors and the side view: enough to follow, light on the link
 SLIDER_HZ = 8.0  # the position slider while playing
 CAMERA_ECHO_GRACE = 1.5  # s after setting the camera in which browser reports are stale

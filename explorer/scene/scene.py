@@ -91,6 +91,10 @@ class SwiftScene:
         self._wanted: dict[str, bool] = {}  # as the frame wants it (before the layers)
         self._layers_off: set[str] = set()
         self._texts: dict[str, str] = {}
+        # Explicit parent frames: removing the root removes every node of the view, and
+        # the browser keeps no empty group of it behind.
+        self.handles[p.ROOT] = scene.add_frame(p.ROOT, show_axes=False)
+        self.handles[p.CONSTRUCTION] = scene.add_frame(p.CONSTRUCTION, show_axes=False)
         self._build_wheel()
         self._build_construction(plane_length)
         self.set_road(road_x, road_z)
@@ -262,12 +266,9 @@ class SwiftScene:
             self._set_visible(name, name in state.labels)
 
     def remove(self) -> None:
-        for handle in self._road_handles:
-            handle.remove()
-        for name in (p.WHEEL, p.CONTACT, p.PLANE, p.SAMPLED_ROAD, p.BASIC_FUNCTIONS,
-                     p.BASIC_CURVE, p.FOLLOWER_REAR, p.FOLLOWER_FRONT, p.FORCES,
-                     p.LABEL_STATE, p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY):
-            handle = self.handles.get(name)
-            if handle is not None:
-                handle.remove()
+        """Take every node of the view off the scene (the root frame and all under it)."""
+        root = self.handles.get(p.ROOT)
+        if root is not None:
+            root.remove()
         self.handles.clear()
+        self._road_handles = []

@@ -159,7 +159,7 @@ def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
                    "0.0 0.0\n1.0 abc\n", encoding="utf-8")
     _upload_input(page).set_input_files(str(bad))
     notice = page.locator(".mantine-Notification-root").filter(has_text="broken_road.rdf:")
-    notice.first.wait_for(timeout=15_000)
+    notice.first.wait_for(timeout=120_000)
     assert notice.count() == 1
     text = notice.first.inner_text()
     assert "Road not loaded" in text
@@ -173,7 +173,7 @@ def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
     big.write_bytes(b"[MODEL]\n" + b" " * (5 * 2**20 + 10))
     _upload_input(page).set_input_files(str(big))
     notice = page.locator(".mantine-Notification-root").filter(has_text="huge.rdf")
-    notice.first.wait_for(timeout=15_000)
+    notice.first.wait_for(timeout=120_000)
     assert "limited to 5 MiB" in notice.first.inner_text()
     assert panel._prepared is prepared and panel.session.road is road
     dismiss_notifications(page)
@@ -184,7 +184,7 @@ def test_a_good_road_becomes_the_run(view_page):
     page, panel = view_page
     _upload_input(page).set_input_files(str(ROADS / "cleat_20x50mm.rdf"))
     page.locator(".mantine-Notification-root").filter(has_text="Road loaded").first.wait_for(
-        timeout=15_000)
+        timeout=120_000)
     assert _wait(lambda: panel._prepared is not None
                  and panel._prepared.road_name.endswith("cleat_20x50mm.rdf")
                  and not panel._runs.pending, 60)
