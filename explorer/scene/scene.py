@@ -58,12 +58,13 @@ def closeup_camera(dims: g.TyreDimensions, x_contact: float, w: float,
     side, a little above the road, framing the contact region (the effective plane's
     length and the lower part of the tyre) around the belt centre's x."""
     r0 = dims.unloaded_radius
-    look_at = np.array([x_contact, -(dims.width / 2 + p.OVERLAY_GAP), w + 0.22 * r0])
-    half_width = 0.5 * plane_length + 0.12 * r0
-    half_height = 0.42 * r0
+    # The construction in the middle of the picture, the tyre's lower part above it.
+    look_at = np.array([x_contact, -(dims.width / 2 + p.OVERLAY_GAP), w + 0.06 * r0])
+    half_width = 0.5 * plane_length + 0.1 * r0
+    half_height = 0.35 * r0
     tan_v = np.tan(CAMERA_FOV / 2)
     distance = max(half_height / tan_v, half_width / (tan_v * max(aspect, 0.2)))
-    elevation = np.radians(6.0)
+    elevation = np.radians(12.0)  # a little from above: the road's surface reads
     offset = distance * np.array([0.0, -np.cos(elevation), np.sin(elevation)])
     return look_at + offset, look_at
 

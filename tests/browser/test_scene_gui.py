@@ -55,7 +55,8 @@ def _wheel_x(page) -> float:
 def _canvas_pixels(page, path) -> np.ndarray:
     from PIL import Image
 
-    png = page.locator("canvas").first.screenshot(path=str(path))
+    # generous: software WebGL on the large canvas renders slowly on a busy machine
+    png = page.locator("canvas").first.screenshot(path=str(path), timeout=120_000)
     return np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=float)
 
 

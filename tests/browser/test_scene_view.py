@@ -172,9 +172,11 @@ def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
     big = tmp_path / "huge.rdf"
     big.write_bytes(b"[MODEL]\n" + b" " * (5 * 2**20 + 10))
     _upload_input(page).set_input_files(str(big))
-    notice = page.locator(".mantine-Notification-root").filter(has_text="huge.rdf")
+    # (viser's own "Uploading huge.rdf" notice comes first; ours names file and cap)
+    notice = page.locator(".mantine-Notification-root").filter(has_text="huge.rdf: ")
     notice.first.wait_for(timeout=120_000)
-    assert "limited to 5 MiB" in notice.first.inner_text()
+    assert "Road not loaded" in notice.first.inner_text()
+    assert "uploads are limited to 5 MiB" in notice.first.inner_text()
     assert panel._prepared is prepared and panel.session.road is road
     dismiss_notifications(page)
     assert page.errors == []
