@@ -232,3 +232,20 @@ def test_parameters_panel_shows_the_effective_q_v2():
     assert f"`{tyre.params['Q_V2'] / omega0:.6g}`" in text
     assert "kept as written" in text
     assert model_reading("QSY1", tyre) == ""
+
+
+def test_closeup_camera_frames_the_contact_region_from_the_side():
+    from explorer.scene import scene as sc
+    from tests.test_scene import DIMS
+
+    position, look_at = sc.closeup_camera(DIMS, 1.02, 0.004, 0.25, aspect=1.0)
+    assert look_at[0] == pytest.approx(1.02) and position[0] == pytest.approx(1.02)
+    assert look_at[1] == pytest.approx(-(DIMS.width / 2 + p.OVERLAY_GAP))
+    assert position[1] < look_at[1] and position[2] > look_at[2]  # from −y, a bit above
+    # the plane's length and a margin fit in the picture's width at the overlay plane
+    distance = float(np.linalg.norm(position - look_at))
+    visible_width = 2 * distance * np.tan(sc.CAMERA_FOV / 2) * 1.0
+    assert 0.25 < visible_width < 0.25 + 0.5 * DIMS.unloaded_radius
+    # nearer than the whole-tyre side view
+    side, side_look = sc.side_view_camera(DIMS, 1.02, 0.29, aspect=1.0)
+    assert distance < 0.6 * float(np.linalg.norm(side - side_look))
