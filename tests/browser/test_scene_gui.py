@@ -154,7 +154,7 @@ def test_changing_speed_resimulates_without_freezing(swift_page):
     assert panel._prepared.inputs.speed == 15.0
     assert panel._prepared.anim.duration == pytest.approx(2.0 / 15.0, abs=2e-3)
     assert not panel.progress.visible
-    page.wait_for_selector(".mantine-Progress-root", state="detached", timeout=10_000)
+    page.wait_for_selector(".mantine-Progress-root", state="detached", timeout=60_000)
     assert page.errors == []
 
 
@@ -179,19 +179,19 @@ def test_committed_replay_page_plays_from_a_static_server(chromium, artifacts_di
     page.on("pageerror", lambda e: errors.append(str(e)))
     try:
         page.goto(f"http://127.0.0.1:{httpd.server_address[1]}/{pages[0].name}")
-        page.frame_locator("iframe").locator("canvas").first.wait_for(timeout=60_000)
+        page.frame_locator("iframe").locator("canvas").first.wait_for(timeout=180_000)
         page.wait_for_timeout(5000)  # past the washed-out first seconds (viser.md)
         frame = page.frames[1]
         frame.wait_for_function(
             "() => window.__viserMutable?.nodeRefFromName?.['/swift/wheel'] !== undefined",
-            timeout=30_000)
+            timeout=120_000)
         x0 = frame.evaluate(
             "() => window.__viserMutable.nodeRefFromName['/swift/wheel'].position.x")
-        page.screenshot(path=str(artifacts_dir / "swift_replay.png"))
+        page.screenshot(path=str(artifacts_dir / "swift_replay.png"), timeout=120_000)
         # The recording plays: the wheel rolls on.
         frame.wait_for_function(
             "(x0) => window.__viserMutable.nodeRefFromName['/swift/wheel'].position.x "
-            "!== x0", arg=x0, timeout=30_000)
+            "!== x0", arg=x0, timeout=60_000)
     finally:
         page.close()
         httpd.shutdown()

@@ -12,7 +12,12 @@ import zipfile
 import pytest
 
 from explorer.scene import layers as ly
-from tests.browser.conftest import VIEWPORT, _wait_for_new_view, dismiss_notifications
+from tests.browser.conftest import (
+    VIEWPORT,
+    _wait_for_new_view,
+    dismiss_notifications,
+    number_box,
+)
 from tests.browser.test_scene_gui import _open_swift
 from tests.conftest import ROOT
 
@@ -216,6 +221,34 @@ def test_replay_page_arrives_as_one_zip(view_page, tmp_path):
         assert f"playbackPath={recording.split('/')[-1]}" in html
     # Nothing written on the server's side.
     assert not (ROOT / "static" / "recordings" / recording.split("/")[-1]).exists()
+    assert page.errors == []
+
+
+def test_the_wheel_is_drawn_steered_and_cambered(view_page):
+    import math
+
+    import numpy as np
+
+    from explorer.scene import poses as p
+
+    page, panel = view_page
+    for label, value in (("Slip angle [°]", "4"), ("Camber [°]", "-2")):
+        box = number_box(page, label)
+        box.fill(value)
+        box.press("Enter")
+    assert _wait(lambda: panel._prepared is not None
+                 and panel._prepared.inputs.slip_angle == pytest.approx(math.radians(4))
+                 and panel._prepared.inputs.camber == pytest.approx(math.radians(-2))
+                 and not panel._runs.pending, 90)
+    expected = p.wheel_orientation(math.radians(4.0), math.radians(-2.0))
+    page.wait_for_function(
+        """(q) => { const o = window.__viserMutable.nodeRefFromName['/swift/wheel'];
+                    if (!o) return false;
+                    const w = o.quaternion;
+                    const d = Math.abs(w.w * q[0] + w.x * q[1] + w.y * q[2] + w.z * q[3]);
+                    return d > 1 - 1e-6; }""", arg=list(map(float, expected)), timeout=60_000)
+    # and the run it draws has the lateral force of that slip angle (α > 0: Fy < 0)
+    assert np.mean(panel._prepared.run.data["Fy"]) < -500.0
     assert page.errors == []
 
 
