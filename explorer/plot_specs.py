@@ -28,7 +28,9 @@ class PlotSpec:
 
     view: str
     aspect: float  # chart width / height
-    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach"
+    # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" of the batch;
+    # "transient", "sensitivity", "playground" (OWN_BLOCKS): computed by their modules
+    block: str
     quantity: str = ""
     title: str = ""
     x_label: str = ""
@@ -64,7 +66,18 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     # Teaching
     "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
     "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
+    # Transient: step responses of the relaxation model (explorer.transient_view)
+    "tr_Fy": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Mz": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Fx": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    # Sensitivity: a fan of one plot for one parameter (explorer.sensitivity)
+    "sens": PlotSpec("Sensitivity", PAIR_ASPECT, "sensitivity"),
+    # Playground: the Magic Formula from six numbers, no tyre (explorer.playground)
+    "play": PlotSpec("Playground", 2.0, "playground"),
 })
+
+# Blocks that are not sweeps of the one batch (computed by their own modules).
+OWN_BLOCKS = frozenset({"transient", "sensitivity", "playground"})
 
 
 def views_of(specs: Mapping[str, PlotSpec]) -> dict[str, tuple[str, ...]]:

@@ -20,6 +20,12 @@ Interface for the SWIFT 3-D view (``explorer/scene``), exactly:
 Thread safety: viser runs callbacks in a thread pool, so every mutation takes the
 session's lock, and readers take a consistent :meth:`snapshot`.
 
+Undo / redo: every change of the edit set (edit, reset, undo, redo) is one step of
+:meth:`Session.undo` / :meth:`Session.redo`; the steps of one slider drag (the same keys
+changed again within UNDO_MERGE_SECONDS) are one step. Loading another tyre starts a
+new history (the GUI asks before it discards edits); a model switch keeps the edits and
+their history.
+
 Coalescing: :class:`LatestOnly` runs the newest of the jobs submitted while one is
 running and drops the others, so a dragged slider never builds a backlog.
 """
@@ -29,13 +35,14 @@ from __future__ import annotations
 import logging
 import math
 import threading
+import time
 from collections import OrderedDict
 from collections.abc import Callable, Collection, Iterable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
 from explorer.compute import (
-    PLOT_KEYS,
+    DEFAULT_PLOTS,
     CurveSet,
     OperatingPoint,
     Settings,
@@ -53,7 +60,7 @@ MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB
 
 # Models a file may be evaluated as, by the model detected in it (the first is the file's).
 # SWIFT-Tyre's steady state is MF-Tyre 5.2; MF-Tyre 5.2 and MF-MCTyre 1.1 parameters are
-# not interchangeable, but the user may override the detection (magic-formula.md).
+# not interchangeable, but the user may override the detection (docs/readings.md).
 MODEL_CHOICES: dict[ModelKind, tuple[ModelKind, ...]] = {
     ModelKind.SWIFT10: (ModelKind.SWIFT10, ModelKind.MF52, ModelKind.MC11),
     ModelKind.MF52: (ModelKind.MF52, ModelKind.MC11),
@@ -85,6 +92,8 @@ class SessionState:
     settings: Settings
     road: object | None
     version: int
+    comparison: object | None = None  # the comparison tyre (B), or None
+    comparison_label: str = ""
 
 
 class LatestOnly:
@@ -131,6 +140,9 @@ class LatestOnly:
                 log.debug("coalesced job failed", exc_info=True)
 
 
+UNDO_MERGE_SECONDS = 1.0  # one drag of a slider is one undo step
+UNDO_DEPTH = 200  # steps kept
+
 BASELINE_CACHE = 64  # baseline sample sets kept per session (~30 kB each for a view)
 
 
@@ -153,7 +165,16 @@ class Session:
         # key's id(baseline) always names a live tyre.
         self._baseline_cache: OrderedDict[tuple, object] = OrderedDict()
         self._baseline_cache_of: object | None = None
+        # The comparison tyre (B) and its legend label; its samples by what they depend on.
+        self._comparison: tuple[object, str] | None = None
+        self._comparison_cache: OrderedDict[tuple, tuple] = OrderedDict()
         self.redraw = LatestOnly()
+        # Edit sets before (undo) and after (redo) the present one, newest last; the keys
+        # and time of the last recorded change, to merge the steps of a drag.
+        self._undo: list[dict[str, float]] = []
+        self._redo: list[dict[str, float]] = []
+        self._last_change: tuple[frozenset[str], float] | None = None
+        self.clock: Callable[[], float] = time.monotonic
 
     # -- construction ------------------------------------------------------------------
     @classmethod
@@ -204,8 +225,10 @@ class Session:
 
     def snapshot(self) -> SessionState:
         with self._lock:
+            comp = self._comparison
             return SessionState(self._tyre, self._baseline, self._point, self._settings,
-                                self._road, self._version)
+                                self._road, self._version,
+                                comp[0] if comp else None, comp[1] if comp else "")
 
     def ranges(self) -> dict[str, InputRange]:
         """Slider ranges of the operating point (degrees for angles)."""
@@ -233,7 +256,7 @@ class Session:
         The baseline part is cached (for the last BASELINE_CACHE points, settings and
         plot sets of the same baseline tyre)."""
         s = state or self.snapshot()
-        wanted = frozenset(PLOT_KEYS if plots is None else plots)
+        wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
         key = baseline_key(s.point, s.settings, s.baseline, wanted)
         cache = self._baseline_cache
         with self._lock:
@@ -241,15 +264,71 @@ class Session:
                 cache.clear()
                 self._baseline_cache_of = s.baseline
             cached = cache.get(key)
+        comp_key = (id(s.comparison), *key[1:]) if s.comparison is not None else None
+        with self._lock:
+            comp_cached = self._comparison_cache.get(comp_key) if comp_key else None
         result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
-                                baseline_samples=cached)
+                                baseline_samples=cached, comparison=s.comparison,
+                                comparison_label=s.comparison_label,
+                                comparison_samples=comp_cached)
         with self._lock:
             if self._baseline_cache_of is s.baseline:
                 cache[key] = result.baseline_samples
                 cache.move_to_end(key)
                 while len(cache) > BASELINE_CACHE:
                     cache.popitem(last=False)
+            comp = self._comparison
+            if comp_key is not None and comp is not None and comp[0] is s.comparison:
+                self._comparison_cache[comp_key] = result.comparison_samples
+                self._comparison_cache.move_to_end(comp_key)
+                while len(self._comparison_cache) > BASELINE_CACHE:
+                    self._comparison_cache.popitem(last=False)
         return result
+
+    # -- comparison (B) ----------------------------------------------------------------
+    @property
+    def comparison(self):
+        """The comparison tyre (B) drawn on every plot, or None."""
+        comp = self._comparison
+        return comp[0] if comp else None
+
+    @property
+    def comparison_label(self) -> str:
+        comp = self._comparison
+        return comp[1] if comp else ""
+
+    def freeze_comparison(self) -> str:
+        """The current tyre with its edits, frozen as the comparison B; its label."""
+        with self._lock:
+            n = len(self._edits)
+            label = (f"B: {self._baseline.document.name}"
+                     + (f" + {n} edit{'s' if n != 1 else ''} (snapshot)" if n else " (snapshot)"))
+            self._set_comparison(self._tyre, label)
+        return label
+
+    def load_comparison(self, content: bytes, name: str) -> str:
+        """A second `.tir` as the comparison B (its own model); its label.
+
+        Raises TyreFileError like :meth:`load`; the comparison is then unchanged."""
+        if len(content) > MAX_UPLOAD_BYTES:
+            raise TyreFileError(
+                f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
+                f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+        tyre = read_tyre(bytes(content), name, None)
+        check_model(tyre)
+        label = f"B: {name}"
+        with self._lock:
+            self._set_comparison(tyre, label)
+        return label
+
+    def clear_comparison(self) -> None:
+        with self._lock:
+            self._set_comparison(None, "")
+
+    def _set_comparison(self, tyre, label: str) -> None:
+        self._comparison = (tyre, label) if tyre is not None else None
+        self._comparison_cache.clear()
+        self._version += 1
 
     # -- operating point and settings --------------------------------------------------
     def set_point(self, **values: float) -> OperatingPoint:
@@ -307,15 +386,60 @@ class Session:
             self._set_edits(merged)
         self._notify()
 
-    def _set_edits(self, merged: dict[str, float]) -> None:
+    def _set_edits(self, merged: dict[str, float], *, record: bool = True) -> None:
         # Back at the loaded value is no edit at all: the export stays byte-identical.
         loaded = self._baseline.params
         merged = {k: float(v) for k, v in merged.items()
                   if not (k in loaded and float(loaded[k]) == float(v))}
         tyre = self._baseline.with_params(**merged) if merged else self._baseline
+        before = self._edits
         self._edits = merged
         self._tyre = tyre
         self._version += 1
+        if record and merged != before:
+            self._record(before, merged)
+
+    def _record(self, before: dict[str, float], after: dict[str, float]) -> None:
+        """One undo step from ``before`` (merged with the last one within a drag)."""
+        changed = frozenset(k for k in before.keys() | after.keys()
+                            if before.get(k) != after.get(k))
+        now = self.clock()
+        last = self._last_change
+        if not (self._undo and last is not None and last[0] == changed
+                and now - last[1] <= UNDO_MERGE_SECONDS):
+            self._undo.append(before)
+            del self._undo[:-UNDO_DEPTH]
+        self._redo.clear()
+        self._last_change = (changed, now)
+
+    @property
+    def can_undo(self) -> int:
+        """How many undo steps there are."""
+        return len(self._undo)
+
+    @property
+    def can_redo(self) -> int:
+        return len(self._redo)
+
+    def undo(self) -> bool:
+        """Back to the edit set before the last change; False if there is none."""
+        return self._step(self._undo, self._redo)
+
+    def redo(self) -> bool:
+        """Forward again after an undo; False if there is nothing to redo."""
+        return self._step(self._redo, self._undo)
+
+    def _step(self, source: list, target: list) -> bool:
+        with self._lock:
+            if not source:
+                return False
+            present = self._edits
+            self._set_edits(source[-1], record=False)  # raises (nothing changed) if refused
+            source.pop()
+            target.append(present)
+            self._last_change = None
+        self._notify()
+        return True
 
     def set_model(self, model: ModelKind | str) -> None:
         """Evaluate the same file (and edits) as another model of :meth:`model_choices`."""
@@ -361,6 +485,9 @@ class Session:
             self._detected = tyre.model
             self._baseline = self._tyre = tyre
             self._edits = {}
+            self._undo.clear()  # a new tyre, a new history
+            self._redo.clear()
+            self._last_change = None
             ranges = slider_ranges(tyre.params, beyond=self._settings.beyond)
             point = default_point(tyre)
             # Keep the slip and camber the user set where the new file's ranges allow.

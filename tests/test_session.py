@@ -10,7 +10,6 @@ from __future__ import annotations
 import itertools
 import math
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -516,17 +515,19 @@ def test_latest_only_runs_the_newest_job_and_drops_the_backlog():
 def test_a_redraw_during_a_drag_computes_only_the_newest_state(session):
     seen: list[float] = []
     gate = threading.Event()
+    started = threading.Event()
 
     def render():
         state = session.snapshot()
         if not seen:
+            started.set()
             gate.wait(5)  # the first redraw is slow; the slider keeps moving
             state = session.snapshot() if seen else state
         seen.append(state.point.Fz)
 
     worker = threading.Thread(target=session.redraw.submit, args=(render,))
     worker.start()
-    time.sleep(0.05)
+    assert started.wait(5)  # the first redraw is running
     for fz in range(3000, 3500, 10):  # 50 slider events while the first redraw runs
         session.set_point(Fz=float(fz))
         session.redraw.submit(render)
@@ -619,7 +620,7 @@ def test_any_point_in_the_beyond_ranges_gives_consistent_plots(
         assert math.isfinite(lo) and math.isfinite(hi) and lo < hi
     for key in ("Fx", "Fy", "Mz", "Mx", "My"):
         assert math.isfinite(curves.point[key])
-    if Fz == 0.0:  # lift-off: no force (magic-formula.md, validity ranges)
+    if Fz == 0.0:  # lift-off: no force (docs/readings.md, Validity ranges)
         assert curves.point["Fy"] == 0.0 and curves.point["Fx"] == 0.0
 
 
@@ -683,3 +684,127 @@ def test_an_absurd_edit_draws_gaps_without_numpy_warnings(session):
         warnings.simplefilter("error")  # a RuntimeWarning would fail here
         curves = session.curves(plots=("Fy_alpha", "Fx_kappa"))
     assert not np.isfinite(curves.plots["Fy_alpha"].current.y).all()
+
+
+class _Clock:
+    def __init__(self) -> None:
+        self.now = 100.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
+def test_undo_and_redo_walk_the_edit_history(session):
+    clock = _Clock()
+    session.clock = clock
+    assert not session.undo() and not session.redo()  # nothing yet: no change
+    session.edit("LMUY", 0.9)
+    clock.now += 5.0
+    session.edit("LKY", 1.2)
+    clock.now += 5.0
+    session.reset(["LMUY"])
+    assert session.edits() == [("LKY", 1.0, 1.2)]
+    assert session.can_undo == 3
+    assert session.undo() and session.edits() == [("LKY", 1.0, 1.2), ("LMUY", 1.0, 0.9)]
+    assert session.undo() and session.edits() == [("LMUY", 1.0, 0.9)]
+    assert session.tyre.params["LKY"] == 1.0  # the tyre follows, not only the list
+    assert session.undo() and session.edits() == [] and session.tyre is session.baseline
+    assert not session.undo()
+    assert session.redo() and session.redo() and session.can_redo == 1
+    assert session.edits() == [("LKY", 1.0, 1.2), ("LMUY", 1.0, 0.9)]
+    # A new change drops what could be redone.
+    clock.now += 5.0
+    session.edit("LCX", 1.1)
+    assert session.can_redo == 0 and not session.redo()
+    assert session.export() == session.tyre.to_tir()
+
+
+def test_one_slider_drag_is_one_undo_step(session):
+    clock = _Clock()
+    session.clock = clock
+    for value in (0.95, 0.9, 0.85, 0.8):  # events of one drag, 0.1 s apart
+        clock.now += 0.1
+        session.edit("LMUY", value)
+    assert session.can_undo == 1
+    session.undo()
+    assert session.edits() == []
+    # The same key again after a pause is a new step.
+    session.redo()
+    clock.now += 2.0
+    session.edit("LMUY", 0.7)
+    assert session.can_undo == 2
+    session.undo()
+    assert session.edits() == [("LMUY", 1.0, 0.8)]
+
+
+def test_a_refused_value_changes_nothing_and_records_no_step(session):
+    session.edit("LMUY", 0.9)
+    with pytest.raises(TyreFileError, match="LFZO"):
+        session.edit("LFZO", 0.0)  # (15): F'z0 = Fz0·λFz0 must stay positive
+    assert session.edits() == [("LMUY", 1.0, 0.9)] and session.can_undo == 1
+
+
+def test_loading_a_tyre_starts_a_new_history(session):
+    session.edit("LMUY", 0.9)
+    session.load_path(MANUAL_TYRE)
+    assert session.can_undo == 0 and not session.undo() and session.edits() == []
+
+
+def test_the_history_survives_a_model_switch(session):
+    session.edit("LMUY", 0.9)
+    session.set_model(ModelKind.MF52)
+    assert session.undo() and session.edits() == []
+    assert session.model == ModelKind.MF52
+
+
+def test_a_comparison_tyre_is_drawn_on_every_plot(session):
+    other_path = PRESETS / "tyres" / "mfmc_120_70R17_front.tir"
+    label = session.load_comparison(other_path.read_bytes(), other_path.name)
+    assert label == "B: mfmc_120_70R17_front.tir"
+    session.set_point(alpha=math.radians(3.0), gamma=math.radians(2.0), Fz=3500.0)
+    curves = session.curves()
+    other = load_tyre(other_path)
+    p = session.point
+    for key, plot in curves.plots.items():
+        comp = [s for s in plot.series if s.role == "comparison"]
+        assert [s.label for s in comp] == [label], key
+        assert len(comp[0].y) == len(plot.x) and np.isfinite(comp[0].y).sum() > 20, key
+    # B's curve is B's model at the same sweep (evaluated here on its own).
+    plot = curves.plots["Fy_alpha"]
+    expected = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=np.radians(plot.x), gamma=p.gamma,
+                              Vx=p.Vx)["Fy"]
+    np.testing.assert_allclose(plot.series_named(label).y, expected, rtol=1e-12)
+    # The friction circle: B's block lies inside the x range like every other block.
+    fyfx = curves.plots["Fy_Fx"]
+    finite = fyfx.x[1:-1][np.isfinite(fyfx.x[1:-1])]
+    assert fyfx.x[0] < finite.min() and fyfx.x[-1] > finite.max()
+    b = fyfx.series_named(label)
+    assert np.isfinite(b.y).sum() == 61 and np.isfinite(fyfx.x[np.isfinite(b.y)]).all()
+    # Outputs at the point for the difference readout.
+    at = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    assert curves.comparison_point["Fy"] == pytest.approx(float(at["Fy"]), rel=1e-12)
+    # An edit of A re-evaluates A only: B's samples come from the cache.
+    session.curves(plots=("Fy_alpha",))
+    session.edit("LMUY", 0.9)
+    assert session.curves(plots=("Fy_alpha",)).evaluations == 1
+    session.clear_comparison()
+    assert not any(s.role == "comparison" for s in session.curves().plots["Fy_alpha"].series)
+
+
+def test_a_frozen_snapshot_keeps_the_edits_it_was_taken_with(session):
+    session.edit("LMUY", 0.8)
+    label = session.freeze_comparison()
+    assert label == "B: swift_205_60R15_manual.tir + 1 edit (snapshot)"
+    frozen = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].current.y.copy()
+    session.edit("LMUY", 1.1)
+    plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+    np.testing.assert_array_equal(plot.series_named(label).y, frozen)
+    assert not np.array_equal(plot.current.y, frozen)
+
+
+def test_the_comparison_follows_the_baseline_in_every_plot(session):
+    session.freeze_comparison()
+    session.set_settings(load_family=True, camber_family=True)
+    for key, plot in session.curves().plots.items():
+        roles = [s.role for s in plot.series]
+        assert roles[roles.index("baseline") + 1] == "comparison", key
