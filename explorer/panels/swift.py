@@ -1,5 +1,7 @@
 """The SWIFT 3-D tab: why there is no scene, or the button that builds it (on demand:
-the scene slows the plots while on screen) and the switch that makes room for it."""
+the scene slows the plots while on screen) and the one that closes it. While it is open
+the scene gets the screen (the control panel folds to its rail, the plots narrow); closed,
+nothing of it stays in the middle of the page."""
 
 from __future__ import annotations
 
@@ -26,12 +28,13 @@ class SwiftTab:
         self.note = gui.add_markdown("")
         self.open_button = gui.add_button(
             "Open the 3-D view", visible=False,
-            hint="Builds the SWIFT scene and narrows the plots")
+            hint="Builds the SWIFT scene; the control panel folds away and the plots narrow "
+                 "so the scene gets the screen")
         self.open_button.on_click(view.guard(self._on_open))
-        self.wide = gui.add_checkbox(
-            "Room for the 3-D scene", initial_value=False, visible=False,
-            hint="Narrow the plot panel so the 3-D canvas beside it is large")
-        self.wide.on_update(view.guard(self._on_room))
+        self.close_button = gui.add_button(
+            "Close the 3-D view", visible=False,
+            hint="Removes the scene and gives the controls and plots their room back")
+        self.close_button.on_click(view.guard(self._on_close))
         self.refresh()
 
     def refresh(self) -> None:
@@ -50,7 +53,7 @@ class SwiftTab:
         else:
             self.note.content = ""
         self.open_button.visible = self._available and is_swift and self.scene_panel is None
-        self.wide.visible = self.scene_panel is not None
+        self.close_button.visible = self.scene_panel is not None
 
     def _on_open(self, _event) -> None:
         from explorer.scene.panel import SwiftPanel
@@ -59,12 +62,19 @@ class SwiftTab:
             if self.scene_panel is None:
                 with self.tab:
                     self.scene_panel = SwiftPanel(self.view.client, self.session)
+                # The scene gets the screen: controls folded to their rail, plots narrow.
+                self.view.client.gui.main_panel.minimize()
                 self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE)
-                self.wide.value = True
             self.refresh()
 
-    def _on_room(self, event) -> None:
-        self.plot_panel.set_width(PLOT_WIDTH_WITH_SCENE if event.target.value else PLOT_WIDTH)
+    def _on_close(self, _event) -> None:
+        with self.view.gui_lock:
+            panel, self.scene_panel = self.scene_panel, None
+            if panel is not None:
+                panel.remove()
+            self.view.client.gui.main_panel.expand()
+            self.plot_panel.set_width(PLOT_WIDTH)
+            self.refresh()
 
     def close(self) -> None:
         """Stop what runs on the tab's behalf (the SWIFT playback thread)."""
