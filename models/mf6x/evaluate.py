@@ -1,0 +1,206 @@
+"""MF-Tyre 6.1/6.2 steady state in one vectorised pass: inputs → :class:`MFResult`.
+
+Order of work (as MFeval's Solver, see models.mf6x.readings): mirroring for a negative
+USE_MODE, validity ranges and low speed (models.mf6x.inputs), the basic quantities
+(4.E1)–(4.E8), pure slip (4.E9)–(4.E30), aligning-torque coefficients (4.E31)–(4.E47),
+combined slip (4.E50)–(4.E67), M_z (4.E71)–(4.E78), M_x (4.E69), M_y (A48); for the
+intermediates also R_e, ω, the deflection and loaded radius (6.1 or 6.2), the contact
+patch and the relaxation lengths. Then mirroring of the outputs and the output mask.
+
+USE_MODE by the 6.x definition (:func:`parse_use_mode`): the units digit 0–5 selects the
+outputs (5 = combined slip with turn slip), the tens (0–3: dynamics) and hundreds (road
+contact) digits do not change the steady state; a negative value mirrors, as for 5.2.
+Large inputs go in blocks as for 5.2 (models.blocks.in_blocks), the intermediates on
+first access.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from models.blocks import BLOCK, add_evaluation_point, as_float, in_blocks
+from models.limits import broadcast_clipped
+from models.mf6x import aligning, combined, moments, pure_slip, radius, relaxation
+from models.mf6x import turn_slip as ts
+from models.mf6x.inputs import prepare_inputs
+from models.mf6x.parameters import MF6Parameters
+from models.result import Clipped, MFResult
+from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
+
+MODEL_NAME = "MF-Tyre 6.x"
+
+__all__ = ["MODEL_NAME", "Mode6", "evaluate", "intermediate_names", "parse_use_mode"]
+
+_OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
+
+Arrays = dict[str, np.ndarray]
+
+
+@dataclass(frozen=True, slots=True)
+class Mode6:
+    """A 6.x USE_MODE taken apart: outputs and mirroring (``steady``), turn slip."""
+
+    steady: UseMode
+    turn_slip: bool
+
+
+@cache
+def parse_use_mode(use_mode: int, turn_slip: bool = False) -> Mode6:
+    """The 6.x USE_MODE (e.g. 124: smooth road, nonlinear transient, combined slip).
+
+    Units digit 0 Fz only, 1 Fx/My, 2 Fy/Mx/Mz, 3 uncombined, 4 combined, 5 combined +
+    turn slip; tens 0–3 (steady, relaxation, nonlinear, rigid ring) and hundreds 0–5 (road
+    contact) are dynamic or contact choices. A negative value mirrors (as for 5.2).
+    Raises ValueError for any other value.
+    """
+    as_f = float(use_mode)
+    if not as_f.is_integer():
+        raise ValueError(f"USE_MODE must be an integer, not {use_mode!r}")
+    value = int(as_f)
+    units, tens, hundreds = abs(value) % 10, abs(value) // 10 % 10, abs(value) // 100
+    if units > 5 or tens > 3 or hundreds > 5:
+        raise ValueError(f"USE_MODE {value} is not an MF-Tyre 6.x use mode "
+                         "(units 0–5, tens 0–3, hundreds 0–5)")
+    steady = UseMode(mode=min(units, 4), mirrored=value < 0)
+    return Mode6(steady=steady, turn_slip=turn_slip or units == 5)
+
+
+def evaluate(
+    prepared: MF6Parameters,
+    Fz,
+    kappa,
+    alpha,
+    gamma,
+    Vx=None,
+    *,
+    p=None,
+    phit=None,
+    use_mode: int = 4,
+    limits: bool = True,
+    turn_slip: bool = False,
+) -> MFResult:
+    """Forces, moments and intermediates at (F_z, κ, α, γ, V_x, p, φ_t), SI and radians.
+
+    ``p`` (keyword, Pa; None: INFLPRES) is the inflation pressure, ``phit`` (1/m; None: 0)
+    the turn slip, used with ``turn_slip=True`` or USE_MODE 5.
+    """
+    prm = prepared
+    mode = parse_use_mode(int(use_mode) if float(use_mode).is_integer() else use_mode,
+                          bool(turn_slip))
+    pres = as_float(prm.INFLPRES if p is None else p)
+    if np.any(~(pres > 0.0)):
+        raise ValueError("the inflation pressure must be positive (Pa)")
+    inputs = [as_float(Fz), as_float(kappa), as_float(alpha), as_float(gamma),
+              as_float(prm.LONGVL if Vx is None else Vx), pres,
+              as_float(0.0 if phit is None else phit)]
+    shape = np.broadcast_shapes(*(x.shape for x in inputs))
+    common = {"shape": shape, "use_mode": mode.steady.value, "model": MODEL_NAME}
+    if math.prod(shape) <= BLOCK:
+        outputs, intermediates, clipped = _evaluate_arrays(prm, *inputs, mode, limits, full=True)
+        outputs = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
+                   for k, v in outputs.items()}
+        return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
+                        **common)
+    flat = [np.array(np.broadcast_to(x, shape).reshape(-1)) for x in inputs]
+    outputs, _, clipped = in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits, full=False)
+
+    def compute_rest() -> Arrays:
+        return in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits, full=True)[1]
+
+    return MFResult(outputs, {}, clipped=clipped, names=intermediate_names(mode),
+                    compute_rest=compute_rest, **common)
+
+
+@cache
+def intermediate_names(mode: Mode6) -> list[str]:
+    """The intermediates a full pass gives in ``mode``."""
+    p = MF6Parameters({"FNOMIN": 4000.0, "UNLOADED_RADIUS": 0.3, "NOMPRES": 2e5,
+                       "VERTICAL_STIFFNESS": 2e5}, source="<names>")
+    one = np.ones(1)
+    return list(_evaluate_arrays(p, one, one, one, one, one, one * 2e5, one, mode, True,
+                                 full=True)[1])
+
+
+def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
+                     mode: Mode6, limits: bool, *, full: bool
+                     ) -> tuple[Arrays, Arrays, Clipped]:
+    """One vectorised pass: outputs, intermediates (``full``) and flags."""
+    steady = mode.steady
+    alpha_m, gamma_m = mirror_inputs(steady, alpha, gamma)
+    phit_m = -phit if steady.mirrored else phit                              # reading 15
+    inp = prepare_inputs(p, Fz, kappa, alpha_m, gamma_m, Vx, pres, phit_m, limits)
+    b = pure_slip.basic(p, inp.Fz, inp.kappa, inp.alpha, inp.gamma, Vx, inp.p, limits,
+                        inp.smooth)                                          # (4.E1)–(4.E8)
+    radii = None
+    spin = None
+    if mode.turn_slip:
+        radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, Vx, b.dpi)
+        spin = ts.spin(p, inp.Fz, b.dfz, inp.alpha, inp.gamma, Vx, radii[2], inp.phit)
+    lon = pure_slip.longitudinal(p, b, spin)                                 # (4.E9)–(4.E18)
+    lat = pure_slip.lateral(p, b, b.gamma, spin)                             # (4.E19)–(4.E30)
+    lat0 = pure_slip.lateral(p, b, 0.0, None)                                # F_y0(γ = 0)
+    lat0_spin = pure_slip.lateral(p, b, 0.0, spin) if spin is not None else lat0
+    cx = combined.longitudinal(p, b, lon["Fx0"])                             # (4.E50)–(4.E57)
+    cy = combined.lateral(p, b, lat["muy"], lat["Fy0"], lat["zeta2"])        # (4.E58)–(4.E67)
+    coef = aligning.coefficients(p, b, inp.Fz_trail, lat, spin, cy["Gyk"])  # (4.E34)–(4.E47)
+    pure_mz = aligning.pure_aligning(coef, b, lat0["Fy0"])                   # (4.E31)
+    if steady.combined or full:
+        cm = aligning.aligning_torque(p, b, coef, lon["Kx"], lat["Ky_prime"],
+                                      cx["Fx_combined"], cy["Fy_combined"], lat0_spin["Fy0"],
+                                      cy["Gyk"])                             # (4.E71)–(4.E78)
+    else:
+        cm = {}
+    if steady.combined:
+        Fx, Fy, Mz = cx["Fx_combined"], cy["Fy_combined"], cm["Mz_combined"]
+    else:  # modes 0–3: each output from its pure-slip formula
+        Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
+        cm = {**cm, "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]} if cm else cm
+    Mx = moments.overturning(p, inp.Fz, inp.gamma, Fy, b.dpi)                # (4.E69)
+    My = moments.rolling_resistance(p, inp.Fz_raw, Fx, Vx, inp.kappa_raw, inp.gamma,
+                                    inp.p)                                   # (A48)
+    outputs = {"Fx": Fx, "Fy": Fy, "Fz": inp.Fz_raw, "Mx": Mx, "My": My, "Mz": Mz}
+    if full:
+        intermediates = _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm,
+                                       spin, radii, Fx, Fy)
+        add_evaluation_point(steady, inp, intermediates)  # type: ignore[arg-type]
+    else:
+        intermediates = {}
+    mirror_outputs(steady, outputs)
+    mask_outputs(steady, outputs)
+    return outputs, intermediates, inp.clipped
+
+
+def _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm, spin, radii,
+                   Fx, Fy) -> Arrays:
+    out: Arrays = {"dfz": b.dfz, "dpi": b.dpi, "p_eval": inp.p, "p_clipped": inp.p_clipped,
+                   "cos_alpha_prime": b.cos_alpha_p}
+    for part in (lon, lat, coef, cx, cy, {"Fy0_gamma0": lat0["Fy0"]}, pure_mz, cm):
+        out.update(part)
+    for name in _OUTPUT_ALIASES:
+        out.pop(name, None)
+    out.pop("zeta2", None)
+    out["Kz"] = aligning.aligning_stiffness(coef, b, lat["Ky"])
+    if radii is None:
+        radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, inp.Vx, b.dpi)
+    Re, Romega, omega = radii
+    out.update(Re=Re, R_omega=Romega, omega=omega)
+    if p.is_62:
+        Rl, rho = radius.loaded_radius_62(p, inp.Fz_raw, inp.gamma, Fx, Fy, omega, Romega,
+                                          b.dpi)
+    else:
+        rho = radius.deflection_61(p, inp.Fz_trail, Fx, Fy, omega, b.dpi)
+        Rl = np.maximum(Romega - rho, 0.0)
+    out.update(rho=rho, Rl=Rl)
+    Cz0 = radius.vertical_stiffness(p, b.dpi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out["Cz"] = np.where(rho > 1e-9, inp.Fz_raw / rho, Cz0)  # at F_z → 0: C_z of (5)
+    out["a"], out["b"] = radius.contact_patch(p, inp.Fz_raw, b.dpi)
+    out["sigma_kappa"] = relaxation.longitudinal_relaxation_length(p, lon["Kx"], b.dfz, b.dpi)
+    out["sigma_alpha"] = relaxation.lateral_relaxation_length(p, lat["Ky"], b.dfz, b.dpi)
+    if spin is not None:
+        out.update(phi=spin.phi, phit_eval=spin.phit, eps_gamma=spin.eps_gamma)
+    return out

@@ -1,0 +1,149 @@
+"""MF-Tyre 6.x basic quantities (4.E1)–(4.E8), F_x0 (4.E9)–(4.E18), F_y0 (4.E19)–(4.E30).
+
+Equation ids are those of Pacejka, *Tire and Vehicle Dynamics*, 3rd ed. (2012), §4.3.2,
+and of the paper (Besselink, Schmeitz & Pacejka 2010, "(A..)") where the readings of
+models.mf6x.readings say so. Turn slip enters through the ζ factors of a
+:class:`models.mf6x.turn_slip.Spin` (None: every ζ = 1, reading 5).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from models.fast_trig import magic_sine
+from models.mf6x import turn_slip
+from models.mf6x.parameters import MF6Parameters
+from models.mf6x.readings import A_MU, signed_eps
+
+Array = np.ndarray
+
+
+@dataclass(frozen=True, slots=True)
+class Basic:
+    """The operating point and (4.E1)–(4.E8) shared by every formula of one pass."""
+
+    Fz: Array
+    dfz: Array
+    dpi: Array
+    kappa: Array
+    alpha: Array
+    gamma: Array
+    Vx: Array
+    cos_alpha_p: Array   # cos α' = V_cx/V'_c (4.E6), reading 4
+    LMUX_s: Array | float  # λ*_μx (4.E7)
+    LMUY_s: Array | float  # λ*_μy (4.E7)
+    LMUX_p: Array | float  # λ'_μx (4.E8)
+    LMUY_p: Array | float  # λ'_μy (4.E8)
+    limits: bool
+    smooth: Array | float  # low-speed factor of the shifts (reading 6)
+
+
+def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
+          smooth) -> Basic:
+    """(4.E1)–(4.E8) at the evaluation point."""
+    dfz = (Fz - p.Fz0s) / p.Fz0s                                     # (4.E2a)
+    dpi = (pres - p.p0) / p.p0                                       # (4.E2b)
+    speed = np.abs(Vx)
+    Vsy = np.tan(alpha) * speed                                      # (4.E3), (2.12)
+    Vc = np.sqrt(Vx * Vx + Vsy * Vsy)                                # (3.39)
+    cos_alpha_p = Vx / (Vc + 1e-6)                                   # (4.E6), (4.E6a)
+    if p.LMUV != 0.0:
+        Vsx = -kappa * speed                                         # (4.E5)
+        Vs = np.sqrt(Vsx * Vsx + Vsy * Vsy)
+        decay = 1.0 + p.LMUV * Vs / p.LONGVL
+        LMUX_s, LMUY_s = p.LMUX / decay, p.LMUY / decay              # (4.E7)
+    else:
+        LMUX_s, LMUY_s = p.LMUX, p.LMUY                              # (4.E7), λμV = 0
+    LMUX_p = A_MU * LMUX_s / (1.0 + (A_MU - 1.0) * LMUX_s)           # (4.E8)
+    LMUY_p = A_MU * LMUY_s / (1.0 + (A_MU - 1.0) * LMUY_s)           # (4.E8)
+    return Basic(Fz, dfz, dpi, kappa, alpha, gamma, Vx, cos_alpha_p,
+                 LMUX_s, LMUY_s, LMUX_p, LMUY_p, limits, smooth)
+
+
+def _scaled_by_speed(x, smooth):
+    return x if (np.ndim(smooth) == 0 and smooth == 1.0) else x * smooth
+
+
+def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dict[str, Array]:
+    """Pure longitudinal force F_x0 (4.E9)–(4.E18)."""
+    dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
+    zeta1 = 1.0 if spin is None else turn_slip.zeta1(p, dfz, b.kappa, spin)  # (4.105)
+    Cx = p.PCX1 * p.LCX                                               # (4.E11)
+    mux = ((p.PDX1 + p.PDX2 * dfz) * (1.0 + p.PPX3 * dpi + p.PPX4 * dpi * dpi)  # (4.E13)
+           * (1.0 - p.PDX3 * b.gamma * b.gamma) * b.LMUX_s)
+    mux = np.where(Fz == 0.0, 0.0, mux)                               # zero load
+    Dx = mux * Fz * zeta1                                             # (4.E12)
+    Kx = (Fz * (p.PKX1 + p.PKX2 * dfz) * np.exp(p.PKX3 * dfz)         # (4.E15)
+          * (1.0 + p.PPX1 * dpi + p.PPX2 * dpi * dpi) * p.LKX)
+    CD = Cx * Dx
+    Bx = Kx / (CD + signed_eps(Dx))                                   # (4.E16)
+    SHx = _scaled_by_speed((p.PHX1 + p.PHX2 * dfz) * p.LHX, b.smooth)  # (4.E17)
+    SVx = _scaled_by_speed(Fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * b.LMUX_p * zeta1,
+                           b.smooth)                                  # (4.E18)
+    kappa_x = b.kappa + SHx                                           # (4.E10)
+    Ex = ((p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz)                # (4.E14)
+          * (1.0 - p.PEX4 * np.sign(kappa_x)) * p.LEX)
+    if b.limits:
+        Ex = np.minimum(Ex, 1.0)                                      # (4.E14) ≤ 1, reading 8
+    Fx0 = magic_sine(Bx, Cx, Dx, Ex, kappa_x) + SVx                   # (4.E9)
+    Fx0 = np.where(b.Vx < 0.0, -Fx0, Fx0)                             # reading 7
+    return {
+        "kappa_x": kappa_x, "mux": mux, "Bx": Bx, "Cx": np.asarray(Cx), "Dx": Dx,
+        "Ex": Ex, "Kx": Kx, "SHx": SHx, "SVx": SVx, "Fx0": Fx0,
+    }  # fmt: skip
+
+
+def cornering_stiffness(p: MF6Parameters, Fz, dpi, gamma, zeta3=1.0) -> Array:
+    """(4.E25) K_yα = p_Ky1·F'_z0·(1 + p_py1·dp_i)·(1 − p_Ky3·|γ|)
+    ·sin[p_Ky4·arctan{(F_z/F'_z0)/((p_Ky2 + p_Ky5·γ²)·(1 + p_py2·dp_i))}]·ζ3·λKyα."""
+    load = (p.PKY2 + p.PKY5 * gamma * gamma) * (1.0 + p.PPY2 * dpi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = (Fz / p.Fz0s) / load
+    ratio = np.where(np.isnan(ratio), 0.0, ratio)                     # 0/0 at F_z = 0
+    return (p.PKY1 * p.Fz0s * (1.0 + p.PPY1 * dpi) * (1.0 - p.PKY3 * np.abs(gamma))
+            * np.sin(p.PKY4 * np.arctan(ratio)) * zeta3 * p.LKY)
+
+
+def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None
+            ) -> dict[str, Array]:
+    """Pure lateral force F_y0 (4.E19)–(4.E30) at camber ``gamma`` (γ* = γ, reading 4)."""
+    dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
+    if spin is None:
+        zeta2 = zeta3 = 1.0                                           # reading 5
+    else:
+        zeta2 = turn_slip.zeta2(p, dfz, b.alpha, spin)                # (4.77)
+        zeta3 = turn_slip.zeta3(p, spin)                              # (4.79)
+    Ky = cornering_stiffness(p, Fz, dpi, gamma, zeta3)                # (4.E25)
+    SVyg = Fz * (p.PVY3 + p.PVY4 * dfz) * gamma * p.LKYC * b.LMUY_p * zeta2  # (4.E28)
+    Kyg0 = Fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi) * p.LKYC     # (4.E30)
+    Ky_p = Ky + signed_eps(Ky)                                        # (4.E39)
+    if spin is None:
+        zeta0, zeta4 = 1.0, 1.0                                       # reading 5
+    else:
+        zeta0 = 0.0                                                   # (4.83)
+        zeta4 = turn_slip.zeta4(p, b, Kyg0, SVyg, Ky_p, spin)         # (4.84)
+    SHy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY                            # (4.E27)
+           + (Kyg0 * gamma - SVyg) / Ky_p * zeta0 + zeta4 - 1.0)
+    SVy = Fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * b.LMUY_p * zeta2 + SVyg  # (4.E29)
+    SHy = _scaled_by_speed(SHy, b.smooth)                             # reading 6
+    SVy = _scaled_by_speed(SVy, b.smooth)
+    alpha_y = b.alpha + SHy                                           # (4.E20)
+    Cy = p.PCY1 * p.LCY                                               # (4.E21)
+    muy = ((p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi)  # (4.E23)
+           * (1.0 - p.PDY3 * gamma * gamma) * b.LMUY_s)
+    Dy = muy * Fz * zeta2                                             # (4.E22)
+    sign_ay = np.where(alpha_y >= 0.0, 1.0, -1.0)
+    Ey = ((p.PEY1 + p.PEY2 * dfz)                                     # (4.E24)
+          * (1.0 + p.PEY5 * gamma * gamma - (p.PEY3 + p.PEY4 * gamma) * sign_ay) * p.LEY)
+    if b.limits:
+        Ey = np.minimum(Ey, 1.0)                                      # (4.E24) ≤ 1, reading 8
+    By = Ky / (Cy * Dy + signed_eps(Dy))                              # (4.E26)
+    Fy0 = magic_sine(By, Cy, Dy, Ey, alpha_y) + SVy                   # (4.E19)
+    muy = np.where(Fz == 0.0, 0.0, muy)                               # zero load
+    return {
+        "alpha_y": alpha_y, "muy": muy, "By": By, "Cy": np.asarray(Cy), "Dy": Dy,
+        "Ey": Ey, "Ky": Ky, "Ky_prime": Ky_p, "Kyg0": Kyg0, "SVyg": SVyg,
+        "SHy": SHy, "SVy": SVy, "Fy0": Fy0, "zeta2": np.asarray(zeta2),
+    }  # fmt: skip

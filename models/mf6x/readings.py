@@ -1,0 +1,80 @@
+"""Where MF-Tyre 6.x follows TNO's implementation (as MFeval documents it) and not the
+printed equations. Each reading is one named constant or function, used where it applies;
+the list (also in ARCHITECTURE.md):
+
+1. EPS = 1e-6, added with the sign of the denominator (sgn 0 = +1) in B_x, B_y, K'_yα
+   and V'_c (Pacejka 2012 (4.E6a)); MATLAB's sgn(0) = 0 elsewhere (:func:`sign0`).
+2. A_μ = 1 in the digressive friction factor (4.E8): λ'_μ = λ*_μ (book suggests 10).
+3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none).
+4. ALPHA_STAR = False: α* = α, γ* = γ (no tan α, sin γ of (4.E3)/(4.E4)); cos α' of
+   (4.E6) is V_cx/V'_c, V'_c = V_c + ε, V_c = √(V_cx² + V_cy²), V_cy = tan α·|V_cx|.
+5. Turn slip off: every ζ_i = 1 (ζ_0 = 1 too, book p. 178).
+6. Low speed (limits on, |V_cx| ≤ VXLOW): κ·|V_cx|/VXLOW, α·(|V_cx| + |V_sy|)/VXLOW when
+   that sum < VXLOW; S_Hx, S_Vx, S_Hy, S_Vy, S_Vyκ, t and M_zr of combined slip scaled by
+   the smooth factor 1 − ½(1 + cos(π·V_cx/VXLOW)) (:func:`low_speed_factors`).
+7. Backward speed: F_x0 and M_y change sign for V_cx < 0, M_zr through sgn(V_cx) in D_r.
+8. Limits (on): α, γ, κ, p clipped; F_z clipped at FZMAX only; FZMIN enters through
+   F_z = max(F_z, FZMIN) in D_t and D_r of M_z, through F_z·(F_z/FZMIN)² in M_x and
+   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_yκ ≤ 1 only
+   with limits on, E_xα never limited.
+9. D_t by the paper's (A60) (1 + q_Dz3·γ + q_Dz4·γ²), not |γ| of (4.E43); B_t by (A58)
+   (q_Bz4·γ + q_Bz5·|γ|); α_eq by (A54)/(A55) arctan√(tan²α + (K_xκ/K'_yα)²κ²)·sgn α;
+   s by (A56) with F_z0 (not F'_z0).
+10. The trail t of combined slip (4.E73) is multiplied by λFz0 (TRAIL_TIMES_LFZO), its M_zr
+    (4.E75) has no cos α'; F'_y (4.E74) = G_yκ·F_y0(γ = 0) with the G_yκ at the actual γ.
+11. M_y by the paper's (A48) with F_z0 in front (not F_z of (4.E70)), negative for forward
+    rolling; at low speed it is faded by sin(π/2·(κ + 1)/(VXLOW/|V_cx|)) for κ between the
+    limits of :func:`rolling_low_speed`, and 0 at V_cx = 0.
+12. M_x: the TNO equation-manual form (4.E69 plus q_sx12–14), which equals the draft
+    paper's (49) term for term.
+13. ω from the effective rolling radius by iteration (ω = (1 + κ)·V_cx/R_e); R_e (paper 7)
+    with F_z/F_z0 (not the deflection); a turn-slip φ_t is multiplied by cos α (limits on).
+14. 6.1 deflection from the quadratic in ρ/R0 (book A3.3), solved in the form that stays
+    finite for q_Fz2 = 0; 6.2 loaded radius: the equation-manual F_z(R_l) solved for R_l.
+15. Mirroring (a negative USE_MODE, as for 5.2) negates α, γ and φ_t.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+EPS = 1e-6            # reading 1 (4.E6a)
+A_MU = 1.0            # reading 2 (4.E8)
+LMUV_DEFAULT = 0.0    # reading 3 (4.E7)
+ALPHA_STAR = False    # reading 4 (4.E3)/(4.E4)
+TRAIL_TIMES_LFZO = True  # reading 10
+
+Array = np.ndarray
+
+
+def sign0(x) -> Array:
+    """MATLAB's sign: −1, 0, +1 (reading 1: sgn(0) = 0 where not guarded)."""
+    return np.sign(x)
+
+
+def signed_eps(x) -> Array:
+    """EPS with the sign of x, +EPS at 0 (reading 1)."""
+    return np.where(np.asarray(x) >= 0.0, EPS, -EPS)
+
+
+def low_speed_factors(Vx, vxlow: float) -> tuple[Array | float, Array | float]:
+    """(linear, smooth) reduction factors of reading 6; (1, 1) above VXLOW."""
+    speed = np.abs(Vx)
+    low = speed <= vxlow
+    if not np.any(low):
+        return 1.0, 1.0
+    linear = np.where(low, speed / vxlow, 1.0)
+    smooth = np.where(low, 0.5 - 0.5 * np.cos(np.pi * Vx / vxlow), 1.0)  # 1 − W_Vlow
+    return linear, smooth
+
+
+def rolling_low_speed(My, kappa, Vx, vxlow: float) -> Array:
+    """Reading 11: M_y faded near standstill, flipped for κ below the low limit, 0 at V = 0."""
+    speed = np.abs(Vx)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        high = vxlow / speed - 1.0
+        low = -1.0 - vxlow - high
+        inside = (kappa >= low) & (kappa <= high)
+        fade = np.sin(0.5 * np.pi * (kappa + 1.0) / (high + 1.0))
+        out = np.where(inside, My * fade, np.where(kappa < low, -My, My))
+    return np.where(speed == 0.0, 0.0, out)
