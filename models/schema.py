@@ -720,6 +720,205 @@ for _key, _symbol, _text, _default in (
          source=_RING)
 
 
+# --- MF-Tyre 6.1 / 6.2: the keys the 5.2 tables do not have ----------------------------
+# Sources: Pacejka, Tire and Vehicle Dynamics 3rd ed. (2012) §4.3 and Table 4.4 ("(4.E..)",
+# "(4.xx)"), Besselink, Schmeitz & Pacejka (2010) ("paper (n)"), the MF-Tyre 6.x key names
+# and texts of the standard property file. Pressures are in Pa. Defaults: coefficients 0
+# (term off); λ 1 except λ_μV 0; turn-slip coefficients the book's example values (§4.3.3),
+# used when a file has no [TURNSLIP_COEFFICIENTS] (models.mf6x.parameters).
+_MF6_ONLY = frozenset({MF6})
+PRESSURE = Dimension(force=1, length=-2)  # Pa
+_BOOK = "Pacejka (2012) §4.3.3 example values"
+_TURN_SLIP = "turn slip"
+for _sec, _key, _symbol, _text, _default, _dim in (
+    ("OPERATING_CONDITIONS", "INFLPRES", "p_i", "Tyre inflation pressure (the default "
+     "operating pressure; absent: NOMPRES)", None, PRESSURE),
+    ("OPERATING_CONDITIONS", "NOMPRES", "p_i0", "Nominal tyre inflation pressure, dp_i = "
+     "(p − p_i0)/p_i0 (4.E2b); absent: INFLPRES", None, PRESSURE),
+    ("INFLATION_PRESSURE_RANGE", "PRESMIN", "p_min", "Minimum valid tyre inflation "
+     f"pressure; {_RANGE}", None, PRESSURE),
+    ("INFLATION_PRESSURE_RANGE", "PRESMAX", "p_max", "Maximum valid tyre inflation "
+     f"pressure; {_RANGE}", None, PRESSURE),
+    ("LONGITUDINAL_COEFFICIENTS", "PPX1", "p_px1", "Linear influence of inflation pressure "
+     "on longitudinal slip stiffness (4.E15)", 0.0, DIMENSIONLESS),
+    ("LONGITUDINAL_COEFFICIENTS", "PPX2", "p_px2", "Quadratic influence of inflation "
+     "pressure on longitudinal slip stiffness (4.E15)", 0.0, DIMENSIONLESS),
+    ("LONGITUDINAL_COEFFICIENTS", "PPX3", "p_px3", "Linear influence of inflation pressure "
+     "on peak longitudinal friction (4.E13)", 0.0, DIMENSIONLESS),
+    ("LONGITUDINAL_COEFFICIENTS", "PPX4", "p_px4", "Quadratic influence of inflation "
+     "pressure on peak longitudinal friction (4.E13)", 0.0, DIMENSIONLESS),
+    ("LATERAL_COEFFICIENTS", "PPY1", "p_py1", "Pressure effect on cornering stiffness "
+     "magnitude (4.E25)", 0.0, DIMENSIONLESS),
+    ("LATERAL_COEFFICIENTS", "PPY2", "p_py2", "Pressure effect on location of cornering "
+     "stiffness peak (4.E25)", 0.0, DIMENSIONLESS),
+    ("LATERAL_COEFFICIENTS", "PPY3", "p_py3", "Linear pressure effect on lateral friction "
+     "(4.E23)", 0.0, DIMENSIONLESS),
+    ("LATERAL_COEFFICIENTS", "PPY4", "p_py4", "Quadratic pressure effect on lateral "
+     "friction (4.E23)", 0.0, DIMENSIONLESS),
+    ("LATERAL_COEFFICIENTS", "PPY5", "p_py5", "Influence of inflation pressure on camber "
+     "stiffness (4.E30)", 0.0, DIMENSIONLESS),
+    ("ALIGNING_COEFFICIENTS", "PPZ1", "p_pz1", "Effect of inflation pressure on length of "
+     "pneumatic trail (A60)", 0.0, DIMENSIONLESS),
+    ("ALIGNING_COEFFICIENTS", "PPZ2", "p_pz2", "Influence of inflation pressure on "
+     "residual aligning torque (4.E47)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX4", "q_sx4", "Mixed load, lateral force and camber on "
+     "Mx (4.E69)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX5", "q_sx5", "Load effect on Mx with lateral force and "
+     "camber (4.E69)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX6", "q_sx6", "B-factor of load with Mx (4.E69)", 0.0,
+     DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX7", "q_sx7", "Camber with load on Mx (4.E69)", 0.0,
+     DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX8", "q_sx8", "Lateral force with load on Mx (4.E69)",
+     0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX9", "q_sx9", "B-factor of lateral force with load on Mx "
+     "(4.E69)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX10", "q_sx10", "Vertical force with camber on Mx "
+     "(4.E69)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX11", "q_sx11", "B-factor of vertical force with camber "
+     "on Mx (4.E69)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX12", "q_sx12", "Camber squared induced overturning "
+     "moment (equation manual)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX13", "q_sx13", "Lateral force induced overturning "
+     "moment (equation manual)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "QSX14", "q_sx14", "Lateral force induced overturning "
+     "moment with camber (equation manual)", 0.0, DIMENSIONLESS),
+    ("OVERTURNING_COEFFICIENTS", "PPMX1", "p_pMx1", "Influence of inflation pressure on "
+     "overturning moment (4.E69)", 0.0, DIMENSIONLESS),
+    ("ROLLING_COEFFICIENTS", "QSY5", "q_sy5", "Rolling resistance torque depending on camber "
+     "squared (A48)", 0.0, DIMENSIONLESS),
+    ("ROLLING_COEFFICIENTS", "QSY6", "q_sy6", "Rolling resistance torque depending on load "
+     "and camber squared (A48)", 0.0, DIMENSIONLESS),
+    ("ROLLING_COEFFICIENTS", "QSY7", "q_sy7", "Rolling resistance torque coefficient load "
+     "dependency (A48); 1 makes (A48) proportional to F_z as in 5.2", 0.0, DIMENSIONLESS),
+    ("ROLLING_COEFFICIENTS", "QSY8", "q_sy8", "Rolling resistance torque coefficient "
+     "pressure dependency (A48)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "PFZ1", "p_Fz1", "Pressure effect on vertical stiffness, C_z = C_z0·(1 + "
+     "p_Fz1·dp_i) (paper 5)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_FCY2", "q_Fcy2", "Explicit load dependency for including the lateral "
+     "force influence on vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_CAM1", "q_cam1", "Linear load dependent camber angle influence on "
+     "vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_CAM2", "q_cam2", "Quadratic load dependent camber angle influence on "
+     "vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_CAM3", "q_cam3", "Linear load and camber angle dependent reduction on "
+     "vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_FYS1", "q_Fys1", "Combined camber angle and side slip angle effect on "
+     "vertical stiffness, constant (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_FYS2", "q_Fys2", "Combined camber angle and side slip angle linear "
+     "effect on vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("VERTICAL", "Q_FYS3", "q_Fys3", "Combined camber angle and side slip angle quadratic "
+     "effect on vertical stiffness (6.2)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "LONGITUDINAL_STIFFNESS", "c_x0", "Tyre overall longitudinal stiffness "
+     "(paper 17); 0: no relaxation length", 0.0, STIFFNESS),
+    ("STRUCTURAL", "LATERAL_STIFFNESS", "c_y0", "Tyre overall lateral stiffness (paper 18); "
+     "0: no relaxation length", 0.0, STIFFNESS),
+    ("STRUCTURAL", "PCFX1", "p_cfx1", "Tyre overall longitudinal stiffness vertical "
+     "deflection dependency, linear term (paper 17)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "PCFX2", "p_cfx2", "Tyre overall longitudinal stiffness vertical "
+     "deflection dependency, quadratic term (paper 17)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "PCFX3", "p_cfx3", "Tyre overall longitudinal stiffness pressure "
+     "dependency (paper 17)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "PCFY1", "p_cfy1", "Tyre overall lateral stiffness vertical deflection "
+     "dependency, linear term (paper 18)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "PCFY2", "p_cfy2", "Tyre overall lateral stiffness vertical deflection "
+     "dependency, quadratic term (paper 18)", 0.0, DIMENSIONLESS),
+    ("STRUCTURAL", "PCFY3", "p_cfy3", "Tyre overall lateral stiffness pressure dependency "
+     "(paper 18)", 0.0, DIMENSIONLESS),
+    ("CONTACT_PATCH", "Q_RA1", "q_ra1", "Square root term in contact length equation "
+     "(paper 9)", 0.0, DIMENSIONLESS),
+    ("CONTACT_PATCH", "Q_RA2", "q_ra2", "Linear term in contact length equation (paper 9)",
+     0.0, DIMENSIONLESS),
+    ("CONTACT_PATCH", "Q_RB1", "q_rb1", "Root term in contact width equation (paper 10)",
+     0.0, DIMENSIONLESS),
+    ("CONTACT_PATCH", "Q_RB2", "q_rb2", "Linear term in contact width equation (paper 10)",
+     0.0, DIMENSIONLESS),
+):
+    _add(_sec, _key, _symbol, _text, _default, dim=_dim, models=_MF6_ONLY,
+         source=None)
+for _key, _symbol, _text, _default in (
+    ("PDXP1", "p_Dxφ1", "Peak Fx reduction due to spin parameter (4.106)", 0.4),
+    ("PDXP2", "p_Dxφ2", "Peak Fx reduction due to spin with varying load parameter (4.106)",
+     0.0),
+    ("PDXP3", "p_Dxφ3", "Peak Fx reduction due to spin with kappa parameter (4.106)", 0.0),
+    ("PKYP1", "p_Kyφ1", "Cornering stiffness reduction due to spin (4.79)", 1.0),
+    ("PDYP1", "p_Dyφ1", "Peak Fy reduction due to spin parameter (4.78)", 0.4),
+    ("PDYP2", "p_Dyφ2", "Peak Fy reduction due to spin with varying load parameter (4.78)",
+     0.0),
+    ("PDYP3", "p_Dyφ3", "Peak Fy reduction due to spin with alpha parameter (4.78)", 0.0),
+    ("PDYP4", "p_Dyφ4", "Peak Fy reduction due to square root of spin parameter (4.77)", 0.0),
+    ("PHYP1", "p_Hyφ1", "Fy-alpha curve lateral shift limitation (4.85)", 1.0),
+    ("PHYP2", "p_Hyφ2", "Fy-alpha curve maximum lateral shift parameter (4.86)", 0.15),
+    ("PHYP3", "p_Hyφ3", "Fy-alpha curve maximum lateral shift varying with load (4.86)", 0.0),
+    ("PHYP4", "p_Hyφ4", "Fy-alpha curve maximum lateral shift curvature (4.87)", -4.0),
+    ("PECP1", "p_εγφ1", "Camber w.r.t. spin reduction factor parameter in camber stiffness "
+     "(4.90)", 0.5),
+    ("PECP2", "p_εγφ2", "Camber w.r.t. spin reduction factor varying with load (4.90)", 0.0),
+    ("QDTP1", "q_Dtφ1", "Pneumatic trail reduction factor due to turn slip (4.91)", 10.0),
+    ("QCRP1", "q_Crφ1", "Turning moment at constant turning and zero forward speed (4.95)",
+     0.2),
+    ("QCRP2", "q_Crφ2", "Turn slip moment (at alpha = 90 deg) parameter for increase with "
+     "spin (4.103)", 0.1),
+    ("QBRP1", "q_Brφ1", "Residual (spin) torque reduction factor parameter due to side slip "
+     "(4.102)", 0.1),
+    ("QDRP1", "q_Drφ1", "Turn slip moment peak magnitude parameter (4.96)", 1.0),
+):
+    _add("TURNSLIP_COEFFICIENTS", _key, _symbol, _text, _default, models=_MF6_ONLY,
+         source=_BOOK)
+for _key, _symbol, _text, _group, _default in (
+    ("LKYC", "λ_Kyγ", "Scale factor of camber force stiffness (4.E28), (4.E30)", _PURE, 1.0),
+    ("LKZC", "λ_Kzγ", "Scale factor of camber torque stiffness (4.E47)", _PURE, 1.0),
+    ("LMUV", "λ_μV", "Scale factor with slip speed V_s decaying friction (4.E7); 0: none",
+     _PURE, 0.0),
+    ("LMP", "λ_Mφ", "Scale factor of parking (turn slip) moment (4.95)", _TURN_SLIP, 1.0),
+):
+    _add("SCALING_COEFFICIENTS", _key, _symbol, _text, _default, models=_MF6_ONLY, group=_group,
+         source="λ_μV = 0 is the neutral value (Pacejka 2012 Table 4.4)"
+         if _key == "LMUV" else None)
+
+# Keys of MF-MCTyre or SWIFT-Tyre that MF-Tyre 6.x reads too: the model is added, and
+# where 6.x gives the key its own meaning (PKY4–7, PEY5, QDZ10–11 …) a variant says it.
+_MF6_READS = {
+    ("LATERAL_COEFFICIENTS", "PKY4"): ("p_Ky4", "Curvature of stiffness Kfy (4.E25); 2 is "
+                                       "the 5.2 form sin(2·arctan(·))", 2.0),
+    ("LATERAL_COEFFICIENTS", "PKY5"): ("p_Ky5", "Peak stiffness variation with camber "
+                                       "squared (4.E25)", 0.0),
+    ("LATERAL_COEFFICIENTS", "PKY6"): ("p_Ky6", "Fy camber stiffness factor (4.E30)", 0.0),
+    ("LATERAL_COEFFICIENTS", "PKY7"): ("p_Ky7", "Vertical load dependency of camber "
+                                       "stiffness (4.E30)", 0.0),
+    ("LATERAL_COEFFICIENTS", "PEY5"): ("p_Ey5", "Variation of curvature Efy with camber "
+                                       "squared (4.E24)", 0.0),
+    ("LATERAL_COEFFICIENTS", "RBY4"): ("r_By4", "Influence of camber on stiffness of Fy "
+                                       "combined (4.E62)", 0.0),
+    ("LONGITUDINAL_COEFFICIENTS", "RBX3"): ("r_Bx3", "Influence of camber on stiffness for "
+                                            "Fx combined (4.E54)", 0.0),
+    ("ALIGNING_COEFFICIENTS", "QDZ10"): ("q_Dz10", "Variation of peak factor Dmr with "
+                                         "camber squared (4.E47)", 0.0),
+    ("ALIGNING_COEFFICIENTS", "QDZ11"): ("q_Dz11", "Variation of Dmr with camber squared "
+                                         "and load (4.E47)", 0.0),
+    ("VERTICAL", "Q_RE0"): ("q_re0", "Ratio of free tyre radius with nominal tyre radius "
+                            "(paper 1)", 1.0),
+    ("VERTICAL", "Q_V1"): ("q_V1", "Tyre radius increase with speed (paper 1)", 0.0),
+    ("VERTICAL", "Q_V2"): ("q_V2", "Vertical stiffness increase with speed (A3.3)", 0.0),
+    ("VERTICAL", "Q_FZ2"): ("q_Fz2", "Quadratic term in load vs. deflection (A3.3)", 0.0),
+    ("VERTICAL", "Q_FCX"): ("q_Fcx", "Longitudinal force influence on vertical stiffness "
+                            "(A3.3)", 0.0),
+    ("VERTICAL", "Q_FCY"): ("q_Fcy", "Lateral force influence on vertical stiffness (A3.3)",
+                            0.0),
+    ("VERTICAL", "BOTTOM_OFFST"): ("-", "Distance to rim when bottoming starts to occur "
+                                   "(limits the load of the contact patch)", 0.01),
+}
+for _index, _spec in enumerate(_SPECS):
+    _reading = _MF6_READS.get((_spec.section, _spec.key))
+    if _reading is not None:
+        _symbol, _text, _default = _reading
+        _variant = Variant(symbol=_symbol, explanation=_text, default=_default,
+                           has_default=True)
+        _SPECS[_index] = _spec.model_copy(update={
+            "models": _spec.models | {MF6},
+            "variants": (*_spec.variants, (MF6, _variant)),
+        })
+
 # --- the registry ----------------------------------------------------------------
 def _normalise_section(section: str) -> str:
     """``"[ inertia ]"`` → ``"INERTIA"`` (the file's spelling varies)."""

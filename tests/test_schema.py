@@ -73,7 +73,7 @@ def test_mc_only_and_mf_only_keys():
     for key in mc_only:
         spec = find(key)
         assert spec is not None, key
-        assert spec.models == {MC}, key
+        assert MC in spec.models and MF not in spec.models, key  # MF 6.x reads some too
     # In Tables 9–17 but not in 31–39 / 28–30: S_Hx comes from (125), S_Ht = 0 (153), …
     mf_only = ["PHX1", "PHX2", "PHY2", "PHY3", "PVY1", "PVY2", "PVY3", "PVY4", "QBZ10",
                "LHX", "LVY", "LVYKA"]
@@ -223,7 +223,7 @@ def test_specs_are_complete_and_frozen():
         assert (spec.section, spec.key) == (section, key)
         assert key == key.upper() and re.fullmatch(r"[A-Z][A-Z0-9_]*", key)
         assert spec.symbol and spec.explanation and spec.models
-        assert spec.group in (None, "pure slip", "combined slip", "transient")
+        assert spec.group in (None, "pure slip", "combined slip", "transient", "turn slip")
     spec = find("LMUY")
     with pytest.raises(Exception):  # noqa: B017 - pydantic's frozen error type
         spec.default = 2.0  # type: ignore[misc]
