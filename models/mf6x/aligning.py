@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.fast_trig import magic_cosine
+from models.fast_trig import cos_c_arctan, cos_half_tan, magic_cosine
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.pure_slip import Basic
@@ -55,7 +55,7 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
                              + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
                                 + (p.QDZ10 + p.QDZ11 * dfz) * np.abs(gamma))
                              * gamma * p.LKZC * zeta0)
-          * b.LMUY_s * sign0(b.Vx) * np.cos(b.alpha) + zeta8 - 1.0)
+          * b.LMUY_s * sign0(b.Vx) * cos_half_tan(b.alpha) + zeta8 - 1.0)
     Br = (p.QBZ9 * p.LKY / LMUY_s + p.QBZ10 * lat["By"] * lat["Cy"]) * zeta6  # (4.E45)
     Cr = zeta7                                                               # (4.E46)
     return {
@@ -67,7 +67,7 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
 def pure_aligning(c: dict[str, Array], b: Basic, Fy0_gamma0: Array) -> dict[str, Array]:
     """(4.E31) M_z0 = M'_z0 + M_zr0, M'_z0 = −t0·F_y0(γ = 0) (4.E32), t0 (4.E33), M_zr0 (4.E36)."""
     t0 = magic_cosine(c["Bt"], c["Ct"], c["Dt"], c["Et"], c["alpha_t"]) * b.cos_alpha_p  # (4.E33)
-    Mzr0 = c["Dr"] * np.cos(c["Cr"] * np.arctan(c["Br"] * c["alpha_r"])) * b.cos_alpha_p  # (4.E36)
+    Mzr0 = c["Dr"] * cos_c_arctan(c["Cr"], c["Br"] * c["alpha_r"]) * b.cos_alpha_p  # (4.E36)
     return {"t0": t0, "Mzr0": Mzr0, "Mz0": -t0 * Fy0_gamma0 + Mzr0}
 
 
@@ -87,7 +87,7 @@ def aligning_torque(p: MF6Parameters, b: Basic, c: dict[str, Array], Kx: Array,
     alpha_t_eq = equivalent_slip_angle(c["alpha_t"], ratio_sq)              # (A55)
     s = ((p.SSZ1 + p.SSZ2 * (Fy / p.Fz0) + (p.SSZ3 + p.SSZ4 * b.dfz) * b.gamma)  # (A56)
          * p.R0 * p.LS)
-    Mzr = c["Dr"] * np.cos(c["Cr"] * np.arctan(c["Br"] * alpha_r_eq))       # (4.E75)
+    Mzr = c["Dr"] * cos_c_arctan(c["Cr"], c["Br"] * alpha_r_eq)              # (4.E75)
     Fy_prime = Gyk * Fy0_gamma0                                              # (4.E74)
     t = magic_cosine(c["Bt"], c["Ct"], c["Dt"], c["Et"], alpha_t_eq) * b.cos_alpha_p  # (4.E73)
     if TRAIL_TIMES_LFZO:

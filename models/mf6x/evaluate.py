@@ -141,13 +141,15 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
         radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, Vx, b.dpi)
         spin = ts.spin(p, inp.Fz, b.dfz, inp.alpha, inp.gamma, Vx, radii[2], inp.phit)
     lon = pure_slip.longitudinal(p, b, spin)                                 # (4.E9)–(4.E18)
-    lat = pure_slip.lateral(p, b, b.gamma, spin)                             # (4.E19)–(4.E30)
-    lat0 = pure_slip.lateral(p, b, 0.0, None)                                # F_y0(γ = 0)
-    lat0_spin = pure_slip.lateral(p, b, 0.0, spin) if spin is not None else lat0
+    base = pure_slip.lateral_base(p, b)
+    lat = pure_slip.lateral(p, b, b.gamma, spin, base)                       # (4.E19)–(4.E30)
+    lat0 = pure_slip.lateral(p, b, 0.0, None, base)                          # F_y0(γ = 0)
+    lat0_spin = pure_slip.lateral(p, b, 0.0, spin, base) if spin is not None else lat0
     cx = combined.longitudinal(p, b, lon["Fx0"])                             # (4.E50)–(4.E57)
     cy = combined.lateral(p, b, lat["muy"], lat["Fy0"], lat["zeta2"])        # (4.E58)–(4.E67)
     coef = aligning.coefficients(p, b, inp.Fz_trail, lat, spin, cy["Gyk"])  # (4.E34)–(4.E47)
-    pure_mz = aligning.pure_aligning(coef, b, lat0["Fy0"])                   # (4.E31)
+    pure_mz = (aligning.pure_aligning(coef, b, lat0["Fy0"])                  # (4.E31)
+               if full or not steady.combined else {})
     if steady.combined or full:
         cm = aligning.aligning_torque(p, b, coef, lon["Kx"], lat["Ky_prime"],
                                       cx["Fx_combined"], cy["Fy_combined"], lat0_spin["Fy0"],

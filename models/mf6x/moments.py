@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from models.fast_trig import cos_c_arctan, sin_half_tan
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.readings import rolling_low_speed
 
@@ -17,6 +18,20 @@ def low_load(Fz: Array, fz_min: float, power: int) -> Array:
     return np.where(Fz < fz_min, Fz * (Fz / fz_min) ** power, Fz)
 
 
+def _power(x, exponent: float):
+    """x**exponent for x ≥ 0 (exp·log is faster than numpy's pow; 0 stays 0 for exponent > 0)."""
+    if exponent == 0.0:
+        return 1.0
+    if exponent == 1.0:
+        return x
+    if np.ndim(x) == 0:
+        return float(x) ** exponent
+    with np.errstate(divide="ignore"):
+        out = np.log(x)
+    out *= exponent
+    return np.exp(out, out=out)
+
+
 def overturning(p: MF6Parameters, Fz: Array, gamma: Array, Fy: Array, dpi: Array) -> Array:
     """(4.E69) with q_sx12–14 (TNO equation manual; reading 12), F_z0 = FNOMIN:
     M_x = R0·F_z·λMx·{q_sx1·λVMx − q_sx2·γ·(1 + p_pMx1·dp_i) + q_sx3·F_y/F_z0
@@ -27,7 +42,8 @@ def overturning(p: MF6Parameters, Fz: Array, gamma: Array, Fy: Array, dpi: Array
     fz, fy = Fz / p.Fz0, Fy / p.Fz0
     inner = p.QSX1 * p.LVMX - p.QSX2 * gamma * (1.0 + p.PPMX1 * dpi) + p.QSX3 * fy
     if p.QSX4 != 0.0:
-        inner = inner + p.QSX4 * np.cos(p.QSX5 * np.arctan((p.QSX6 * fz) ** 2)) * np.sin(
+        load = p.QSX6 * fz
+        inner = inner + p.QSX4 * cos_c_arctan(p.QSX5, load * load) * sin_half_tan(
             p.QSX7 * gamma + p.QSX8 * np.arctan(p.QSX9 * fy))
     if p.QSX10 != 0.0:
         inner = inner + p.QSX10 * np.arctan(p.QSX11 * fz) * gamma
@@ -50,9 +66,9 @@ def rolling_resistance(p: MF6Parameters, Fz_raw: Array, Fx: Array, Vx: Array, ka
     bracket = p.QSY1 + p.QSY2 * (Fx / p.Fz0) + p.QSY3 * np.abs(v) + p.QSY4 * (v2 * v2)
     if p.QSY5 != 0.0 or p.QSY6 != 0.0:
         bracket = bracket + (p.QSY5 + p.QSY6 * fz) * gamma * gamma
-    factor = fz ** p.QSY7 if p.QSY7 != 0.0 else 1.0
+    factor = _power(fz, p.QSY7)
     if p.QSY8 != 0.0:
-        factor = factor * (pres / p.p0) ** p.QSY8
+        factor = factor * _power(pres / p.p0, p.QSY8)
     My = -p.R0 * p.Fz0 * p.LMY * bracket * factor
     My = np.where(Vx < 0.0, -My, My)                                 # reading 7
     return rolling_low_speed(My, kappa_raw, Vx, p.VXLOW)             # reading 11

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.fast_trig import magic_sine
+from models.fast_trig import magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.readings import A_MU, signed_eps
@@ -102,41 +102,60 @@ def cornering_stiffness(p: MF6Parameters, Fz, dpi, gamma, zeta3=1.0) -> Array:
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = (Fz / p.Fz0s) / load
     ratio = np.where(np.isnan(ratio), 0.0, ratio)                     # 0/0 at F_z = 0
-    return (p.PKY1 * p.Fz0s * (1.0 + p.PPY1 * dpi) * (1.0 - p.PKY3 * np.abs(gamma))
-            * np.sin(p.PKY4 * np.arctan(ratio)) * zeta3 * p.LKY)
+    Ky = p.PKY1 * p.Fz0s * (1.0 + p.PPY1 * dpi) * sin_c_arctan(p.PKY4, ratio) * zeta3 * p.LKY
+    if np.ndim(gamma) == 0 and gamma == 0.0:
+        return Ky
+    return Ky * (1.0 - p.PKY3 * np.abs(gamma))
 
 
-def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None
-            ) -> dict[str, Array]:
-    """Pure lateral force F_y0 (4.E19)–(4.E30) at camber ``gamma`` (γ* = γ, reading 4)."""
+def lateral_base(p: MF6Parameters, b: Basic) -> dict[str, Array]:
+    """The camber-free factors of (4.E23), (4.E24), (4.E27), (4.E29), shared by F_y0 at γ
+    and at γ = 0 (M_z needs both)."""
+    dfz, dpi = b.dfz, b.dpi
+    return {
+        "mu": (p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi) * b.LMUY_s,
+        "SVy": b.Fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * b.LMUY_p,
+        "SHy": (p.PHY1 + p.PHY2 * dfz) * p.LHY,
+        "Ey": (p.PEY1 + p.PEY2 * dfz) * p.LEY,
+    }
+
+
+def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
+            base: dict[str, Array] | None = None) -> dict[str, Array]:
+    """Pure lateral force F_y0 (4.E19)–(4.E30) at camber ``gamma`` (γ* = γ, reading 4);
+    ``base`` is :func:`lateral_base` when already computed."""
     dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
+    base = lateral_base(p, b) if base is None else base
+    no_camber = np.ndim(gamma) == 0 and gamma == 0.0
     if spin is None:
         zeta2 = zeta3 = 1.0                                           # reading 5
     else:
         zeta2 = turn_slip.zeta2(p, dfz, b.alpha, spin)                # (4.77)
         zeta3 = turn_slip.zeta3(p, spin)                              # (4.79)
     Ky = cornering_stiffness(p, Fz, dpi, gamma, zeta3)                # (4.E25)
-    SVyg = Fz * (p.PVY3 + p.PVY4 * dfz) * gamma * p.LKYC * b.LMUY_p * zeta2  # (4.E28)
     Kyg0 = Fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi) * p.LKYC     # (4.E30)
     Ky_p = Ky + signed_eps(Ky)                                        # (4.E39)
+    SVyg = (0.0 if no_camber                                          # (4.E28)
+            else Fz * (p.PVY3 + p.PVY4 * dfz) * gamma * p.LKYC * b.LMUY_p * zeta2)
     if spin is None:
-        zeta0, zeta4 = 1.0, 1.0                                       # reading 5
+        SHy = base["SHy"] if no_camber else base["SHy"] + (Kyg0 * gamma - SVyg) / Ky_p  # (4.E27)
     else:
-        zeta0 = 0.0                                                   # (4.83)
-        zeta4 = turn_slip.zeta4(p, b, Kyg0, SVyg, Ky_p, spin)         # (4.84)
-    SHy = ((p.PHY1 + p.PHY2 * dfz) * p.LHY                            # (4.E27)
-           + (Kyg0 * gamma - SVyg) / Ky_p * zeta0 + zeta4 - 1.0)
-    SVy = Fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * b.LMUY_p * zeta2 + SVyg  # (4.E29)
+        zeta4 = turn_slip.zeta4(p, b, Kyg0, SVyg, Ky_p, spin)         # (4.84), ζ0 = 0 (4.83)
+        SHy = base["SHy"] + zeta4 - 1.0                               # (4.E27)
+    SVy = base["SVy"] if spin is None else base["SVy"] * zeta2        # (4.E29) ...
+    if not no_camber:
+        SVy = SVy + SVyg                                              # ... + S_Vyγ
     SHy = _scaled_by_speed(SHy, b.smooth)                             # reading 6
     SVy = _scaled_by_speed(SVy, b.smooth)
     alpha_y = b.alpha + SHy                                           # (4.E20)
     Cy = p.PCY1 * p.LCY                                               # (4.E21)
-    muy = ((p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi)  # (4.E23)
-           * (1.0 - p.PDY3 * gamma * gamma) * b.LMUY_s)
-    Dy = muy * Fz * zeta2                                             # (4.E22)
+    muy = base["mu"] if no_camber else base["mu"] * (1.0 - p.PDY3 * gamma * gamma)  # (4.E23)
+    Dy = muy * Fz if spin is None else muy * Fz * zeta2               # (4.E22)
     sign_ay = np.where(alpha_y >= 0.0, 1.0, -1.0)
-    Ey = ((p.PEY1 + p.PEY2 * dfz)                                     # (4.E24)
-          * (1.0 + p.PEY5 * gamma * gamma - (p.PEY3 + p.PEY4 * gamma) * sign_ay) * p.LEY)
+    if no_camber:                                                     # (4.E24)
+        Ey = base["Ey"] * (1.0 - p.PEY3 * sign_ay)
+    else:
+        Ey = base["Ey"] * (1.0 + p.PEY5 * gamma * gamma - (p.PEY3 + p.PEY4 * gamma) * sign_ay)
     if b.limits:
         Ey = np.minimum(Ey, 1.0)                                      # (4.E24) ≤ 1, reading 8
     By = Ky / (Cy * Dy + signed_eps(Dy))                              # (4.E26)
@@ -144,6 +163,6 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None
     muy = np.where(Fz == 0.0, 0.0, muy)                               # zero load
     return {
         "alpha_y": alpha_y, "muy": muy, "By": By, "Cy": np.asarray(Cy), "Dy": Dy,
-        "Ey": Ey, "Ky": Ky, "Ky_prime": Ky_p, "Kyg0": Kyg0, "SVyg": SVyg,
+        "Ey": Ey, "Ky": Ky, "Ky_prime": Ky_p, "Kyg0": Kyg0, "SVyg": np.asarray(SVyg),
         "SHy": SHy, "SVy": SVy, "Fy0": Fy0, "zeta2": np.asarray(zeta2),
     }  # fmt: skip

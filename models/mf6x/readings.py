@@ -75,6 +75,10 @@ def rolling_low_speed(My, kappa, Vx, vxlow: float) -> Array:
         high = vxlow / speed - 1.0
         low = -1.0 - vxlow - high
         inside = (kappa >= low) & (kappa <= high)
-        fade = np.sin(0.5 * np.pi * (kappa + 1.0) / (high + 1.0))
-        out = np.where(inside, My * fade, np.where(kappa < low, -My, My))
-    return np.where(speed == 0.0, 0.0, out)
+        below = kappa < low
+        if np.any(inside):
+            fade = np.sin(0.5 * np.pi * (kappa + 1.0) / (high + 1.0))
+            My = np.where(inside, My * fade, My)
+        if np.any(below):
+            My = np.where(below, -My, My)
+    return np.where(speed == 0.0, 0.0, My) if np.any(speed == 0.0) else My
