@@ -54,8 +54,9 @@ def test_Kx_is_the_slope_of_Fx0_and_has_its_pressure_polynomial(p6, pres, Fz) ->
 @pytest.mark.parametrize("pres", PRESSURES)
 @pytest.mark.parametrize("Fz", [1500.0, 4000.0, 7000.0])
 def test_Ky_is_the_slope_of_Fy0_and_has_its_pressure_polynomial(p6, pres, Fz) -> None:
-    """(4.E25) K_yα = p_Ky1·F'_z0·(1 + p_py1·dp_i)·sin[p_Ky4·arctan{(F_z/F'_z0)/(p_Ky2·(1 + p_py2·dp_i))}]
-    ·λKy at γ = 0 = ∂F_y0/∂α at α_y = 0 (α = −S_Hy)."""
+    """(4.E25) K_yα = p_Ky1·F'_z0·(1 + p_py1·dp_i)
+    ·sin[p_Ky4·arctan{(F_z/F'_z0)/(p_Ky2·(1 + p_py2·dp_i))}]·λKy at γ = 0
+    = ∂F_y0/∂α at α_y = 0 (α = −S_Hy)."""
     at = mf6x.evaluate(p6, Fz, 0.0, 0.0, 0.0, p=pres, use_mode=2)
     SHy = float(at.SHy)
     slope = central(lambda a: float(mf6x.evaluate(p6, Fz, 0.0, a, 0.0, p=pres,
