@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from models.mf6x import radius
 from models.mf6x.evaluate import MODEL_NAME, evaluate, parse_use_mode
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.relaxation import (
@@ -31,7 +32,14 @@ def prepare_edit(prepared: MF6Parameters, changed: Mapping[str, float]
 
 
 __all__ = [
-    "MODEL_NAME", "MF6Parameters", "evaluate", "lateral_relaxation_length",
-    "longitudinal_relaxation_length", "parse_use_mode", "prepare", "prepare_edit",
+    "MODEL_NAME",
+    "MF6Parameters",
+    "evaluate",
+    "lateral_relaxation_length",
+    "longitudinal_relaxation_length",
+    "parse_use_mode",
+    "prepare",
+    "prepare_edit",
+    "radius",
     "relaxation_lengths",
 ]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.fast_trig import cos_c_arctan, cos_half_tan, magic_cosine
+from models.fast_trig import cos_c_arctan, magic_cosine
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.pure_slip import Basic
@@ -55,7 +55,7 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
                              + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
                                 + (p.QDZ10 + p.QDZ11 * dfz) * np.abs(gamma))
                              * gamma * p.LKZC * zeta0)
-          * b.LMUY_s * sign0(b.Vx) * cos_half_tan(b.alpha) + zeta8 - 1.0)
+          * b.LMUY_s * sign0(b.Vx) * b.cos_alpha + zeta8 - 1.0)
     Br = (p.QBZ9 * p.LKY / LMUY_s + p.QBZ10 * lat["By"] * lat["Cy"]) * zeta6  # (4.E45)
     Cr = zeta7                                                               # (4.E46)
     return {

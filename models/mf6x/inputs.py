@@ -66,9 +66,13 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     else:
         kappa_e = kappa
     phit_e = np.where(Vx < 0.0, -phit_e, phit_e) if np.any(phit_e != 0.0) else phit_e
-    speed_sum = np.abs(Vx) + np.abs(np.tan(alpha) * Vx)                 # |V_cx| + |V_sy|
-    slow = speed_sum < p.VXLOW
-    alpha_e = np.where(slow, alpha * (speed_sum / p.VXLOW), alpha) if np.any(slow) else alpha
+    if np.min(np.abs(Vx)) >= p.VXLOW:  # |V_cx| + |V_sy| ≥ |V_cx| ≥ VXLOW: no reduction
+        alpha_e = alpha
+    else:
+        speed_sum = np.abs(Vx) + np.abs(np.tan(alpha) * Vx)             # |V_cx| + |V_sy|
+        slow = speed_sum < p.VXLOW
+        alpha_e = np.where(slow, alpha * (speed_sum / p.VXLOW), alpha) if np.any(slow) \
+            else alpha
     alpha_c, a_flag = _clip(alpha_e, p.ALPMIN, p.ALPMAX, True)
     gamma_c, g_flag = _clip(gamma, p.CAMMIN, p.CAMMAX, True)
     kappa_c, k_flag = _clip(kappa_e, p.KPUMIN, p.KPUMAX, True)
@@ -76,7 +80,7 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     Fz_c = np.minimum(Fz_raw, p.FZMAX)
     high = Fz_raw > p.FZMAX
     low = (Fz_raw < p.FZMIN) & ~lift_off
-    Fz_trail = np.where(lift_off, 0.0, np.maximum(Fz_c, p.FZMIN))       # reading 8
+    Fz_trail = np.maximum(Fz_c, p.FZMIN) * ~lift_off if p.FZMIN > 0.0 else Fz_c  # reading 8
     flags = Clipped(kappa=k_flag, alpha=a_flag, gamma=g_flag, Fz_high=high, Fz_low=low,
                     lift_off=lift_off)
     return Inputs6(Fz_c, Fz_raw, Fz_trail, kappa_c, kappa, alpha_c, gamma_c, p_c, phit_e,

@@ -66,9 +66,15 @@ def rolling_resistance(p: MF6Parameters, Fz_raw: Array, Fx: Array, Vx: Array, ka
     bracket = p.QSY1 + p.QSY2 * (Fx / p.Fz0) + p.QSY3 * np.abs(v) + p.QSY4 * (v2 * v2)
     if p.QSY5 != 0.0 or p.QSY6 != 0.0:
         bracket = bracket + (p.QSY5 + p.QSY6 * fz) * gamma * gamma
-    factor = _power(fz, p.QSY7)
-    if p.QSY8 != 0.0:
-        factor = factor * _power(pres / p.p0, p.QSY8)
+    if p.QSY7 != 0.0 and p.QSY8 != 0.0 and np.ndim(fz) and np.shape(pres) == np.shape(fz):
+        with np.errstate(divide="ignore"):  # (F_z/F_z0)^q_sy7·(p/p_i0)^q_sy8 as one exp
+            log = p.QSY7 * np.log(fz)
+            log += p.QSY8 * np.log(pres / p.p0)
+        factor = np.exp(log, out=log)
+    else:
+        factor = _power(fz, p.QSY7)
+        if p.QSY8 != 0.0:
+            factor = factor * _power(pres / p.p0, p.QSY8)
     My = -p.R0 * p.Fz0 * p.LMY * bracket * factor
     My = np.where(Vx < 0.0, -My, My)                                 # reading 7
     return rolling_low_speed(My, kappa_raw, Vx, p.VXLOW)             # reading 11

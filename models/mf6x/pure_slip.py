@@ -15,7 +15,7 @@ import numpy as np
 from models.fast_trig import magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import A_MU, signed_eps
+from models.mf6x.readings import A_MU, sign1, signed_eps
 
 Array = np.ndarray
 
@@ -32,6 +32,7 @@ class Basic:
     gamma: Array
     Vx: Array
     cos_alpha_p: Array   # cos α' = V_cx/V'_c (4.E6), reading 4
+    cos_alpha: Array     # cos α (of D_r (4.E47)), from the tan α of (4.E3)
     LMUX_s: Array | float  # λ*_μx (4.E7)
     LMUY_s: Array | float  # λ*_μy (4.E7)
     LMUX_p: Array | float  # λ'_μx (4.E8)
@@ -46,9 +47,15 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
     dfz = (Fz - p.Fz0s) / p.Fz0s                                     # (4.E2a)
     dpi = (pres - p.p0) / p.p0                                       # (4.E2b)
     speed = np.abs(Vx)
-    Vsy = np.tan(alpha) * speed                                      # (4.E3), (2.12)
-    Vc = np.sqrt(Vx * Vx + Vsy * Vsy)                                # (3.39)
+    tan_a = np.tan(alpha)
+    Vsy = tan_a * speed                                              # (4.E3), (2.12)
+    sec = np.sqrt(1.0 + tan_a * tan_a)                               # 1/|cos α|
+    Vc = speed * sec                                                 # (3.39) √(V_cx² + V_sy²)
     cos_alpha_p = Vx / (Vc + 1e-6)                                   # (4.E6), (4.E6a)
+    cos_alpha = 1.0 / sec
+    beyond = np.abs(alpha) > 0.5 * np.pi                             # cos α < 0 there
+    if np.any(beyond):
+        cos_alpha = np.where(beyond, np.cos(alpha), cos_alpha)
     if p.LMUV != 0.0:
         Vsx = -kappa * speed                                         # (4.E5)
         Vs = np.sqrt(Vsx * Vsx + Vsy * Vsy)
@@ -58,8 +65,13 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
         LMUX_s, LMUY_s = p.LMUX, p.LMUY                              # (4.E7), λμV = 0
     LMUX_p = A_MU * LMUX_s / (1.0 + (A_MU - 1.0) * LMUX_s)           # (4.E8)
     LMUY_p = A_MU * LMUY_s / (1.0 + (A_MU - 1.0) * LMUY_s)           # (4.E8)
-    return Basic(Fz, dfz, dpi, kappa, alpha, gamma, Vx, cos_alpha_p,
+    return Basic(Fz, dfz, dpi, kappa, alpha, gamma, Vx, cos_alpha_p, cos_alpha,
                  LMUX_s, LMUY_s, LMUX_p, LMUY_p, limits, smooth)
+
+
+def _zero_at_no_load(mu, Fz):
+    """μ = 0 where F_z = 0 (MFeval's zero-load correction of the reported μ)."""
+    return np.where(Fz == 0.0, 0.0, mu) if np.any(Fz == 0.0) else mu
 
 
 def _scaled_by_speed(x, smooth):
@@ -73,7 +85,7 @@ def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dic
     Cx = p.PCX1 * p.LCX                                               # (4.E11)
     mux = ((p.PDX1 + p.PDX2 * dfz) * (1.0 + p.PPX3 * dpi + p.PPX4 * dpi * dpi)  # (4.E13)
            * (1.0 - p.PDX3 * b.gamma * b.gamma) * b.LMUX_s)
-    mux = np.where(Fz == 0.0, 0.0, mux)                               # zero load
+    mux = _zero_at_no_load(mux, Fz)
     Dx = mux * Fz * zeta1                                             # (4.E12)
     Kx = (Fz * (p.PKX1 + p.PKX2 * dfz) * np.exp(p.PKX3 * dfz)         # (4.E15)
           * (1.0 + p.PPX1 * dpi + p.PPX2 * dpi * dpi) * p.LKX)
@@ -88,7 +100,8 @@ def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dic
     if b.limits:
         Ex = np.minimum(Ex, 1.0)                                      # (4.E14) ≤ 1, reading 8
     Fx0 = magic_sine(Bx, Cx, Dx, Ex, kappa_x) + SVx                   # (4.E9)
-    Fx0 = np.where(b.Vx < 0.0, -Fx0, Fx0)                             # reading 7
+    if np.any(b.Vx < 0.0):
+        Fx0 = np.where(b.Vx < 0.0, -Fx0, Fx0)                         # reading 7
     return {
         "kappa_x": kappa_x, "mux": mux, "Bx": Bx, "Cx": np.asarray(Cx), "Dx": Dx,
         "Ex": Ex, "Kx": Kx, "SHx": SHx, "SVx": SVx, "Fx0": Fx0,
@@ -151,7 +164,7 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
     Cy = p.PCY1 * p.LCY                                               # (4.E21)
     muy = base["mu"] if no_camber else base["mu"] * (1.0 - p.PDY3 * gamma * gamma)  # (4.E23)
     Dy = muy * Fz if spin is None else muy * Fz * zeta2               # (4.E22)
-    sign_ay = np.where(alpha_y >= 0.0, 1.0, -1.0)
+    sign_ay = sign1(alpha_y)
     if no_camber:                                                     # (4.E24)
         Ey = base["Ey"] * (1.0 - p.PEY3 * sign_ay)
     else:
@@ -160,7 +173,7 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
         Ey = np.minimum(Ey, 1.0)                                      # (4.E24) ≤ 1, reading 8
     By = Ky / (Cy * Dy + signed_eps(Dy))                              # (4.E26)
     Fy0 = magic_sine(By, Cy, Dy, Ey, alpha_y) + SVy                   # (4.E19)
-    muy = np.where(Fz == 0.0, 0.0, muy)                               # zero load
+    muy = _zero_at_no_load(muy, Fz)
     return {
         "alpha_y": alpha_y, "muy": muy, "By": By, "Cy": np.asarray(Cy), "Dy": Dy,
         "Ey": Ey, "Ky": Ky, "Ky_prime": Ky_p, "Kyg0": Kyg0, "SVyg": np.asarray(SVyg),

@@ -53,8 +53,13 @@ def sign0(x) -> Array:
 
 
 def signed_eps(x) -> Array:
-    """EPS with the sign of x, +EPS at 0 (reading 1)."""
-    return np.where(np.asarray(x) >= 0.0, EPS, -EPS)
+    """EPS with the sign of x, +EPS at 0 (reading 1); x + 0.0 turns −0.0 into +0.0."""
+    return np.copysign(EPS, x + 0.0)
+
+
+def sign1(x) -> Array:
+    """sgn with sgn(0) = +1 (E_y (4.E24))."""
+    return np.copysign(1.0, x + 0.0)
 
 
 def low_speed_factors(Vx, vxlow: float) -> tuple[Array | float, Array | float]:
