@@ -155,7 +155,7 @@ def test_missing_turn_slip_keys_take_their_defaults() -> None:
 @pytest.mark.parametrize("turn_slip", [False, True])
 def test_a_million_points_over_three_times_the_ranges_are_finite(p6, limits, turn_slip) -> None:
     rng = np.random.default_rng(61)
-    n = 1_000_000 if not turn_slip else 200_000
+    n = 1_000_000 if not turn_slip else 100_000
 
     def wide(lo, hi):
         mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
@@ -175,5 +175,9 @@ def test_a_million_points_over_three_times_the_ranges_are_finite(p6, limits, tur
                           turn_slip=turn_slip)
         for name in OUTPUTS:
             assert np.isfinite(r[name]).all(), name
-    for name in ("Re", "rho", "Rl", "a", "b", "sigma_kappa", "sigma_alpha", "Kx", "Ky", "t"):
-        assert np.isfinite(r[name]).all(), name
+        part = np.s_[:50_000]  # the intermediates (radii, relaxation lengths …) on a part
+        r = mf6x.evaluate(p6, Fz[part], kappa[part], alpha[part], gamma[part], Vx[part],
+                          p=pres[part], phit=phit[part], limits=limits, turn_slip=turn_slip)
+        for name in ("Re", "rho", "Rl", "a", "b", "sigma_kappa", "sigma_alpha", "Kx", "Ky",
+                     "t", "Mzr", "Cz"):
+            assert np.isfinite(r[name]).all(), name

@@ -60,7 +60,8 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
     Cr = zeta7                                                               # (4.E46)
     return {
         "alpha_t": alpha_t, "alpha_r": alpha_r, "Bt": Bt, "Ct": np.asarray(Ct), "Dt": Dt,
-        "Et": Et, "SHt": SHt, "SHf": SHf, "Br": Br, "Cr": np.asarray(Cr), "Dr": Dr,
+        "Et": Et, "SHt": SHt, "SHf": SHf, "SHr": SHf,  # S_Hf (4.E38) is 5.2's S_Hr (46)
+        "Br": Br, "Cr": np.asarray(Cr), "Dr": Dr,
     }  # fmt: skip
 
 

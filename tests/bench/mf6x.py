@@ -55,16 +55,16 @@ def main() -> int:
     def run5():
         return mf52.evaluate(p5, Fz, kappa, alpha, gamma)
 
-    best6 = best5 = (float("inf"), float("inf"))
+    wall6 = wall5 = cpu6 = cpu5 = float("inf")
     for _ in range(5):  # interleaved: both see the same load of the shared machine
         t6, t5 = best_of(run6, 1), best_of(run5, 1)
-        best6 = min(best6, (t6.wall, t6.cpu))
-        best5 = min(best5, (t5.wall, t5.cpu))
-    ratio = best5[0] / best6[0]
-    print(f"combined slip, 10^6 points: MF 6.x {best6[0] * 1e3:7.1f} ms (cpu "
-          f"{best6[1] * 1e3:.1f} ms) {n / best6[0] / 1e6:5.2f} M/s;  MF 5.2 "
-          f"{best5[0] * 1e3:7.1f} ms {n / best5[0] / 1e6:5.2f} M/s;  6.x/5.2 throughput "
-          f"{ratio:4.2f} (target ≥ {TARGET_RATIO})")
+        wall6, cpu6 = min(wall6, t6.wall), min(cpu6, t6.cpu)
+        wall5, cpu5 = min(wall5, t5.wall), min(cpu5, t5.cpu)
+    print(f"combined slip, 10^6 points: MF 6.x {wall6 * 1e3:7.1f} ms (cpu {cpu6 * 1e3:.1f} ms)"
+          f" {n / wall6 / 1e6:5.2f} M/s;  MF 5.2 {wall5 * 1e3:7.1f} ms (cpu "
+          f"{cpu5 * 1e3:.1f} ms) {n / wall5 / 1e6:5.2f} M/s")
+    print(f"6.x/5.2 throughput: {wall5 / wall6:4.2f} by wall time, {cpu5 / cpu6:4.2f} by CPU "
+          f"time (target ≥ {TARGET_RATIO})")
 
     rest = best_of(lambda: run6()["Re"], 3)
     print(f"10^6 points with every intermediate (6.1 radius): {rest.wall * 1e3:7.1f} ms")
