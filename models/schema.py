@@ -52,6 +52,7 @@ from models.units import (
     TIME,
     Dimension,
 )
+from models.units import INERTIA as INERTIA_DIM
 
 
 class ModelKind(StrEnum):
@@ -875,6 +876,62 @@ for _key, _symbol, _text, _group, _default in (
     _add("SCALING_COEFFICIENTS", _key, _symbol, _text, _default, models=_MF6_ONLY, group=_group,
          source="λ_μV = 0 is the neutral value (Pacejka 2012 Table 4.4)"
          if _key == "LMUV" else None)
+
+# Keys of the 6.x files that the steady state does not read (dynamics, contact model,
+# solver settings): known, so the reader neither warns about them nor loses them.
+_DYN = "MF-Tyre/MF-Swift 6.x dynamics or contact model; not read by the steady state"
+for _sec, _key, _symbol, _text, _dim in (
+    ("MODEL", "USER_SUB_ID", "-", "Solver subroutine id of the simulation package",
+     DIMENSIONLESS),
+    ("MODEL", "N_TIRE_STATES", "-", "Number of tyre states of the solver", DIMENSIONLESS),
+    ("MODEL", "HMAX_LOCAL", "-", "Local integration time step of the solver", TIME),
+    ("MODEL", "TIME_SWITCH_INTEG", "-", "Time after which the integration switches on",
+     TIME),
+    ("INERTIA", "IXX", "I_xx", "Tyre diametral moment of inertia", INERTIA_DIM),
+    ("INERTIA", "IYY", "I_yy", "Tyre polar moment of inertia", INERTIA_DIM),
+    ("INERTIA", "BELT_MASS", "m_b", "Belt mass (rigid ring)", MASS),
+    ("INERTIA", "BELT_IXX", "I_bxx", "Belt diametral moment of inertia", INERTIA_DIM),
+    ("INERTIA", "BELT_IYY", "I_byy", "Belt polar moment of inertia", INERTIA_DIM),
+    ("INERTIA", "GRAVITY", "g", "Gravity acting on belt in z direction", ACCELERATION),
+    ("VERTICAL", "MC_CONTOUR_A", "-", "Motorcycle contour ellipse A", DIMENSIONLESS),
+    ("VERTICAL", "MC_CONTOUR_B", "-", "Motorcycle contour ellipse B", DIMENSIONLESS),
+    ("VERTICAL", "Q_CAM", "q_cam", "Camber effect on vertical stiffness (6.1, not in the "
+     "steady-state equations)", DIMENSIONLESS),
+    ("STRUCTURAL", "YAW_STIFFNESS", "c_ψ", "Tyre overall yaw stiffness", DIMENSIONLESS),
+    ("STRUCTURAL", "FREQ_LONG", "-", "Undamped frequency fore/aft and vertical mode",
+     FREQUENCY),
+    ("STRUCTURAL", "FREQ_LAT", "-", "Undamped frequency lateral mode", FREQUENCY),
+    ("STRUCTURAL", "FREQ_YAW", "-", "Undamped frequency yaw and camber mode", FREQUENCY),
+    ("STRUCTURAL", "FREQ_WINDUP", "-", "Undamped frequency wind-up mode", FREQUENCY),
+    ("STRUCTURAL", "DAMP_LONG", "-", "Dimensionless damping fore/aft and vertical mode",
+     DIMENSIONLESS),
+    ("STRUCTURAL", "DAMP_LAT", "-", "Dimensionless damping lateral mode", DIMENSIONLESS),
+    ("STRUCTURAL", "DAMP_YAW", "-", "Dimensionless damping yaw and camber mode",
+     DIMENSIONLESS),
+    ("STRUCTURAL", "DAMP_WINDUP", "-", "Dimensionless damping wind-up mode", DIMENSIONLESS),
+    ("STRUCTURAL", "DAMP_RESIDUAL", "-", "Residual damping (proportional to stiffness)",
+     DIMENSIONLESS),
+    ("STRUCTURAL", "DAMP_VLOW", "-", "Additional low speed damping (proportional to "
+     "stiffness)", DIMENSIONLESS),
+    ("STRUCTURAL", "PCMZ1", "p_cmz1", "Tyre overall yaw stiffness pressure dependency",
+     DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_SHIFT", "-", "Scaling of distance between front and rear "
+     "ellipsoid", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_LENGTH", "-", "Semi major axis of ellipsoid", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_HEIGHT", "-", "Semi minor axis of ellipsoid", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_ORDER", "-", "Order of ellipsoid", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_MAX_STEP", "-", "Maximum height of road step", LENGTH),
+    ("CONTACT_PATCH", "ELLIPS_NWIDTH", "-", "Number of parallel ellipsoids", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ELLIPS_NLENGTH", "-", "Number of ellipsoids at sides of contact "
+     "patch", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ENV_C1", "-", "Effective height attenuation coefficient (6.2 "
+     "enveloping)", DIMENSIONLESS),
+    ("CONTACT_PATCH", "ENV_C2", "-", "Effective length attenuation coefficient (6.2 "
+     "enveloping)", DIMENSIONLESS),
+):
+    if (_sec, _key) not in {(s.section, s.key) for s in _SPECS}:
+        _add(_sec, _key, _symbol, f"{_text} ({_DYN})", None, dim=_dim, models=_MF6_ONLY,
+             info=True)
 
 # Keys of MF-MCTyre or SWIFT-Tyre that MF-Tyre 6.x reads too: the model is added, and
 # where 6.x gives the key its own meaning (PKY4–7, PEY5, QDZ10–11 …) a variant says it.

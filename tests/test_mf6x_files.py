@@ -69,6 +69,22 @@ def test_61_deflection_and_stiffness() -> None:
     assert r.Cz[0] == pytest.approx(p.VERTICAL_STIFFNESS)  # C_z of (5) at no load
 
 
+@pytest.mark.parametrize("Fz", [0.0, 300.0, 4000.0, 12000.0])
+@pytest.mark.parametrize("pres", [1.8e5, 2.2e5, 3.0e5])
+def test_61_vertical_force_and_deflection_are_inverse(Fz, pres) -> None:
+    """(A3.3): F_z(ρ(F_z)) = F_z with speed (q_V2), pressure (p_Fz1) and F_x, F_y terms; at
+    p > NOMPRES the tyre is stiffer (p_Fz1 > 0): less deflection for the same load."""
+    p = synthetic()
+    dpi = (pres - p.NOMPRES) / p.NOMPRES
+    rho = radius.deflection_61(p, Fz, 800.0, -1500.0, 60.0, dpi)
+    assert float(radius.load_61(p, rho, 800.0, -1500.0, 60.0, dpi)) == pytest.approx(
+        Fz, rel=1e-12, abs=1e-9)
+    if Fz > 0:
+        stiffer = radius.deflection_61(p, Fz, 800.0, -1500.0, 60.0, dpi + 0.1)
+        faster = radius.deflection_61(p, Fz, 800.0, -1500.0, 90.0, dpi)
+        assert float(stiffer) < float(rho) and float(faster) < float(rho)
+
+
 def test_relaxation_lengths_from_the_structural_stiffness() -> None:
     """(17)–(19) σ_κ = |K_xκ/C_x|, σ_α = |K_yα/C_y| with their load and pressure terms."""
     p = synthetic()

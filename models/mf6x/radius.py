@@ -53,6 +53,17 @@ def effective_rolling_radius(p: MF6Parameters, Fz_raw, kappa_raw, Vx, dpi
     return Re, free_radius(p, omega), omega
 
 
+def load_61(p: MF6Parameters, rho, Fx, Fy, omega, dpi) -> Array:
+    """(A3.3) the vertical force of MF-Tyre 6.1 from the deflection ρ with speed, pressure
+    and the horizontal forces: F_z = (q_Fz1·ρ/R0 + q_Fz2·(ρ/R0)²)·(1 + q_V2·R0|Ω|/V0
+    − (q_Fcx·F_x/F_z0)² − (q_Fcy·F_y/F_z0)²)·(1 + p_Fz1·dp_i)·F_z0 (0 for ρ ≤ 0)."""
+    x = np.maximum(rho, 0.0) / p.R0
+    fx, fy = p.Q_FCX * Fx / p.Fz0, p.Q_FCY * Fy / p.Fz0
+    effects = (1.0 + p.Q_V2 * (p.R0 / p.LONGVL) * np.abs(omega) - fx * fx - fy * fy) \
+        * (1.0 + p.PFZ1 * dpi)
+    return (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * effects * p.Fz0
+
+
 def deflection_61(p: MF6Parameters, Fz, Fx, Fy, omega, dpi) -> Array:
     """(A3.3) F_z = (q_Fz1·ρ/R0 + q_Fz2·(ρ/R0)²)·(1 + q_V2·R0|Ω|/V0 − (q_Fcx·F_x/F_z0)²
     − (q_Fcy·F_y/F_z0)²)·(1 + p_Fz1·dp_i)·F_z0, solved for ρ ≥ 0 (reading 14)."""
