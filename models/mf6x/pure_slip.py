@@ -15,7 +15,7 @@ import numpy as np
 from models.fast_trig import magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import A_MU, sign1, signed_eps
+from models.mf6x.readings import A_MU, EPS, sign1, signed_eps
 
 Array = np.ndarray
 
@@ -51,7 +51,7 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
     Vsy = tan_a * speed                                              # (4.E3), (2.12)
     sec = np.sqrt(1.0 + tan_a * tan_a)                               # 1/|cos α|
     Vc = speed * sec                                                 # (3.39) √(V_cx² + V_sy²)
-    cos_alpha_p = Vx / (Vc + 1e-6)                                   # (4.E6), (4.E6a)
+    cos_alpha_p = Vx / (Vc + EPS)                                    # (4.E6), (4.E6a)
     cos_alpha = 1.0 / sec
     beyond = np.abs(alpha) > 0.5 * np.pi                             # cos α < 0 there
     if np.any(beyond):

@@ -6,7 +6,7 @@ the list (also in ARCHITECTURE.md):
    and V'_c (Pacejka 2012 (4.E6a)); MATLAB's sgn(0) = 0 elsewhere (:func:`sign0`).
 2. A_μ = 1 in the digressive friction factor (4.E8): λ'_μ = λ*_μ (book suggests 10).
 3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none).
-4. ALPHA_STAR = False: α* = α, γ* = γ (no tan α, sin γ of (4.E3)/(4.E4)); cos α' of
+4. α* = α, γ* = γ (TNO's choice; not tan α, sin γ of (4.E3)/(4.E4)); cos α' of
    (4.E6) is V_cx/V'_c, V'_c = V_c + ε, V_c = √(V_cx² + V_cy²), V_cy = tan α·|V_cx|.
 5. Turn slip off: every ζ_i = 1 (ζ_0 = 1 too, book p. 178).
 6. Low speed (limits on, |V_cx| ≤ VXLOW): κ·|V_cx|/VXLOW, α·(|V_cx| + |V_sy|)/VXLOW when
@@ -15,8 +15,8 @@ the list (also in ARCHITECTURE.md):
 7. Backward speed: F_x0 and M_y change sign for V_cx < 0, M_zr through sgn(V_cx) in D_r.
 8. Limits (on): α, γ, κ, p clipped; F_z clipped at FZMAX only; FZMIN enters through
    F_z = max(F_z, FZMIN) in D_t and D_r of M_z, through F_z·(F_z/FZMIN)² in M_x and
-   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_yκ ≤ 1 only
-   with limits on, E_xα never limited.
+   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_yκ and the
+   turn-slip E_Hyφ ≤ 1 only with limits on, E_xα never limited.
 9. D_t by the paper's (A60) (1 + q_Dz3·γ + q_Dz4·γ²), not |γ| of (4.E43); B_t by (A58)
    (q_Bz4·γ + q_Bz5·|γ|); α_eq by (A54)/(A55) arctan√(tan²α + (K_xκ/K'_yα)²κ²)·sgn α;
    s by (A56) with F_z0 (not F'_z0).
@@ -28,7 +28,9 @@ the list (also in ARCHITECTURE.md):
 12. M_x: the TNO equation-manual form (4.E69 plus q_sx12–14), which equals the draft
     paper's (49) term for term.
 13. ω from the effective rolling radius by iteration (ω = (1 + κ)·V_cx/R_e); R_e (paper 7)
-    with F_z/F_z0 (not the deflection); a turn-slip φ_t is multiplied by cos α (limits on).
+    with F_z/F_z0 (not the deflection); with limits on a turn slip φ_t is multiplied by
+    cos α, reduced like κ at low speed and negated for V_cx < 0; V'_c of the spin (4.76)
+    is ±VXLOW below VXLOW.
 14. 6.1 deflection from the quadratic in ρ/R0 (book A3.3), solved in the form that stays
     finite for q_Fz2 = 0; 6.2 loaded radius: the equation-manual F_z(R_l) solved for R_l.
 15. Mirroring (a negative USE_MODE, as for 5.2) negates α, γ and φ_t.
@@ -41,7 +43,6 @@ import numpy as np
 EPS = 1e-6            # reading 1 (4.E6a)
 A_MU = 1.0            # reading 2 (4.E8)
 LMUV_DEFAULT = 0.0    # reading 3 (4.E7)
-ALPHA_STAR = False    # reading 4 (4.E3)/(4.E4)
 TRAIL_TIMES_LFZO = True  # reading 10
 
 Array = np.ndarray
