@@ -181,3 +181,31 @@ def test_a_million_points_over_three_times_the_ranges_are_finite(p6, limits, tur
         for name in ("Re", "rho", "Rl", "a", "b", "sigma_kappa", "sigma_alpha", "Kx", "Ky",
                      "t", "Mzr", "Cz"):
             assert np.isfinite(r[name]).all(), name
+
+
+def test_turn_slip_factors_by_hand(p6) -> None:
+    """(4.75)–(4.79), (4.90), (4.105)–(4.106) at one point: the spin φ from φ_t and camber,
+    then ζ1 on D_x, ζ2 on D_y, ζ3 on K_yα (MFeval's form, models.mf6x.turn_slip)."""
+    import math
+
+    Fz, kappa, alpha, gamma, Vx, phit = 4000.0, 0.04, 0.06, 0.05, 15.0, 0.08
+    on = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, p=p6.NOMPRES, phit=phit,
+                       turn_slip=True)
+    off = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, p=p6.NOMPRES)
+    R0, dfz = p6.UNLOADED_RADIUS, (Fz - p6.Fz0s) / p6.Fz0s
+    phit_eval = phit * math.cos(alpha)                                    # reading 13
+    eps_g = p6.PECP1 * (1 + p6.PECP2 * dfz)                              # (4.90)
+    V = math.hypot(Vx, math.tan(alpha) * Vx)
+    omega = float(on.omega)
+    phi = (-phit_eval * V - (1 - eps_g) * omega * math.sin(gamma)) / V   # (4.75), (4.76)
+    assert float(on.phi) == pytest.approx(phi, rel=1e-12)
+    Bxp = p6.PDXP1 * (1 + p6.PDXP2 * dfz) * math.cos(math.atan(p6.PDXP3 * kappa))  # (4.106)
+    zeta1 = math.cos(math.atan(Bxp * R0 * phi))                          # (4.105)
+    assert float(on.Dx) == pytest.approx(zeta1 * float(off.Dx), rel=1e-12)
+    Byp = p6.PDYP1 * (1 + p6.PDYP2 * dfz) * math.cos(math.atan(p6.PDYP3 * math.tan(alpha)))
+    zeta2 = math.cos(math.atan(Byp * (R0 * abs(phi) + p6.PDYP4 * math.sqrt(R0 * abs(phi)))))
+    assert float(on.Dy) == pytest.approx(zeta2 * float(off.Dy), rel=1e-12)  # (4.77)
+    zeta3 = math.cos(math.atan(p6.PKYP1 * R0**2 * phi**2))               # (4.79)
+    assert float(on.Ky) == pytest.approx(zeta3 * float(off.Ky), rel=1e-12)
+    # R_e ↔ ω (reading 13): ω = (1 + κ)·V_x/R_e at the converged R_e
+    assert omega == pytest.approx((1 + kappa) * Vx / float(on.Re), rel=1e-12)
