@@ -28,6 +28,7 @@ from models.mf6x import aligning, combined, moments, pure_slip, radius, relaxati
 from models.mf6x import turn_slip as ts
 from models.mf6x.inputs import prepare_inputs
 from models.mf6x.parameters import MF6Parameters
+from models.mf6x.readings import any_true
 from models.result import Clipped, MFResult
 from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
 
@@ -92,7 +93,7 @@ def evaluate(
     mode = parse_use_mode(int(use_mode) if float(use_mode).is_integer() else use_mode,
                           bool(turn_slip))
     pres = as_float(prm.INFLPRES if p is None else p)
-    if np.any(~(pres > 0.0)):
+    if any_true(~(pres > 0.0)):
         raise ValueError("the inflation pressure must be positive (Pa)")
     inputs = [as_float(Fz), as_float(kappa), as_float(alpha), as_float(gamma),
               as_float(prm.LONGVL if Vx is None else Vx), pres,

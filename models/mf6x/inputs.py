@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import low_speed_factors
+from models.mf6x.readings import any_true, low_speed_factors
 from models.result import Clipped
 
 Array = np.ndarray
@@ -59,19 +59,19 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
         return Inputs6(Fz_raw, Fz_raw, Fz_raw, kappa, kappa, alpha, gamma, pres, phit, Vx,
                        1.0, 1.0, flags, np.zeros(np.shape(pres), dtype=bool))
     linear, smooth = low_speed_factors(Vx, p.VXLOW)                     # reading 6
-    phit_e = phit * np.cos(alpha) if np.any(phit != 0.0) else phit     # reading 13
+    phit_e = phit * np.cos(alpha) if any_true(phit != 0.0) else phit     # reading 13
     if np.ndim(linear) or linear != 1.0:
         kappa_e = kappa * linear
         phit_e = phit_e * linear
     else:
         kappa_e = kappa
-    phit_e = np.where(Vx < 0.0, -phit_e, phit_e) if np.any(phit_e != 0.0) else phit_e
+    phit_e = np.where(Vx < 0.0, -phit_e, phit_e) if any_true(phit_e != 0.0) else phit_e
     if np.min(np.abs(Vx)) >= p.VXLOW:  # |V_cx| + |V_sy| ≥ |V_cx| ≥ VXLOW: no reduction
         alpha_e = alpha
     else:
         speed_sum = np.abs(Vx) + np.abs(np.tan(alpha) * Vx)             # |V_cx| + |V_sy|
         slow = speed_sum < p.VXLOW
-        alpha_e = np.where(slow, alpha * (speed_sum / p.VXLOW), alpha) if np.any(slow) \
+        alpha_e = np.where(slow, alpha * (speed_sum / p.VXLOW), alpha) if any_true(slow) \
             else alpha
     alpha_c, a_flag = _clip(alpha_e, p.ALPMIN, p.ALPMAX, True)
     gamma_c, g_flag = _clip(gamma, p.CAMMIN, p.CAMMAX, True)

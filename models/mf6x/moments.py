@@ -6,14 +6,14 @@ import numpy as np
 
 from models.fast_trig import cos_c_arctan, sin_half_tan
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import rolling_low_speed
+from models.mf6x.readings import any_true, rolling_low_speed
 
 Array = np.ndarray
 
 
 def low_load(Fz: Array, fz_min: float, power: int) -> Array:
     """Reading 8: F_z·(F_z/FZMIN)^power below FZMIN (M_x: power 2, M_y: power 1)."""
-    if fz_min <= 0.0 or not np.any(Fz < fz_min):
+    if fz_min <= 0.0 or not any_true(Fz < fz_min):
         return Fz
     return np.where(Fz < fz_min, Fz * (Fz / fz_min) ** power, Fz)
 

@@ -15,7 +15,7 @@ import numpy as np
 from models.fast_trig import magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import A_MU, EPS, sign1, signed_eps
+from models.mf6x.readings import A_MU, EPS, any_true, sign1, signed_eps
 
 Array = np.ndarray
 
@@ -54,7 +54,7 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
     cos_alpha_p = Vx / (Vc + EPS)                                    # (4.E6), (4.E6a)
     cos_alpha = 1.0 / sec
     beyond = np.abs(alpha) > 0.5 * np.pi                             # cos α < 0 there
-    if np.any(beyond):
+    if any_true(beyond):
         cos_alpha = np.where(beyond, np.cos(alpha), cos_alpha)
     if p.LMUV != 0.0:
         Vsx = -kappa * speed                                         # (4.E5)
@@ -71,7 +71,7 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
 
 def _zero_at_no_load(mu, Fz):
     """μ = 0 where F_z = 0 (MFeval's zero-load correction of the reported μ)."""
-    return np.where(Fz == 0.0, 0.0, mu) if np.any(Fz == 0.0) else mu
+    return np.where(Fz == 0.0, 0.0, mu) if any_true(Fz == 0.0) else mu
 
 
 def _scaled_by_speed(x, smooth):
@@ -100,7 +100,7 @@ def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dic
     if b.limits:
         Ex = np.minimum(Ex, 1.0)                                      # (4.E14) ≤ 1, reading 8
     Fx0 = magic_sine(Bx, Cx, Dx, Ex, kappa_x) + SVx                   # (4.E9)
-    if np.any(b.Vx < 0.0):
+    if any_true(b.Vx < 0.0):
         Fx0 = np.where(b.Vx < 0.0, -Fx0, Fx0)                         # reading 7
     return {
         "kappa_x": kappa_x, "mux": mux, "Bx": Bx, "Cx": np.asarray(Cx), "Dx": Dx,
@@ -112,9 +112,12 @@ def cornering_stiffness(p: MF6Parameters, Fz, dpi, gamma, zeta3=1.0) -> Array:
     """(4.E25) K_yα = p_Ky1·F'_z0·(1 + p_py1·dp_i)·(1 − p_Ky3·|γ|)
     ·sin[p_Ky4·arctan{(F_z/F'_z0)/((p_Ky2 + p_Ky5·γ²)·(1 + p_py2·dp_i))}]·ζ3·λKyα."""
     load = (p.PKY2 + p.PKY5 * gamma * gamma) * (1.0 + p.PPY2 * dpi)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    if any_true(load == 0.0):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = (Fz / p.Fz0s) / load
+        ratio = np.where(np.isnan(ratio), 0.0, ratio)                 # 0/0 at F_z = 0
+    else:
         ratio = (Fz / p.Fz0s) / load
-    ratio = np.where(np.isnan(ratio), 0.0, ratio)                     # 0/0 at F_z = 0
     Ky = p.PKY1 * p.Fz0s * (1.0 + p.PPY1 * dpi) * sin_c_arctan(p.PKY4, ratio) * zeta3 * p.LKY
     if np.ndim(gamma) == 0 and gamma == 0.0:
         return Ky

@@ -39,7 +39,8 @@ def effective_rolling_radius(p: MF6Parameters, Fz_raw, kappa_raw, Vx, dpi
     fz = Fz_raw / p.Fz0
     sink = (p.Fz0 / vertical_stiffness(p, dpi)) * (p.DREFF * np.arctan(p.BREFF * fz)
                                                    + p.FREFF * fz)
-    Re = np.full(np.broadcast(fz, kappa_raw, Vx, dpi).shape, p.R0 * 0.965)
+    # start from R_e without the speed growth (q_V1 = 0): one or two steps then converge
+    Re = np.broadcast_to(p.R0 * p.Q_RE0 - sink, np.broadcast(fz, kappa_raw, Vx, dpi).shape)
     spin_speed = (1.0 + kappa_raw) * Vx
     for _ in range(RE_ITERATIONS):
         omega = spin_speed / Re

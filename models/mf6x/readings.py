@@ -48,6 +48,11 @@ TRAIL_TIMES_LFZO = True  # reading 10
 Array = np.ndarray
 
 
+def any_true(mask) -> bool:
+    """np.any without its Python-level dispatch (every GUI redraw asks a dozen of these)."""
+    return bool(mask.any()) if isinstance(mask, np.ndarray) else bool(mask)
+
+
 def sign0(x) -> Array:
     """MATLAB's sign: −1, 0, +1 (reading 1: sgn(0) = 0 where not guarded)."""
     return np.sign(x)
@@ -67,7 +72,7 @@ def low_speed_factors(Vx, vxlow: float) -> tuple[Array | float, Array | float]:
     """(linear, smooth) reduction factors of reading 6; (1, 1) above VXLOW."""
     speed = np.abs(Vx)
     low = speed <= vxlow
-    if not np.any(low):
+    if not any_true(low):
         return 1.0, 1.0
     linear = np.where(low, speed / vxlow, 1.0)
     smooth = np.where(low, 0.5 - 0.5 * np.cos(np.pi * Vx / vxlow), 1.0)  # 1 − W_Vlow
@@ -82,9 +87,9 @@ def rolling_low_speed(My, kappa, Vx, vxlow: float) -> Array:
         low = -1.0 - vxlow - high
         inside = (kappa >= low) & (kappa <= high)
         below = kappa < low
-        if np.any(inside):
+        if any_true(inside):
             fade = np.sin(0.5 * np.pi * (kappa + 1.0) / (high + 1.0))
             My = np.where(inside, My * fade, My)
-        if np.any(below):
+        if any_true(below):
             My = np.where(below, -My, My)
-    return np.where(speed == 0.0, 0.0, My) if np.any(speed == 0.0) else My
+    return np.where(speed == 0.0, 0.0, My) if any_true(speed == 0.0) else My
