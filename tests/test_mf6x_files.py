@@ -130,3 +130,22 @@ def test_missing_pressure_is_refused_with_the_key() -> None:
     params = {k: v for k, v in params.items() if np.isfinite(v)}
     with pytest.raises(TyreFileError, match="NOMPRES"):
         mf6x.prepare(params)
+
+
+@pytest.mark.parametrize("path", [MF61_FILE, MF62_FILE], ids=["mf61", "mf62"])
+def test_tir6_files_round_trip_byte_for_byte(path) -> None:
+    from models.tir import read_tir
+
+    tir6_params(path)  # skips with the reason when ../shared is absent
+    assert read_tir(path).to_bytes() == path.read_bytes()
+
+
+@pytest.mark.parametrize("path", [MF61_FILE, MF62_FILE], ids=["mf61", "mf62"])
+def test_every_key_of_the_tir6_files_is_in_the_schema_for_6x(path) -> None:
+    from models import schema
+    from models.tir import read_tir
+
+    tir6_params(path)
+    doc = read_tir(path)
+    unknown = [f"{e.section}.{e.key}" for e in doc if schema.find(e.key, e.section) is None]
+    assert unknown == []
