@@ -976,6 +976,16 @@ for _index, _spec in enumerate(_SPECS):
             "variants": (*_spec.variants, (MF6, _variant)),
         })
 
+# 5.2 keys the 6.x equations do not have (camber scalings λγ, the 5.2 relaxation lengths
+# PTX/PTY — 6.x takes them from the structural stiffnesses —, PHY3, the gyroscopic torque):
+# not MF-Tyre 6.x parameters, so its tables and Scaling λ panel do not offer them.
+_NOT_IN_6X = {"LGAX", "LGAY", "LGAZ", "LSGKP", "LSGAL", "LGYR", "PTX1", "PTX2", "PTX3",
+              "PHY3", "PTY1", "PTY2", "QTZ1", "MBELT"}
+for _index, _spec in enumerate(_SPECS):
+    if _spec.key in _NOT_IN_6X and MF6 in _spec.models:
+        _SPECS[_index] = _spec.model_copy(update={"models": _spec.models - {MF6}})
+
+
 # --- the registry ----------------------------------------------------------------
 def _normalise_section(section: str) -> str:
     """``"[ inertia ]"`` → ``"INERTIA"`` (the file's spelling varies)."""

@@ -129,3 +129,22 @@ def test_every_6x_scaling_factor_is_tested() -> None:
     tested = set(DIRECT) | {"LVX", "LEX", "LEY", "LHY", "LVY", "LRES", "LKZC", "LVMX", "LS",
                             "LFZO", "LMUV", "LMP"}
     assert set(SCALING) == tested
+
+
+def test_schema_tables_are_the_6x_model() -> None:
+    """The schema offers for MF-Tyre 6.x exactly the λ the 6.x equations read, each with a
+    group, and every key models.mf6x reads is a 6.x key of the schema."""
+    from models import schema
+    from models.mf6x.parameters import KEYS
+
+    kind = schema.ModelKind.MF6X
+    factors = schema.scaling_factors(kind)
+    assert {s.key for s in factors} == set(SCALING)
+    assert {s.key: s.group for s in factors}["LMP"] == "turn slip"
+    assert {s.key: s.default for s in factors}["LMUV"] == 0.0
+    assert {s.key: s.default for s in factors} == {k: 0.0 if k == "LMUV" else 1.0
+                                                   for k in SCALING}
+    sixx = {spec.key for spec in schema.parameters_for(kind).values()}
+    assert set(KEYS) - sixx == set()
+    pky4 = schema.find("PKY4", "LATERAL_COEFFICIENTS").for_model(kind)
+    assert pky4.default == 2.0 and "4.E25" in pky4.explanation
