@@ -133,6 +133,7 @@ def loaded_radius_62(p: MF6Parameters, Fz_target, gamma, Fx, Fy, omega, Romega, 
     side = np.zeros(shape)
     for _ in range(RL_ITERATIONS):
         r = np.where(above, hi, (lo * f_hi - hi * f_lo) / (f_hi - f_lo + (f_hi == f_lo)))
+        r = np.minimum(np.maximum(r, lo), hi)  # stays in [R_lo, R_Ω] even without a root
         fr = f(r)
         if np.all(above | (np.abs(fr) <= tol)):
             break
