@@ -103,7 +103,7 @@ class Batch:
             return out, {}, {}
         i = lay.flat_index(*point)
         at = result.values_at(i, point_names)
-        flags = {k: bool(np.asarray(v).item(i)) for k, v in result.clipped.as_dict().items()}
+        flags = result.clipped.at(i)  # with the model's wording of its low-load rule
         return out, at, flags
 
     # -- layouts -----------------------------------------------------------------------

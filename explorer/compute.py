@@ -153,6 +153,7 @@ class CurveSet:
     plots: dict[str, Plot]
     point: dict[str, float]  # outputs and intermediates at the operating point
     clipped: dict[str, bool]  # which inputs of the operating point the limits changed
+    # (a models.result.PointFlags: its low_load says what the model does below FZMIN)
     evaluations: int  # Tyre.evaluate calls made for this set (1, or 2 with a new baseline)
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
 

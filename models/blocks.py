@@ -92,6 +92,7 @@ def in_blocks(
     """``one_pass`` block by block over the flattened inputs, assembled into full arrays."""
     size = flat[0].size
     results: list[Arrays] = [{}, {}, {}]
+    clipped: Clipped | None = None
     for start in range(0, size, BLOCK):
         block = slice(start, min(start + BLOCK, size))
         outputs, intermediates, clipped = one_pass(
@@ -113,7 +114,8 @@ def in_blocks(
         {k: (v.reshape(shape) if np.ndim(v) else v) for k, v in part.items()}
         for part in results
     )
-    return outputs, intermediates, Clipped(**flags)
+    assert clipped is not None  # size > 0: at least one block
+    return outputs, intermediates, clipped.with_flags(flags)
 
 
 def pass_outputs(

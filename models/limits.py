@@ -108,8 +108,9 @@ def apply_limits(
         scale = np.where(lift_off, 0.0, 1.0)
     else:
         scale = 1.0
-    clipped = Clipped(
-        kappa=k_flag, alpha=a_flag, gamma=g_flag, Fz_high=high, Fz_low=low, lift_off=lift_off
+    clipped = Clipped(  # no pressure input: its flag is all False
+        kappa=k_flag, alpha=a_flag, gamma=g_flag, p=np.zeros(np.shape(Fz), dtype=bool),
+        Fz_high=high, Fz_low=low, lift_off=lift_off,
     )
     return LimitedInputs(Fz_eval, kappa_c, alpha_c, gamma_c, scale, clipped)
 
@@ -119,5 +120,5 @@ def broadcast_clipped(clipped: Clipped, shape: tuple[int, ...]) -> Clipped:
     flags = clipped.as_dict()
     if all(np.shape(v) == shape for v in flags.values()):
         return clipped
-    return Clipped(**{k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
-                      for k, v in flags.items()})
+    return clipped.with_flags({k: v if np.shape(v) == shape else np.broadcast_to(v, shape)
+                               for k, v in flags.items()})

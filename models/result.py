@@ -12,30 +12,44 @@ shape of the evaluation, so callers always see arrays of ``result.shape``.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 OUTPUTS: tuple[str, ...] = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 _OUTPUT_SET = frozenset(OUTPUTS)
 
+# What a model does for 0 < F_z < FZMIN (the ``Fz_low`` flag), in the user's words.
+LOW_LOAD_SCALED = "evaluated at FZMIN, outputs scaled by Fz/FZMIN"
+
+
+class PointFlags(dict[str, bool]):
+    """The flags of one point (``Clipped.at``), with the model's ``low_load`` wording."""
+
+    low_load: str = LOW_LOAD_SCALED
+
 
 @dataclass(frozen=True)
 class Clipped:
     """Per-point flags: which inputs were outside the validity range of the data set.
 
-    ``Fz_high``: evaluated at FZMAX; ``Fz_low``: 0 ≤ Fz < FZMIN, outputs at FZMIN scaled
-    by Fz/FZMIN; ``lift_off``: Fz ≤ 0, zero force (flagged even with limits off).
+    ``p``: inflation pressure evaluated at PRESMIN or PRESMAX (all False for the models
+    that take no pressure); ``Fz_high``: evaluated at FZMAX; ``Fz_low``: 0 < Fz < FZMIN,
+    where the model does what ``low_load`` says (MF-Tyre 5.2, MF-MCTyre: outputs at FZMIN
+    scaled by Fz/FZMIN; MF-Tyre 6.x: see models.mf6x.inputs); ``lift_off``: Fz ≤ 0, zero
+    force (flagged even with limits off).
     """
 
     kappa: np.ndarray
     alpha: np.ndarray
     gamma: np.ndarray
+    p: np.ndarray
     Fz_high: np.ndarray
     Fz_low: np.ndarray
     lift_off: np.ndarray
+    low_load: str = field(default=LOW_LOAD_SCALED, compare=False)
 
-    FIELDS = ("kappa", "alpha", "gamma", "Fz_high", "Fz_low", "lift_off")
+    FIELDS = ("kappa", "alpha", "gamma", "p", "Fz_high", "Fz_low", "lift_off")
 
     @property
     def any(self) -> np.ndarray:
@@ -47,6 +61,17 @@ class Clipped:
 
     def as_dict(self) -> dict[str, np.ndarray]:
         return {name: getattr(self, name) for name in self.FIELDS}
+
+    def at(self, index: int) -> PointFlags:
+        """The flags at one point (``index`` into the flattened shape)."""
+        flags = PointFlags({name: bool(np.asarray(getattr(self, name)).item(index))
+                            for name in self.FIELDS})
+        flags.low_load = self.low_load
+        return flags
+
+    def with_flags(self, flags: dict[str, np.ndarray]) -> Clipped:
+        """The same record (its ``low_load`` wording) with other flag arrays."""
+        return replace(self, **flags)
 
     def counts(self) -> dict[str, int]:
         """How many points were clipped per input (for status lines and warnings)."""

@@ -180,11 +180,14 @@ def _report_clipping(tyre_name: str, result: MFResult) -> None:
     """One line on stderr when points were clipped or lifted off (stdout stays data)."""
     counts = result.clipped.counts()
     lifted = counts.pop("lift_off")
+    low = counts.pop("Fz_low")  # not a clip in every model: its own wording
     clipped = {k: v for k, v in counts.items() if v}
     notes = []
     if clipped:
         detail = ", ".join(f"{k}: {v}" for k, v in clipped.items())
         notes.append(f"inputs outside the validity range were clipped ({detail})")
+    if low:
+        notes.append(f"{low} point(s) with 0 < Fz < FZMIN: {result.clipped.low_load}")
     if lifted:
         notes.append(f"{lifted} point(s) with Fz <= 0 give zero force")
     if notes:

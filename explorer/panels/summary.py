@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 
 from explorer.teaching import fmt
+from models.result import LOW_LOAD_SCALED
 
-CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "Fz_high": "Fz > FZMAX",
-                 "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
+CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "p": "pressure p",
+                 "Fz_high": "Fz > FZMAX", "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
 
 
 class SummaryPanel:
@@ -39,12 +40,15 @@ def readout(state, curves) -> str:
                                                                  "My"))
     table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
              "|---|---|---|---|---|\n| " + cells + " |")
-    clipped = [name for name, on in curves.clipped.items() if on]
+    flags = curves.clipped
+    clipped = [name for name, on in flags.items() if on and name != "Fz_low"]
+    note = ""
     if clipped:
         note = ("\n\n⚠ **Clipped to the validity range:** "
                 + ", ".join(CLIPPED_NAMES.get(c, c) for c in clipped))
-    elif not state.settings.limits:
-        note = "\n\nValidity limits off: extrapolating."
-    else:
-        note = ""
+    if flags.get("Fz_low"):  # what the model does there is its own (models.result.Clipped)
+        note += (f"\n\n⚠ **{CLIPPED_NAMES['Fz_low']}:** "
+                 + getattr(flags, "low_load", LOW_LOAD_SCALED))
+    if not state.settings.limits:
+        note += "\n\nValidity limits off: extrapolating."
     return table + note

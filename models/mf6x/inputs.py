@@ -4,7 +4,10 @@ Readings 6, 8 and 13 of models.mf6x.readings (MFeval's parseInputs): with limits
 and α are reduced at low speed, then α, γ, κ, p are clipped to their ranges and F_z to
 FZMAX; F_z below FZMIN is *not* raised for the forces (only D_t, D_r of M_z see FZMIN,
 and M_x, M_y their own low-load factors, models.mf6x.moments). A negative F_z is 0.
-With limits off nothing is clipped or reduced. The flags say per point what was changed.
+With limits off nothing is clipped or reduced. The flags say per point what was changed;
+``Fz_low`` (0 < F_z < FZMIN) is flagged with limits on or off, since the M_x and M_y
+low-load factors apply either way, and its wording (:data:`LOW_LOAD_LIMITS`,
+:data:`LOW_LOAD_NO_LIMITS`) says what the model did there.
 """
 
 from __future__ import annotations
@@ -18,6 +21,11 @@ from models.mf6x.readings import any_true, low_speed_factors
 from models.result import Clipped
 
 Array = np.ndarray
+
+# Clipped.low_load for 6.x: below FZMIN the forces are *not* evaluated at FZMIN (reading 8).
+LOW_LOAD_LIMITS = ("forces at Fz itself; Mz's trail and residual torque (Dt, Dr) at FZMIN; "
+                   "Mx times (Fz/FZMIN)^2, My times Fz/FZMIN")
+LOW_LOAD_NO_LIMITS = "Mx times (Fz/FZMIN)^2, My times Fz/FZMIN (also with limits off)"
 
 
 @dataclass(frozen=True, slots=True)
@@ -50,14 +58,16 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     """Readings 6, 8, 13: what each formula sees."""
     lift_off = Fz <= 0.0
     Fz_raw = np.maximum(Fz, 0.0)
+    low = (Fz_raw < p.FZMIN) & ~lift_off  # M_x, M_y low-load factors (reading 8)
     if not limits:
-        none = np.zeros(np.shape(Fz), dtype=bool)
+        p_flag = np.zeros(np.shape(pres), dtype=bool)
         flags = Clipped(kappa=np.zeros(np.shape(kappa), dtype=bool),
                         alpha=np.zeros(np.shape(alpha), dtype=bool),
-                        gamma=np.zeros(np.shape(gamma), dtype=bool),
-                        Fz_high=none, Fz_low=none, lift_off=lift_off)
+                        gamma=np.zeros(np.shape(gamma), dtype=bool), p=p_flag,
+                        Fz_high=np.zeros(np.shape(Fz), dtype=bool), Fz_low=low,
+                        lift_off=lift_off, low_load=LOW_LOAD_NO_LIMITS)
         return Inputs6(Fz_raw, Fz_raw, Fz_raw, kappa, kappa, alpha, gamma, pres, phit, Vx,
-                       1.0, 1.0, flags, np.zeros(np.shape(pres), dtype=bool))
+                       1.0, 1.0, flags, p_flag)
     linear, smooth = low_speed_factors(Vx, p.VXLOW)                     # reading 6
     phit_e = phit * np.cos(alpha) if any_true(phit != 0.0) else phit     # reading 13
     if np.ndim(linear) or linear != 1.0:
@@ -79,9 +89,8 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     p_c, p_flag = _clip(pres, p.PRESMIN, p.PRESMAX, True)
     Fz_c = np.minimum(Fz_raw, p.FZMAX)
     high = Fz_raw > p.FZMAX
-    low = (Fz_raw < p.FZMIN) & ~lift_off
     Fz_trail = np.maximum(Fz_c, p.FZMIN) * ~lift_off if p.FZMIN > 0.0 else Fz_c  # reading 8
-    flags = Clipped(kappa=k_flag, alpha=a_flag, gamma=g_flag, Fz_high=high, Fz_low=low,
-                    lift_off=lift_off)
+    flags = Clipped(kappa=k_flag, alpha=a_flag, gamma=g_flag, p=p_flag, Fz_high=high,
+                    Fz_low=low, lift_off=lift_off, low_load=LOW_LOAD_LIMITS)
     return Inputs6(Fz_c, Fz_raw, Fz_trail, kappa_c, kappa, alpha_c, gamma_c, p_c, phit_e,
                    Vx, linear, smooth, flags, p_flag)

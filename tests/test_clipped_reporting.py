@@ -1,0 +1,100 @@
+"""The validity-range flags say the pressure clip (MF-Tyre 6.x) and each model's own
+low-load rule, in the flags, in the CLI's note and in the GUI's readout."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from explorer.commands.eval import _report_clipping
+from explorer.panels.summary import readout
+from models import load_tyre, mf6x
+from models.blocks import BLOCK
+from models.mf6x.inputs import LOW_LOAD_LIMITS, LOW_LOAD_NO_LIMITS
+from models.result import LOW_LOAD_SCALED, Clipped
+from tests.conftest import MANUAL_TYRE
+from tests.mf6x_data import synthetic
+
+
+@pytest.fixture(scope="module")
+def p6():
+    return synthetic(FZMIN=600.0)
+
+
+def _pressures(p6) -> np.ndarray:
+    return np.array([0.5 * p6.PRESMIN, p6.PRESMIN, p6.NOMPRES, p6.PRESMAX, 2 * p6.PRESMAX])
+
+
+def test_pressure_clip_is_flagged_per_point(p6) -> None:
+    r = mf6x.evaluate(p6, 4000.0, 0.0, 0.05, 0.0, p=_pressures(p6))
+    np.testing.assert_array_equal(r.clipped.p, [True, False, False, False, True])
+    assert r.clipped.counts()["p"] == 2 and r.clipped.any.tolist() == [True, False, False,
+                                                                       False, True]
+    np.testing.assert_array_equal(r.clipped.p, r.p_clipped)
+    free = mf6x.evaluate(p6, 4000.0, 0.0, 0.05, 0.0, p=_pressures(p6), limits=False)
+    assert not free.clipped.p.any()
+
+
+def test_pressure_flag_survives_the_blocks_of_a_large_evaluation(p6) -> None:
+    n = BLOCK + 5
+    pres = np.full(n, p6.NOMPRES)
+    pres[[3, BLOCK + 2]] = 2 * p6.PRESMAX
+    r = mf6x.evaluate(p6, 4000.0, 0.0, 0.05, 0.0, p=pres)
+    assert r.clipped.p.shape == (n,)
+    assert np.flatnonzero(r.clipped.p).tolist() == [3, BLOCK + 2]
+    assert r.clipped.low_load == LOW_LOAD_LIMITS
+
+
+def test_models_without_pressure_have_an_all_false_pressure_flag() -> None:
+    tyre = load_tyre(MANUAL_TYRE)
+    small = tyre.evaluate(np.array([3000.0, 4000.0]), 0.0, np.array([[0.0], [5.0]]), 0.0)
+    assert small.clipped.p.shape == small.shape and not small.clipped.p.any()
+    big = tyre.evaluate(np.full(BLOCK + 1, 4000.0), 0.0, 0.0, 0.0)
+    assert big.clipped.p.shape == (BLOCK + 1,) and not big.clipped.p.any()
+    assert small.clipped.low_load == big.clipped.low_load == LOW_LOAD_SCALED
+    assert set(Clipped.FIELDS) == set(small.clipped.as_dict())
+
+
+def test_6x_low_load_is_flagged_in_its_own_words_with_limits_on_and_off(p6) -> None:
+    on = mf6x.evaluate(p6, np.array([300.0, 4000.0]), 0.0, 0.05, 0.0)
+    off = mf6x.evaluate(p6, np.array([300.0, 4000.0]), 0.0, 0.05, 0.0, limits=False)
+    # M_x, M_y take their low-load factors with limits on or off (reading 8): both flag it
+    assert on.clipped.Fz_low.tolist() == off.clipped.Fz_low.tolist() == [True, False]
+    assert on.clipped.low_load == LOW_LOAD_LIMITS and off.clipped.low_load == LOW_LOAD_NO_LIMITS
+    assert "FZMIN scaled" not in on.clipped.low_load and "forces at Fz itself" in LOW_LOAD_LIMITS
+    # what the wording claims: the force is that at F_z itself, the same as without limits
+    assert float(on.Fy[0]) == pytest.approx(float(off.Fy[0]), rel=1e-14)
+
+
+def test_cli_note_names_pressure_and_the_low_load_rule(p6, capsys) -> None:
+    r = mf6x.evaluate(p6, np.array([300.0, 4000.0, 4000.0]), 0.0, 0.05, 0.0,
+                      p=np.array([p6.NOMPRES, 2 * p6.PRESMAX, 2 * p6.PRESMAX]))
+    _report_clipping("six.tir", r)
+    err = capsys.readouterr().err
+    assert "clipped (p: 2)" in err
+    assert f"1 point(s) with 0 < Fz < FZMIN: {LOW_LOAD_LIMITS}" in err
+    low52 = load_tyre(MANUAL_TYRE).evaluate(4000.0, 3.0, 0.0, 0.0)
+    _report_clipping("five.tir", low52)
+    err = capsys.readouterr().err
+    assert "clipped (kappa: 1)" in err and "p:" not in err and "FZMIN" not in err
+
+
+def _readout(result, limits: bool = True) -> str:
+    state = SimpleNamespace(settings=SimpleNamespace(limits=limits))
+    curves = SimpleNamespace(point={"Fx": 1.0, "Fy": 2.0, "Mz": 3.0, "Mx": 4.0, "My": 5.0},
+                             clipped=result.clipped.at(0))
+    return readout(state, curves)
+
+
+def test_gui_readout_names_pressure_and_the_models_low_load_rule(p6) -> None:
+    text = _readout(mf6x.evaluate(p6, 300.0, 0.0, 0.05, 0.0, p=2 * p6.PRESMAX))
+    assert "**Clipped to the validity range:** pressure p" in text
+    assert f"**Fz < FZMIN:** {LOW_LOAD_LIMITS}" in text
+    text = _readout(mf6x.evaluate(p6, 300.0, 0.0, 0.05, 0.0, limits=False), limits=False)
+    assert "Clipped" not in text and LOW_LOAD_NO_LIMITS in text and "extrapolating" in text
+    five = load_tyre(MANUAL_TYRE)
+    five_low = five.evaluate(4000.0, 0.0, 0.0, 0.0)
+    assert "⚠" not in _readout(five_low)
+    assert "**Clipped to the validity range:** κ" in _readout(five.evaluate(4000.0, 3.0, 0, 0))
