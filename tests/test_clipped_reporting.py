@@ -1,5 +1,6 @@
 """The validity-range flags say the pressure clip (MF-Tyre 6.x) and each model's own
-low-load rule, in the flags, in the CLI's note and in the GUI's readout."""
+low-load rule, in the flags, in the CLI's note and in the GUI's readout; and the limits
+reading 8 adds for MF-Tyre 6.x (E_xα ≤ 1)."""
 
 from __future__ import annotations
 
@@ -98,3 +99,16 @@ def test_gui_readout_names_pressure_and_the_models_low_load_rule(p6) -> None:
     five_low = five.evaluate(4000.0, 0.0, 0.0, 0.0)
     assert "⚠" not in _readout(five_low)
     assert "**Clipped to the validity range:** κ" in _readout(five.evaluate(4000.0, 3.0, 0, 0))
+
+
+def test_exa_is_at_most_one_with_limits_only() -> None:
+    """Reading 8 (MFeval calculateFx): E_xα (4.E56) ≤ 1 with limits on, as printed without."""
+    big, one = synthetic(REX1=1.5, REX2=0.0), synthetic(REX1=1.0, REX2=0.0)
+    at = (4000.0, 0.1, 0.2, 0.01)  # α_s large enough for E_xα to matter in G_xα
+    capped, ref = mf6x.evaluate(big, *at), mf6x.evaluate(one, *at)
+    assert float(capped.Exa) == 1.0
+    assert float(capped.Gxa) == float(ref.Gxa) and float(capped.Fx) == float(ref.Fx)
+    assert float(capped.Mz) == float(ref.Mz)  # through s·F_x (4.E71)
+    free, free_one = mf6x.evaluate(big, *at, limits=False), mf6x.evaluate(one, *at, limits=False)
+    assert float(free.Exa) == 1.5
+    assert float(free.Fx) != pytest.approx(float(free_one.Fx), rel=1e-4)

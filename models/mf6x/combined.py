@@ -15,7 +15,9 @@ Array = np.ndarray
 def longitudinal(p: MF6Parameters, b: Basic, Fx0: Array) -> dict[str, Array]:
     """(4.E50) F_x = G_xα·F_x0."""
     Cxa = p.RCX1                                                       # (4.E55)
-    Exa = p.REX1 + p.REX2 * b.dfz                                      # (4.E56), reading 8
+    Exa = p.REX1 + p.REX2 * b.dfz                                      # (4.E56)
+    if b.limits:
+        Exa = np.minimum(Exa, 1.0)                                     # ≤ 1, reading 8
     SHxa = p.RHX1                                                      # (4.E57)
     Bxa = ((p.RBX1 + p.RBX3 * b.gamma * b.gamma)                       # (4.E54)
            * cos_arctan(p.RBX2 * b.kappa) * p.LXAL)

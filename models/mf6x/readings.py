@@ -15,8 +15,8 @@ the list (also in ARCHITECTURE.md):
 7. Backward speed: F_x0 and M_y change sign for V_cx < 0, M_zr through sgn(V_cx) in D_r.
 8. Limits (on): α, γ, κ, p clipped; F_z clipped at FZMAX only; FZMIN enters through
    F_z = max(F_z, FZMIN) in D_t and D_r of M_z, through F_z·(F_z/FZMIN)² in M_x and
-   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_yκ and the
-   turn-slip E_Hyφ ≤ 1 only with limits on, E_xα never limited.
+   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_xα, E_yκ
+   and the turn-slip E_Hyφ ≤ 1 only with limits on (MFeval's calculateFx caps E_xα too).
 9. D_t by the paper's (A60) (1 + q_Dz3·γ + q_Dz4·γ²), not |γ| of (4.E43); B_t by (A58)
    (q_Bz4·γ + q_Bz5·|γ|); α_eq by (A54)/(A55) arctan√(tan²α + (K_xκ/K'_yα)²κ²)·sgn α;
    s by (A56) with F_z0 (not F'_z0).
