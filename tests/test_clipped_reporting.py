@@ -112,3 +112,21 @@ def test_exa_is_at_most_one_with_limits_only() -> None:
     free, free_one = mf6x.evaluate(big, *at, limits=False), mf6x.evaluate(one, *at, limits=False)
     assert float(free.Exa) == 1.5
     assert float(free.Fx) != pytest.approx(float(free_one.Fx), rel=1e-4)
+
+
+def test_turn_slip_guards_are_the_named_readings() -> None:
+    """Readings 16–18: where MATLAB MFeval gives NaN, ζ7 = 1 at φ_t = 0, M_zφ∞ ≥ 1e-6 at
+    F_z = 0 and S_Hyφ = 0 at V_cx = 0; the outputs stay finite there."""
+    from models.mf6x import turn_slip as ts
+
+    p6 = synthetic()
+    spin = ts.Spin(phi=np.array([0.0, 0.02]), phit=np.array([0.0, 0.02]),
+                   eps_gamma=np.asarray(0.0))
+    zeta7, _ = ts.zeta7_8(p6, np.array([4000.0, 0.0]), 0.0, 0.0, 1.0, 1.0, spin)
+    assert zeta7[0] == 1.0 and np.isfinite(zeta7[1])  # φ_t = 0: 0/0 read as ζ7 = 1
+    assert ts.ZETA7_GUARD == 1e-15 and ts.MZP_INF_MIN == 1e-6 and ts.SHYP_AT_STANDSTILL == 0.0
+    r = mf6x.evaluate(p6, np.array([0.0, 4000.0, 4000.0]), 0.05, 0.05, 0.02,
+                      np.array([10.0, 0.0, 10.0]), phit=0.0, turn_slip=True, limits=False)
+    for name in ("Fx", "Fy", "Mz", "Mx", "My"):
+        assert np.isfinite(r[name]).all(), name
+    assert np.isfinite(r.SHy[1])  # V_cx = 0: D_Hyφ = 0, S_Hyφ taken as 0 in ζ4

@@ -5,7 +5,8 @@ the list (also in ARCHITECTURE.md):
 1. EPS = 1e-6, added with the sign of the denominator (sgn 0 = +1) in B_x, B_y, K'_yα
    and V'_c (Pacejka 2012 (4.E6a)); MATLAB's sgn(0) = 0 elsewhere (:func:`sign0`).
 2. A_μ = 1 in the digressive friction factor (4.E8): λ'_μ = λ*_μ (book suggests 10).
-3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none).
+3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none;
+   MFeval ignores one, we use a file's LMUV).
 4. α* = α, γ* = γ (TNO's choice; not tan α, sin γ of (4.E3)/(4.E4)); cos α' of
    (4.E6) is V_cx/V'_c, V'_c = V_c + ε, V_c = √(V_cx² + V_cy²), V_cy = tan α·|V_cx|.
 5. Turn slip off: every ζ_i = 1 (ζ_0 = 1 too, book p. 178).
@@ -34,6 +35,17 @@ the list (also in ARCHITECTURE.md):
 14. 6.1 deflection from the quadratic in ρ/R0 (book A3.3), solved in the form that stays
     finite for q_Fz2 = 0; 6.2 loaded radius: the equation-manual F_z(R_l) solved for R_l.
 15. Mirroring (a negative USE_MODE, as for 5.2) negates α, γ and φ_t.
+
+Turn slip only (models.mf6x.turn_slip), where MATLAB MFeval itself gives NaN or 0/0:
+
+16. ZETA7_GUARD = 1e-15: ζ7 (4.100) = (2/π)·arccos of M_zφ90/max(|D_rφ|, ZETA7_GUARD)
+    clamped to [−1, 1]; at φ_t = 0 (0/0, MATLAB NaN, so NaN M_z with turn slip on) ζ7 = 1.
+17. MZP_INF_MIN = 1e-6: M_zφ∞ (4.95) kept ≥ 1e-6 (MATLAB replaces only negative values,
+    which do not occur); differs only at F_z → 0, where MATLAB gives 0/0 in D_Drφ (4.94).
+18. SHYP_AT_STANDSTILL = 0: S_Hyφ (4.80) is 0 where D_Hyφ (4.86) is 0 (V_cx = 0), not
+    MATLAB's NaN.
+19. With turn slip on, the F_y0(γ = 0) of combined M_z (4.E74) keeps the ζ2, ζ3, ζ4 of the
+    full spin φ (MFeval Solver.calculateMz; the MFeval Julia port has no turn slip there).
 """
 
 from __future__ import annotations

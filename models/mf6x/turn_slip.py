@@ -4,9 +4,11 @@ Pacejka (2012) §4.3.3, as MFeval implements it (readings of models.mf6x.reading
 the spin combines the path curvature φ_t with camber, φ = −φ_t − (1 − ε_γ)·ω·sin γ/V'_c
 (4.76 with the road-z-up sign of MFeval), so with turn slip switched on camber acts
 through spin even at φ_t = 0; ζ0 = 0 then removes the camber term of S_Hy (4.E27) and
-of D_r (4.E47), which ζ4 and ζ8 put back through spin. Where ζ7's arccos would see 0/0
-(no turn slip, φ_t = 0) its argument is taken as 0 (ζ7 = 1) and clamped to [−1, 1]
-(:data:`ZETA7_GUARD`); M_zφ∞ (4.95) is kept ≥ 1e-6 so that D_Drφ (4.94) is never 0.
+of D_r (4.E47), which ζ4 and ζ8 put back through spin. Three guards where MATLAB MFeval
+gives NaN (readings 16–18 of models.mf6x.readings): where ζ7's arccos would see 0/0
+(φ_t = 0) its argument is taken as 0 (ζ7 = 1) and clamped to [−1, 1]
+(:data:`ZETA7_GUARD`); M_zφ∞ (4.95) is kept ≥ :data:`MZP_INF_MIN` so that D_Drφ (4.94)
+is never 0; S_Hyφ is :data:`SHYP_AT_STANDSTILL` where D_Hyφ = 0 (V_cx = 0).
 """
 
 from __future__ import annotations
@@ -20,8 +22,9 @@ from models.mf6x.readings import signed_eps
 
 Array = np.ndarray
 
-ZETA7_GUARD = 1e-15  # |D_rφ| floor inside ζ7's arccos (MFeval's guard, see docstring)
-MZP_INF_MIN = 1e-6   # floor of M_zφ∞ (4.95)
+ZETA7_GUARD = 1e-15  # reading 16: |D_rφ| floor inside ζ7's arccos
+MZP_INF_MIN = 1e-6   # reading 17: floor of M_zφ∞ (4.95)
+SHYP_AT_STANDSTILL = 0.0  # reading 18: S_Hyφ where D_Hyφ = 0 (V_cx = 0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -81,7 +84,7 @@ def zeta4(p: MF6Parameters, b, Kyg0, SVyg, Ky_p, s: Spin) -> Array:
         BHyp = KyRp0 / (CHyp * DHyp * Ky0_p)                         # (4.88)
         x = BHyp * p.R0 * s.phi
         SHyp = DHyp * np.sin(CHyp * np.arctan(x - EHyp * (x - np.arctan(x)))) * sign_v  # (4.80)
-    SHyp = np.where(np.isfinite(SHyp), SHyp, 0.0)                    # D_Hyφ = 0 at V_cx = 0
+    SHyp = np.where(np.isfinite(SHyp), SHyp, SHYP_AT_STANDSTILL)     # reading 18
     return 1.0 + SHyp - SVyg / Ky_p                                  # (4.84)
 
 
@@ -99,7 +102,7 @@ def zeta7_8(p: MF6Parameters, Fz, dfz, gamma, muy, Gyk, s: Spin) -> tuple[Array,
     """ζ7, ζ8 of the residual torque: (4.93)–(4.103) as in the equation manual."""
     R0 = p.R0
     Mzp_inf = np.maximum(p.QCRP1 * np.abs(muy) * R0 * Fz * np.sqrt(Fz / p.Fz0s) * p.LMP,
-                         MZP_INF_MIN)                                # (4.95), > 0
+                         MZP_INF_MIN)                                # (4.95), reading 17
     CDrp = p.QDRP1                                                   # (4.96)
     DDrp = Mzp_inf / np.sin(0.5 * np.pi * CDrp)                      # (4.94)
     Kzgr0 = Fz * R0 * (p.QDZ8 * p.QDZ9 * dfz                         # (4.99), as MFeval
@@ -107,7 +110,7 @@ def zeta7_8(p: MF6Parameters, Fz, dfz, gamma, muy, Gyk, s: Spin) -> tuple[Array,
     BDrp = Kzgr0 / (CDrp * DDrp * (1.0 - s.eps_gamma))               # (4.98)
     Drp = DDrp * np.sin(CDrp * np.arctan(BDrp * R0 * s.phit))        # (4.93)
     Mzp90 = Mzp_inf * (2.0 / np.pi) * np.arctan(p.QCRP2 * R0 * np.abs(s.phit)) * Gyk  # (4.103)
-    ratio = np.clip(Mzp90 / np.maximum(np.abs(Drp), ZETA7_GUARD), -1.0, 1.0)
+    ratio = np.clip(Mzp90 / np.maximum(np.abs(Drp), ZETA7_GUARD), -1.0, 1.0)  # reading 16
     zeta7 = (2.0 / np.pi) * np.arccos(ratio)                         # (4.100)
     zeta8 = 1.0 + Drp                                                # (4.101)
     return zeta7, zeta8
