@@ -89,21 +89,23 @@ def in_blocks(
     *,
     full: bool,
 ) -> tuple[Arrays, Arrays, Clipped]:
-    """``one_pass`` block by block over the flattened inputs, assembled into full arrays."""
-    size = flat[0].size
+    """``one_pass`` block by block over the flattened inputs, assembled into full arrays.
+
+    A 0-d input (the same number at every point) goes to every block as it is."""
+    size = math.prod(shape)
     results: list[Arrays] = [{}, {}, {}]
     clipped: Clipped | None = None
     for start in range(0, size, BLOCK):
         block = slice(start, min(start + BLOCK, size))
-        outputs, intermediates, clipped = one_pass(
-            p, *(x[block] for x in flat), mode, limits, full=full
+        outputs, intermediates, clipped = one_pass(  # a 0-d input is one number for all
+            p, *(x[block] if x.ndim else x for x in flat), mode, limits, full=full
         )
         for target, part in zip(results, (outputs, intermediates, clipped.as_dict()),
                                 strict=True):  # fmt: skip
             for name, value in part.items():
                 if start == 0:
-                    # Every input is a full block here, so a 0-d value depends on the
-                    # parameters only and is the same in every block.
+                    # Every input is a full block or one number here, so a 0-d value
+                    # depends on the parameters and those numbers: the same in every block.
                     if np.ndim(value) == 0:
                         target[name] = value
                         continue

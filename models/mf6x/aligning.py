@@ -13,7 +13,8 @@ from models.fast_trig import cos_c_arctan, magic_cosine
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.pure_slip import Basic
-from models.mf6x.readings import EPS, TRAIL_TIMES_LFZO, sign0
+from models.mf6x.readings import EPS, TRAIL_TIMES_LFZO, sign0, times
+from models.weighting import cos_arctan
 
 Array = np.ndarray
 
@@ -41,22 +42,24 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
         zeta5, zeta6 = turn_slip.zeta5(p, spin), turn_slip.zeta6(p, spin)   # (4.91), (4.102)
         zeta7, zeta8 = turn_slip.zeta7_8(p, Fz_trail, dfz, gamma, lat["muy"], Gyk, spin)
     LMUY_s = _guarded(b.LMUY_s)
-    Dt = ((p.QDZ1 + p.QDZ2 * dfz) * (1.0 - p.PPZ1 * dpi)                    # (A60)
-          * (1.0 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma)
-          * Fz_trail * (p.R0 / p.Fz0s) * p.LTR * zeta5)
-    Bt = ((p.QBZ1 + p.QBZ2 * dfz + p.QBZ3 * dfz * dfz)                      # (A58)
-          * (1.0 + p.QBZ4 * gamma + p.QBZ5 * np.abs(gamma)) * p.LKY / LMUY_s)
+    Dt = times((p.QDZ1 + p.QDZ2 * dfz) * (1.0 - p.PPZ1 * dpi)               # (A60)
+               * (1.0 + p.QDZ3 * gamma + p.QDZ4 * gamma * gamma)
+               * Fz_trail, p.R0 / p.Fz0s, p.LTR, zeta5)
+    Bt = times((p.QBZ1 + p.QBZ2 * dfz + p.QBZ3 * dfz * dfz)                 # (A58)
+               * (1.0 + p.QBZ4 * gamma + p.QBZ5 * np.abs(gamma)), p.LKY / LMUY_s)
     Ct = p.QCZ1                                                              # (4.E41)
     Et = (p.QEZ1 + p.QEZ2 * dfz + p.QEZ3 * dfz * dfz) * (                    # (4.E44)
         1.0 + (p.QEZ4 + p.QEZ5 * gamma) * TWO_OVER_PI * np.arctan(Bt * Ct * alpha_t))
     if b.limits:
         Et = np.minimum(Et, 1.0)                                             # ≤ 1, reading 8
-    Dr = (Fz_trail * p.R0 * ((p.QDZ6 + p.QDZ7 * dfz) * p.LRES * zeta2       # (4.E47)
-                             + ((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
-                                + (p.QDZ10 + p.QDZ11 * dfz) * np.abs(gamma))
-                             * gamma * p.LKZC * zeta0)
-          * b.LMUY_s * sign0(b.Vx) * b.cos_alpha + zeta8 - 1.0)
-    Br = (p.QBZ9 * p.LKY / LMUY_s + p.QBZ10 * lat["By"] * lat["Cy"]) * zeta6  # (4.E45)
+    Dr = times(Fz_trail * (times(p.QDZ6 + p.QDZ7 * dfz, p.LRES, zeta2)      # (4.E47)
+                           + times(((p.QDZ8 + p.QDZ9 * dfz) * (1.0 + p.PPZ2 * dpi)
+                                    + (p.QDZ10 + p.QDZ11 * dfz) * np.abs(gamma))
+                                   * gamma, p.LKZC, zeta0))
+               * b.cos_alpha, p.R0, b.LMUY_s, sign0(b.Vx))
+    if not (np.ndim(zeta8) == 0 and zeta8 == 1.0):
+        Dr = Dr + zeta8 - 1.0                                                # (4.E47) + ζ8 − 1
+    Br = times(p.QBZ9 * p.LKY / LMUY_s + p.QBZ10 * lat["By"] * lat["Cy"], zeta6)  # (4.E45)
     Cr = zeta7                                                               # (4.E46)
     return {
         "alpha_t": alpha_t, "alpha_r": alpha_r, "Bt": Bt, "Ct": np.asarray(Ct), "Dt": Dt,
@@ -65,10 +68,18 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
     }  # fmt: skip
 
 
+def _cos_cr_arctan(Cr, x):
+    """cos(C_r·arctan x) of (4.E36)/(4.E75); C_r = ζ7 = 1 without turn slip, where it is
+    1/√(1 + x²) (one square root instead of arctan and tan)."""
+    if np.ndim(Cr) == 0 and Cr == 1.0:
+        return cos_arctan(x)
+    return cos_c_arctan(Cr, x)
+
+
 def pure_aligning(c: dict[str, Array], b: Basic, Fy0_gamma0: Array) -> dict[str, Array]:
     """(4.E31) M_z0 = M'_z0 + M_zr0, M'_z0 = −t0·F_y0(γ = 0) (4.E32), t0 (4.E33), M_zr0 (4.E36)."""
     t0 = magic_cosine(c["Bt"], c["Ct"], c["Dt"], c["Et"], c["alpha_t"]) * b.cos_alpha_p  # (4.E33)
-    Mzr0 = c["Dr"] * cos_c_arctan(c["Cr"], c["Br"] * c["alpha_r"]) * b.cos_alpha_p  # (4.E36)
+    Mzr0 = c["Dr"] * _cos_cr_arctan(c["Cr"], c["Br"] * c["alpha_r"]) * b.cos_alpha_p  # (4.E36)
     return {"t0": t0, "Mzr0": Mzr0, "Mz0": -t0 * Fy0_gamma0 + Mzr0}
 
 
@@ -86,13 +97,13 @@ def aligning_torque(p: MF6Parameters, b: Basic, c: dict[str, Array], Kx: Array,
     ratio_sq = ratio * ratio
     alpha_r_eq = equivalent_slip_angle(c["alpha_r"], ratio_sq)              # (A54)
     alpha_t_eq = equivalent_slip_angle(c["alpha_t"], ratio_sq)              # (A55)
-    s = ((p.SSZ1 + p.SSZ2 * (Fy / p.Fz0) + (p.SSZ3 + p.SSZ4 * b.dfz) * b.gamma)  # (A56)
-         * p.R0 * p.LS)
-    Mzr = c["Dr"] * cos_c_arctan(c["Cr"], c["Br"] * alpha_r_eq)              # (4.E75)
+    s = times(p.SSZ1 + p.SSZ2 * (Fy / p.Fz0) + (p.SSZ3 + p.SSZ4 * b.dfz) * b.gamma,  # (A56)
+              p.R0, p.LS)
+    Mzr = c["Dr"] * _cos_cr_arctan(c["Cr"], c["Br"] * alpha_r_eq)           # (4.E75)
     Fy_prime = Gyk * Fy0_gamma0                                              # (4.E74)
     t = magic_cosine(c["Bt"], c["Ct"], c["Dt"], c["Et"], alpha_t_eq) * b.cos_alpha_p  # (4.E73)
     if TRAIL_TIMES_LFZO:
-        t = t * p.LFZO                                                       # reading 10
+        t = times(t, p.LFZO)                                                 # reading 10
     if not (np.ndim(b.smooth) == 0 and b.smooth == 1.0):
         t, Mzr = t * b.smooth, Mzr * b.smooth                                # reading 6
     Mz = -t * Fy_prime + Mzr + s * Fx                                        # (4.E71), (4.E72)

@@ -106,8 +106,14 @@ def evaluate(
                    for k, v in outputs.items()}
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
                         **common)
-    flat = [np.array(np.broadcast_to(x, shape).reshape(-1)) for x in inputs]
+    # Private copies (a caller reusing its arrays cannot change the lazy intermediates);
+    # an input that is one number stays one number (V_x, p, φ_t often are).
+    flat = [x.copy() if x.ndim == 0 else np.array(np.broadcast_to(x, shape).reshape(-1))
+            for x in inputs]
     outputs, _, clipped = in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits, full=False)
+    outputs = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
+               for k, v in outputs.items()}
+    clipped = broadcast_clipped(clipped, shape)
 
     def compute_rest() -> Arrays:
         return in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits, full=True)[1]
@@ -144,7 +150,7 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     lon = pure_slip.longitudinal(p, b, spin)                                 # (4.E9)–(4.E18)
     base = pure_slip.lateral_base(p, b)
     lat = pure_slip.lateral(p, b, b.gamma, spin, base)                       # (4.E19)–(4.E30)
-    lat0 = pure_slip.lateral(p, b, 0.0, None, base)                          # F_y0(γ = 0)
+    lat0 = pure_slip.lateral(p, b, 0.0, None, base, force_only=True)         # F_y0(γ = 0)
     lat0_spin = pure_slip.lateral(p, b, 0.0, spin, base) if spin is not None else lat0
     cx = combined.longitudinal(p, b, lon["Fx0"])                             # (4.E50)–(4.E57)
     cy = combined.lateral(p, b, lat["muy"], lat["Fy0"], lat["zeta2"])        # (4.E58)–(4.E67)

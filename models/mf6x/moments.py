@@ -6,7 +6,7 @@ import numpy as np
 
 from models.fast_trig import cos_c_arctan, sin_half_tan
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import any_true, rolling_low_speed
+from models.mf6x.readings import any_true, rolling_low_speed, times
 
 Array = np.ndarray
 
@@ -47,7 +47,7 @@ def overturning(p: MF6Parameters, Fz: Array, gamma: Array, Fy: Array, dpi: Array
             p.QSX7 * gamma + p.QSX8 * np.arctan(p.QSX9 * fy))
     if p.QSX10 != 0.0:
         inner = inner + p.QSX10 * np.arctan(p.QSX11 * fz) * gamma
-    Mx = p.R0 * Fz * p.LMX * inner
+    Mx = times(Fz * inner, p.R0, p.LMX)
     if p.QSX12 != 0.0 or p.QSX13 != 0.0 or p.QSX14 != 0.0:
         abs_g = np.abs(gamma)
         Mx = Mx + p.R0 * p.LMX * (Fy * (p.QSX13 + p.QSX14 * abs_g) - Fz * p.QSX12 * gamma * abs_g)
@@ -76,5 +76,6 @@ def rolling_resistance(p: MF6Parameters, Fz_raw: Array, Fx: Array, Vx: Array, ka
         if p.QSY8 != 0.0:
             factor = factor * _power(pres / p.p0, p.QSY8)
     My = -p.R0 * p.Fz0 * p.LMY * bracket * factor
-    My = np.where(Vx < 0.0, -My, My)                                 # reading 7
+    if any_true(Vx < 0.0):
+        My = np.where(Vx < 0.0, -My, My)                             # reading 7
     return rolling_low_speed(My, kappa_raw, Vx, p.VXLOW)             # reading 11

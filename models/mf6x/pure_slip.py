@@ -15,7 +15,7 @@ import numpy as np
 from models.fast_trig import magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import A_MU, EPS, any_true, sign1, signed_eps
+from models.mf6x.readings import A_MU, EPS, any_true, sign1, signed_eps, times
 
 Array = np.ndarray
 
@@ -83,20 +83,20 @@ def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dic
     dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
     zeta1 = 1.0 if spin is None else turn_slip.zeta1(p, dfz, b.kappa, spin)  # (4.105)
     Cx = p.PCX1 * p.LCX                                               # (4.E11)
-    mux = ((p.PDX1 + p.PDX2 * dfz) * (1.0 + p.PPX3 * dpi + p.PPX4 * dpi * dpi)  # (4.E13)
-           * (1.0 - p.PDX3 * b.gamma * b.gamma) * b.LMUX_s)
+    mux = times((p.PDX1 + p.PDX2 * dfz) * (1.0 + p.PPX3 * dpi + p.PPX4 * dpi * dpi)  # (4.E13)
+                * (1.0 - p.PDX3 * b.gamma * b.gamma), b.LMUX_s)
     mux = _zero_at_no_load(mux, Fz)
-    Dx = mux * Fz * zeta1                                             # (4.E12)
-    Kx = (Fz * (p.PKX1 + p.PKX2 * dfz) * np.exp(p.PKX3 * dfz)         # (4.E15)
-          * (1.0 + p.PPX1 * dpi + p.PPX2 * dpi * dpi) * p.LKX)
+    Dx = times(mux * Fz, zeta1)                                       # (4.E12)
+    Kx = times(Fz * (p.PKX1 + p.PKX2 * dfz) * np.exp(p.PKX3 * dfz)    # (4.E15)
+               * (1.0 + p.PPX1 * dpi + p.PPX2 * dpi * dpi), p.LKX)
     CD = Cx * Dx
     Bx = Kx / (CD + signed_eps(Dx))                                   # (4.E16)
-    SHx = _scaled_by_speed((p.PHX1 + p.PHX2 * dfz) * p.LHX, b.smooth)  # (4.E17)
-    SVx = _scaled_by_speed(Fz * (p.PVX1 + p.PVX2 * dfz) * p.LVX * b.LMUX_p * zeta1,
+    SHx = _scaled_by_speed(times(p.PHX1 + p.PHX2 * dfz, p.LHX), b.smooth)  # (4.E17)
+    SVx = _scaled_by_speed(times(Fz * (p.PVX1 + p.PVX2 * dfz), p.LVX, b.LMUX_p, zeta1),
                            b.smooth)                                  # (4.E18)
     kappa_x = b.kappa + SHx                                           # (4.E10)
-    Ex = ((p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz)                # (4.E14)
-          * (1.0 - p.PEX4 * np.sign(kappa_x)) * p.LEX)
+    Ex = times((p.PEX1 + p.PEX2 * dfz + p.PEX3 * dfz * dfz)           # (4.E14)
+               * (1.0 - p.PEX4 * np.sign(kappa_x)), p.LEX)
     if b.limits:
         Ex = np.minimum(Ex, 1.0)                                      # (4.E14) ≤ 1, reading 8
     Fx0 = magic_sine(Bx, Cx, Dx, Ex, kappa_x) + SVx                   # (4.E9)
@@ -118,7 +118,8 @@ def cornering_stiffness(p: MF6Parameters, Fz, dpi, gamma, zeta3=1.0) -> Array:
         ratio = np.where(np.isnan(ratio), 0.0, ratio)                 # 0/0 at F_z = 0
     else:
         ratio = (Fz / p.Fz0s) / load
-    Ky = p.PKY1 * p.Fz0s * (1.0 + p.PPY1 * dpi) * sin_c_arctan(p.PKY4, ratio) * zeta3 * p.LKY
+    Ky = times((1.0 + p.PPY1 * dpi) * sin_c_arctan(p.PKY4, ratio), p.PKY1 * p.Fz0s, zeta3,
+               p.LKY)
     if np.ndim(gamma) == 0 and gamma == 0.0:
         return Ky
     return Ky * (1.0 - p.PKY3 * np.abs(gamma))
@@ -129,17 +130,21 @@ def lateral_base(p: MF6Parameters, b: Basic) -> dict[str, Array]:
     and at γ = 0 (M_z needs both)."""
     dfz, dpi = b.dfz, b.dpi
     return {
-        "mu": (p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi) * b.LMUY_s,
-        "SVy": b.Fz * (p.PVY1 + p.PVY2 * dfz) * p.LVY * b.LMUY_p,
-        "SHy": (p.PHY1 + p.PHY2 * dfz) * p.LHY,
-        "Ey": (p.PEY1 + p.PEY2 * dfz) * p.LEY,
+        "mu": times((p.PDY1 + p.PDY2 * dfz) * (1.0 + p.PPY3 * dpi + p.PPY4 * dpi * dpi),
+                    b.LMUY_s),
+        "SVy": times(b.Fz * (p.PVY1 + p.PVY2 * dfz), p.LVY, b.LMUY_p),
+        "SHy": times(p.PHY1 + p.PHY2 * dfz, p.LHY),
+        "Ey": times(p.PEY1 + p.PEY2 * dfz, p.LEY),
     }
 
 
 def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
-            base: dict[str, Array] | None = None) -> dict[str, Array]:
+            base: dict[str, Array] | None = None, *, force_only: bool = False
+            ) -> dict[str, Array]:
     """Pure lateral force F_y0 (4.E19)–(4.E30) at camber ``gamma`` (γ* = γ, reading 4);
-    ``base`` is :func:`lateral_base` when already computed."""
+    ``base`` is :func:`lateral_base` when already computed. ``force_only``: F_y0 is all
+    the caller reads (F_y0(γ = 0) of M_z), so K_yγ0 and K'_yα are left out where F_y0
+    does not need them (no camber, no turn slip)."""
     dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
     base = lateral_base(p, b) if base is None else base
     no_camber = np.ndim(gamma) == 0 and gamma == 0.0
@@ -149,16 +154,19 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
         zeta2 = turn_slip.zeta2(p, dfz, b.alpha, spin)                # (4.77)
         zeta3 = turn_slip.zeta3(p, spin)                              # (4.79)
     Ky = cornering_stiffness(p, Fz, dpi, gamma, zeta3)                # (4.E25)
-    Kyg0 = Fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi) * p.LKYC     # (4.E30)
-    Ky_p = Ky + signed_eps(Ky)                                        # (4.E39)
+    if force_only and no_camber and spin is None:
+        Kyg0 = Ky_p = None                                            # not needed by F_y0
+    else:
+        Kyg0 = times(Fz * (p.PKY6 + p.PKY7 * dfz) * (1.0 + p.PPY5 * dpi), p.LKYC)  # (4.E30)
+        Ky_p = Ky + signed_eps(Ky)                                    # (4.E39)
     SVyg = (0.0 if no_camber                                          # (4.E28)
-            else Fz * (p.PVY3 + p.PVY4 * dfz) * gamma * p.LKYC * b.LMUY_p * zeta2)
+            else times(Fz * (p.PVY3 + p.PVY4 * dfz) * gamma, p.LKYC, b.LMUY_p, zeta2))
     if spin is None:
         SHy = base["SHy"] if no_camber else base["SHy"] + (Kyg0 * gamma - SVyg) / Ky_p  # (4.E27)
     else:
         zeta4 = turn_slip.zeta4(p, b, Kyg0, SVyg, Ky_p, spin)         # (4.84), ζ0 = 0 (4.83)
         SHy = base["SHy"] + zeta4 - 1.0                               # (4.E27)
-    SVy = base["SVy"] if spin is None else base["SVy"] * zeta2        # (4.E29) ...
+    SVy = times(base["SVy"], zeta2)                                   # (4.E29) ...
     if not no_camber:
         SVy = SVy + SVyg                                              # ... + S_Vyγ
     SHy = _scaled_by_speed(SHy, b.smooth)                             # reading 6
@@ -166,7 +174,7 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
     alpha_y = b.alpha + SHy                                           # (4.E20)
     Cy = p.PCY1 * p.LCY                                               # (4.E21)
     muy = base["mu"] if no_camber else base["mu"] * (1.0 - p.PDY3 * gamma * gamma)  # (4.E23)
-    Dy = muy * Fz if spin is None else muy * Fz * zeta2               # (4.E22)
+    Dy = times(muy * Fz, zeta2)                                       # (4.E22)
     sign_ay = sign1(alpha_y)
     if no_camber:                                                     # (4.E24)
         Ey = base["Ey"] * (1.0 - p.PEY3 * sign_ay)
@@ -177,8 +185,11 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
     By = Ky / (Cy * Dy + signed_eps(Dy))                              # (4.E26)
     Fy0 = magic_sine(By, Cy, Dy, Ey, alpha_y) + SVy                   # (4.E19)
     muy = _zero_at_no_load(muy, Fz)
-    return {
+    out = {
         "alpha_y": alpha_y, "muy": muy, "By": By, "Cy": np.asarray(Cy), "Dy": Dy,
         "Ey": Ey, "Ky": Ky, "Ky_prime": Ky_p, "Kyg0": Kyg0, "SVyg": np.asarray(SVyg),
         "SHy": SHy, "SVy": SVy, "Fy0": Fy0, "zeta2": np.asarray(zeta2),
     }  # fmt: skip
+    if Kyg0 is None:  # force_only
+        del out["Ky_prime"], out["Kyg0"]
+    return out

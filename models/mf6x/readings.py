@@ -65,6 +65,20 @@ def any_true(mask) -> bool:
     return bool(mask.any()) if isinstance(mask, np.ndarray) else bool(mask)
 
 
+def times(x, *factors):
+    """x·f1·f2·… with the factors that are one number multiplied together first, and not
+    at all when that product is 1 (the scaling factors λ and, without turn slip, the ζ are
+    mostly 1): at most one full-array multiply for them. Equal to the product written out
+    to a few ulp (the order of the scalar products differs)."""
+    k = 1.0
+    for f in factors:
+        if np.ndim(f) == 0:
+            k *= float(f)
+        else:
+            x = x * f
+    return x if k == 1.0 else x * k
+
+
 def sign0(x) -> Array:
     """MATLAB's sign: −1, 0, +1 (reading 1: sgn(0) = 0 where not guarded)."""
     return np.sign(x)
@@ -94,6 +108,13 @@ def low_speed_factors(Vx, vxlow: float) -> tuple[Array | float, Array | float]:
 def rolling_low_speed(My, kappa, Vx, vxlow: float) -> Array:
     """Reading 11: M_y faded near standstill, flipped for κ below the low limit, 0 at V = 0."""
     speed = np.abs(Vx)
+    # Nothing to do where no point stands still and every κ lies above both the highest
+    # upper limit h = VXLOW/|V_cx| − 1 and the highest lower limit −1 − VXLOW − h: a few
+    # reductions instead of the masks below.
+    lowest, highest = float(np.min(speed)), float(np.max(speed))
+    k_min = float(np.min(kappa))
+    if lowest > 0.0 and k_min > vxlow / lowest - 1.0 and k_min >= -vxlow - vxlow / highest:
+        return My
     with np.errstate(divide="ignore", invalid="ignore"):
         high = vxlow / speed - 1.0
         low = -1.0 - vxlow - high
