@@ -39,8 +39,13 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from explorer.compute import PLOT_KEYS
+from explorer.panels.comparison import ComparisonPanel
 from explorer.panels.curves import CurvesPanel
+from explorer.panels.data import DataPanel
 from explorer.panels.file import FilePanel
+from explorer.panels.fit import FitPanel
+from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.summary import SummaryPanel
@@ -83,8 +88,10 @@ class TabView:
     """Builds and drives the GUI of one client (browser tab) around its own Session."""
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
-                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+                 roads: dict[str, Path], timings: Timings | None = None,
+                 data=None) -> None:
         self.client = client
+        self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
         self.session = session
         self.presets = presets
         self.roads = roads
@@ -116,6 +123,7 @@ class TabView:
     # -- the panels ----------------------------------------------------------------------
     def _build_controls(self, gui) -> None:
         self.summary = SummaryPanel(self, gui)
+        self.history = HistoryPanel(self, gui)
         tabs = gui.add_tab_group()
         with tabs.add_tab("Inputs"):
             self.inputs = InputsPanel(self, gui)
@@ -123,7 +131,7 @@ class TabView:
                                           tabs.add_tab("Parameters"))
 
     def _build_plots(self, gui) -> None:
-        plots = self.session.curves().plots
+        plots = self.session.curves(plots=PLOT_KEYS).plots
         self.plot_panel = gui.add_panel()
         # One tab of plots whose view the server chooses (see explorer.plot_views); views
         # of two or three plots each, so a view's curves are seen at once at 1400×900.
@@ -131,6 +139,11 @@ class TabView:
             self.curves_panel = CurvesPanel(self, gui, plots)
         with self.plot_panel.add_tab("File"):
             self.file_panel = FilePanel(self, gui)
+            self.comparison = ComparisonPanel(self, gui)
+        with self.plot_panel.add_tab("Data"):
+            self.data_panel = DataPanel(self, gui, initial=self.initial_data)
+            self.fit_panel = FitPanel(self, gui, self.data_panel)
+            self.fit_panel.data_changed()
         swift_tab = self.plot_panel.add_tab("SWIFT 3-D")
         with swift_tab:
             self.swift = SwiftTab(self, gui, swift_tab, self.plot_panel)
@@ -220,12 +233,23 @@ class TabView:
             if rebuild:
                 self.tyre_controls.build()
             self.inputs.refresh()
+            self.curves_panel.sensitivity.refresh()
             self.swift.refresh()
         self.request_redraw()
 
+    def edits_changed(self) -> None:
+        """The edit set changed from outside the λ and parameter controls (undo, redo):
+        they show the session's values again, and the plots follow."""
+        with self.gui_lock, self.client.atomic():
+            self.tyre_controls.set_lambda_values()
+            self.tyre_controls.show_selected_param()
+        self.request_redraw()
+
     def close(self) -> None:
-        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
+        """The tab is gone: stop what runs on its behalf (SWIFT playback, a fit)."""
         self.swift.close()
+        self.fit_panel.close()
+        self.data_panel.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
@@ -275,6 +299,8 @@ class TabView:
         new_tyre = state.tyre is not self._last_tyre
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
         self.curves_panel.draw_text(curves, point_text(state))
+        self.history.draw_text()
+        self.data_panel.draw_text(state)
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)

@@ -72,12 +72,12 @@ def test_6x_low_load_is_flagged_in_its_own_words_with_limits_on_and_off(p6) -> N
 def test_cli_note_names_pressure_and_the_low_load_rule(p6, capsys) -> None:
     r = mf6x.evaluate(p6, np.array([300.0, 4000.0, 4000.0]), 0.0, 0.05, 0.0,
                       p=np.array([p6.NOMPRES, 2 * p6.PRESMAX, 2 * p6.PRESMAX]))
-    _report_clipping("six.tir", r)
+    _report_clipping("six.tir", r.clipped.counts(), r.clipped.low_load)
     err = capsys.readouterr().err
     assert "clipped (p: 2)" in err
     assert f"1 point(s) with 0 < Fz < FZMIN: {LOW_LOAD_LIMITS}" in err
     low52 = load_tyre(MANUAL_TYRE).evaluate(4000.0, 3.0, 0.0, 0.0)
-    _report_clipping("five.tir", low52)
+    _report_clipping("five.tir", low52.clipped.counts(), low52.clipped.low_load)
     err = capsys.readouterr().err
     assert "clipped (kappa: 1)" in err and "p:" not in err and "FZMIN" not in err
 
@@ -85,7 +85,7 @@ def test_cli_note_names_pressure_and_the_low_load_rule(p6, capsys) -> None:
 def _readout(result, limits: bool = True) -> str:
     state = SimpleNamespace(settings=SimpleNamespace(limits=limits))
     curves = SimpleNamespace(point={"Fx": 1.0, "Fy": 2.0, "Mz": 3.0, "Mx": 4.0, "My": 5.0},
-                             clipped=result.clipped.at(0))
+                             clipped=result.clipped.at(0), comparison_point={})
     return readout(state, curves)
 
 
