@@ -84,7 +84,7 @@ def in_blocks(
     p: Any,
     flat: list[np.ndarray],
     shape: tuple[int, ...],
-    mode: UseMode,
+    mode: Any,  # the model's own parsed USE_MODE, passed through to ``one_pass``
     limits: bool,
     *,
     full: bool,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
+from typing import Any, cast
 
 import numpy as np
 
@@ -71,7 +72,7 @@ class Clipped:
 
     def with_flags(self, flags: dict[str, np.ndarray]) -> Clipped:
         """The same record (its ``low_load`` wording) with other flag arrays."""
-        return replace(self, **flags)
+        return replace(self, **cast("dict[str, Any]", flags))
 
     def counts(self) -> dict[str, int]:
         """How many points were clipped per input (for status lines and warnings)."""

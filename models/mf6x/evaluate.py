@@ -99,13 +99,15 @@ def evaluate(
               as_float(prm.LONGVL if Vx is None else Vx), pres,
               as_float(0.0 if phit is None else phit)]
     shape = np.broadcast_shapes(*(x.shape for x in inputs))
-    common = {"shape": shape, "use_mode": mode.steady.value, "model": MODEL_NAME}
+    steady_mode = mode.steady.value
     if math.prod(shape) <= BLOCK:
-        outputs, intermediates, clipped = _evaluate_arrays(prm, *inputs, mode, limits, full=True)
+        Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a = inputs
+        outputs, intermediates, clipped = _evaluate_arrays(
+            prm, Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a, mode, limits, full=True)
         outputs = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
                    for k, v in outputs.items()}
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
-                        **common)
+                        shape=shape, use_mode=steady_mode, model=MODEL_NAME)
     # Private copies (a caller reusing its arrays cannot change the lazy intermediates);
     # an input that is one number stays one number (V_x, p, φ_t often are).
     flat = [x.copy() if x.ndim == 0 else np.array(np.broadcast_to(x, shape).reshape(-1))
@@ -119,7 +121,8 @@ def evaluate(
         return in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits, full=True)[1]
 
     return MFResult(outputs, {}, clipped=clipped, names=intermediate_names(mode),
-                    compute_rest=compute_rest, **common)
+                    compute_rest=compute_rest, shape=shape, use_mode=steady_mode,
+                    model=MODEL_NAME)
 
 
 @cache

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 from models.errors import TyreFileError
 from models.mf6x.readings import LMUV_DEFAULT
@@ -111,6 +112,9 @@ class MF6Parameters:
     """Attribute access to every MF-Tyre 6.1/6.2 parameter, SI, plus derived constants."""
 
     __slots__ = KEYS + DERIVED + ("source",)
+    source: str
+    if TYPE_CHECKING:  # every coefficient and derived constant is a float attribute
+        def __getattr__(self, name: str) -> float: ...
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         upper = {str(k).upper(): v for k, v in values.items()}
