@@ -512,10 +512,7 @@ class Session:
         """Take over another session's whole state (a tab reloaded: see
         explorer.panels.persistence): tyre, edits and their history, point, settings,
         road and comparison."""
-        with other._lock:
-            state = (other._detected, other._baseline, other._tyre, dict(other._edits),
-                     other._point, other._settings, other._road, other._comparison,
-                     list(other._undo), list(other._redo))
+        state = other.handover()
         with self._lock:
             (self._detected, self._baseline, self._tyre, self._edits, self._point,
              self._settings, self._road, self._comparison, self._undo, self._redo) = state
@@ -524,6 +521,13 @@ class Session:
             self._comparison_cache.clear()
             self._version += 1
         self._notify()
+
+    def handover(self) -> tuple:
+        """This session's state as :meth:`adopt` takes it over (copies of the mutable parts)."""
+        with self._lock:
+            return (self._detected, self._baseline, self._tyre, dict(self._edits),
+                    self._point, self._settings, self._road, self._comparison,
+                    list(self._undo), list(self._redo))
 
     # -- the road ----------------------------------------------------------------------
     def set_road(self, road) -> None:
