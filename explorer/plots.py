@@ -16,8 +16,12 @@ Readings of viser 1.1.1 / uPlot 1.6 that the charts rely on (one place):
   :func:`send_data` stores and queues them as that setter does for a tuple, minus the
   cast (viser is pinned to 1.1.1; it falls back to the setter if the internals differ);
 - the friction-circle chart has an unsorted x (constant-α blocks, see compute): its
-  x range must be explicit and contain every point, and its legend cannot show live
-  values at the cursor (they would be read at the wrong index).
+  x range must be explicit and contain every point;
+- the legend shows no live values and the cursor no hover points: every chart has
+  series that are NaN almost everywhere (the operating-point marker, the one-sided
+  construction lines), and uPlot would list them as "NaN" at the cursor and draw their
+  hover points outside the plot area (the readout gives the point's values, the CSV
+  export every value).
 """
 
 from __future__ import annotations
@@ -54,6 +58,10 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": CURRENT, "width": 2.25, "points": no_points}
     if role == "baseline":
         return {"label": label, "stroke": BASELINE, "width": 1.5, "dash": [7, 5],
+                "points": no_points}
+    if role == "part":  # a term of the current curve's sum (the Mz parts)
+        colour = {"−": FAMILY[0], "M": FAMILY[1], "s": FAMILY[2]}.get(label[:1], FAMILY[3])
+        return {"label": label, "stroke": colour, "width": 1.5, "dash": [6, 3],
                 "points": no_points}
     if role == "comparison":
         return {"label": label, "stroke": COMPARISON, "width": 1.75, "dash": [12, 4, 3, 4],
@@ -123,9 +131,9 @@ class Chart:
             title=plot.title,
             aspect=aspect,
             height=height,
-            legend={"live": not plot.parametric},
+            legend={"live": False},  # see the module docstring: no "operating point: NaN"
             padding=(14, 24, 0, 4),
-            cursor={"drag": {"x": True, "y": False}},
+            cursor={"drag": {"x": True, "y": False}, "points": {"show": False}},
             visible=visible,
         )
 

@@ -6,6 +6,7 @@ and sends its charts only; each chart's aspect comes from explorer.plot_specs.
 
 from __future__ import annotations
 
+from explorer.compute import combined_mode
 from explorer.export import filename, plot_csv, plot_png
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.playground import PlaygroundPanel
@@ -13,7 +14,7 @@ from explorer.panels.sensitivity import SensitivityPanel
 from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
-from explorer.teaching import teaching_markdown
+from explorer.teaching import fx_mz_markdown, teaching_parts
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -26,7 +27,7 @@ class CurvesPanel:
     def __init__(self, view, gui, plots) -> None:
         self.view = view
         self.charts = Charts()
-        self._last_teaching = ""
+        self._last_teaching: tuple[str, str] = ("", "")
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
         first = plots[VIEWS[DEFAULT_VIEW][0]].title
@@ -35,12 +36,15 @@ class CurvesPanel:
             self.export_chart = gui.add_dropdown(
                 "Chart", options=[first], initial_value=first,
                 hint="The chart of this view that the buttons below export or enlarge")
-            self.export_buttons = gui.add_button_group("Export", (PNG, CSV, FULL))
+            self.export_buttons = gui.add_button_group("Save · enlarge", (PNG, CSV, FULL))
         self.export_buttons.on_click(view.guard(self._on_export))
         self.single: str | None = None  # the plot key shown alone (full-window mode)
         self.teaching = gui.add_markdown("", visible=False)
         members: dict[str, list] = {name: [] for name in VIEWS}
         members["Teaching"].append(self.teaching)
+        self.fx_mz = gui.add_markdown("", visible=False)
+        members["Fx0 & Mz"].append(self.fx_mz)
+        self._last_fx_mz = ""
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
@@ -51,12 +55,25 @@ class CurvesPanel:
                 chart = self.charts.add(gui, plots[key], aspect=PLOT_SPECS[key].aspect,
                                         visible=name == DEFAULT_VIEW)
                 members[name].append(chart.handle)
+                if key == "teach_Fy":  # the rest of the teaching text below its plot
+                    self.teaching_below = gui.add_markdown("", visible=False)
+                    members[name].append(self.teaching_below)
         members["Sensitivity"] += self.sensitivity.build_table(gui)
         members["Playground"] += self.playground.build_text(gui)
         self.views = PlotViews(members, DEFAULT_VIEW)
         self.views.apply()
         self.export_chart.options = [plots[k].title for k in self.views.plots]
         self.export_chart.value = plots[self.views.plots[0]].title
+
+    def restore(self, settings) -> None:
+        """The playground's and the sensitivity's controls from restored settings."""
+        for name, value in zip(("B", "C", "D", "E", "SH", "SV"), settings.playground,
+                               strict=True):
+            self.playground.sliders[name].value = value
+        if settings.sensitivity_key in self.sensitivity.parameter.options:
+            self.sensitivity.parameter.value = settings.sensitivity_key
+        titles = {k: t for t, k in self.sensitivity._plots.items()}
+        self.sensitivity.plot.value = titles[settings.sensitivity_plot]
 
     def _on_view(self, event) -> None:
         if self.views.select(str(event.target.value)):
@@ -93,9 +110,9 @@ class CurvesPanel:
     def _enter_single(self, key: str) -> None:
         with self.view.gui_lock, self.view.client.atomic():
             self.single = key
-            for other in self.views.plots:
-                self.charts.charts[other].handle.visible = other == key
-            self.teaching.visible = False
+            shown = self.charts.charts[key].handle
+            for handle in self.views.members[self.views.current]:  # text, controls too
+                handle.visible = handle is shown
             self.charts.charts[key].handle.aspect = FULL_ASPECT
             self.export_buttons.options = (PNG, CSV, BACK)
             self.view.client.gui.main_panel.minimize()
@@ -134,8 +151,14 @@ class CurvesPanel:
                 if key in curves.plots}
 
     def draw_text(self, curves, point_text: str) -> None:
+        if "teach_Fx" in curves.plots:  # the "Fx0 & Mz" view
+            s = self.view.session.snapshot()
+            text = fx_mz_markdown(curves.point, point_text, combined_mode(s.tyre, s.settings))
+            if text != self._last_fx_mz:
+                self.fx_mz.content = text
+                self._last_fx_mz = text
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
-            text = teaching_markdown(curves.point, point_text)
-            if text != self._last_teaching:
-                self.teaching.content = text
-                self._last_teaching = text
+            parts = teaching_parts(curves.point, point_text)
+            if parts != self._last_teaching:
+                self.teaching.content, self.teaching_below.content = parts
+                self._last_teaching = parts

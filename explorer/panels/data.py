@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+from explorer.markup import md_code, md_text
+from explorer.server_guard import set_upload_cap
 from models.errors import TyreFileError
 
 log = logging.getLogger(__name__)
@@ -62,6 +64,7 @@ class DataPanel:
             "Upload measured data", mime_type="*/*",
             hint=f"TYDEX .tdx, CSV/TSV or MATLAB .mat, at most {DATA_UPLOAD_BYTES // 2**20} "
                  "MiB (larger files: tyre-explorer serve --data PATH)")
+        set_upload_cap(self.upload, DATA_UPLOAD_BYTES)  # refused while it arrives
         self.upload.on_upload(guard(self._on_upload))
         # Shown while a file is read: the readers report the fraction of rows parsed.
         self.read_status = gui.add_markdown("", visible=False)
@@ -329,7 +332,7 @@ class DataPanel:
 def summary_markdown(data, sweeps, supports) -> str:
     from models.measured.channels import CHANNELS
 
-    lines = [f"### {data.name}",
+    lines = [f"### {md_text(data.name)}",
              f"{len(data)} rows" + (f", {data.dropped_nan} with missing values dropped"
                                     if data.dropped_nan else "")
              + f" · convention **{data.convention}** · {len(sweeps.groups)} steady-state "
@@ -338,7 +341,7 @@ def summary_markdown(data, sweeps, supports) -> str:
              "", "| channel | from | range (SI) |", "|---|---|---|"]
     for key, values in data.channels.items():
         source = data.source_units.get(key, "assumed" if key in data.assumed else "")
-        lines.append(f"| {key} ({CHANNELS[key].description}) | {source} | "
+        lines.append(f"| {key} ({CHANNELS[key].description}) | {md_text(source)} | "
                      f"{float(np.min(values)):.4g} … {float(np.max(values)):.4g} "
                      f"{CHANNELS[key].si_unit} |")
     lines += ["", "**Fits the data supports:**", ""]
@@ -350,5 +353,5 @@ def summary_markdown(data, sweeps, supports) -> str:
         lines.append(f"- … and {len(sweeps.groups) - 30} more")
     if data.warnings:
         lines += ["", "**Notes on reading the file:**", ""]
-        lines += [f"- `{w}`" for w in data.warnings[:20]]
+        lines += [f"- {md_code(w)}" for w in data.warnings[:20]]
     return "\n".join(lines)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from explorer.markup import md_code, md_text
+from explorer.server_guard import set_upload_cap
 from explorer.session import MAX_UPLOAD_BYTES
 from explorer.teaching import fmt
 from models.schema import find
@@ -29,6 +31,7 @@ class FilePanel:
         self.upload = gui.add_upload_button(
             "Upload .tir", mime_type="*/*",
             hint=f"A .tir file of at most {MAX_UPLOAD_BYTES // 2**20} MiB")
+        set_upload_cap(self.upload, MAX_UPLOAD_BYTES)  # refused while it arrives
         self.upload.on_upload(guard(self._on_upload))
         download = gui.add_button("Download edited .tir",
                                   hint="The loaded file with only the edited values changed")
@@ -121,7 +124,7 @@ class FilePanel:
 
 def file_info(state, detected_model) -> str:
     tyre = state.tyre
-    lines = [f"### {tyre.document.name}",
+    lines = [f"### {md_text(tyre.document.name)}",
              f"Detected model **{detected_model}**, evaluated as "
              f"**{tyre.model}** · USE_MODE {tyre.use_mode} · FNOMIN "
              f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
@@ -129,7 +132,7 @@ def file_info(state, detected_model) -> str:
     warnings = tyre.warnings
     if warnings:
         lines.append(f"\n**{len(warnings)} note(s) on reading the file:**\n")
-        lines += [f"- `{w}`" for w in warnings[:30]]
+        lines += [f"- {md_code(w)}" for w in warnings[:30]]
         if len(warnings) > 30:
             lines.append(f"- … and {len(warnings) - 30} more")
     return "\n".join(lines)
@@ -142,6 +145,6 @@ def edits_table(edits) -> str:
             "| key | symbol | as loaded | now |", "|---|---|---|---|"]
     for key, old, new in edits:
         spec = find(key)
-        rows.append(f"| `{key}` | {spec.symbol if spec else ''} | {fmt(old, 6)} | "
+        rows.append(f"| {md_text(key)} | {spec.symbol if spec else ''} | {fmt(old, 6)} | "
                     f"**{fmt(new, 6)}** |")
     return "\n".join(rows)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import math
 
+from explorer.markup import md_text
 from explorer.teaching import fmt
+from models.result import LOW_LOAD_SCALED
 
-CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "Fz_high": "Fz > FZMAX",
-                 "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
+CLIPPED_NAMES = {"kappa": "κ", "alpha": "α", "gamma": "γ", "p": "pressure p",
+                 "Fz_high": "Fz > FZMAX", "Fz_low": "Fz < FZMIN", "lift_off": "lift-off (Fz ≤ 0)"}
 
 
 class SummaryPanel:
@@ -28,7 +30,7 @@ def header(state) -> str:
     tyre = state.tyre
     n = len(tyre.edits)
     edits = f" · **{n} edit{'s' if n != 1 else ''}**" if n else ""
-    return (f"**{tyre.document.name}**  \n{tyre.model} · FNOMIN "
+    return (f"**{md_text(tyre.document.name)}**  \n{tyre.model} · FNOMIN "
             f"{fmt(tyre.params.get('FNOMIN', math.nan))} N · R0 "
             f"{fmt(tyre.params.get('UNLOADED_RADIUS', math.nan) * 1000.0)} mm{edits}")
 
@@ -49,12 +51,15 @@ def readout(state, curves) -> str:
     else:
         table = ("| Fx (N) | Fy (N) | Mz (N·m) | Mx (N·m) | My (N·m) |\n"
                  "|---|---|---|---|---|\n| " + cells + " |")
-    clipped = [name for name, on in curves.clipped.items() if on]
+    flags = curves.clipped
+    clipped = [name for name, on in flags.items() if on and name != "Fz_low"]
+    note = ""
     if clipped:
         note = ("\n\n⚠ **Clipped to the validity range:** "
                 + ", ".join(CLIPPED_NAMES.get(c, c) for c in clipped))
-    elif not state.settings.limits:
-        note = "\n\nValidity limits off: extrapolating."
-    else:
-        note = ""
+    if flags.get("Fz_low"):  # what the model does there is its own (models.result.Clipped)
+        note += (f"\n\n⚠ **{CLIPPED_NAMES['Fz_low']}:** "
+                 + getattr(flags, "low_load", LOW_LOAD_SCALED))
+    if not state.settings.limits:
+        note += "\n\nValidity limits off: extrapolating."
     return table + note

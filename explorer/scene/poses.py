@@ -25,6 +25,8 @@ from explorer.scene.geometry import TyreDimensions
 # the belt (rigid ring) hang under it, so the belt's pose is relative to the rim axle.
 ROOT = "/swift"
 ROAD = f"{ROOT}/road"
+ROAD_PROFILE = f"{ROOT}/road_profile"
+ROAD_TICKS = f"{ROOT}/road_ticks"
 WHEEL = f"{ROOT}/wheel"
 RIM = f"{WHEEL}/rim"
 BELT = f"{WHEEL}/belt"
@@ -33,6 +35,7 @@ PATCH = f"{CONTACT}/patch"
 SPRING = f"{CONTACT}/spring"  # the residual spring, contact patch to belt
 CONSTRUCTION = f"{ROOT}/construction"
 PLANE = f"{CONSTRUCTION}/plane"
+SAMPLED_ROAD = f"{CONSTRUCTION}/sampled_road"
 BASIC_FUNCTIONS = f"{CONSTRUCTION}/basic_functions"
 BASIC_CURVE = f"{CONSTRUCTION}/basic_curve"
 FOLLOWER_REAR = f"{CONSTRUCTION}/follower_rear"
@@ -60,8 +63,10 @@ FORCE_ARROW_PER_FZ0 = 0.45
 # Fy is drawn when it exceeds this fraction of Fz0 (with a slip angle or camber).
 LATERAL_SHOWN = 0.005
 
-# Displacement fields of the rigid ring (manual Table 50) that the view exaggerates.
+# Displacement fields of the rigid ring (manual Table 50) and the residual slip ρrx that
+# the view exaggerates: only their dynamic part, relative to the run's start.
 BELT_FIELDS = ("rho_bx", "rho_by", "rho_bz", "rho_btheta", "rho_bgamma", "rho_bpsi")
+EXAGGERATED_FIELDS = (*BELT_FIELDS, "rho_rx")
 
 
 @dataclass(frozen=True)
@@ -116,21 +121,33 @@ class ConstructionView:
     # Not part of the drawing in 3-D, but of the 2-D side view.
     sampled: np.ndarray | None = None  # (n, 2): the zero-order-hold road SWIFT sees
     road: np.ndarray | None = None  # (n, 2): the road as given
+    # Each basic function's step, counted along the whole road (its colour's parity);
+    # None: counted within this view.
+    steps: tuple[int, ...] | None = None
+
+    def step_numbers(self) -> tuple[int, ...]:
+        return self.steps if self.steps is not None else tuple(range(len(self.basic_functions)))
 
     @property
     def centre(self) -> np.ndarray:
         return self.followers.mean(axis=0)
 
     @classmethod
-    def from_construction(cls, c) -> ConstructionView:
-        """From ``models.swift.road.Construction`` (``EffectiveRoad.construction_at``)."""
+    def from_construction(cls, c, step_x: np.ndarray | None = None) -> ConstructionView:
+        """From ``models.swift.road.Construction`` (``EffectiveRoad.construction_at``);
+        ``step_x``: the x of every step of the road (``EffectiveRoad.steps.x``), to
+        number the basic functions along the whole road."""
+        steps = None
+        if step_x is not None and len(step_x):
+            xs = np.asarray(step_x, dtype=float)
+            steps = tuple(int(np.argmin(np.abs(xs - f.step_x))) for f in c.basic_functions)
         return cls(
             basic_functions=tuple(np.stack([f.x, f.z], -1) for f in c.basic_functions),
             basic_curve=np.stack([c.basic_x, c.basic_z], -1),
             followers=np.array([c.rear, c.front], dtype=float),
             w=float(c.w), beta=float(c.beta), a=float(c.a),
             sampled=np.stack([c.sampled_x, c.sampled_z], -1),
-            road=np.stack([c.road_x, c.road_z], -1))
+            road=np.stack([c.road_x, c.road_z], -1), steps=steps)
 
 
 @dataclass(frozen=True)
@@ -141,9 +158,17 @@ class Sample:
     values: Mapping[str, float]
     spin: float  # rim spin angle θ = ∫Ω dt, radians
     axle_z: float
+    # The steady state the run starts in (its first sample) of EXAGGERATED_FIELDS:
+    # the view magnifies only the motion about it (see :func:`exaggerated`).
+    reference: Mapping[str, float] = field(default_factory=dict)
 
     def __getitem__(self, key: str) -> float:
         return float(self.values.get(key, 0.0))
+
+    def exaggerated(self, key: str, factor: float) -> float:
+        """ρ_ref + factor·(ρ − ρ_ref): the static part true, the dynamic part magnified."""
+        ref = float(self.reference.get(key, 0.0))
+        return ref + factor * (self[key] - ref)
 
 
 class Animation:
@@ -173,6 +198,9 @@ class Animation:
             self.axle_z = np.broadcast_to(np.asarray(axle_z, dtype=float), self.t.shape)
         else:
             raise ValueError("the run has no axle height: pass axle_z")
+        # The run starts in steady state (models.swift.simulate): its first sample.
+        self.reference = {name: float(data[name][0]) for name in EXAGGERATED_FIELDS
+                          if name in names}
 
     @property
     def duration(self) -> float:
@@ -190,7 +218,8 @@ class Animation:
         t = float(np.clip(t, self.t[0], self.t[-1]))
         values = {name: float(np.interp(t, self.t, self.data[name])) for name in self.fields}
         return Sample(t=t, values=values, spin=float(np.interp(t, self.t, self.spin)),
-                      axle_z=float(np.interp(t, self.t, self.axle_z)))
+                      axle_z=float(np.interp(t, self.t, self.axle_z)),
+                      reference=self.reference)
 
 
 @dataclass
@@ -212,14 +241,18 @@ FY_COLOR = (30, 160, 60)
 def belt_pose(sample: Sample, exaggeration: float) -> Pose:
     """The belt (rigid ring) relative to the wheel frame at the axle.
 
-    Translations ρbx, ρby, ρbz and rotations ρbθ, ρbγ, ρbψ are drawn ``exaggeration``
-    times their size; the spin angle θ itself is not exaggerated.
+    Translations ρbx, ρby, ρbz and rotations ρbθ, ρbγ, ρbψ are drawn with their part
+    at the run's start (the static deflection) true and their change since then
+    ``exaggeration`` times its size, so a magnified view neither lifts the tyre off a
+    level road nor pushes the rim through it; the spin angle θ is not exaggerated.
     """
-    e = exaggeration
-    offset = e * np.array([sample["rho_bx"], sample["rho_by"], sample["rho_bz"]])
-    q = quat_mul(quat_axis(2, e * sample["rho_bpsi"]),
-                 quat_mul(quat_axis(0, e * sample["rho_bgamma"]),
-                          quat_axis(1, sample.spin + e * sample["rho_btheta"])))
+    def e(key: str) -> float:
+        return sample.exaggerated(key, exaggeration)
+
+    offset = np.array([e("rho_bx"), e("rho_by"), e("rho_bz")])
+    q = quat_mul(quat_axis(2, e("rho_bpsi")),
+                 quat_mul(quat_axis(0, e("rho_bgamma")),
+                          quat_axis(1, sample.spin + e("rho_btheta"))))
     return Pose(offset, q)
 
 
@@ -270,15 +303,27 @@ def residual_spring(gap: float, rho_rz: float, dims: TyreDimensions) -> tuple[fl
     return coils, gap - coils
 
 
-def basic_segments(construction: ConstructionView, y: float) -> tuple[np.ndarray, np.ndarray]:
-    """The basic functions and the basic curve as line segments in the overlay plane.
+def basic_segments(construction: ConstructionView, y: float
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The construction's road-fixed curves as line segments in the overlay plane:
+    (basic-function segments, the step number of each segment, basic-curve segments,
+    sampled-road segments).
 
     They depend on the road only, not on the wheel's position: the view draws them once
     per run, for the whole stretch (:meth:`explorer.scene.runs.Prepared.overview`).
     """
-    bfs = [_polyline(_at_overlay(c, y)) for c in construction.basic_functions if len(c) >= 2]
+    bfs, numbers = [], []
+    for curve, step in zip(construction.basic_functions, construction.step_numbers(),
+                           strict=True):
+        if len(curve) >= 2:
+            bfs.append(_polyline(_at_overlay(curve, y)))
+            numbers.append(np.full(len(curve) - 1, step))
+    sampled = construction.sampled
+    sampled_segments = (_polyline(_at_overlay(sampled, y)) if sampled is not None
+                        and len(sampled) >= 2 else np.zeros((0, 2, 3)))
     return (np.concatenate(bfs) if bfs else np.zeros((0, 2, 3)),
-            _polyline(_at_overlay(construction.basic_curve, y)))
+            np.concatenate(numbers) if numbers else np.zeros(0, dtype=int),
+            _polyline(_at_overlay(construction.basic_curve, y)), sampled_segments)
 
 
 def wheel_orientation(slip_angle: float, camber: float) -> np.ndarray:
@@ -323,7 +368,7 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
     foot = belt_centre - float(np.dot(belt_centre - on_plane, normal)) * normal
     foot[1] = 0.0
     tangent = np.array([np.cos(beta), 0.0, np.sin(beta)])
-    shift = exaggeration * sample["rho_rx"]
+    shift = sample.exaggerated("rho_rx", exaggeration)
     patch = foot + shift * tangent
     state.poses[CONTACT] = Pose(patch, plane_q)
 
@@ -357,9 +402,9 @@ def frame_state(sample: Sample, construction: ConstructionView, dims: TyreDimens
             state.arrows[node] = np.stack([np.zeros(3), tip])
         state.labels[label] = (f"{name} {value / 1000:+.2f} kN", origin + tip)
 
-    text = (f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°\n"
-            f"Fz = {sample['Fz'] / 1000:.2f} kN   Fx = {sample['Fx'] / 1000:+.2f} kN")
-    # Above the tyre: in the side view's frame on narrow canvases too.
-    state.labels[LABEL_STATE] = (text, centre + np.array([0.0, y_overlay,
-                                                          dims.unloaded_radius + 0.09]))
+    # w and β by the effective plane, just ahead of the front follower and above it.
+    text = f"w = {construction.w * 1000:.1f} mm   β = {np.degrees(beta):+.1f}°"
+    front = followers[1]
+    state.labels[LABEL_STATE] = (text, np.array([front[0] + 0.02, y_overlay,
+                                                 front[2] + 0.035]))
     return state
