@@ -142,7 +142,7 @@ class DataPanel:
             self._flush()
 
         with self.view.gui_lock:
-            self.read_status.content = f"Reading *{name}* …"
+            self.read_status.content = f"Reading {md_text(name)} …"
             bar.value = 0.0
             self.read_status.visible = bar.visible = True
         self._flush()
