@@ -23,10 +23,14 @@ def load_block(text: str, rows: int, width: int, delimiter: str | None,
                progress: Progress | None = None) -> np.ndarray | None:
     """The block as an (rows, width) float array, or None when numpy refuses a piece or
     the shape differs (the caller's line-by-line pass then names the row at fault)."""
-    options = {"dtype": float, "ndmin": 2, "comments": None, "delimiter": delimiter}
+
+    def parse(part: str) -> np.ndarray:
+        return np.loadtxt(io.StringIO(part), dtype=float, ndmin=2, comments=None,
+                          delimiter=delimiter)
+
     if progress is None or rows < CHUNKED_ROWS:
         try:
-            table = np.loadtxt(io.StringIO(text), **options)
+            table = parse(text)
         except ValueError:
             return None
         if progress is not None:
@@ -40,7 +44,7 @@ def load_block(text: str, rows: int, width: int, delimiter: str | None,
             end = size
         if end > start:
             try:
-                parts.append(np.loadtxt(io.StringIO(text[start:end]), **options))
+                parts.append(parse(text[start:end]))
             except ValueError:
                 return None
             start = end + 1
