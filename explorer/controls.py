@@ -12,7 +12,7 @@ from __future__ import annotations
 import functools
 import math
 
-from models.schema import ModelKind, find, scaling_factors
+from models.schema import find
 
 LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
 
@@ -61,11 +61,12 @@ class TyreControls:
         self.lambdas = {}
         s = self.session
         tyre = s.tyre
-        specs = scaling_factors(s.model)
+        spec = s.spec
+        specs = spec.scaling_factors()
+        where = f" ({spec.scaling_tables})" if spec.scaling_tables else ""
         with self.lambda_tab:
             top = gui.add_markdown(
-                f"Scaling factors of **{s.model}** (manual Tables "
-                f"{'28–30' if s.model == ModelKind.MC11 else '6–8'}); hover a key for its "
+                f"Scaling factors of **{spec.label}**{where}; hover a key for its "
                 "meaning. Default 1.")
             self._handles.append(top)
             reset_all = gui.add_button("Reset all λ")

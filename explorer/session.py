@@ -44,25 +44,15 @@ from explorer.compute import (
     ranges_of,
 )
 from explorer.ranges import InputRange, nominal_load, slider_ranges
+from models import registry
 from models.errors import TyreFileError
-from models.schema import ModelKind, find
+from models.schema import find
 
 log = logging.getLogger(__name__)
 
 MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB)
 
-# Models a file may be evaluated as, by the model detected in it (the first is the file's).
-# SWIFT-Tyre's steady state is MF-Tyre 5.2; MF-Tyre 5.2 and MF-MCTyre 1.1 parameters are
-# not interchangeable, but the user may override the detection (magic-formula.md).
-MODEL_CHOICES: dict[ModelKind, tuple[ModelKind, ...]] = {
-    ModelKind.SWIFT10: (ModelKind.SWIFT10, ModelKind.MF52, ModelKind.MC11),
-    ModelKind.MF52: (ModelKind.MF52, ModelKind.MC11),
-    ModelKind.MC11: (ModelKind.MC11, ModelKind.MF52),
-}
-SUPPORTED_MODELS = tuple(MODEL_CHOICES)
-
-
-def read_tyre(content: bytes | str | Path, name: str | None, model: ModelKind | None):
+def read_tyre(content: bytes | str | Path, name: str | None, model: str | None):
     """``models.load_tyre`` (path or bytes; ``name`` for messages; ``model`` overrides)."""
     from models import load_tyre  # the model library, imported once it is needed
 
@@ -187,20 +177,32 @@ class Session:
         return self._settings
 
     @property
-    def detected_model(self) -> ModelKind:
+    def detected_model(self) -> str:
+        """The model the file was detected as (a registry kind)."""
         return self._detected
 
     @property
-    def model(self) -> ModelKind:
+    def model(self) -> str:
+        """The model the tyre is evaluated as (a registry kind)."""
         return self._tyre.model
+
+    @property
+    def spec(self) -> registry.ModelSpec:
+        """The registry's spec of :attr:`model`."""
+        return self._tyre.spec
 
     @property
     def version(self) -> int:
         """Increases with every change of anything the curves depend on."""
         return self._version
 
-    def model_choices(self) -> tuple[ModelKind, ...]:
-        return MODEL_CHOICES.get(self._detected, (self._detected,))
+    def model_choices(self) -> tuple[str, ...]:
+        """The models the file may be evaluated as (the registry's; the detected first)."""
+        return tuple(spec.kind for spec in registry.choices(self._detected))
+
+    def model_labels(self) -> list[str]:
+        """The GUI labels of :meth:`model_choices` (what the model dropdown offers)."""
+        return [registry.get(kind).label for kind in self.model_choices()]
 
     def snapshot(self) -> SessionState:
         with self._lock:
@@ -317,9 +319,10 @@ class Session:
         self._tyre = tyre
         self._version += 1
 
-    def set_model(self, model: ModelKind | str) -> None:
-        """Evaluate the same file (and edits) as another model of :meth:`model_choices`."""
-        kind = ModelKind(model)
+    def set_model(self, model: str) -> None:
+        """Evaluate the same file (and edits) as another model of :meth:`model_choices`
+        (its kind, GUI label or CLI name)."""
+        kind = registry.get(model).kind
         if kind not in self.model_choices():
             raise TyreFileError(f"cannot be evaluated as {kind}",
                                 file=self._baseline.document.name)
@@ -413,9 +416,10 @@ class Session:
 
 
 def check_model(tyre) -> None:
-    """Refuse, as TyreFileError, a tyre of a model the explorer does not evaluate."""
-    if tyre.model not in SUPPORTED_MODELS:
-        raise TyreFileError(
-            f"{tyre.model} files are not evaluated by this explorer (it implements the 2002 "
-            "models MF-Tyre 5.2, MF-MCTyre 1.1 and SWIFT-Tyre 1.0)",
-            file=tyre.document.name)
+    """Refuse, as TyreFileError, a tyre the explorer cannot evaluate as detected (a model
+    the registry marks on-request-only; the CLI's ``--model`` evaluates it)."""
+    spec = tyre.spec
+    if spec.on_request_only:
+        why = f": {spec.load_note}" if spec.load_note else ""
+        raise TyreFileError(f"{tyre.model} files are not evaluated by this explorer{why}",
+                            file=tyre.document.name)

@@ -245,10 +245,9 @@ class TabView:
             reset.on_click(self.guard(self._on_point_reset))
         with gui.add_folder("Model"):
             self.model_dropdown = gui.add_dropdown(
-                "Model", options=[m.value for m in s.model_choices()],
-                initial_value=s.model.value,
-                hint="The file's model is detected; MF-Tyre 5.2 and MF-MCTyre 1.1 "
-                     "parameters are not interchangeable")
+                "Model", options=s.model_labels(), initial_value=s.spec.label,
+                hint="The file's model is detected; the models offered are those its "
+                     "parameters may be evaluated as, which are not interchangeable")
             self.model_dropdown.on_update(self.guard(self._on_model))
             self.use_mode = gui.add_dropdown(
                 "USE_MODE", options=[self._file_mode_label(), *USE_MODES],
@@ -412,7 +411,7 @@ class TabView:
         try:
             self.session.set_model(event.target.value)
         except Exception:
-            self.model_dropdown.value = self.session.model.value  # show what is evaluated
+            self.model_dropdown.value = self.session.spec.label  # show what is evaluated
             raise
         self._tyre_changed(rebuild=True)
         tyre = self.session.tyre
@@ -495,8 +494,8 @@ class TabView:
         with self.gui_lock, self.client.atomic():
             if rebuild:
                 self.tyre_controls.build()
-            self.model_dropdown.options = [m.value for m in self.session.model_choices()]
-            self.model_dropdown.value = self.session.model.value
+            self.model_dropdown.options = self.session.model_labels()
+            self.model_dropdown.value = self.session.spec.label
             self.use_mode.options = [self._file_mode_label(), *USE_MODES]
             if self.session.settings.use_mode is None:
                 self.use_mode.value = self._file_mode_label()

@@ -8,17 +8,15 @@ file) and updates just those values: a slider's edit costs a fraction of a milli
 The parameter set of the model is built once per Tyre; ``evaluate`` is one vectorised
 pass.
 
-Dispatch on the model (one place):
-- MF-Tyre 5.2 and SWIFT-Tyre 1.0 (whose steady state is MF-Tyre 5.2) → ``models.mf52``;
-- MF-Tyre 6.x → ``models.mf52`` only when the caller asked for it (``model=`` given);
-  a detected 6.x file loads, but evaluating it says how to opt in;
-- MF-MCTyre 1.1 → ``models.mfmc`` (imported on first use).
+The model is a :class:`models.registry.ModelSpec` (``Tyre.spec``): its backend prepares
+and evaluates, its tables give the defaults, its USE_MODE reading and parameter checks
+apply. A model marked ``on_request_only`` (MF 6.x through the 5.2 equations) loads a
+detected file for viewing, and evaluates only when the caller asked for it.
 """
 
 from __future__ import annotations
 
 import functools
-import importlib
 import math
 import os
 from collections.abc import Mapping
@@ -26,38 +24,18 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
+from models import registry
 from models.errors import TyreFileError
+from models.registry import ModelSpec
 from models.result import MFResult
-from models.schema import ModelKind, defaults, find
+from models.schema import find
 from models.use_mode import parse_use_mode
 
-_MF52_FAMILY = frozenset({ModelKind.MF52, ModelKind.SWIFT10, ModelKind.MF6X})
 
-MF6X_NOTE = (
-    "MF-Tyre 6.x file: this explorer implements the 2002 models only; load it with "
-    "model=ModelKind.MF6X (CLI: --model mf6x) to evaluate it with the MF-Tyre 5.2 "
-    "equations, which ignore every 6.x-only parameter"
-)
-
-
-class _BackendUnavailableError(TyreFileError):
-    """The model's module cannot be imported (the tyre still loads, for viewing)."""
-
-
-def _backend_module(model: ModelKind):
-    """The module implementing ``prepare``/``evaluate`` for ``model``."""
-    if model in _MF52_FAMILY:
-        from models import mf52
-
-        return mf52
-    if model == ModelKind.MC11:
-        try:
-            return importlib.import_module("models.mfmc")
-        except ImportError as err:  # pragma: no cover - only while mfmc is being written
-            raise _BackendUnavailableError(
-                f"the MF-MCTyre 1.1 model is not available: {err}"
-            ) from None
-    raise TyreFileError(f"no steady-state model for {model}")
+def _on_request_note(spec: ModelSpec) -> str:
+    """What evaluating a tyre of an on-request-only model says (how to ask for it)."""
+    return spec.load_note or (f"{spec.kind} file: evaluated only when asked for "
+                              f"(model={spec.kind!r})")
 
 
 def _located(err: TyreFileError, document: Any) -> TyreFileError:
@@ -71,15 +49,17 @@ def _located(err: TyreFileError, document: Any) -> TyreFileError:
                          section=entry.section, key=err.key)
 
 
-def _default_params(model: ModelKind) -> dict[str, float]:
-    return dict(_schema_defaults(model))
+def _default_params(spec: ModelSpec) -> dict[str, float]:
+    return dict(_schema_defaults(spec.tables))
 
 
 @functools.cache
-def _schema_defaults(model: ModelKind) -> MappingProxyType:
-    """The schema's numeric defaults of ``model`` (fixed: computed once per model)."""
+def _schema_defaults(tables) -> MappingProxyType:
+    """The schema's numeric defaults of a model's tables (computed once per table set)."""
+    from models.schema import defaults
+
     return MappingProxyType(
-        {k: float(v) for k, v in defaults(model).items() if not isinstance(v, str)})
+        {k: float(v) for k, v in defaults(tables).items() if not isinstance(v, str)})
 
 
 class Tyre:
@@ -98,13 +78,14 @@ class Tyre:
         "document",
         "model",
         "params",
+        "spec",
         "use_mode",
     )
 
     def __init__(
         self,
         document: Any,
-        model: ModelKind,
+        model: str | ModelSpec,
         *,
         asked: bool = False,
         notes: list[str] | tuple[str, ...] = (),
@@ -112,7 +93,8 @@ class Tyre:
         _edited_from: Tyre | None = None,
         _changed: Mapping[str, float] | None = None,
     ) -> None:
-        model = ModelKind(model)
+        spec = registry.get(model)
+        model = spec.kind
         base = _edited_from
         changed = _changed_values(base, document, model, _changed)
         prepared = None
@@ -136,16 +118,17 @@ class Tyre:
                 params = dict(base.params)
                 file_notes = base._file_notes
             else:
-                params = _default_params(model)
-                file_notes = tuple([str(w) for w in document.warnings]
-                                   + [str(w) for w in document.default_warnings(model)])
+                params = _default_params(spec)
+                file_notes = tuple(
+                    [str(w) for w in document.warnings]
+                    + [str(w) for w in document.default_warnings(spec.tables)])
             params.update(numeric)
             numeric_keys = frozenset(numeric)
         warnings = [*file_notes, *notes]
 
         use_mode_value = params.get("USE_MODE", 4.0)
         try:
-            parse_use_mode(use_mode_value)  # Table 18, dynamic parts allowed (24, −12)
+            spec.steady_use_mode(use_mode_value)  # the model's reading (Table 18: 24, −12)
             use_mode = int(use_mode_value)
         except ValueError as err:
             warnings.append(f"{document.name}: USE_MODE: {err}; using 4 (combined slip)")
@@ -159,6 +142,7 @@ class Tyre:
         set_ = object.__setattr__
         set_(self, "document", document)
         set_(self, "model", model)
+        set_(self, "spec", spec)
         set_(self, "params", MappingProxyType(params))
         set_(self, "use_mode", use_mode)
         set_(self, "_asked", asked)
@@ -169,28 +153,20 @@ class Tyre:
         set_(self, "_backend", base._backend if prepared is not None else None)
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
-        if model == ModelKind.MF6X and not asked:
-            if not any("MF 6.x" in n for n in notes):  # (load_tyre passes the reader's)
-                warnings.append(f"{document.name}: {MF6X_NOTE}")
+        if spec.on_request_only and not asked:
+            if spec.load_note and spec.load_note not in notes:  # (load_tyre passes it)
+                warnings.append(f"{document.name}: {spec.load_note}")
         else:
             # Built once, here, so a bad parameter fails at load with file and key.
             try:
-                backend, prepared = self._prepare()
-            except _BackendUnavailableError as err:  # evaluate() will say so again
-                warnings.append(f"{document.name}: {err.message}")
+                _backend, prepared = self._prepare()
             except TyreFileError as err:
                 raise _located(err, document) from None
-            else:
-                # The conditions a model's chapter states on its data (MF-MCTyre 1.1:
-                # C_y + C_γ < 2 (129), …), on load and after every with_params.
-                check = getattr(backend, "check_parameters", None)
-                if check is not None:
-                    warnings += check(prepared, source=document.name)
-            if model == ModelKind.MF6X:
-                warnings.append(
-                    f"{document.name}: evaluated with the MF-Tyre 5.2 equations as asked; "
-                    "MF-Tyre 6.x-only parameters are ignored"
-                )
+            # The conditions a model states on its data (MF-MCTyre 1.1: C_y + C_γ < 2
+            # (129), …), on load and after every with_params.
+            warnings += spec.checks()(prepared, source=document.name)
+            if spec.evaluated_note:
+                warnings.append(f"{document.name}: {spec.evaluated_note}")
         set_(self, "_warnings", tuple(warnings))
 
     def __setattr__(self, name: str, value: object) -> None:
@@ -202,7 +178,7 @@ class Tyre:
     # -- the model ---------------------------------------------------------------------
     def _prepare(self):
         if self._prepared is None:
-            backend = _backend_module(self.model)
+            backend = self.spec.backend()
             prepare = getattr(backend, "prepare", None)
             prepared = (
                 prepare(self.params, source=self.document.name) if prepare else self.params
@@ -230,20 +206,31 @@ class Tyre:
         Vx=None,
         use_mode: int | None = None,
         limits: bool = True,
+        *,
+        p=None,
+        phit=None,
+        turn_slip: bool = False,
     ) -> MFResult:
         """Steady-state forces, moments and intermediates (SI, radians, broadcasting).
 
         ``Vx=None`` is LONGVL; ``use_mode=None`` is the file's USE_MODE reduced to its
         steady-state part (24 → 4, −12 → −2); ``limits=False`` switches the validity
-        ranges off (a lifted-off tyre still carries no force).
+        ranges off (a lifted-off tyre still carries no force). For models that take them
+        (``spec.inputs``): ``p`` the inflation pressure (Pa, None: INFLPRES), ``phit`` the
+        turn slip φ_t (1/m, None: 0) and ``turn_slip`` the switch of its equations; a
+        model without them refuses them.
         """
-        if self.model == ModelKind.MF6X and not self._asked:
-            raise TyreFileError(MF6X_NOTE, file=self.document.name)
-        # Table 18 checked, then reduced to the steady-state part (24 → 4, −12 → −2).
-        mode = parse_use_mode(self.use_mode if use_mode is None else use_mode).value
+        spec = self.spec
+        if spec.on_request_only and not self._asked:
+            raise TyreFileError(_on_request_note(spec), file=self.document.name)
+        extra = registry.evaluation_inputs(spec, p, phit, turn_slip, source=self.document.name)
+        # The model's reading of USE_MODE, reduced to the steady-state part (Table 18:
+        # 24 → 4, −12 → −2); a steady mode given by the caller is Table 18's.
+        mode = (spec.steady_use_mode(self.use_mode) if use_mode is None
+                else parse_use_mode(use_mode).value)
         backend, prepared = self._prepare()
         return backend.evaluate(
-            prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits
+            prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits, **extra
         )
 
     # -- editing and writing ---------------------------------------------------------------
@@ -296,7 +283,7 @@ class Tyre:
         return dict(self._edits)
 
 
-def _changed_values(base: Tyre | None, document: Any, model: ModelKind,
+def _changed_values(base: Tyre | None, document: Any, model: str,
                     changed: Mapping[str, float] | None) -> dict[str, float] | None:
     """The SI values ``changed`` took in ``document``, when that is all that differs from
     ``base`` (keys the file already has, numbers, the same model and reader warnings);
@@ -320,12 +307,13 @@ def load_tyre(
     path_or_bytes: str | os.PathLike[str] | bytes,
     *,
     name: str | None = None,
-    model: ModelKind | str | None = None,
+    model: str | ModelSpec | None = None,
 ) -> Tyre:
     """Read a `.tir` file (path, or its bytes) and make the :class:`Tyre`.
 
-    ``model`` overrides the detected model (e.g. to evaluate an MF-Tyre 6.x file with the
-    MF-Tyre 5.2 equations). Raises :class:`TyreFileError` for an unusable file.
+    ``model`` (a registry kind, label or CLI name) overrides the detected model (e.g. to
+    evaluate an MF-Tyre 6.x file with the MF-Tyre 5.2 equations). Raises
+    :class:`TyreFileError` for an unusable file or an unknown model.
     """
     from models.tir import detect_model, read_tir
 
@@ -337,11 +325,7 @@ def load_tyre(
     detected, notes = detect_model(document)
     if model is None:
         return Tyre(document, detected, asked=False, notes=list(notes))
-    try:
-        kind = ModelKind(model)
-    except ValueError:
-        choices = ", ".join(repr(k.value) for k in ModelKind)
-        raise TyreFileError(f"unknown model {model!r}; one of {choices}") from None
+    kind = registry.get(model).kind
     notes = list(notes)
     if kind != detected:
         notes.append(f"{document.name}: detected {detected}, evaluated as {kind} as asked")

@@ -165,7 +165,7 @@ def test_mf6x_files_are_evaluated_only_on_request(shared_tir_dir) -> None:
         pytest.skip(f"{path.name} is not in the shared files")
     detected = load_tyre(path)
     assert detected.model == ModelKind.MF6X
-    with pytest.raises(TyreFileError, match=r"MF-Tyre 6\.x file.*--model mf6x"):
+    with pytest.raises(TyreFileError, match=r"MF 6\.x file.*--model mf6x"):
         detected.evaluate(4000, 0, 0, 0)
     assert sum("6.x" in w for w in detected.warnings) == 1  # one note, not two
     asked = load_tyre(path, model=ModelKind.MF6X)

@@ -19,8 +19,8 @@ import sys
 from typing import Any
 
 from explorer.commands.common import add_command, add_model
+from models import registry
 from models.errors import TyreFileError
-from models.schema import ModelKind
 from models.tir import TirDocument, detect_model, read_tir
 from models.tir.unit_names import QUANTITY_OF_UNIT_KEY, SI_NAMES, unit_factor
 
@@ -57,31 +57,44 @@ def unit_summary(doc: TirDocument) -> str:
     return ", ".join(converted) + " (converted to SI)" if converted else "SI"
 
 
-def defaults_model(model: ModelKind) -> ModelKind:
-    """The model whose defaults fill a file in: MF-Tyre 6.x files are read as 5.2."""
-    return ModelKind.MF52 if model is ModelKind.MF6X else model
+def defaults_model(model: str):
+    """The schema tables whose defaults fill a file of ``model`` in (its registry spec's)."""
+    return registry.get(model).tables
 
 
-def all_warnings(doc: TirDocument, model: ModelKind) -> list[str]:
+def all_warnings(doc: TirDocument, model: str) -> list[str]:
     defaults = doc.default_warnings(defaults_model(model))
     return [str(w) for w in doc.warnings] + [str(w) for w in defaults]
 
 
-def summary_line(doc: TirDocument, model: ModelKind, notes: list[str]) -> str:
+def summary_line(doc: TirDocument, model: str, notes: list[str]) -> str:
     """``FILE: model | parameters | units | notes | warnings``: the model notes in words
     (an MF 6.x file is evaluated only on request), the first warnings shortened."""
     missing = doc.missing_keys(defaults_model(model))
     warnings = all_warnings(doc, model)
+    pressure = pressure_range(doc, model)
     parts = [
         f"{doc.name}: {model}",
         f"{len(doc.numeric_params())} parameters, {len(missing)} from defaults",
         f"units {unit_summary(doc)}",
+        *([pressure_text(*pressure)] if pressure else []),
     ]
     if notes:
         parts.append(_counted(notes, "note", [_shorten(n, _NOTE_LENGTH) for n in notes]))
     parts.append(_counted(warnings, "warning",
                           [_shorten(_strip_file(w, doc.name)) for w in warnings]))
     return " | ".join(parts)
+
+
+def pressure_range(doc: TirDocument, model: str) -> tuple[float, float, float] | None:
+    """(PRESMIN, PRESMAX, INFLPRES) in Pa for a model that takes pressure, else None."""
+    spec = registry.get(model)
+    return spec.pressure_range(doc.numeric_params()) if spec.takes_pressure else None
+
+
+def pressure_text(lo: float, hi: float, default: float) -> str:
+    """"pressure 200–400 kPa (INFLPRES 260 kPa)"."""
+    return f"pressure {lo / 1e3:g}–{hi / 1e3:g} kPa (INFLPRES {default / 1e3:g} kPa)"
 
 
 def _counted(items: list[str], what: str, shown: list[str]) -> str:
@@ -108,7 +121,7 @@ def _strip_file(warning: str, name: str) -> str:
     return warning
 
 
-def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, Any]:
+def as_json(doc: TirDocument, model: str, notes: list[str]) -> dict[str, Any]:
     sections = []
     for name in doc.sections():
         params = []
@@ -142,9 +155,12 @@ def as_json(doc: TirDocument, model: ModelKind, notes: list[str]) -> dict[str, A
         sections.append(section)
     numbers = doc.numeric_params()
     known = {key: doc.entry(key).known for key in numbers}  # type: ignore[union-attr]
+    pressure = pressure_range(doc, model)
     return {
         "file": doc.name,
         "model": str(model),
+        **({"pressure_range": {"min": pressure[0], "max": pressure[1],
+                               "default": pressure[2], "unit": "Pa"}} if pressure else {}),
         "notes": notes,
         "units": doc.units,
         "parameters": {k: v for k, v in numbers.items() if known[k]},
@@ -166,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
             status = 2
             continue
         model, notes = detect_model(doc)
-        if args.model is not None and args.model is not model:
+        if args.model is not None and args.model != model:
             notes = [*notes, f"read as {args.model} (--model); detected {model}"]
             model = args.model
         if args.json:

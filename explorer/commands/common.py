@@ -18,19 +18,9 @@ from typing import TextIO
 
 import numpy as np
 
+from models import registry
 from models.errors import TyreFileError
-from models.schema import ModelKind
 from models.use_mode import parse_use_mode
-
-# --model accepts these short names as well as the full ModelKind values.
-MODEL_NAMES: dict[str, ModelKind] = {
-    "mf52": ModelKind.MF52,
-    "mc11": ModelKind.MC11,
-    "swift": ModelKind.SWIFT10,
-    "swift10": ModelKind.SWIFT10,
-    "mf6x": ModelKind.MF6X,
-    **{kind.value.lower(): kind for kind in ModelKind},
-}
 
 _NUMBER = r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"
 
@@ -79,7 +69,7 @@ def add_track(parser: argparse.ArgumentParser) -> None:
 def add_model(parser: argparse.ArgumentParser, verb: str = "evaluate") -> None:
     parser.add_argument("--model", type=model_arg, default=None,
                         help=f"{verb} as this model instead of the detected one "
-                             "(mf52, mc11, swift, mf6x)")
+                             f"({', '.join(registry.cli_choices())})")
 
 
 def add_no_limits(parser: argparse.ArgumentParser) -> None:
@@ -88,12 +78,13 @@ def add_no_limits(parser: argparse.ArgumentParser) -> None:
 
 
 # --- argument types --------------------------------------------------------------------
-def model_arg(text: str) -> ModelKind:
+def model_arg(text: str) -> str:
+    """A registered model (CLI short name, kind or label, any case) as its kind."""
     try:
-        return MODEL_NAMES[text.strip().lower()]
-    except KeyError:
+        return registry.get(text).kind
+    except TyreFileError:
         raise argparse.ArgumentTypeError(
-            f"unknown model {text!r} (choose from mf52, mc11, swift, mf6x)"
+            f"unknown model {text!r} (choose from {', '.join(registry.cli_choices())})"
         ) from None
 
 

@@ -1,7 +1,8 @@
 """Relaxation lengths σ_κ, σ_α for a tyre, and the gyroscopic couple (95)–(98), (196)–(198).
 
 σ depends on load and camber only (not on the slip), so it is read from one steady-state
-evaluation at the inputs' F_z and γ:
+evaluation at the inputs' F_z and γ, by the model's ``relaxation_lengths`` (its registry
+spec):
 - MF-Tyre 5.2: (88)–(89); MF-MCTyre 1.1: (189)–(190) — both reported by the model's
   steady-state evaluation as ``sigma_kappa``, ``sigma_alpha``;
 - SWIFT-Tyre 1.0 in USE_MODE 1x (no rigid ring): (236)–(237) from the SWIFT stiffnesses
@@ -12,8 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from models.schema import ModelKind
-
 Array = np.ndarray
 
 # A relaxation length cannot vanish in (86)–(87) (it divides the state in (90)–(91)); at
@@ -21,22 +20,13 @@ Array = np.ndarray
 SIGMA_MIN = 1e-3
 
 
-def relaxation_lengths(tyre, Fz, gamma, Vx, *, use_mode: int, limits: bool = True):
-    """(σ_κ, σ_α, notes) at loads ``Fz`` and cambers ``gamma`` (arrays broadcast)."""
-    r = tyre.evaluate(Fz, 0.0, 0.0, gamma, Vx, use_mode=use_mode, limits=limits)
-    notes: list[str] = []
-    if tyre.model == ModelKind.SWIFT10:
-        from models.swift.contact import relaxation_lengths as swift_lengths
-        from models.swift.parameters import SwiftParameters
-
-        p = SwiftParameters.from_params(tyre)
-        sigma_kappa, sigma_alpha = swift_lengths(p, r["Fz_eval"], r["Kx"], r["Ky"], r["Re"])
-        notes.append(
-            "SWIFT-Tyre in USE_MODE 1x: relaxation lengths from the SWIFT stiffnesses "
-            "(236)–(237), with K_x, K_y and R_e of MF-Tyre 5.2"
-        )
-    else:
-        sigma_kappa, sigma_alpha = r["sigma_kappa"], r["sigma_alpha"]
+def relaxation_lengths(tyre, Fz, gamma, Vx, *, use_mode: int, limits: bool = True,
+                       **inputs):
+    """(σ_κ, σ_α, notes) at loads ``Fz`` and cambers ``gamma`` (arrays broadcast);
+    ``inputs`` are the model's extra inputs (p=, phit=, turn_slip=)."""
+    r = tyre.evaluate(Fz, 0.0, 0.0, gamma, Vx, use_mode=use_mode, limits=limits, **inputs)
+    sigma_kappa, sigma_alpha, notes = tyre.spec.relaxation_lengths(tyre, r)
+    notes = list(notes)
     sigma_kappa = np.asarray(sigma_kappa, dtype=float)
     sigma_alpha = np.asarray(sigma_alpha, dtype=float)
     if (sigma_kappa < SIGMA_MIN).any() or (sigma_alpha < SIGMA_MIN).any():
@@ -63,7 +53,7 @@ def gyroscopic_couple(tyre, result, Vr, dv_dt):
     c_gyr = p.get("QTZ1", 0.0) * p.get("LGYR", 1.0)  # (96)/(197)
     couple = c_gyr * p.get("MBELT", 0.0) * Vr * dv_dt
     combined = abs(result.use_mode) % 10 == 4  # the steady part of USE_MODE 14 (Table 18)
-    factor_is_one = (tyre.model != ModelKind.MC11 and not combined
+    factor_is_one = (not tyre.spec.gyroscopic_cosine_always and not combined
                      and GYROSCOPIC_FACTOR_IS_ONE_WITHOUT_COMBINED_SLIP)
     if not factor_is_one:
         alpha_r = result["alpha_r_eq"] if "alpha_r_eq" in result else result["alpha_r"]
