@@ -165,3 +165,14 @@ def test_check_parameters_is_the_specs_callable(tmp_path):
                      check_parameters=lambda prepared, source=None: [f"{source}: looked"])
     with registry.registered(spec):
         assert "toy.tir: looked" in load_tyre(path, model="checked").warnings
+
+
+def test_eval_refuses_a_pressure_column_for_a_model_without_pressure(tmp_path):
+    table = tmp_path / "in.csv"
+    table.write_text("Fz,kappa,alpha,gamma,p\n4000,0,0.1,0,220000\n", encoding="utf-8")
+    with pytest.raises(TyreFileError, match=r"column 'p': SWIFT-Tyre 1\.0 does not take it"):
+        run(eval_command, MANUAL_TYRE, "--input", table, "--output", tmp_path / "o.csv")
+    table.write_text("Fz,kappa,alpha,gamma,p\n4000,0,0.1,0,0\n", encoding="utf-8")
+    with pytest.raises(TyreFileError, match="not a positive pressure") as err:
+        run(eval_command, MANUAL_TYRE, "--input", table, "--output", tmp_path / "o.csv")
+    assert err.value.line == 2 and err.value.key == "p"

@@ -2,11 +2,14 @@
 
 The input is a CSV file with a header row naming at least the columns ``Fz``, ``kappa``,
 ``alpha`` and ``gamma`` (SI: N, -, rad, rad) and optionally ``Vx`` (m/s, default the file's
-LONGVL). Names match case-insensitively; other columns are passed through; blank lines
-and lines starting with ``#`` are skipped. The output repeats the input columns as written
-and adds ``Fx, Fy, Fz, Mx, My, Mz`` (with ``--all`` also every intermediate by name and
-the validity-range flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad
-cell or a missing column is reported as ``FILE:LINE: message`` (exit status 2).
+LONGVL), and, for models that take them (MF-Tyre 6.x), ``p`` (inflation pressure, Pa,
+default INFLPRES) and ``phit`` (turn slip φ_t, 1/m; the turn-slip equations are used when
+the column is there or with ``--turn-slip``). Names match case-insensitively; other
+columns are passed through; blank lines and lines starting with ``#`` are skipped. The
+output repeats the input columns as written and adds ``Fx, Fy, Fz, Mx, My, Mz`` (with
+``--all`` also every intermediate by name and the validity-range flags ``clipped_*`` as
+0/1). ``-`` is standard input or output. A bad cell or a missing column is reported as
+``FILE:LINE: message`` (exit status 2).
 """
 
 from __future__ import annotations
@@ -36,7 +39,8 @@ from models.errors import TyreFileError
 from models.result import OUTPUTS, MFResult
 
 REQUIRED = ("Fz", "kappa", "alpha", "gamma")
-OPTIONAL = ("Vx",)
+OPTIONAL = ("Vx", "p", "phit")
+POSITIVE = ("p",)  # an inflation pressure ≤ 0 is no pressure (dp_i would be ≤ −1)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -45,7 +49,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                          __doc__)
     add_tyre(parser)
     parser.add_argument("--input", "-i", required=True, metavar="IN.csv",
-                        help="CSV with columns Fz,kappa,alpha,gamma[,Vx] (SI, radians); "
+                        help="CSV with columns Fz,kappa,alpha,gamma[,Vx,p,phit] (SI, radians); "
                              "- for stdin")
     add_output(parser)
     parser.add_argument("--use-mode", type=use_mode_arg, default=None, metavar="N",
@@ -55,6 +59,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="also write every intermediate quantity and the clipped flags")
     add_model(parser)
+    parser.add_argument("--turn-slip", action="store_true",
+                        help="use the model's turn-slip equations (MF-Tyre 6.1 "
+                             "[TURNSLIP_COEFFICIENTS]) at the phit column (default 0)")
     parser.set_defaults(func=run)
 
 
@@ -118,6 +125,9 @@ def read_table(handle: TextIO, name: str) -> Table:
             if not math.isfinite(number):
                 raise TyreFileError(f"{cell!r} is not a finite number", file=name, line=line,
                                     key=header[column])
+            if key in POSITIVE and not number > 0.0:
+                raise TyreFileError(f"{cell!r} is not a positive pressure (Pa)", file=name,
+                                    line=line, key=header[column])
             values[key][row_index] = number
     return header, body, values
 
@@ -164,9 +174,22 @@ def run(args: argparse.Namespace) -> int:
     tyre = load_tyre(args.tyre, model=args.model)
     with _open_in(args.input) as (handle, name):
         header, rows, values = read_table(handle, name)
+    turn_slip = args.turn_slip or "phit" in values
+    for column, takes in (("p", tyre.spec.takes_pressure),
+                          ("phit", tyre.spec.takes_turn_slip)):
+        if column in values and not takes:
+            raise TyreFileError(f"column {column!r}: {tyre.model} does not take it "
+                                f"({'inflation pressure' if column == 'p' else 'turn slip'})",
+                                file=name)
+    if args.turn_slip and not tyre.spec.takes_turn_slip:
+        raise TyreFileError(f"--turn-slip: {tyre.model} has no turn-slip equations",
+                            file=args.tyre)
     result = tyre.evaluate(
         values["Fz"], values["kappa"], values["alpha"], values["gamma"], values.get("Vx"),
         use_mode=args.use_mode, limits=not args.no_limits,
+        **({"p": values["p"]} if "p" in values else {}),
+        **({"phit": values["phit"]} if "phit" in values else {}),
+        **({"turn_slip": True} if turn_slip else {}),
     )
     write_output(args.output, lambda out: write_table(out, header, rows, result, args.all))
     if tyre.warnings:
