@@ -31,7 +31,7 @@ def test_the_toy_model_is_in_the_dropdown_and_can_be_chosen(open_page):
     page = open_page()
     view = page.view
     assert view.session.model == TOY_KIND
-    assert list(view.model_dropdown.options) == ["Toy tyre (test)", "MF-Tyre 5.2"]
+    assert list(view.inputs.model_dropdown.options) == ["Toy tyre (test)", "MF-Tyre 5.2"]
     model = labelled(page, "Model")
     assert model.input_value() == "Toy tyre (test)"
     click(page, model)
