@@ -10,18 +10,21 @@ block's columns. The model keeps load- and camber-only work in the shape of F_z 
 per point. Otherwise (a block sweeping F_z or γ, or a grid wasting many points on rows
 that do not need every column) the blocks lie end to end in one row.
 
-Either way an input that is the same number everywhere is passed as that number.
+Either way an input that is the same number everywhere is passed as that number. The
+inflation pressure ``p`` (models that take it) is constant within a block, like F_z and
+γ: a pressure family is another row.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 INPUTS = ("Fz", "kappa", "alpha", "gamma", "Vx")
 ROW_INPUTS = ("Fz", "gamma")  # constant within a block on the grid: one per row
+# p (Pa) is a row input too, given to every block or to none (the model takes no pressure)
 COLUMN_INPUTS = ("kappa", "alpha", "Vx")
 MAX_GRID_WASTE = 1.3  # the grid may hold at most this many times the points asked for
 
@@ -32,6 +35,7 @@ class _Block:
     size: int
     values: dict[str, float | np.ndarray]  # numbers as Python floats
     like: str | None
+    p: float | None = None  # the block's inflation pressure (None: the model takes none)
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,12 +59,15 @@ class Batch:
     def __init__(self) -> None:
         self._blocks: dict[str, _Block] = {}
         self._n = 0
+        self._pressure: float | None = None  # the last block's p
 
-    def add(self, name: str, *, like: str | None = None, **inputs) -> None:
+    def add(self, name: str, *, like: str | None = None, p: float | None = None,
+            **inputs) -> None:
         """Add a block; the inputs (Fz, kappa, alpha, gamma, Vx) broadcast together.
 
         ``like``: the block whose κ, α and V_x this one shares (a family curve of it at
-        another F_z or γ)."""
+        another F_z, γ or pressure); ``p``: the block's inflation pressure (one number),
+        given to every block of the batch or to none."""
         if name in self._blocks:
             raise ValueError(f"block {name!r} added twice")
         if like is not None and like not in self._blocks:
@@ -68,7 +75,11 @@ class Batch:
         values = {k: float(v) if np.ndim(v) == 0 else v
                   for k, v in ((k, inputs[k]) for k in INPUTS)}
         together = np.broadcast(*values.values())  # the broadcast shape, nothing copied
-        self._blocks[name] = _Block(together.shape, together.size, values, like)
+        if self._blocks and (p is None) != (self._pressure is None):
+            raise ValueError(f"block {name!r}: give p to every block or to none")
+        self._pressure = None if p is None else float(p)
+        self._blocks[name] = _Block(together.shape, together.size, values, like,
+                                    self._pressure)
         self._n += together.size
 
     def __len__(self) -> int:
@@ -81,8 +92,10 @@ class Batch:
 
     def evaluate(self, tyre, use_mode: int | None, limits: bool, quantities: Sequence[str],
                  point: tuple[str, int] | None = None,
-                 point_names: Sequence[str] = ()):
-        """One ``tyre.evaluate`` over every block.
+                 point_names: Sequence[str] = (),
+                 inputs: Mapping[str, object] | None = None):
+        """One ``tyre.evaluate`` over every block (``inputs``: more keyword inputs of
+        the model, e.g. phit=, turn_slip=; the blocks' p is passed as p=).
 
         Returns ``({block: {quantity: 1-D array}}, {name: float at point}, {flag: bool at
         point})`` for ``quantities`` and, when ``point`` = (block, index) is given, the
@@ -93,8 +106,11 @@ class Batch:
         # An absurd edit (PKY1 = 1e308) gives inf and NaN, drawn as gaps and said in the
         # readout; numpy's warnings about it would only fill the server's log.
         with np.errstate(all="ignore"):
+            extra = dict(inputs or {})
+            if "p" in x:
+                extra["p"] = x["p"]
             result = tyre.evaluate(x["Fz"], x["kappa"], x["alpha"], x["gamma"], x["Vx"],
-                                   use_mode=use_mode, limits=limits)
+                                   use_mode=use_mode, limits=limits, **extra)
         values = {q: result[q] for q in quantities if q in result}
         out = {name: {q: (v[cols] if row is None else v[row, cols])
                       for q, v in values.items()}
@@ -112,12 +128,12 @@ class Batch:
         if not blocks or not all(type(b.values[k]) is float
                                  for b in blocks.values() for k in ROW_INPUTS):
             return None
-        rows: dict[tuple[float, float], int] = {}
         places: dict[str, tuple[int | None, slice]] = {}
         bases: list[_Block] = []
         width = 0
+        rows_p: dict[tuple[float, float, float | None], int] = {}
         for name, b in blocks.items():
-            row = rows.setdefault((b.values["Fz"], b.values["gamma"]), len(rows))
+            row = rows_p.setdefault((b.values["Fz"], b.values["gamma"], b.p), len(rows_p))
             if b.like is None:
                 places[name] = (row, slice(width, width + b.size))
                 bases.append(b)
@@ -128,17 +144,22 @@ class Batch:
                     _same(b.values[k], base.values[k]) for k in COLUMN_INPUTS):
                 return None  # not a family curve of its base after all
             places[name] = (row, places[b.like][1])
-        if len(rows) * width > MAX_GRID_WASTE * self._n:
+        if len(rows_p) * width > MAX_GRID_WASTE * self._n:
             return None
         inputs = {k: _concatenate([(b.shape, b.size, b.values[k]) for b in bases], width)
                   for k in COLUMN_INPUTS}
-        keys = list(rows)
+        keys = list(rows_p)
+        pressure = keys[0][2] is not None
         if len(keys) == 1:
             inputs["Fz"], inputs["gamma"] = np.asarray(keys[0][0]), np.asarray(keys[0][1])
+            if pressure:
+                inputs["p"] = np.asarray(keys[0][2])
             places = {name: (None, cols) for name, (_, cols) in places.items()}
         else:
-            inputs["Fz"] = np.array([[fz] for fz, _ in keys])
-            inputs["gamma"] = np.array([[g] for _, g in keys])
+            inputs["Fz"] = np.array([[fz] for fz, _, _ in keys])
+            inputs["gamma"] = np.array([[g] for _, g, _ in keys])
+            if pressure:
+                inputs["p"] = np.array([[p] for _, _, p in keys])
         if all(v.ndim == 0 for v in inputs.values()):  # the result must have the columns
             inputs["alpha"] = np.full(width, inputs["alpha"])
         return Layout(inputs, places, width, grid=len(keys) > 1)
@@ -152,6 +173,8 @@ class Batch:
             start += b.size
         inputs = {k: _concatenate([(b.shape, b.size, b.values[k]) for _, b in parts], start)
                   for k in INPUTS}
+        if parts and parts[0][1].p is not None:
+            inputs["p"] = _concatenate([(b.shape, b.size, b.p) for _, b in parts], start)
         if all(v.ndim == 0 for v in inputs.values()):
             inputs["Fz"] = np.full(start, inputs["Fz"])
         return Layout(inputs, places, start, grid=False)

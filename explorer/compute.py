@@ -44,6 +44,7 @@ N_SPEED = 61
 N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
+PRESSURE_FAMILY = ("PRESMIN", "INFLPRES", "PRESMAX")  # of the model's pressure range
 CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
@@ -74,6 +75,8 @@ class OperatingPoint:
     alpha: float = 0.0
     gamma: float = 0.0
     Vx: float = 16.7
+    p: float | None = None  # inflation pressure (Pa), None: INFLPRES (models that take it)
+    phit: float = 0.0  # turn slip φ_t (1/m), used with Settings.turn_slip
 
 
 @dataclass(frozen=True, slots=True)
@@ -85,6 +88,8 @@ class Settings:
     beyond: bool = False  # sliders and sweeps go beyond the validity range
     load_family: bool = False
     camber_family: bool = False
+    pressure_family: bool = False  # models that take pressure: PRESSURE_FAMILY
+    turn_slip: bool = False  # models with turn slip: its equations, at OperatingPoint.phit
 
 
 @dataclass(frozen=True, slots=True)
@@ -288,32 +293,59 @@ def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
     return _Sweeps(point, ranges)
 
 
+@dataclass(frozen=True, slots=True)
+class Pressure:
+    """The inflation pressures of a model that takes pressure (Pa)."""
+
+    now: float  # the operating point's (INFLPRES when the point leaves it open)
+    family: tuple[float, ...]  # PRESSURE_FAMILY: PRESMIN, INFLPRES, PRESMAX
+
+
+def pressure_of(tyre, point: OperatingPoint) -> Pressure | None:
+    """The pressures the curves of ``tyre`` are evaluated at; None: it takes none."""
+    spec = tyre.spec
+    if not spec.takes_pressure:
+        return None
+    lo, hi, default = spec.pressure_range(tyre.params)
+    return Pressure(default if point.p is None else point.p, (lo, default, hi))
+
+
+def model_inputs(tyre, point: OperatingPoint, settings: Settings) -> dict[str, object]:
+    """The turn-slip inputs of a model with turn slip (the batch passes p itself)."""
+    if not tyre.spec.takes_turn_slip:
+        return {}
+    return {"phit": point.phit, "turn_slip": settings.turn_slip}
+
+
 def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Settings,
                 fz0: float, ranges: Mapping[str, InputRange], blocks: frozenset[str],
-                family_blocks: frozenset[str], *, all_ellipse_rows: bool) -> None:
+                family_blocks: frozenset[str], *, all_ellipse_rows: bool,
+                pressure: Pressure | None = None) -> None:
     """The operating point itself (one point, block "point"), then the sweeps in
-    ``blocks`` and the load and camber families of ``family_blocks``."""
+    ``blocks`` and the load, camber and pressure families of ``family_blocks``
+    (``pressure``: the model's, None for a model without pressure)."""
     p = point
-    batch.add("point", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    add = functools.partial(batch.add, p=pressure.now if pressure else None)
+    add("point", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
     a = sw.alpha * DEG if blocks & {"alpha", "teach"} or family_blocks else None
     g = sw.gamma * DEG if "gamma" in blocks else None
     if "alpha" in blocks:
-        batch.add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
+        add("alpha", Fz=p.Fz, kappa=p.kappa, alpha=a, gamma=p.gamma, Vx=p.Vx)
     if "kappa" in blocks:
-        batch.add("kappa", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+        add("kappa", Fz=p.Fz, kappa=sw.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
     if "gamma" in blocks:
-        batch.add("gamma", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
+        add("gamma", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=g, Vx=p.Vx)
     if "speed" in blocks:
-        batch.add("speed", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=sw.speed)
+        add("speed", Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=sw.speed)
     if "load" in blocks:
-        batch.add("load", Fz=sw.load, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+        add("load", Fz=sw.load, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
     if "ellipse" in blocks:
         # Friction circle: κ sweeps at constant α (rows), the current α last.
         ea = np.asarray(sw.ellipse_alphas if all_ellipse_rows else sw.ellipse_alphas[-1:])
-        batch.add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
-                  alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
+        add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
+            alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
-        batch.add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+        add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
     # Each family curve is its plot's sweep at another load or camber (like= its block).
     sweeps = {"alpha": dict(kappa=p.kappa, alpha=a), "kappa": dict(kappa=sw.kappa, alpha=p.alpha),
               "gamma": dict(kappa=p.kappa, alpha=p.alpha)}
@@ -321,14 +353,20 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
         for j, f in enumerate(LOAD_FAMILY):
             for block in ("alpha", "kappa", "gamma"):
                 if block in family_blocks:
-                    batch.add(f"{block}.load{j}", like=block, Fz=f * fz0, Vx=p.Vx,
-                              gamma=g if block == "gamma" else p.gamma, **sweeps[block])
+                    add(f"{block}.load{j}", like=block, Fz=f * fz0, Vx=p.Vx,
+                        gamma=g if block == "gamma" else p.gamma, **sweeps[block])
     if settings.camber_family:
         for j, gd in enumerate(camber_family(ranges["gamma"])):
             for block in ("alpha", "kappa"):  # (a camber family of Fy–γ makes no sense)
                 if block in family_blocks:
-                    batch.add(f"{block}.camber{j}", like=block, Fz=p.Fz, gamma=gd * DEG,
-                              Vx=p.Vx, **sweeps[block])
+                    add(f"{block}.camber{j}", like=block, Fz=p.Fz, gamma=gd * DEG,
+                        Vx=p.Vx, **sweeps[block])
+    if settings.pressure_family and pressure is not None:
+        for j, pj in enumerate(pressure.family):
+            for block in ("alpha", "kappa", "gamma"):
+                if block in family_blocks:
+                    add(f"{block}.pressure{j}", like=block, p=pj, Fz=p.Fz, Vx=p.Vx,
+                        gamma=g if block == "gamma" else p.gamma, **sweeps[block])
 
 
 def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
@@ -349,7 +387,8 @@ def _marker(n: int, i: int, y: np.ndarray) -> np.ndarray:
 
 
 def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
-                   gamma_r: InputRange, *, camber: bool = True) -> list[Series]:
+                   gamma_r: InputRange, *, camber: bool = True,
+                   pressure: Pressure | None = None) -> list[Series]:
     out: list[Series] = []
     if settings.load_family:
         for j, f in enumerate(LOAD_FAMILY):
@@ -357,6 +396,10 @@ def _family_series(cur, block: str, q: str, settings: Settings, fz0: float,
     if settings.camber_family and camber and f"{block}.camber0" in cur:
         for j, gd in enumerate(camber_family(gamma_r)):
             out.append(Series(f"γ = {gd:+.0f}°", "family", cur[f"{block}.camber{j}"][q]))
+    if settings.pressure_family and pressure is not None and f"{block}.pressure0" in cur:
+        for j, pj in enumerate(pressure.family):
+            out.append(Series(f"p = {pj / 1e3:.0f} kPa", "family",
+                              cur[f"{block}.pressure{j}"][q]))
     return out
 
 
@@ -483,7 +526,7 @@ def baseline_key(point: OperatingPoint, settings: Settings, baseline,
     """What the baseline samples depend on (the session caches them by this key)."""
     s = settings
     return (id(baseline), point, s.use_mode, s.limits, s.beyond, s.load_family,
-            s.camber_family, plots)
+            s.camber_family, s.pressure_family, s.turn_slip, plots)
 
 
 def compute_curves(
@@ -507,15 +550,17 @@ def compute_curves(
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
+    pressure = pressure_of(tyre, point)
+    inputs = model_inputs(tyre, point, settings)
     batch = Batch()
     _add_blocks(batch, sw, point, settings, fz0, ranges, blocks, family_blocks,
-                all_ellipse_rows=True)
+                all_ellipse_rows=True, pressure=pressure)
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
         else OUTPUT_QUANTITIES
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
                                       CURVE_QUANTITIES, point=("point", 0),
-                                      point_names=point_names)
+                                      point_names=point_names, inputs=inputs)
     evaluations = 1
     if baseline_samples is None:
         if tyre is baseline:
@@ -523,9 +568,10 @@ def compute_curves(
         else:
             base_batch = Batch()
             _add_blocks(base_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
-                        all_ellipse_rows=False)
+                        all_ellipse_rows=False, pressure=pressure)
             baseline_samples = base_batch.evaluate(baseline, settings.use_mode,
-                                                   settings.limits, CURVE_QUANTITIES)[0]
+                                                   settings.limits, CURVE_QUANTITIES,
+                                                   inputs=inputs)[0]
             evaluations = 2
     base = baseline_samples
 
@@ -533,7 +579,8 @@ def compute_curves(
     for key in wanted & CURVE_PLOTS.keys():
         c = CURVE_PLOTS[key]
         families = _family_series(cur, c.block, c.quantity, settings, fz0, ranges["gamma"],
-                                  camber="camber" in c.families) if c.families else []
+                                  camber="camber" in c.families,
+                                  pressure=pressure) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
     if "Fy_Fx" in wanted:
         out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)

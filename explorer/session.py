@@ -272,11 +272,16 @@ class Session:
     # -- operating point and settings --------------------------------------------------
     def set_point(self, **values: float) -> OperatingPoint:
         """Change inputs of the operating point (SI, radians). Unknown names raise."""
-        clean = {}
+        clean: dict[str, float | None] = {}
         for name, value in values.items():
             if name not in OperatingPoint.__dataclass_fields__:
                 raise ValueError(f"no operating-point input {name!r}")
+            if name == "p" and value is None:  # back to the file's INFLPRES
+                clean[name] = None
+                continue
             number = float(value)
+            if name == "p" and not number > 0.0:
+                raise ValueError(f"p = {value!r}: an inflation pressure must be positive")
             if not math.isfinite(number):
                 raise ValueError(f"{name} = {value!r} is not a finite number")
             clean[name] = number

@@ -130,6 +130,7 @@ class CountingTyre:
 
     def __init__(self, tyre):
         self._tyre, self.params, self.calls = tyre, tyre.params, []
+        self.spec = tyre.spec  # what the model takes (compute asks its registry spec)
 
     def evaluate(self, *args, **kwargs):
         self.calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
