@@ -1,5 +1,9 @@
 """The Inputs tab: the operating point's sliders, the model and USE_MODE, the families.
 
+The inflation-pressure slider and pressure family (models that take pressure) and the
+turn-slip switch with its φ_t (models with turn slip) are shown only for such models
+(their registry spec says so).
+
 Slider callbacks run on viser's event loop (``guard(..., on_loop=True)``: cheap state
 changes, see explorer.view); the others in viser's thread pool.
 """
@@ -9,8 +13,16 @@ from __future__ import annotations
 import functools
 import math
 
-from explorer.compute import CAMBER_FAMILY_DEG, CAMBER_FAMILY_WIDE_DEG, LOAD_FAMILY
+from explorer.compute import (
+    CAMBER_FAMILY_DEG,
+    CAMBER_FAMILY_WIDE_DEG,
+    LOAD_FAMILY,
+    PRESSURE_FAMILY,
+)
 from explorer.session import default_point
+
+PRESSURE_STEP_KPA = 1.0
+PHIT_LIMIT = 1.0  # 1/m: |φ_t| of the φ_t box (a 1 m path radius)
 
 USE_MODES = {  # dropdown label -> steady-state USE_MODE (Table 18); None: the file's
     "4: combined slip": 4,
@@ -51,6 +63,25 @@ class InputsPanel:
                 handle.on_update(guard(functools.partial(self._on_slider, name),
                                        on_loop=True))
                 self.sliders[name] = handle
+            lo, hi, now = self._pressure_kpa()
+            self.pressure = gui.add_slider(
+                "p (kPa)", min=lo, max=hi, step=PRESSURE_STEP_KPA, initial_value=now,
+                visible=s.spec.takes_pressure,
+                hint="Inflation pressure p, PRESMIN…PRESMAX of the file; starts at "
+                     "INFLPRES (dp_i = (p − NOMPRES)/NOMPRES)")
+            self.pressure.on_update(guard(self._on_pressure, on_loop=True))
+            self.turn_slip = gui.add_checkbox(
+                "Turn slip", initial_value=s.settings.turn_slip,
+                visible=s.spec.takes_turn_slip,
+                hint="The turn-slip equations of the file's [TURNSLIP_COEFFICIENTS] (they "
+                     "also route camber through spin, so γ acts differently even at "
+                     "φt = 0); off: every ζ = 1")
+            self.turn_slip.on_update(guard(self._on_turn_slip))
+            self.phit = gui.add_number(
+                "φt (1/m)", initial_value=s.point.phit, min=-PHIT_LIMIT, max=PHIT_LIMIT,
+                step=0.001, visible=s.spec.takes_turn_slip and s.settings.turn_slip,
+                hint="Turn slip φt: the path curvature 1/R (1/m), with the switch on")
+            self.phit.on_update(guard(self._on_phit))
             self.beyond = gui.add_checkbox(
                 "Beyond validity", initial_value=False,
                 hint="Let the sliders go beyond the file's validity range (×1.5)")
@@ -85,8 +116,13 @@ class InputsPanel:
                      + " (" + ", ".join(f"{g:+g}°" for g in CAMBER_FAMILY_WIDE_DEG)
                      + " when the file's camber range reaches ±30°: motorcycle tyres)")
             self.camber_family.on_update(guard(self._on_family))
-            gui.add_markdown("Drawn on Fy–α, Fx–κ, Mz–α, Mx–α and (loads) Fy–γ: the views "
-                             "Forces, Moments and Camber & load.")
+            self.pressure_family = gui.add_checkbox(
+                "Pressure family", initial_value=False, visible=s.spec.takes_pressure,
+                hint="Curves at " + ", ".join(PRESSURE_FAMILY) + " (models with "
+                     "inflation pressure)")
+            self.pressure_family.on_update(guard(self._on_family))
+            gui.add_markdown("Drawn on Fy–α, Fx–κ, Mz–α, Mx–α and (loads, pressures) Fy–γ: "
+                             "the views Forces, Moments and Camber & load.")
         gui.add_markdown(
             "<small>Plots: **solid** the tyre with its edits, **dashed** the file as "
             "loaded, **red dot** this operating point; families in colour. Axes of "
@@ -94,8 +130,22 @@ class InputsPanel:
 
     def _file_mode_label(self) -> str:
         mode = self.session.tyre.use_mode
-        steady = abs(mode) % 10 * (-1 if mode < 0 else 1)
+        try:
+            steady = self.session.spec.steady_use_mode(mode)  # the model's reading
+        except ValueError:
+            return f"file: {mode}"
         return f"file: {mode} → {steady}"
+
+    def _pressure_kpa(self) -> tuple[float, float, float]:
+        """(lo, hi, now) of the pressure slider in kPa (a placeholder range while the
+        model takes no pressure and the slider is hidden)."""
+        s = self.session
+        if not s.spec.takes_pressure:
+            return 100.0, 300.0, 200.0
+        lo, hi, default = s.spec.pressure_range(s.tyre.params)
+        now = default if s.point.p is None else s.point.p
+        lo_k, hi_k = math.floor(lo / 1e3), math.ceil(hi / 1e3)
+        return lo_k, hi_k, min(max(now / 1e3, lo_k), hi_k)
 
     # -- the tyre changed ----------------------------------------------------------------
     def refresh(self) -> None:
@@ -106,6 +156,18 @@ class InputsPanel:
         if self.session.settings.use_mode is None:
             self.use_mode.value = self._file_mode_label()
         self.sync_sliders()
+        self._sync_model_inputs()
+
+    def _sync_model_inputs(self) -> None:
+        """The pressure and turn-slip controls for the current model (shown or hidden)."""
+        spec, s = self.session.spec, self.session
+        lo, hi, now = self._pressure_kpa()
+        self.pressure.min, self.pressure.max = lo, hi
+        self.pressure.value = now
+        self.pressure.visible = spec.takes_pressure
+        self.pressure_family.visible = spec.takes_pressure
+        self.turn_slip.visible = spec.takes_turn_slip
+        self.phit.visible = spec.takes_turn_slip and s.settings.turn_slip
 
     # -- operating point -----------------------------------------------------------------
     def _point_value(self, name: str) -> float:
@@ -173,5 +235,29 @@ class InputsPanel:
 
     def _on_family(self, _event) -> None:
         self.session.set_settings(load_family=bool(self.load_family.value),
-                                  camber_family=bool(self.camber_family.value))
+                                  camber_family=bool(self.camber_family.value),
+                                  pressure_family=bool(self.pressure_family.value))
+        self.view.request_redraw()
+
+    # -- pressure and turn slip ------------------------------------------------------------
+    def _on_pressure(self, event) -> None:
+        value = float(event.target.value)
+        if not math.isfinite(value):
+            raise ValueError(f"p: {value} is not a number")
+        lo, hi, _ = self._pressure_kpa()
+        self.session.set_point(p=min(max(value, lo), hi) * 1e3)
+        self.view.request_redraw()
+
+    def _on_turn_slip(self, event) -> None:
+        on = bool(event.target.value)
+        self.session.set_settings(turn_slip=on)
+        with self.view.gui_lock:
+            self.phit.visible = on
+        self.view.request_redraw()
+
+    def _on_phit(self, event) -> None:
+        value = float(event.target.value)
+        if not (math.isfinite(value) and abs(value) <= PHIT_LIMIT):
+            raise ValueError(f"φt = {value}: give a path curvature within ±{PHIT_LIMIT:g} 1/m")
+        self.session.set_point(phit=value)
         self.view.request_redraw()
