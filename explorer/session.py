@@ -485,10 +485,5 @@ class Session:
 
 
 def check_model(tyre) -> None:
-    """Refuse, as TyreFileError, a tyre the explorer cannot evaluate as detected (a model
-    the registry marks on-request-only; the CLI's ``--model`` evaluates it)."""
-    spec = tyre.spec
-    if spec.on_request_only:
-        why = f": {spec.load_note}" if spec.load_note else ""
-        raise TyreFileError(f"{tyre.model} files are not evaluated by this explorer{why}",
-                            file=tyre.document.name)
+    """Refuse, as TyreFileError, a tyre whose model's package cannot be imported."""
+    tyre.spec.backend()

@@ -28,7 +28,8 @@ import math
 import re
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, Protocol
 
 from models.errors import TyreFileError
@@ -88,7 +89,7 @@ def _no_checks(prepared: Any, *, source: str | None = None) -> list[str]:
     return []
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # one object per model: compared and hashed by identity
 class ModelSpec:
     """Everything the explorer knows about one model (module docstring)."""
 
@@ -101,8 +102,6 @@ class ModelSpec:
     evaluated_as: tuple[str, ...] = ()  # kinds a file of this model may also be evaluated as
     yields_to: tuple[str, ...] = ()  # kinds whose indications take precedence over this one's
     inputs: frozenset[str] = frozenset()  # of EXTRA_INPUTS
-    on_request_only: bool = False  # a detected file loads for viewing only (note says how)
-    load_note: str | None = None  # said about every file detected as this model
     evaluated_note: str | None = None  # said about every tyre evaluated as this model
     check_parameters: Callable[..., list[str]] | None = None  # None: the backend's, if any
     relaxation_lengths: Callable[[Any, MFResult], tuple[Any, Any, list[str]]] = (
@@ -111,6 +110,9 @@ class ModelSpec:
     gyroscopic_cosine_always: bool = False  # (196): the cos factor of (95) in every mode
     scaling_tables: str = ""  # where the λ are listed ("manual Tables 6–8")
     pressure_keys: tuple[str, str, str, str] = ("PRESMIN", "PRESMAX", "INFLPRES", "NOMPRES")
+    fixed: Mapping[str, float] = field(default_factory=dict)  # values the backend is
+    # prepared with whatever the file says (FITTYP 62: MF-Tyre 6.2's loaded radius)
+
 
     # -- the backend ----------------------------------------------------------------
     def backend(self) -> ModelBackend:
@@ -351,8 +353,41 @@ def _detect_swift10(doc: TirDocument) -> list[Indication]:
     return out
 
 
-def _detect_mf6x_as_52(doc: TirDocument) -> list[Indication]:
-    return _by_text(doc, _is_mf6_text) + _by_fittyp(doc, (61, 62))
+def _mf6_format_version(t: str) -> int | None:
+    """61 or 62 for a PROPERTY_FILE_FORMAT / TIRE_VERSION naming MF 6.1 or 6.2, 0 for
+    one naming MF 6.x without the minor version ('PAC_MF6'), None otherwise."""
+    if not _is_mf6_text(t):
+        return None
+    match = re.search(r"6\.?([12])", t)
+    return int("6" + match.group(1)) if match else 0
+
+
+def _detect_mf6(version: int) -> Callable[[TirDocument], list[Indication]]:
+    """Detection of MF-Tyre 6.1 (``version`` 61) or 6.2 (62): FITTYP, and format or
+    version texts naming it; a text naming only "MF 6" counts for the one FITTYP names
+    (6.1 where it names neither)."""
+
+    def detect(doc: TirDocument) -> list[Indication]:
+        fit = _fittyp(doc)
+        fittyp_62 = fit is not None and fit[1] == 62
+
+        def matches(t: str) -> bool:
+            v = _mf6_format_version(t)
+            return v == version or (v == 0 and fittyp_62 == (version == 62))
+
+        return _by_text(doc, matches) + _by_fittyp(doc, (version,))
+
+    return detect
+
+
+def _mf6_use_mode(value: float) -> int:
+    """The steady part of an MF-Tyre 6.x USE_MODE (models.mf6x: 124 → 4, 5 combined slip
+    with turn slip is kept as 5 for the backend; the sign mirrors); ValueError else."""
+    from models.mf6x import parse_use_mode as parse_mf6
+
+    parse_mf6(value)  # validates: units 0–5, tens 0–3, hundreds 0–5
+    units = abs(int(value)) % 10
+    return -units if value < 0 else units
 
 
 def _swift_relaxation_lengths(tyre: Any, result: MFResult) -> tuple[Any, Any, list[str]]:
@@ -368,13 +403,6 @@ def _swift_relaxation_lengths(tyre: Any, result: MFResult) -> tuple[Any, Any, li
         "SWIFT-Tyre in USE_MODE 1x: relaxation lengths from the SWIFT stiffnesses "
         "(236)–(237), with K_x, K_y and R_e of MF-Tyre 5.2"]
 
-
-# The point first: `check` shows the note shortened on its one-line summary.
-MF6X_NOTE = (
-    "MF 6.x file: loaded for viewing, evaluated only if you choose that model (CLI: --model "
-    "mf6x), then with the MF-Tyre 5.2 equations, MF 6.x-only parameters ignored (the "
-    "explorer implements MF-Tyre 5.2, not MF 6.x)"
-)
 
 MF52 = register(ModelSpec(
     kind=ModelKind.MF52, label="MF-Tyre 5.2", cli_names=("mf52",),
@@ -396,12 +424,31 @@ SWIFT10 = register(ModelSpec(
     evaluated_as=(ModelKind.MF52, ModelKind.MC11),
     relaxation_lengths=_swift_relaxation_lengths, scaling_tables="manual Tables 6–8",
 ))
-MF6X = register(ModelSpec(
-    kind=ModelKind.MF6X, label="MF-Tyre 6.x (5.2 equations)", cli_names=("mf6x",),
-    backend_module="models.mf52", tables=ModelKind.MF52, detect=_detect_mf6x_as_52,
-    on_request_only=True, load_note=MF6X_NOTE,
-    evaluated_note=("evaluated with the MF-Tyre 5.2 equations as asked; MF-Tyre 6.x-only "
-                    "parameters are ignored"),
+# MF-Tyre 6.1 and 6.2 (models.mf6x): the same equations, 6.2 with the loaded radius with
+# camber; FITTYP in ``fixed`` tells the backend which, so a file may be evaluated as the
+# other one. Their tables are the schema's MF 6.x keys.
+_MF6_COMMON: dict[str, Any] = dict(
+    backend_module="models.mf6x", tables=ModelKind.MF6X,
+    inputs=frozenset({PRESSURE, TURN_SLIP}), steady_use_mode=_mf6_use_mode,
+    scaling_tables="MF 6.x [SCALING_COEFFICIENTS]",
+)
+MF61 = register(ModelSpec(
+    kind="MF-Tyre 6.1", label="MF-Tyre 6.1", cli_names=("mf61",), detect=_detect_mf6(61),
+    evaluated_as=("MF-Tyre 6.2", ModelKind.MF52), fixed=MappingProxyType({"FITTYP": 61.0}),
+    **_MF6_COMMON,
+))
+MF62 = register(ModelSpec(
+    kind="MF-Tyre 6.2", label="MF-Tyre 6.2", cli_names=("mf62",), detect=_detect_mf6(62),
+    evaluated_as=("MF-Tyre 6.1", ModelKind.MF52), fixed=MappingProxyType({"FITTYP": 62.0}),
+    **_MF6_COMMON,
+))
+# What `--model mf6x` did before MF 6.x was implemented: a 6.x file through the MF-Tyre
+# 5.2 equations (the same as `--model mf52`, said in the tyre's notes); never detected.
+MF6X_AS_MF52 = register(ModelSpec(
+    kind="MF-Tyre 6.x as 5.2", label="MF-Tyre 5.2 equations (6.x file)", cli_names=("mf6x",),
+    backend_module="models.mf52", tables=ModelKind.MF52,
+    evaluated_note=("evaluated with the MF-Tyre 5.2 equations as asked (--model mf6x); "
+                    "MF-Tyre 6.x-only parameters are ignored"),
     scaling_tables="manual Tables 6–8",
 ))
 

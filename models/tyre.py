@@ -9,9 +9,8 @@ The parameter set of the model is built once per Tyre; ``evaluate`` is one vecto
 pass.
 
 The model is a :class:`models.registry.ModelSpec` (``Tyre.spec``): its backend prepares
-and evaluates, its tables give the defaults, its USE_MODE reading and parameter checks
-apply. A model marked ``on_request_only`` (MF 6.x through the 5.2 equations) loads a
-detected file for viewing, and evaluates only when the caller asked for it.
+(with the spec's ``fixed`` values: FITTYP 62 for MF-Tyre 6.2) and evaluates, its tables
+give the defaults, its USE_MODE reading and parameter checks apply.
 """
 
 from __future__ import annotations
@@ -29,13 +28,6 @@ from models.errors import TyreFileError
 from models.registry import ModelSpec
 from models.result import MFResult
 from models.schema import find
-from models.use_mode import parse_use_mode
-
-
-def _on_request_note(spec: ModelSpec) -> str:
-    """What evaluating a tyre of an on-request-only model says (how to ask for it)."""
-    return spec.load_note or (f"{spec.kind} file: evaluated only when asked for "
-                              f"(model={spec.kind!r})")
 
 
 def _located(err: TyreFileError, document: Any) -> TyreFileError:
@@ -107,7 +99,9 @@ class Tyre:
             numeric_keys = base._numeric_keys
             edit = getattr(base._backend, "prepare_edit", None)
             if edit is not None and base._prepared is not None:
-                prepared = edit(base._prepared, changed)
+                # (a value the model fixes, FITTYP of MF-Tyre 6.2, stays fixed)
+                prepared = edit(base._prepared, {k: v for k, v in changed.items()
+                                                 if k not in spec.fixed})
         else:
             numeric = document.numeric_params()
             if (base is not None and base.model == model
@@ -153,20 +147,16 @@ class Tyre:
         set_(self, "_backend", base._backend if prepared is not None else None)
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
-        if spec.on_request_only and not asked:
-            if spec.load_note and spec.load_note not in notes:  # (load_tyre passes it)
-                warnings.append(f"{document.name}: {spec.load_note}")
-        else:
-            # Built once, here, so a bad parameter fails at load with file and key.
-            try:
-                _backend, prepared = self._prepare()
-            except TyreFileError as err:
-                raise _located(err, document) from None
-            # The conditions a model states on its data (MF-MCTyre 1.1: C_y + C_γ < 2
-            # (129), …), on load and after every with_params.
-            warnings += spec.checks()(prepared, source=document.name)
-            if spec.evaluated_note:
-                warnings.append(f"{document.name}: {spec.evaluated_note}")
+        # Built once, here, so a bad parameter fails at load with file and key.
+        try:
+            _backend, prepared = self._prepare()
+        except TyreFileError as err:
+            raise _located(err, document) from None
+        # The conditions a model states on its data (MF-MCTyre 1.1: C_y + C_γ < 2 (129),
+        # …), on load and after every with_params.
+        warnings += spec.checks()(prepared, source=document.name)
+        if spec.evaluated_note:
+            warnings.append(f"{document.name}: {spec.evaluated_note}")
         set_(self, "_warnings", tuple(warnings))
 
     def __setattr__(self, name: str, value: object) -> None:
@@ -180,9 +170,8 @@ class Tyre:
         if self._prepared is None:
             backend = self.spec.backend()
             prepare = getattr(backend, "prepare", None)
-            prepared = (
-                prepare(self.params, source=self.document.name) if prepare else self.params
-            )
+            params = {**self.params, **self.spec.fixed} if self.spec.fixed else self.params
+            prepared = prepare(params, source=self.document.name) if prepare else params
             object.__setattr__(self, "_backend", backend)
             object.__setattr__(self, "_prepared", prepared)
         return self._backend, self._prepared
@@ -221,13 +210,10 @@ class Tyre:
         model without them refuses them.
         """
         spec = self.spec
-        if spec.on_request_only and not self._asked:
-            raise TyreFileError(_on_request_note(spec), file=self.document.name)
         extra = registry.evaluation_inputs(spec, p, phit, turn_slip, source=self.document.name)
-        # The model's reading of USE_MODE, reduced to the steady-state part (Table 18:
-        # 24 → 4, −12 → −2); a steady mode given by the caller is Table 18's.
-        mode = (spec.steady_use_mode(self.use_mode) if use_mode is None
-                else parse_use_mode(use_mode).value)
+        # The model's reading of USE_MODE, reduced to its steady-state part (Table 18:
+        # 24 → 4, −12 → −2; MF 6.x: 124 → 4).
+        mode = spec.steady_use_mode(self.use_mode if use_mode is None else use_mode)
         backend, prepared = self._prepare()
         return backend.evaluate(
             prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits, **extra
@@ -258,7 +244,7 @@ class Tyre:
                 )
             if name == "USE_MODE":
                 try:
-                    parse_use_mode(number)
+                    self.spec.steady_use_mode(number)  # the model's reading
                 except ValueError as err:
                     raise TyreFileError(str(err), file=self.document.name, key=name) from None
             clean[name] = number

@@ -52,11 +52,7 @@ def test_check_one_line_per_file(capsys, shared_tir_dir):
     warnings = len(read_tir(MANUAL_TYRE).warnings)
     assert "units SI" in lines[0]
     assert f"{warnings} warning{'s' if warnings > 1 else ''}: line 54: [MODEL] FITITYP" in lines[0]
-    assert lines[1].startswith("teasit_mf61_fsae_obfuscated_empty_values.tir: MF-Tyre 6.x |")
-    # the model note in words, so the line says a 6.x file is evaluated only on request
-    assert " | 1 note: MF 6.x file: loaded for viewing, evaluated only if you choose that " \
-        "model (CLI: --model mf6x), then with the MF-Tyre 5.2 equations" in lines[1]
-    assert lines[1].index("note:") < lines[1].index(" warnings: ")
+    assert lines[1].startswith("teasit_mf61_fsae_obfuscated_empty_values.tir: MF-Tyre 6.1 |")
 
 
 def test_check_line_shortens_long_notes_and_shows_two(capsys, tmp_path):

@@ -88,12 +88,13 @@ def test_eval_model_takes_the_toy_by_its_cli_name_and_lists_it(toy, tmp_path, ca
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers()
     eval_command.register(sub)
-    assert "mf52, mc11, swift, mf6x, toy)" in " ".join(sub.choices["eval"].format_help().split())
+    help_text = " ".join(sub.choices["eval"].format_help().split())
+    assert "mf52, mc11, swift, mf61, mf62, mf6x, toy)" in help_text
 
 
 def test_an_unknown_model_names_the_registered_ones(toy):
     with pytest.raises(TyreFileError, match=r"unknown model 'nope'; one of mf52, mc11, "
-                                            r"swift, mf6x.*toy"):
+                                            r"swift, mf61, mf62, mf6x, toy"):
         registry.get("nope")
 
 

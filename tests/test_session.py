@@ -434,12 +434,12 @@ def test_bad_upload_keeps_tyre_edits_and_point(session):
     assert session.edits() == [("LMUX", 1.0, 0.9)]
 
 
-def test_upload_of_an_mf6x_file_is_refused(session, shared_tir_dir):
+def test_upload_of_an_mf6x_file_evaluates_it_as_its_model(session, shared_tir_dir):
     data = (shared_tir_dir / "dannyhsu_mf61_template_ws_after_sections.tir").read_bytes()
-    tyre = session.tyre
-    with pytest.raises(TyreFileError, match=r"MF-Tyre 6\.x"):
-        session.load(data, "mf61.tir")
-    assert session.tyre is tyre
+    session.load(data, "mf61.tir")
+    assert session.model == "MF-Tyre 6.1"
+    assert session.model_labels() == ["MF-Tyre 6.1", "MF-Tyre 6.2", "MF-Tyre 5.2"]
+    assert np.isfinite(session.curves(plots=["Fy_alpha"]).plots["Fy_alpha"].current.y).all()
 
 
 def test_upload_replaces_tyre_and_clears_edits(session):

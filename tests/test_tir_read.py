@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from models import registry
 from models.errors import TyreFileError
 from models.schema import ModelKind
 from models.tir import TirWarning, detect_model, read_tir
@@ -12,6 +13,8 @@ from tests.conftest import MANUAL_TYRE, shared_tir_files
 NEGATIVE = "jcmadsen_NOT_TNO_matlab_style_235_60R16.tir"
 
 # Expected model per real file (SOURCES.md: FITTYP / PROPERTY_FILE_FORMAT columns).
+MF61, MF62 = registry.MF61.kind, registry.MF62.kind
+
 EXPECTED_MODEL = {
     "chrono_mf05_truck_goodyear_335_65R22_5_40psi.tir": ModelKind.MF52,
     "chrono_mf05_truck_goodyear_335_65R22_5_60psi_dup_section.tir": ModelKind.MF52,
@@ -19,10 +22,10 @@ EXPECTED_MODEL = {
     "chrono_pac2002_hmmwv_adams_235_60R16_lf.tir": ModelKind.MF52,
     "chrono_pac2002_sedan_noheader_missing_sections.tir": ModelKind.MF52,
     "chrono_pac2002_vw_microbus_185_80R14_crlf_shape.tir": ModelKind.MF52,
-    "dannyhsu_mf61_template_ws_after_sections.tir": ModelKind.MF6X,
+    "dannyhsu_mf61_template_ws_after_sections.tir": MF61,
     "jcmadsen_pac2002_235_60R16_double_spaced.tir": ModelKind.MF52,
     "teasit_mf52_fittyp6_fsae_obfuscated.tir": ModelKind.MF52,
-    "teasit_mf61_fsae_obfuscated_empty_values.tir": ModelKind.MF6X,
+    "teasit_mf61_fsae_obfuscated_empty_values.tir": MF61,
 }
 
 
@@ -38,15 +41,11 @@ def shared(dirpath, name):
 @pytest.mark.parametrize("name", sorted(EXPECTED_MODEL))
 def test_real_file_reads_and_detects(shared_tir_dir, name):
     doc = shared(shared_tir_dir, name)
-    kind, notes = detect_model(doc)
-    assert kind is EXPECTED_MODEL[name]
+    kind, _ = detect_model(doc)
+    assert kind == EXPECTED_MODEL[name]
     assert len(doc.numeric_params()) > 100
     assert doc.value("FNOMIN") > 500.0  # FSAE tyres: 800 N
     assert 0.2 < doc.value("UNLOADED_RADIUS") < 0.6
-    if kind is ModelKind.MF6X:
-        assert any(n.startswith("MF 6.x file: loaded for viewing, evaluated only if you "
-                                "choose that model") and "MF-Tyre 5.2 equations" in n
-                   for n in notes)
 
 
 def test_every_shared_file_is_covered(shared_tir_dir):
@@ -236,7 +235,12 @@ def test_manual_example_values():
     ("[MODEL]\nFITTYP = 6\n", ModelKind.MF52, None),
     ("[MODEL]\nFITTYP = 21\n", ModelKind.MF52, None),
     ("[MODEL]\nPROPERTY_FILE_FORMAT = 'MF_05'\n", ModelKind.MF52, None),
-    ("[MODEL]\nFITTYP = 62\n", ModelKind.MF6X, "MF 6.x"),
+    ("[MODEL]\nFITTYP = 62\n", MF62, None),
+    ("[MODEL]\nFITTYP = 61\n", MF61, None),
+    ("[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC_MF6'\nFITTYP = 62\n", MF62, None),
+    ("[MODEL]\nPROPERTY_FILE_FORMAT = 'MF_61'\n", MF61, None),
+    ("[MODEL]\nPROPERTY_FILE_FORMAT = 'MF_61'\nFITTYP = 62\n", MF61, "suggests MF-Tyre 6.2"),
+    ("[MODEL]\nFITTYP = 61\nUSE_MODE = 124\n", MF61, None),
     ("[MODEL]\nPROPERTY_FILE_FORMAT = 'MCTYRE'\n", ModelKind.MC11, None),
     ("[MODEL]\nTYPE = 'MOTORCYCLE'\n", ModelKind.MC11, None),
     ("[LATERAL_COEFFICIENTS]\nPCY2 = 0.5\n", ModelKind.MC11, None),
@@ -252,11 +256,11 @@ def test_manual_example_values():
     ("[VERTICAL]\nFNOMIN = 4000\n", ModelKind.MF52, "names no model"),
     ("[MODEL]\nPROPERTY_FILE_FORMAT = 'PAC2002'\nTYPE = 'MOTORCYCLE'\n", ModelKind.MF52,
      "suggests MF-MCTyre 1.1"),
-    ("[MODEL]\nFITTYP = 61\n[STRUCTURAL]\nC_BX0 = 1\n", ModelKind.MF6X, "suggests SWIFT"),
+    ("[MODEL]\nFITTYP = 61\n[STRUCTURAL]\nC_BX0 = 1\n", MF61, "suggests SWIFT"),
 ])
 def test_detection(body, kind, note):
     detected, notes = detect_model(read_tir(body))
-    assert detected is kind
+    assert detected == kind
     if note is None:
         assert notes == []
     else:
@@ -266,7 +270,7 @@ def test_detection(body, kind, note):
 def test_mf6x_shared_keys_alone_do_not_make_mc():
     # PKY4, PEY5, QDZ10 exist in MF 6.x too: with FITTYP 61 they are no MC evidence.
     body = "[MODEL]\nFITTYP = 61\n[LATERAL_COEFFICIENTS]\nPKY4 = 2\nPEY5 = 0\nQDZ10 = 0\n"
-    assert detect_model(read_tir(body))[0] is ModelKind.MF6X
+    assert detect_model(read_tir(body))[0] == MF61
     bare = "[LATERAL_COEFFICIENTS]\nPKY4 = 2\nPEY5 = 0\n[ALIGNING_COEFFICIENTS]\nQDZ10 = 0\n"
     assert detect_model(read_tir(bare))[0] is ModelKind.MC11
 

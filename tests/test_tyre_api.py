@@ -159,18 +159,19 @@ def test_model_override_and_errors(tyre) -> None:
         load_tyre(MANUAL_TYRE, model="MF-Tyre 9")
 
 
-def test_mf6x_files_are_evaluated_only_on_request(shared_tir_dir) -> None:
+def test_mf6x_files_evaluate_as_their_own_model_and_as_asked(shared_tir_dir) -> None:
     path = shared_tir_dir / "dannyhsu_mf61_template_ws_after_sections.tir"
     if not path.exists():
         pytest.skip(f"{path.name} is not in the shared files")
     detected = load_tyre(path)
-    assert detected.model == ModelKind.MF6X
-    with pytest.raises(TyreFileError, match=r"MF 6\.x file.*--model mf6x"):
-        detected.evaluate(4000, 0, 0, 0)
-    assert sum("6.x" in w for w in detected.warnings) == 1  # one note, not two
-    asked = load_tyre(path, model=ModelKind.MF6X)
-    assert np.isfinite(float(asked.evaluate(4000, 0.1, 0.1, 0).Fx))
+    assert detected.model == "MF-Tyre 6.1" and detected.spec.takes_pressure
+    assert np.isfinite(float(detected.evaluate(4000, 0.1, 0.1, 0).Fx))
+    as_52 = load_tyre(path, model="mf52")
+    asked = load_tyre(path, model="mf6x")  # the 5.2 equations, as --model mf6x always did
+    assert asked.model == "MF-Tyre 6.x as 5.2"
     assert any("MF-Tyre 5.2 equations as asked" in w for w in asked.warnings)
+    a, b = asked.evaluate(4000, 0.1, 0.1, 0), as_52.evaluate(4000, 0.1, 0.1, 0)
+    assert float(a.Fx) == float(b.Fx) and float(a.Mz) == float(b.Mz)
 
 
 def test_mc11_is_dispatched_to_models_mfmc(monkeypatch, tyre) -> None:

@@ -104,7 +104,4 @@ def detect_model(doc: TirDocument) -> tuple[str, list[str]]:
             continue
         seen.add((other, why))
         notes.append(f"{why} suggests {other}, but {reason} says {kind}: read as {kind}")
-    note = registry.get(kind).load_note
-    if note:
-        notes.append(note)
     return kind, notes
