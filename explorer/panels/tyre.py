@@ -14,7 +14,15 @@ import math
 
 from models.schema import find
 
-LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")
+LAMBDA_GROUPS = ("pure slip", "combined slip", "transient")  # first, in this order
+
+
+def lambda_groups(specs) -> list[str]:
+    """The GUI groups of a model's λ: LAMBDA_GROUPS first, then any other group its
+    schema tables give (MF 6.x: "turn slip"), in table order."""
+    present = list(dict.fromkeys(spec.group for spec in specs))
+    return [g for g in LAMBDA_GROUPS if g in present] + [
+        g for g in present if g not in LAMBDA_GROUPS]
 
 
 def _si_unit(spec) -> str:
@@ -64,15 +72,17 @@ class TyreControls:
         spec = s.spec
         specs = spec.scaling_factors()
         where = f" ({spec.scaling_tables})" if spec.scaling_tables else ""
+        others = ", ".join(f"{p.key} {p.default:g}" for p in specs
+                           if isinstance(p.default, float) and p.default != 1.0)
         with self.lambda_tab:
             top = gui.add_markdown(
                 f"Scaling factors of **{spec.label}**{where}; hover a key for its "
-                "meaning. Default 1.")
+                f"meaning. Default 1{f' ({others})' if others else ''}.")
             self._handles.append(top)
             reset_all = gui.add_button("Reset all λ")
             reset_all.on_click(self.view.guard(lambda _e: self._reset_lambdas(None)))
             self._handles.append(reset_all)
-            for group in LAMBDA_GROUPS:
+            for group in lambda_groups(specs):
                 members = [spec for spec in specs if spec.group == group]
                 if not members:
                     continue
