@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from models.errors import TyreFileError
 from models.tir import read_tir
-from tests.conftest import MANUAL_TYRE, PRESETS, shared_tir_files
+from tests.conftest import MANUAL_TYRE, PRESETS, SHARED, shared_tir_files
 
 NEGATIVE = "jcmadsen_NOT_TNO_matlab_style_235_60R16.tir"
 REAL = [p for p in shared_tir_files() if p.name != NEGATIVE]
@@ -41,6 +41,22 @@ def test_real_files_round_trip_byte_identical(shared_tir_dir, path):
     assert doc.with_values({}).to_bytes() == data
     # also when the text is rebuilt from the parsed lines, not returned as read
     assert doc.text().encode(doc._encoding) == data
+
+
+TIR6 = SHARED / "tyre-files" / "tir6"
+TIR6_FILES = sorted(TIR6.glob("*.tir")) if TIR6.is_dir() else []
+
+
+@pytest.mark.parametrize("path", TIR6_FILES or [None], ids=lambda p: p.name if p else "absent")
+def test_mf6x_files_round_trip_byte_identical(path):
+    if path is None:
+        pytest.skip(f"MF 6.x example files not available: {TIR6} is absent")
+    data = path.read_bytes()
+    doc = read_tir(path)
+    assert doc.to_bytes() == data
+    assert doc.with_values({}).to_bytes() == data
+    assert doc.text().encode(doc._encoding) == data  # rebuilt from the parsed lines
+    assert b"\r\n" in data  # these two are CRLF files: the endings survive too
 
 
 @pytest.mark.parametrize("path", PRESET_TYRES, ids=lambda p: p.name)

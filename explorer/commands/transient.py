@@ -109,6 +109,7 @@ def run(args: argparse.Namespace) -> int:
             f"σα = {response.sigma_alpha:.4g} m; at {response.frequency[worst]:g} Hz gain "
             f"{response.normalised_gain[worst]:.3f} of static, phase "
             f"{response.phase[worst]:.1f}°")  # fmt: skip
+        _say_pressure(args.tyre, tyre)
         return 0
     if args.manoeuvre == "step-alpha":
         alpha = args.alpha if args.alpha is not None else math.radians(1.0)
@@ -139,4 +140,12 @@ def run(args: argparse.Namespace) -> int:
         f"σ = {sigma0:.4g} m{tau}; {change}")
     for note in run_.notes:
         say(f"{args.tyre}: {note}")
+    _say_pressure(args.tyre, tyre)
     return 0
+
+
+def _say_pressure(name: str, tyre) -> None:
+    """A model with inflation pressure runs at the file's INFLPRES: said, not implied."""
+    if tyre.spec.takes_pressure:
+        pressure = tyre.spec.pressure_range(tyre.params)[2]
+        say(f"{name}: at the file's inflation pressure INFLPRES = {pressure / 1e3:g} kPa")

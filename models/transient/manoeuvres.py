@@ -20,7 +20,13 @@ import numpy as np
 
 from models.transient.relaxation import relaxation_lengths
 from models.transient.signals import Sine, Step
-from models.transient.simulate import TransientRun, simulate, time_grid, transient_use_mode
+from models.transient.simulate import (
+    TransientRun,
+    run_use_mode,
+    simulate,
+    time_grid,
+    transient_use_mode,
+)
 from models.use_mode import parse_use_mode
 
 Array = np.ndarray
@@ -148,7 +154,7 @@ def frequency_sweep(
     if not speed or not math.isfinite(speed):
         raise ValueError("a frequency sweep needs a rolling speed")
     Fz_value = tyre.params["FNOMIN"] if Fz is None else float(Fz)
-    mode = transient_use_mode(tyre.use_mode if use_mode is None else use_mode)
+    mode = transient_use_mode(run_use_mode(tyre, use_mode))
     _, sigma_alpha, _ = relaxation_lengths(
         tyre, Fz_value, gamma, speed, use_mode=parse_use_mode(mode).value, limits=limits
     )

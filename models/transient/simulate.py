@@ -116,6 +116,17 @@ def transient_use_mode(use_mode: int) -> int:
     return -value if mode.mirrored else value
 
 
+def run_use_mode(tyre, use_mode: int | None) -> int:
+    """``use_mode``, or the tyre's USE_MODE as its model reads it (MF 6.x: 124 → 4)."""
+    if use_mode is not None:
+        return use_mode
+    steady = tyre.spec.steady_use_mode(tyre.use_mode)
+    if abs(steady) > 4:
+        raise ValueError(f"USE_MODE {tyre.use_mode}: a transient run has no turn slip; "
+                         "give a use_mode of 11–14")
+    return steady
+
+
 def time_grid(duration: float, dt: float, start: float = 0.0) -> Array:
     """``start, start + dt, …, start + duration`` (the end included, dt adjusted to fit)."""
     if not (duration > 0.0 and dt > 0.0):
@@ -158,11 +169,12 @@ def simulate(
         raise ValueError("give the lateral slip as alpha or as Vsy, not both")
     if initial not in ("rest", "steady"):
         raise ValueError("initial must be 'rest' or 'steady'")
-    mode_value = transient_use_mode(tyre.use_mode if use_mode is None else use_mode)
+    file_mode = tyre.use_mode if use_mode is None else None
+    mode_value = transient_use_mode(run_use_mode(tyre, use_mode))
     mode = parse_use_mode(mode_value)
     steady_mode = mode.value  # the steady-state part, sign kept (14 → 4)
     notes: list[str] = []
-    if tyre.use_mode and abs(tyre.use_mode) >= 20 and use_mode is None:
+    if file_mode is not None and 20 <= abs(file_mode) < 30:  # Table 18's rigid-ring digit
         notes.append("SWIFT USE_MODE 2x simulated without the rigid ring (as 1x)")
 
     # -- the inputs at every node: right limits (the instant itself) and left limits
