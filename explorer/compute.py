@@ -172,6 +172,7 @@ POINT_QUANTITIES = (
     "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
     "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
+    "dpi", "p_eval",  # models with inflation pressure (MF-Tyre 6.x)
 )
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")

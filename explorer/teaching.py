@@ -39,8 +39,9 @@ def _row(name: str, eqs: str, x: str, p: Mapping[str, float], s: str, units: dic
             f"{v('E' + s)} | {v('SH' + s)} | {SV} | {K} |")
 
 
-def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
-    """The formula, the coefficient table and what each coefficient does."""
+def teaching_markdown(p: Mapping[str, float], point_text: str, after_table: str = "") -> str:
+    """The formula, the coefficient table and what each coefficient does;
+    ``after_table`` (markdown) follows the table (the pressure factors of MF 6.x)."""
     rows = [
         _row("F<sub>x0</sub>", "(17)–(27)", "κ + S<sub>Hx</sub>", p, "x",
              {"Dx": "N", "SVx": "N", "Kx": "N"}),
@@ -69,6 +70,7 @@ def teaching_markdown(p: Mapping[str, float], point_text: str) -> str:
         "|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
+        *([after_table, ""] if after_table else []),
         "**Drawn on the F<sub>y0</sub>–α plot below** (κ = 0, so F<sub>y</sub> = "
         "F<sub>y0</sub>):",
         f"- peak **D<sub>y</sub> = {fmt(peak)} N** = μ<sub>y</sub>·F<sub>z</sub> "

@@ -274,7 +274,7 @@ class TabView:
         (the caller holds the GUI lock and batches the messages)."""
         new_tyre = state.tyre is not self._last_tyre
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
-        self.curves_panel.draw_text(curves, point_text(state))
+        self.curves_panel.draw_text(curves, point_text(state), state.tyre.params)
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)

@@ -200,3 +200,31 @@ def test_turn_slip_setting_reaches_the_model():
     expected = tyre.evaluate(4000.0, 0.0, alpha, 0.0, 16.0, phit=0.1, turn_slip=True).Mz
     np.testing.assert_allclose(on.plots["Mz_alpha"].current.y, expected, atol=1e-9)
     assert not np.allclose(on.plots["Mz_alpha"].current.y, off.plots["Mz_alpha"].current.y)
+
+
+# --- the teaching view's pressure factors -------------------------------------------------
+def test_teaching_pressure_factors_are_the_models_own_ratios():
+    """Each factor written out equals the model's quantity at p over the same at NOMPRES
+    (κ = α = γ = 0, so ζ = 1 and only the pressure differs)."""
+    from explorer.teaching_pressure import FACTORS, pressure_factor, pressure_markdown
+
+    tyre = load_tyre(MF61_FILE)
+    point = OperatingPoint(Fz=4000.0, p=2.2e5, Vx=16.0)
+    curves = compute_curves(tyre, tyre, point, Settings(), plots=["teach_Fy"])
+    dpi = curves.point["dpi"]
+    assert dpi == pytest.approx((2.2e5 - 2.6e5) / 2.6e5, rel=1e-12)
+    at_p = tyre.evaluate(4000.0, 0.0, 0.0, 0.0, 16.0, p=2.2e5)
+    at_0 = tyre.evaluate(4000.0, 0.0, 0.0, 0.0, 16.0, p=tyre.params["NOMPRES"])
+    quantity = {"(4.E13)": "mux", "(4.E15)": "Kx", "(4.E23)": "muy", "(4.E30)": "Kyg0",
+                "(A60)": "Dt"}
+    for what, eq, terms, sign in FACTORS:
+        if eq in quantity:
+            name = quantity[eq]
+            ratio = float(at_p[name]) / float(at_0[name])
+            assert pressure_factor(tyre.params, terms, sign, dpi) == pytest.approx(
+                ratio, rel=1e-9), what
+    text = pressure_markdown(curves.point, tyre.params)
+    assert "p = 220.0 kPa" in text and "(4.E25)" in text
+    plain = load_tyre(MF61_FILE, model="mf52")
+    plain_curves = compute_curves(plain, plain, point, Settings(), plots=["teach_Fy"])
+    assert pressure_markdown(plain_curves.point, plain.params) == ""

@@ -10,6 +10,7 @@ from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import teaching_markdown
+from explorer.teaching_pressure import pressure_markdown
 
 
 class CurvesPanel:
@@ -51,9 +52,11 @@ class CurvesPanel:
             self.view_buttons.options = button_labels(self.views.current)
         return switched
 
-    def draw_text(self, curves, point_text: str) -> None:
+    def draw_text(self, curves, point_text: str, params=None) -> None:
+        """The teaching text (``params``: the tyre's, for the pressure factors)."""
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
-            text = teaching_markdown(curves.point, point_text)
+            pressure = pressure_markdown(curves.point, params) if params is not None else ""
+            text = teaching_markdown(curves.point, point_text, pressure)
             if text != self._last_teaching:
                 self.teaching.content = text
                 self._last_teaching = text
