@@ -18,6 +18,11 @@ Over 50 slider changes each (arrow key on a focused slider thumb, one change at 
 Targets on this machine (issue 4): server ≤ 5 ms at p95, end to end ≤ 150 ms at p95,
 for the operating-point slider (Fz) with the default curves. The λ slider (LMUY) and the
 load + camber families are measured too and reported against the same targets.
+
+``gui_latency.py [TYRE.tir ...]``: the tyres to load (default: the explorer's default
+tyre, then the MF-Tyre 6.1 example of ../shared/tyre-files/tir6 when it is there, issue
+12); for a model with inflation pressure the pressure slider and the pressure family are
+measured too.
 """
 
 from __future__ import annotations
@@ -92,8 +97,8 @@ async def _probe_send(self, message, *args, **kwargs):
     return result
 websockets.asyncio.server.ServerConnection.send = _probe_send
 
-from explorer.app import ExplorerApp
-app = ExplorerApp(port=0, verbose=False)
+from explorer.app import DEFAULT_TYRE, ExplorerApp
+app = ExplorerApp(sys.argv[1] if len(sys.argv) > 1 else DEFAULT_TYRE, port=0, verbose=False)
 print(json.dumps({"url": app.url}), flush=True)
 for line in sys.stdin:
     command = line.strip()
@@ -112,9 +117,10 @@ app.stop()
 
 
 class Server:
-    def __init__(self) -> None:
+    def __init__(self, tyre: Path | None = None) -> None:
         self.process = subprocess.Popen(
-            [sys.executable, "-c", SERVER], cwd=ROOT, stdin=subprocess.PIPE,
+            [sys.executable, "-c", SERVER, *([str(tyre)] if tyre else [])], cwd=ROOT,
+            stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         self.url = self._read_json()["url"]
 
@@ -196,13 +202,15 @@ def _report(name: str, server, e2e, parts, handoffs) -> None:
           f"{len(e2e)} changes)")
 
 
-def main() -> int:
-    if not CHROMIUM.exists():
-        print(f"skipped: {CHROMIUM} is absent (make chromium)")
-        return 0
+MF61_EXAMPLE = ROOT.parent / "shared" / "tyre-files" / "tir6" / \
+    "mfeval_mf61_example_pressure_turnslip_crlf.tir"
+
+
+def _run(tyre: Path | None) -> None:
+    """Every measurement with ``tyre`` loaded (None: the explorer's default tyre)."""
     from playwright.sync_api import sync_playwright
 
-    server = Server()
+    server = Server(tyre)
     try:
         with sync_playwright() as p:
             context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
@@ -214,11 +222,17 @@ def main() -> int:
             time.sleep(1.0)
             dismiss_notifications(page)
             forces = ["Fy_alpha", "Fx_kappa"]
-            print(f"GUI latency, {CHANGES} slider changes each, headless Chromium "
-                  "(software WebGL), view 'Forces' (Fy–α and Fx–κ on screen); load average "
-                  f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
+            name = tyre.name if tyre else "the default tyre"
+            print(f"GUI latency with {name}, {CHANGES} slider changes each, headless "
+                  "Chromium (software WebGL), view 'Forces' (Fy–α and Fx–κ on screen); "
+                  f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
             _report("Fz slider (operating point), default curves",
                     *_measure(page, server, "Fz (N)", forces))
+            pressure = page.get_by_text("p (kPa)", exact=True).first
+            has_pressure = pressure.count() > 0 and pressure.is_visible()
+            if has_pressure:
+                _report("p slider (inflation pressure), default curves",
+                        *_measure(page, server, "p (kPa)", forces))
             page.get_by_role("tab", name="Scaling λ", exact=True).first.click()
             time.sleep(0.5)
             # λμy moves Fy only (α = 0: Fx does not see it), so only Fy–α is redrawn.
@@ -231,9 +245,30 @@ def main() -> int:
             time.sleep(1.0)
             _report("Fz slider with load and camber families on",
                     *_measure(page, server, "Fz (N)", forces, key="ArrowLeft"))
+            if has_pressure:
+                page.get_by_text("Pressure family").first.click()
+                time.sleep(1.0)
+                _report("p slider with load, camber and pressure families on",
+                        *_measure(page, server, "p (kPa)", forces, key="ArrowLeft"))
             context.close()
     finally:
         server.close()
+    print()
+
+
+def main() -> int:
+    if not CHROMIUM.exists():
+        print(f"skipped: {CHROMIUM} is absent (make chromium)")
+        return 0
+    tyres: list[Path | None] = [Path(a) for a in sys.argv[1:]]
+    if not tyres:
+        tyres = [None]
+        if MF61_EXAMPLE.exists():
+            tyres.append(MF61_EXAMPLE)
+        else:
+            print(f"(MF 6.x run skipped: {MF61_EXAMPLE} is absent)")
+    for tyre in tyres:
+        _run(tyre)
     return 0
 
 
