@@ -110,3 +110,18 @@ def test_teaching_view_shows_the_pressure_factors(open_page, artifacts_dir):
     assert page.get_by_text("(4.E23)").first.is_visible()
     page.screenshot(path=artifacts_dir / "gui_mf61_teaching.png", full_page=True)
     assert page.errors == []
+
+
+def test_switching_to_a_model_without_pressure_hides_its_controls(open_page):
+    page = open_page()
+    view = page.view
+    click(page, labelled(page, "Model"))
+    option = page.get_by_role("option", name="MF-Tyre 5.2", exact=True)
+    option.wait_for(timeout=15_000)
+    click(page, option)
+    assert _wait_until(lambda: view.session.model == "MF-Tyre 5.2")
+    label = page.locator("label").filter(has_text="p (kPa)").first
+    label.wait_for(state="hidden", timeout=15_000)
+    assert not page.get_by_text("Turn slip", exact=True).first.is_visible()
+    assert not page.get_by_text("Pressure family", exact=True).first.is_visible()
+    assert page.errors == []
