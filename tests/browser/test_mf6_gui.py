@@ -125,3 +125,17 @@ def test_switching_to_a_model_without_pressure_hides_its_controls(open_page):
     assert not page.get_by_text("Turn slip", exact=True).first.is_visible()
     assert not page.get_by_text("Pressure family", exact=True).first.is_visible()
     assert page.errors == []
+
+
+def test_scaling_tab_has_the_6x_groups(open_page, artifacts_dir):
+    from tests.browser.test_curves_gui import _open_tab
+
+    page = open_page()
+    _open_tab(page, "Scaling λ")
+    turn = [s.key for s in page.view.session.spec.scaling_factors() if s.group == "turn slip"]
+    folder = page.get_by_text(f"Turn slip ({len(turn)})", exact=True).first
+    folder.wait_for(timeout=15_000)
+    click(page, folder)
+    page.locator("label").filter(has_text=turn[0]).first.wait_for(timeout=15_000)
+    page.screenshot(path=artifacts_dir / "gui_mf61_scaling.png")
+    assert page.errors == []
