@@ -113,7 +113,6 @@ class ModelSpec:
     fixed: Mapping[str, float] = field(default_factory=dict)  # values the backend is
     # prepared with whatever the file says (FITTYP 62: MF-Tyre 6.2's loaded radius)
 
-
     # -- the backend ----------------------------------------------------------------
     def backend(self) -> ModelBackend:
         """The model's module (imported on first use; then a sys.modules look-up)."""
@@ -149,27 +148,45 @@ class ModelSpec:
 
     def pressure_range(self, params: Mapping[str, float]) -> tuple[float, float, float]:
         """(lo, hi, default) inflation pressure in Pa: [PRESMIN, PRESMAX] and INFLPRES
-        (NOMPRES where INFLPRES is missing; a missing or inverted range spans ±50 % of
-        it). Raises ValueError for a model without pressure."""
+        (NOMPRES where INFLPRES is missing); where the file gives no valid range, the span
+        the GUI offers is ±PRESSURE_SPAN of the default (:meth:`pressure_range_note` says
+        so). Raises ValueError for a model without pressure."""
         if not self.takes_pressure:
             raise ValueError(f"{self.kind} takes no inflation pressure")
         lo_key, hi_key, inflation_key, nominal_key = self.pressure_keys
-
-        def positive(key: str) -> float | None:
-            value = params.get(key)
-            if isinstance(value, int | float) and math.isfinite(value) and value > 0:
-                return float(value)
-            return None
-
-        nominal = positive(nominal_key) or 2.0e5
-        default = positive(inflation_key) or nominal
-        lo, hi = positive(lo_key), positive(hi_key)
+        nominal = _positive(params, nominal_key) or FALLBACK_PRESSURE
+        default = _positive(params, inflation_key) or nominal
+        lo, hi = _positive(params, lo_key), _positive(params, hi_key)
         if lo is None or hi is None or not lo < hi:
-            lo, hi = 0.5 * default, 1.5 * default
+            lo, hi = (1.0 - PRESSURE_SPAN) * default, (1.0 + PRESSURE_SPAN) * default
         return lo, hi, default
+
+    def pressure_range_note(self, params: Mapping[str, float]) -> str | None:
+        """What :meth:`pressure_range` made up, in words (None: all from the file)."""
+        lo_key, hi_key, inflation_key, nominal_key = self.pressure_keys
+        lo, hi = _positive(params, lo_key), _positive(params, hi_key)
+        notes = []
+        if lo is None or hi is None or not lo < hi:
+            notes.append(f"no valid {lo_key}/{hi_key} in the file (the model sets no "
+                         f"pressure limit): ±{PRESSURE_SPAN:.0%} of {inflation_key} offered")
+        if _positive(params, inflation_key) is None and _positive(params, nominal_key) is None:
+            notes.append(f"no {inflation_key} or {nominal_key}: "
+                         f"{FALLBACK_PRESSURE / 1e3:g} kPa offered")
+        return "; ".join(notes) or None
 
     def __str__(self) -> str:
         return self.kind
+
+
+PRESSURE_SPAN = 0.5  # ± of the default pressure offered where a file has no PRESMIN/PRESMAX
+FALLBACK_PRESSURE = 2.0e5  # Pa, offered only where a file has neither INFLPRES nor NOMPRES
+
+
+def _positive(params: Mapping[str, float], key: str) -> float | None:
+    value = params.get(key)
+    if isinstance(value, int | float) and math.isfinite(value) and value > 0:
+        return float(value)
+    return None
 
 
 # --- the registry ------------------------------------------------------------------

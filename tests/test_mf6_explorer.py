@@ -228,3 +228,19 @@ def test_teaching_pressure_factors_are_the_models_own_ratios():
     plain = load_tyre(MF61_FILE, model="mf52")
     plain_curves = compute_curves(plain, plain, point, Settings(), plots=["teach_Fy"])
     assert pressure_markdown(plain_curves.point, plain.params) == ""
+
+
+def test_a_file_without_a_pressure_range_says_what_the_slider_offers(tmp_path, capsys):
+    text = MF61_FILE.read_bytes().decode("latin-1")
+    kept = [line for line in text.splitlines(keepends=True)
+            if not line.startswith(("PRESMIN", "PRESMAX"))]
+    path = tmp_path / "no_range.tir"
+    path.write_bytes("".join(kept).encode("latin-1"))
+    tyre = load_tyre(path)
+    assert tyre.spec.pressure_range(tyre.params) == (1.3e5, 3.9e5, 2.6e5)  # ±50 % of 260
+    assert "no valid PRESMIN/PRESMAX" in tyre.spec.pressure_range_note(tyre.params)
+    assert load_tyre(MF61_FILE).spec.pressure_range_note(load_tyre(MF61_FILE).params) is None
+    assert run(check, path) == 0
+    line = capsys.readouterr().out
+    assert ("pressure 130–390 kPa (INFLPRES 260 kPa) (no valid PRESMIN/PRESMAX in the file "
+            "(the model sets no pressure limit): ±50% of INFLPRES offered)") in line

@@ -73,11 +73,13 @@ def summary_line(doc: TirDocument, model: str, notes: list[str]) -> str:
     missing = doc.missing_keys(defaults_model(model))
     warnings = all_warnings(doc, model)
     pressure = pressure_range(doc, model)
+    made_up = registry.get(model).pressure_range_note(doc.numeric_params()) if pressure else None
     parts = [
         f"{doc.name}: {model}",
         f"{len(doc.numeric_params())} parameters, {len(missing)} from defaults",
         f"units {unit_summary(doc)}",
-        *([pressure_text(*pressure)] if pressure else []),
+        *([pressure_text(*pressure) + (f" ({made_up})" if made_up else "")]
+          if pressure else []),
     ]
     if notes:
         parts.append(_counted(notes, "note", [_shorten(n, _NOTE_LENGTH) for n in notes]))

@@ -66,9 +66,7 @@ class InputsPanel:
             lo, hi, now = self._pressure_kpa()
             self.pressure = gui.add_slider(
                 "p (kPa)", min=lo, max=hi, step=PRESSURE_STEP_KPA, initial_value=now,
-                visible=s.spec.takes_pressure,
-                hint="Inflation pressure p, PRESMIN…PRESMAX of the file; starts at "
-                     "INFLPRES (dp_i = (p − NOMPRES)/NOMPRES)")
+                visible=s.spec.takes_pressure, hint=self._pressure_hint())
             self.pressure.on_update(guard(self._on_pressure, on_loop=True))
             self.turn_slip = gui.add_checkbox(
                 "Turn slip", initial_value=s.settings.turn_slip,
@@ -136,6 +134,13 @@ class InputsPanel:
             return f"file: {mode}"
         return f"file: {mode} → {steady}"
 
+    def _pressure_hint(self) -> str:
+        s = self.session
+        made_up = (s.spec.pressure_range_note(s.tyre.params) if s.spec.takes_pressure
+                   else None)
+        return ("Inflation pressure p, PRESMIN…PRESMAX of the file; starts at INFLPRES "
+                "(dp_i = (p − NOMPRES)/NOMPRES)" + (f". Note: {made_up}" if made_up else ""))
+
     def _pressure_kpa(self) -> tuple[float, float, float]:
         """(lo, hi, now) of the pressure slider in kPa (a placeholder range while the
         model takes no pressure and the slider is hidden)."""
@@ -165,6 +170,7 @@ class InputsPanel:
         self.pressure.min, self.pressure.max = lo, hi
         self.pressure.value = now
         self.pressure.visible = spec.takes_pressure
+        self.pressure.hint = self._pressure_hint()
         self.pressure_family.visible = spec.takes_pressure
         self.turn_slip.visible = spec.takes_turn_slip
         self.phit.visible = spec.takes_turn_slip and s.settings.turn_slip
