@@ -195,7 +195,7 @@ def test_robust_for_every_shared_file() -> None:
             tyre = load_tyre(path)
         except TyreFileError:  # files made to be rejected; the reader's tests cover them
             continue
-        if tyre.model.value not in ("MF-Tyre 5.2", "SWIFT-Tyre 1.0"):
+        if tyre.model not in ("MF-Tyre 5.2", "SWIFT-Tyre 1.0"):
             continue
         for limits in (True, False):
             r = tyre.evaluate(Fz, kappa, alpha, gamma, limits=limits)
