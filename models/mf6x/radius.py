@@ -39,7 +39,8 @@ def effective_rolling_radius(p: MF6Parameters, Fz_raw, kappa_raw, Vx, dpi
     fz = Fz_raw / p.Fz0
     sink = (p.Fz0 / vertical_stiffness(p, dpi)) * (p.DREFF * np.arctan(p.BREFF * fz)
                                                    + p.FREFF * fz)
-    Re = np.full(np.broadcast(fz, kappa_raw, Vx, dpi).shape, p.R0 * 0.965)
+    # start from R_e without the speed growth (q_V1 = 0): one or two steps then converge
+    Re = np.broadcast_to(p.R0 * p.Q_RE0 - sink, np.broadcast(fz, kappa_raw, Vx, dpi).shape)
     spin_speed = (1.0 + kappa_raw) * Vx
     for _ in range(RE_ITERATIONS):
         omega = spin_speed / Re
@@ -51,6 +52,17 @@ def effective_rolling_radius(p: MF6Parameters, Fz_raw, kappa_raw, Vx, dpi
             break
     omega = spin_speed / Re
     return Re, free_radius(p, omega), omega
+
+
+def load_61(p: MF6Parameters, rho, Fx, Fy, omega, dpi) -> Array:
+    """(A3.3) the vertical force of MF-Tyre 6.1 from the deflection ρ with speed, pressure
+    and the horizontal forces: F_z = (q_Fz1·ρ/R0 + q_Fz2·(ρ/R0)²)·(1 + q_V2·R0|Ω|/V0
+    − (q_Fcx·F_x/F_z0)² − (q_Fcy·F_y/F_z0)²)·(1 + p_Fz1·dp_i)·F_z0 (0 for ρ ≤ 0)."""
+    x = np.maximum(rho, 0.0) / p.R0
+    fx, fy = p.Q_FCX * Fx / p.Fz0, p.Q_FCY * Fy / p.Fz0
+    effects = (1.0 + p.Q_V2 * (p.R0 / p.LONGVL) * np.abs(omega) - fx * fx - fy * fy) \
+        * (1.0 + p.PFZ1 * dpi)
+    return (p.Q_FZ1 * x + p.Q_FZ2 * x * x) * effects * p.Fz0
 
 
 def deflection_61(p: MF6Parameters, Fz, Fx, Fy, omega, dpi) -> Array:
@@ -121,6 +133,7 @@ def loaded_radius_62(p: MF6Parameters, Fz_target, gamma, Fx, Fy, omega, Romega, 
     side = np.zeros(shape)
     for _ in range(RL_ITERATIONS):
         r = np.where(above, hi, (lo * f_hi - hi * f_lo) / (f_hi - f_lo + (f_hi == f_lo)))
+        r = np.minimum(np.maximum(r, lo), hi)  # stays in [R_lo, R_Ω] even without a root
         fr = f(r)
         if np.all(above | (np.abs(fr) <= tol)):
             break
