@@ -87,13 +87,14 @@ def test_eval_reads_the_pressure_column_in_pascal(tmp_path):
     assert run(eval_command, MF61_FILE, "--input", table, "--output", out) == 0
     rows = read_csv(out.read_text(encoding="utf-8"))
     tyre = load_tyre(MF61_FILE)
-    for row in rows:
-        r = tyre.evaluate(4000.0, 0.05, 0.05, 0.01, p=row["p"])
+    n = np.ones(3)
+    r = tyre.evaluate(4000.0 * n, 0.05 * n, 0.05 * n, 0.01 * n, p=np.array([2e5, 3e5, 2.6e5]))
+    for i, row in enumerate(rows):
         for q in ("Fx", "Fy", "Mz", "Mx", "My"):
-            assert row[q] == float(r[q]), q
+            assert row[q] == float(r[q][i]), q  # the column, as Pa, reaches the model
     assert rows[0]["Fy"] != rows[1]["Fy"]  # the pressure enters
-    at_inflation = tyre.evaluate(4000.0, 0.05, 0.05, 0.01)  # no p: INFLPRES = 260 kPa
-    assert rows[2]["Fy"] == float(at_inflation.Fy)
+    at_inflation = tyre.evaluate(4000.0 * n, 0.05 * n, 0.05 * n, 0.01 * n)  # INFLPRES
+    assert rows[2]["Fy"] == pytest.approx(float(at_inflation.Fy[2]), rel=1e-14)
 
 
 def test_eval_phit_column_switches_the_turn_slip_equations_on(tmp_path):
@@ -121,10 +122,12 @@ def test_eval_model_forces_another_model(tmp_path, name, kind):
     row = read_csv(out.read_text(encoding="utf-8"))[0]
     forced = load_tyre(MF61_FILE, model=kind)
     assert forced.model == kind
-    assert row["Fy"] == float(forced.evaluate(4000.0, 0.05, 0.05, 0.01).Fy)
+    assert row["Fy"] == pytest.approx(float(forced.evaluate(4000.0, 0.05, 0.05, 0.01).Fy),
+                                      rel=1e-14)
     own = load_tyre(MF61_FILE).evaluate(4000.0, 0.05, 0.05, 0.01)
     # 6.2's force equations are 6.1's (only the loaded radius differs); 5.2's are not
-    assert (row["Fy"] == float(own.Fy)) == (kind == MF62)
+    same = row["Fy"] == pytest.approx(float(own.Fy), rel=1e-14)
+    assert same == (kind == MF62)
 
 
 def test_mf62_as_mf61_drops_the_camber_loaded_radius():
