@@ -31,7 +31,8 @@ from types import MappingProxyType
 import numpy as np
 
 from explorer.batch import Batch
-from explorer.plot_specs import PLOT_SPECS, PlotSpec
+from explorer.construction import Construction
+from explorer.plot_specs import OWN_BLOCKS, PLOT_SPECS, PlotSpec
 from explorer.ranges import InputRange, nominal_load, slider_ranges
 
 DEG = math.pi / 180.0
@@ -41,15 +42,20 @@ N_KAPPA = 181  # points of a κ sweep (denser near κ = 0)
 N_GAMMA = 91
 N_LOAD = 91
 N_SPEED = 61
-N_ELLIPSE = 61  # κ points of each constant-α curve of the friction circle
+N_ELLIPSE = 61  # κ (α) points of each constant-α (κ) curve of the friction circles
 ELLIPSE_ALPHAS_DEG = (-8.0, -4.0, -2.0, 2.0, 4.0, 8.0)  # constant-α curves of Fy–Fx
+ELLIPSE_KAPPAS = (-0.1, -0.05, -0.02, 0.02, 0.05, 0.1)  # constant-κ curves of Fy–Fx–α
+N_ELLIPSE_RING = 97  # points of the friction ellipse
 LOAD_FAMILY = (0.5, 1.0, 1.5)  # × Fz0 (FNOMIN)
 PRESSURE_FAMILY = ("PRESMIN", "INFLPRES", "PRESMAX")  # of the model's pressure range
 CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 # Motorcycle tyres (MF-MCTyre files are fitted to ±60°): when the γ slider reaches ±30°.
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
-ROLES = ("current", "baseline", "family", "marker", "guide", "origin")
+ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
+         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
+# "guide": a construction line that does not set the y range; "level": one that does
+# (the peaks and asymptotes of the teaching plot stay inside the axes).
 
 
 
@@ -63,6 +69,9 @@ CURVE_PLOTS: Mapping[str, PlotSpec] = MappingProxyType(
 PLOT_BLOCKS: Mapping[str, str] = MappingProxyType(
     {key: spec.block for key, spec in PLOT_SPECS.items()})
 PLOT_KEYS = tuple(PLOT_BLOCKS)
+# What "every plot" means when none are named: the plots of the one batch (the
+# Transient view's step responses are time simulations, computed only when asked for).
+DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 
 
@@ -90,6 +99,11 @@ class Settings:
     camber_family: bool = False
     pressure_family: bool = False  # models that take pressure: PRESSURE_FAMILY
     turn_slip: bool = False  # models with turn slip: its equations, at OperatingPoint.phit
+    sensitivity_key: str = "LMUY"  # the parameter of the Sensitivity view's fan
+    sensitivity_plot: str = "Fy_alpha"  # the plot it fans
+    # The playground's B, C, D, E, SH, SV (explorer.playground) and the previous setting
+    playground: tuple[float, ...] = (10.0, 1.9, 1.0, 0.97, 0.0, 0.0)
+    playground_previous: tuple[float, ...] | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -126,10 +140,11 @@ class Plot:
         raise KeyError(label)
 
     def y_extent(self) -> tuple[float, float]:
-        """Min and max over every series but the guides, NaN ignored; (0, 0) if none.
+        """Min and max over every series but the guides (levels count), NaN ignored;
+        (0, 0) if none.
 
         A series without a finite minimum (maximum) does not count for it."""
-        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]
+        ys = [s.y for s in self.series if s.role != "guide" and len(s.y)]  # levels count
         if not ys:
             return (0.0, 0.0)
         # Fast path, same result: if the NaN-skipping min and max over all the series
@@ -160,6 +175,13 @@ class CurveSet:
     clipped: dict[str, bool]  # which inputs of the operating point the limits changed
     evaluations: int  # Tyre.evaluate calls made for this set (1, or 2 with a new baseline)
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
+    # The comparison tyre (B): its samples and outputs at the point (to cache), or None
+    comparison_samples: tuple | None = field(default=None, repr=False)
+
+    @property
+    def comparison_point(self) -> Mapping[str, float]:
+        """The comparison tyre's outputs at the operating point ({} without one)."""
+        return self.comparison_samples[1] if self.comparison_samples else {}
 
 
 
@@ -171,12 +193,16 @@ POINT_QUANTITIES = (
     "Bt", "Ct", "Dt", "Et", "SHt", "alpha_t", "t", "Mzr", "Dr", "Br",
     "Gxa", "Gyk", "SVyk", "Fx0", "Fy0", "Re", "dfz", "muy", "mux",
     "Bgam", "Cgam", "Egam", "Kgam", "gamma_y",  # MF-MCTyre's camber part of (128)
+    "Fy_prime", "s", "Fy0_gamma0",  # the M_z parts (76), (143)
+    "Bxa", "Cxa", "Exa", "SHxa", "Byk", "Cyk", "Eyk", "SHyk", "DVyk",  # (56)–(75)
     "Fz_eval", "kappa_eval", "alpha_eval", "gamma_eval",
     "dpi", "p_eval",  # models with inflation pressure (MF-Tyre 6.x)
 )
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
-TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t"})
+TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t", "teach_Fx", "teach_Mz"})
+# Read for the M_z parts: (76) −t·F'_y + M_zr + s·F_x; (41) / (143) −t·F_y0 + M_zr.
+MZ_PART_QUANTITIES = ("Mzr", "Fy_prime", "s", "Fy0", "Fy0_gamma0")
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
 
 
@@ -289,6 +315,16 @@ class _Sweeps:
         """deg, the current α last."""
         return (*ELLIPSE_ALPHAS_DEG, self._point.alpha / DEG)
 
+    @property
+    def ellipse_alpha(self) -> np.ndarray:
+        """deg: the α sweep of each constant-κ curve."""
+        return _grid(self._ranges["alpha"], N_ELLIPSE)
+
+    @property
+    def ellipse_kappas(self) -> tuple[float, ...]:
+        """The constant κ of the α sweeps, the current κ last."""
+        return (*ELLIPSE_KAPPAS, self._point.kappa)
+
 
 def _sweeps(point: OperatingPoint, ranges: Mapping[str, InputRange]) -> _Sweeps:
     return _Sweeps(point, ranges)
@@ -309,6 +345,14 @@ def pressure_of(tyre, point: OperatingPoint) -> Pressure | None:
         return None
     lo, hi, default = spec.pressure_range(tyre.params)
     return Pressure(default if point.p is None else point.p, (lo, default, hi))
+
+
+def point_inputs(tyre, point: OperatingPoint, settings: Settings) -> dict[str, object]:
+    """Every extra keyword input of ``tyre.evaluate`` at the point (p=, phit=, turn_slip=
+    for the models that take them): for evaluations outside a Batch."""
+    pressure = pressure_of(tyre, point)
+    extra = model_inputs(tyre, point, settings)
+    return {**extra, "p": pressure.now} if pressure is not None else extra
 
 
 def model_inputs(tyre, point: OperatingPoint, settings: Settings) -> dict[str, object]:
@@ -345,8 +389,15 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
         ea = np.asarray(sw.ellipse_alphas if all_ellipse_rows else sw.ellipse_alphas[-1:])
         add("ellipse", Fz=p.Fz, kappa=sw.ellipse_kappa[None, :],
             alpha=ea[:, None] * DEG, gamma=p.gamma, Vx=p.Vx)
+    if "ellipse_a" in blocks:
+        # Friction circle: α sweeps at constant κ (rows), the current κ last.
+        ek = np.asarray(sw.ellipse_kappas if all_ellipse_rows else sw.ellipse_kappas[-1:])
+        add("ellipse_a", Fz=p.Fz, kappa=ek[:, None],
+            alpha=sw.ellipse_alpha[None, :] * DEG, gamma=p.gamma, Vx=p.Vx)
     if "teach" in blocks and p.kappa != 0.0:  # pure slip (κ = 0); else the α block is it
         add("teach", Fz=p.Fz, kappa=0.0, alpha=a, gamma=p.gamma, Vx=p.Vx)
+    if "teachx" in blocks and p.alpha != 0.0:  # pure slip (α = 0); else the κ block is it
+        add("teachx", Fz=p.Fz, kappa=sw.kappa, alpha=0.0, gamma=p.gamma, Vx=p.Vx)
     # Each family curve is its plot's sweep at another load or camber (like= its block).
     sweeps = {"alpha": dict(kappa=p.kappa, alpha=a), "kappa": dict(kappa=sw.kappa, alpha=p.alpha),
               "gamma": dict(kappa=p.kappa, alpha=p.alpha)}
@@ -370,14 +421,17 @@ def _add_blocks(batch: Batch, sw: _Sweeps, point: OperatingPoint, settings: Sett
                         gamma=g if block == "gamma" else p.gamma, **sweeps[block])
 
 
-def blocks_of(plots: frozenset[str], kappa: float) -> tuple[frozenset[str], frozenset[str]]:
-    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ."""
+def blocks_of(plots: frozenset[str], kappa: float, alpha: float = 0.0
+              ) -> tuple[frozenset[str], frozenset[str]]:
+    """(sweep blocks, family blocks) that ``plots`` are drawn from at this κ and α."""
     unknown = plots - PLOT_BLOCKS.keys()
     if unknown:
         raise KeyError(f"no plot {sorted(unknown)[0]!r}")
     blocks = {PLOT_BLOCKS[k] for k in plots}
     if "teach" in blocks and kappa == 0.0:
         blocks.add("alpha")  # at κ = 0 the α sweep is the pure-slip curve
+    if "teachx" in blocks and alpha == 0.0:
+        blocks.add("kappa")  # at α = 0 the κ sweep is the pure-slip curve
     return frozenset(blocks), frozenset(PLOT_BLOCKS[k] for k in plots & FAMILY_PLOTS)
 
 
@@ -418,15 +472,25 @@ def _curve_plot(key: str, c: CurvePlot, sw: _Sweeps, cur, base,
     return Plot(key, c.title, c.x_label, c.y_label, x, tuple(series))
 
 
-def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool) -> Plot:
-    """Fy–Fx: constant-α curves while κ sweeps, each a NaN-separated block (see module)."""
-    n = len(sw.ellipse_kappa)
-    rows_x = cur["ellipse"]["Fx"].reshape(-1, n)
-    rows_y = cur["ellipse"]["Fy"].reshape(-1, n)
-    base_x = base["ellipse"]["Fx"].reshape(-1, n)[-1]
-    base_y = base["ellipse"]["Fy"].reshape(-1, n)[-1]
+def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: bool,
+                  key: str = "Fy_Fx") -> Plot:
+    """Fy–Fx (parametric, see module): constant-α curves while κ sweeps ("Fy_Fx") or
+    constant-κ curves while α sweeps ("Fy_Fx_alpha"), each a NaN-separated block, and the
+    friction ellipse (|μx|·Fz, |μy|·Fz) = (|D_x|, |D_y|) of (20), (33) at the point."""
+    if key == "Fy_Fx":
+        block, n, values = "ellipse", len(sw.ellipse_kappa), sw.ellipse_alphas
+        labels = [f"α = {a:+.0f}°" for a in values[:-1]]
+        current, title = "Fy at current α", "Friction circle: Fy–Fx, κ sweeping at constant α"
+    else:
+        block, n, values = "ellipse_a", len(sw.ellipse_alpha), sw.ellipse_kappas
+        labels = [f"κ = {k:+.2f}" for k in values[:-1]]
+        current, title = "Fy at current κ", "Friction circle: Fy–Fx, α sweeping at constant κ"
+    rows_x = cur[block]["Fx"].reshape(-1, n)
+    rows_y = cur[block]["Fy"].reshape(-1, n)
+    base_x = base[block]["Fx"].reshape(-1, n)[-1]
+    base_y = base[block]["Fy"].reshape(-1, n)[-1]
     point_x, point_y = pt["Fx"], pt["Fy"]
-    # x: [pad] rows of the κ sweeps, the baseline row, the point [pad]; each series is
+    # x: [pad] rows of the sweeps, the baseline row, the point [pad]; each series is
     # NaN but for its own block (one row of a NaN-filled array).
     rows = len(rows_x)
     total = (rows + 1) * n + 1
@@ -435,10 +499,7 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     xs[:rows * n] = rows_x.reshape(-1)
     xs[rows * n:-1] = base_x
     xs[-1] = point_x
-    finite = xs[np.isfinite(xs)]
-    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
-    pad = 0.005 * max(hi - lo, 1.0)
-    x[0], x[-1] = lo - pad, hi + pad
+    _pad_ends(x)
     ys = np.full((rows + 2, total + 2), np.nan)  # family rows…, current, baseline, point
     for k in range(rows):
         ys[k, 1 + k * n:1 + (k + 1) * n] = rows_y[k]
@@ -446,65 +507,175 @@ def _ellipse_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float], families: boo
     ys[rows + 1, total] = point_y
 
     series: list[Series] = []
-    labels = [f"α = {a:+.0f}°" for a in sw.ellipse_alphas[:-1]] if families else []
-    for k, label in enumerate(labels):
+    for k, label in enumerate(labels if families else []):
         series.append(Series(label, "family", ys[k]))
     series.append(Series("as loaded", "baseline", ys[rows]))
-    series.append(Series("Fy at current α", "current", ys[rows - 1]))
+    series.append(Series(current, "current", ys[rows - 1]))
     series.append(Series("operating point", "marker", ys[rows + 1]))
-    return Plot("Fy_Fx", "Friction circle: Fy–Fx, κ sweeping at constant α",
-                "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    plot = Plot(key, title, "Fx (N)", "Fy (N)", x, tuple(series), parametric=True)
+    theta = np.linspace(0.0, 2.0 * math.pi, N_ELLIPSE_RING)
+    ax, ay = abs(pt.get("Dx", math.nan)), abs(pt.get("Dy", math.nan))
+    return _append_parametric(plot, ax * np.cos(theta), ay * np.sin(theta),
+                              "friction ellipse (|μx|·Fz, |μy|·Fz)", "level", after="marker")
+
+
+def _pad_ends(x: np.ndarray) -> None:
+    """The unplotted first and last x just beyond the data (the x range covers it)."""
+    inner = x[1:-1]
+    finite = inner[np.isfinite(inner)]
+    lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (-1.0, 1.0)
+    pad = 0.005 * max(hi - lo, 1.0)
+    x[0], x[-1] = lo - pad, hi + pad
+
+
+def _append_parametric(plot: Plot, bx: np.ndarray, by: np.ndarray, label: str, role: str,
+                       *, after: str) -> Plot:
+    """A parametric plot with one more NaN-separated block (bx, by), its series placed
+    after the first series of role ``after``."""
+    n = len(bx)
+    x = np.concatenate([plot.x[:-1], bx, plot.x[-1:]])
+    _pad_ends(x)
+    gap = np.full(n, np.nan)
+    old = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
+    y = np.full(len(x), np.nan)
+    y[len(plot.x) - 1:-1] = by
+    at = next((i + 1 for i, s in enumerate(old) if s.role == after), len(old))
+    old.insert(at, Series(label, role, y))
+    return replace(plot, x=x, series=tuple(old))
+
+
+def fy_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_y0 curve from the point's coefficients: (12)
+    with (29)–(39) in MF-Tyre 5.2; (128)–(141) in MF-MCTyre 1.1 (no S_Vy, the camber
+    phase φγ inside the sine)."""
+    return Construction(pt["By"], pt["Cy"], pt["Dy"], pt["Ey"], pt["SHy"],
+                        pt.get("SVy", 0.0), camber_phase(pt))
 
 
 def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, Plot]:
-    """Fy0–α at κ = 0 with the construction of (12), and the trail t–α of (42)."""
+    """Fy0–α at κ = 0 with the construction of (12) / (128), and the trail t–α."""
     block = "teach" if "teach" in cur else "alpha"
     x = sw.teach_alpha
     fy, fy_base = cur[block]["Fy"], base[block]["Fy"]
-    D, C, K = pt["Dy"], pt["Cy"], pt["Ky"]
-    SH, SV = pt["SHy"], pt.get("SVy", 0.0)  # MF-MCTyre (128) has no S_Vy
-    phi = camber_phase(pt)  # MF-MCTyre: camber inside the sine of (128); 0 in MF-Tyre 5.2
-    x0 = -SH / DEG  # where α_y = 0 (30): the shifted origin
+    c = fy_construction(pt)
+    mc = "Cgam" in pt
+    x0 = c.origin / DEG  # where α_y = 0 ((30) / (129)): the shifted origin
     right = x >= x0
-    # Each guide is drawn on one side of the shifted origin only (two series per level).
-    # With Y = D·sin(C·arctan(...) + φγ) + S_V: far out arctan → ±π/2, so the asymptotes
-    # are S_V + D·sin(±Cπ/2 + φγ); the value at α_y = 0 is S_V + D·sin φγ and the slope
-    # there K·cos φγ (K = BCD).
-    asym_right = D * math.sin(C * math.pi / 2.0 + phi)
-    asym_left = D * math.sin(-C * math.pi / 2.0 + phi)
-    V0 = SV + D * math.sin(phi)
+    V0, slope_k = c.origin_value, c.slope
 
     def side(level: float, keep: np.ndarray) -> np.ndarray:
         return np.where(keep, level, np.nan)  # a horizontal guide on one side
 
-    slope = V0 + K * math.cos(phi) * (x * DEG + SH)  # K = BCD, the slope at the origin (36)
-    slope = np.where(np.abs(slope - V0) <= 1.15 * abs(D), slope, np.nan)
+    # Each level is drawn on its side of the shifted origin only; a side whose sine
+    # argument never passes ±π/2 has no peak (it rises to its asymptote).
+    levels: list[Series] = []
+    phase = " + φγ" if mc else ""
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 side(s.peak, keep)))
+        angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle}{phase})", "level",
+                             side(s.asymptote, keep)))
+    line = V0 + slope_k * (x * DEG + c.SH)  # tangent at the shifted origin
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
     origin = np.full(len(x), np.nan)
     origin[int(np.argmin(np.abs(x - x0)))] = V0
-    left = ~right
     series = (
         Series("as loaded", "baseline", fy_base),
         Series("Fy0 (κ = 0)", "current", fy),
-        Series("peak D", "guide", side(SV + D, right)),
-        Series("peak −D", "guide", side(SV - D, left)),
-        Series("asymptote D·sin(Cπ/2)", "guide", side(SV + asym_right, right)),
-        Series("asymptote −D·sin(Cπ/2)", "guide", side(SV + asym_left, left)),
-        Series("slope K = BCD", "guide", slope),
-        Series("SV level", "guide", np.full(len(x), SV)),
+        *levels,
+        Series("slope at the shifted origin" + (" K·cos φγ" if mc else " K = BCD"), "guide",
+               line),
+        Series("D·sin φγ level" if mc else "SV level", "guide", np.full(len(x), V0)),
         Series("shifted origin (α_y = 0)", "origin", origin),
         Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach, fy)),
     )
-    fy_plot = Plot("teach_Fy", "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts",
-                   "α (deg)", "Fy (N)", x, series)
+    title = ("Magic Formula (128) for Fy0 with the camber phase φγ: peak, slope, asymptotes"
+             if mc else "Magic Formula (12) for Fy0: peak, slope, asymptote, shifts")
+    fy_plot = Plot("teach_Fy", title, "α (deg)", "Fy (N)", x, series)
     t = cur[block]["t"]
     t_series = (
         Series("as loaded", "baseline", base[block]["t"]),
         Series("t", "current", t),
         Series("operating point", "marker", _marker(len(x), sw.i_teach, t)),
     )
-    t_plot = Plot("teach_t", "Pneumatic trail t (42): cosine version (13)",
-                  "α (deg)", "t (m)", x, t_series)
+    t_plot = Plot("teach_t", "Pneumatic trail t " + ("(144)" if mc else "(42)")
+                  + ": cosine version (13)", "α (deg)", "t (m)", x, t_series)
     return fy_plot, t_plot
+
+
+def fx_construction(pt: Mapping[str, float]) -> Construction:
+    """The construction of the pure-slip F_x0 curve: (12) with (17)–(27) (MF-MCTyre
+    (115)–(126), the same form); x = κ + S_Hx, K_x = B_x·C_x·D_x (21)."""
+    return Construction(pt["Bx"], pt["Cx"], pt["Dx"], pt["Ex"], pt["SHx"], pt.get("SVx", 0.0))
+
+
+def _teaching_fx_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float]) -> Plot:
+    """Fx0–κ at α = 0 with the construction of (12): peaks, asymptotes, slope K_x."""
+    block = "teachx" if "teachx" in cur else "kappa"
+    x = sw.kappa
+    fx, fx_base = cur[block]["Fx"], base[block]["Fx"]
+    c = fx_construction(pt)
+    right = x >= c.origin
+    levels: list[Series] = []
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 np.where(keep, s.peak, np.nan)))
+        angle = ("" if s.angle >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle})", "level",
+                             np.where(keep, s.asymptote, np.nan)))
+    V0 = c.origin_value
+    line = V0 + c.slope * (x - c.origin)
+    line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
+    origin = np.full(len(x), np.nan)
+    origin[int(np.argmin(np.abs(x - c.origin)))] = V0
+    marker = _marker(len(x), sw.i_kappa, fx)
+    series = (
+        Series("as loaded", "baseline", fx_base),
+        Series("Fx0 (α = 0)", "current", fx),
+        *levels,
+        Series("slope at the shifted origin Kx = BCD", "guide", line),
+        Series("SV level", "guide", np.full(len(x), c.SV)),
+        Series("shifted origin (κ_x = 0)", "origin", origin),
+        Series("operating point (α = 0)", "marker", marker),
+    )
+    return Plot("teach_Fx", "Magic Formula (12) for Fx0: peak, slope Kx, asymptote, shifts",
+                "κ (–)", "Fx (N)", x, series)
+
+
+def combined_mode(tyre, settings: Settings) -> bool:
+    """Whether the curves are evaluated with combined slip (USE_MODE 4)."""
+    mode = tyre.use_mode if settings.use_mode is None else settings.use_mode
+    return abs(tyre.spec.steady_use_mode(mode)) >= 4  # the model's reading (MF 6.x: 124)
+
+
+def _mz_parts_plot(sw: _Sweeps, cur, base, combined: bool) -> Plot:
+    """M_z–α at κ = 0 drawn as its parts: −t·F_y (the pneumatic trail's moment) and the
+    residual torque M_zr (and s·F_x in combined slip): (76) M_z = −t·F'_y + M_zr + s·F_x;
+    without combined slip (41) M_z0 = −t·F_y0 + M_zr (MF-MCTyre (143): F_y0 at γ = 0)."""
+    block = "teach" if "teach" in cur else "alpha"
+    q = cur[block]
+    x = sw.teach_alpha
+    if combined and "Fy_prime" in q:
+        force, force_name = q["Fy_prime"], "F′y"
+    else:
+        force, force_name = (q["Fy0_gamma0"], "Fy0,γ=0") if "Fy0_gamma0" in q else (
+            q["Fy0"], "Fy0")
+    series = [Series("as loaded", "baseline", base[block]["Mz"]),
+              Series(f"−t·{force_name}", "part", -q["t"] * force),
+              Series("Mzr (residual torque)", "part", q["Mzr"])]
+    if combined and "s" in q:
+        series.append(Series("s·Fx", "part", q["s"] * q["Fx"]))
+    series += [Series("Mz", "current", q["Mz"]),
+               Series("operating point (κ = 0)", "marker", _marker(len(x), sw.i_teach,
+                                                                   q["Mz"]))]
+    title = ("Mz = −t·F′y + Mzr + s·Fx (76) as its parts, κ = 0" if combined
+             else "Mz0 = −t·Fy + Mzr (41) as its parts, κ = 0")
+    return Plot("teach_Mz", title, "α (deg)", "Mz (N·m)", x, tuple(series))
 
 
 def camber_phase(pt: Mapping[str, float]) -> float:
@@ -538,16 +709,21 @@ def compute_curves(
     *,
     plots: Collection[str] | None = None,
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] | None = None,
+    comparison=None,
+    comparison_label: str = "B",
+    comparison_samples: tuple | None = None,
 ) -> CurveSet:
-    """The plots ``plots`` (plot keys; default every plot) for ``tyre`` at ``point``,
+    """The plots ``plots`` (plot keys; default DEFAULT_PLOTS) for ``tyre`` at ``point``,
     against ``baseline``, and the numbers of the operating point.
 
     One ``tyre.evaluate`` call for the tyre, over the blocks those plots need; a second
     for the baseline unless ``baseline_samples`` (from an earlier set at the same point,
-    settings and plots) is given or the tyre is the baseline itself.
+    settings and plots) is given or the tyre is the baseline itself; a third for the
+    ``comparison`` tyre (B, drawn on every plot as ``comparison_label``) unless its
+    ``comparison_samples`` are given.
     """
-    wanted = frozenset(PLOT_KEYS if plots is None else plots)
-    blocks, family_blocks = blocks_of(wanted, point.kappa)
+    wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
+    blocks, family_blocks = blocks_of(wanted, point.kappa, point.alpha)
     ranges = ranges_of(baseline, settings.beyond)
     fz0 = nominal_load(tyre.params)
     sw = _sweeps(point, ranges)
@@ -558,9 +734,11 @@ def compute_curves(
                 all_ellipse_rows=True, pressure=pressure)
     # The point's intermediates are read only for the teaching view (or all plots).
     point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
-        else OUTPUT_QUANTITIES
+        else OUTPUT_QUANTITIES + (("Dx", "Dy", "mux", "muy")  # the friction ellipse
+                                  if wanted & {"Fy_Fx", "Fy_Fx_alpha"} else ())
+    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
-                                      CURVE_QUANTITIES, point=("point", 0),
+                                      quantities, point=("point", 0),
                                       point_names=point_names, inputs=inputs)
     evaluations = 1
     if baseline_samples is None:
@@ -583,18 +761,71 @@ def compute_curves(
                                   camber="camber" in c.families,
                                   pressure=pressure) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
-    if "Fy_Fx" in wanted:
-        out["Fy_Fx"] = _ellipse_plot(sw, cur, base, pt, families=True)
-    if wanted & TEACHING_PLOTS:
+    for key in ("Fy_Fx", "Fy_Fx_alpha"):
+        if key in wanted:
+            out[key] = _ellipse_plot(sw, cur, base, pt, families=True, key=key)
+    if wanted & {"teach_Fy", "teach_t"}:
         teach_fy, teach_t = _teaching_plot(sw, cur, base, pt)
         out.update({p.key: p for p in (teach_fy, teach_t) if p.key in wanted})
+    if "teach_Fx" in wanted:
+        out["teach_Fx"] = _teaching_fx_plot(sw, cur, base, pt)
+    if "teach_Mz" in wanted:
+        out["teach_Mz"] = _mz_parts_plot(sw, cur, base, combined_mode(tyre, settings))
+    transient = [k for k in PLOT_KEYS if k in wanted and PLOT_BLOCKS[k] == "transient"]
+    if transient:
+        from explorer.transient_view import transient_plots
+
+        out.update(transient_plots(tyre, baseline, point, settings, transient))
+    if "sens" in wanted:
+        from explorer.sensitivity import fan_plot
+
+        out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
+                               settings.sensitivity_plot)
+    if "play" in wanted:
+        from explorer.playground import playground_plot
+
+        out["play"] = playground_plot(settings.playground, settings.playground_previous)
+    if comparison is not None:
+        if comparison_samples is None:
+            comp_batch = Batch()
+            _add_blocks(comp_batch, sw, point, settings, fz0, ranges, blocks, frozenset(),
+                        all_ellipse_rows=False, pressure=pressure_of(comparison, point))
+            samples, comp_pt, _ = comp_batch.evaluate(
+                comparison, settings.use_mode, settings.limits, CURVE_QUANTITIES,
+                point=("point", 0), point_names=OUTPUT_QUANTITIES,
+                inputs=model_inputs(comparison, point, settings))
+            comparison_samples = (samples, comp_pt)
+            evaluations += 1
+        out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
+               if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(
         plots={key: out[key] for key in PLOT_KEYS if key in out},
         point=pt,
         clipped=clipped,
         evaluations=evaluations,
         baseline_samples=baseline_samples,
+        comparison_samples=comparison_samples,
     )
+
+
+def _with_comparison(plot: Plot, comp, label: str) -> Plot:
+    """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
+    if plot.parametric:  # Fy–Fx: B's current row is one more NaN-separated block
+        block = PLOT_SPECS[plot.key].block
+        return _append_parametric(plot, comp[block]["Fx"], comp[block]["Fy"], label,
+                                  "comparison", after="baseline")
+    spec = PLOT_SPECS[plot.key]
+    if spec.quantity:
+        y = comp[spec.block][spec.quantity]
+        if spec.scale != 1.0:
+            y = y * spec.scale
+    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
+        block = "teach" if "teach" in comp else "alpha"
+        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    series = list(plot.series)
+    at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
+    series.insert(at, Series(label, "comparison", y))
+    return replace(plot, series=tuple(series))
 
 
 def nice_range(lo: float, hi: float, current: tuple[float, float] | None = None,

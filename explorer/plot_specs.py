@@ -28,7 +28,10 @@ class PlotSpec:
 
     view: str
     aspect: float  # chart width / height
-    block: str  # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach"
+    # "alpha" | "kappa" | "gamma" | "speed" | "load" | "ellipse" | "teach" (κ = 0, α
+    # sweep) | "teachx" (α = 0, κ sweep) of the batch;
+    # "transient", "sensitivity", "playground" (OWN_BLOCKS): computed by their modules
+    block: str
     quantity: str = ""
     title: str = ""
     x_label: str = ""
@@ -50,21 +53,37 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
                          "α (deg)", "Mx (N·m)", "load+camber"),
     "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
                       "Vx (m/s)", "My (N·m)"),
-    # Combined
-    "Fy_Fx": PlotSpec("Combined", 1.3, "ellipse"),
-    "Gxa_alpha": PlotSpec("Combined", TRIPLE_ASPECT, "alpha", "Gxa",
+    # Combined: the weighting functions
+    "Gxa_alpha": PlotSpec("Combined", PAIR_ASPECT, "alpha", "Gxa",
                           "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
-    "Gyk_kappa": PlotSpec("Combined", TRIPLE_ASPECT, "kappa", "Gyk",
+    "Gyk_kappa": PlotSpec("Combined", PAIR_ASPECT, "kappa", "Gyk",
                           "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
+    # Friction: Fy–Fx with κ sweeping at constant α, and α sweeping at constant κ
+    "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse"),
+    "Fy_Fx_alpha": PlotSpec("Friction", PAIR_ASPECT, "ellipse_a"),
     # Camber & load
     "Fy_gamma": PlotSpec("Camber & load", PAIR_ASPECT, "gamma", "Fy",
                          "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "load"),
     "Re_Fz": PlotSpec("Camber & load", PAIR_ASPECT, "load", "Re",
                       "Effective rolling radius Re–Fz (4)", "Fz (N)", "Re (mm)", scale=1000.0),
     # Teaching
-    "teach_Fy": PlotSpec("Teaching", 2.1, "teach"),
+    "teach_Fy": PlotSpec("Teaching", 2.6, "teach"),
     "teach_t": PlotSpec("Teaching", TRIPLE_ASPECT, "teach"),
+    # Fx0 & Mz: the formula taught for F_x0 (Fx–κ at α = 0) and M_z as its parts (κ = 0)
+    "teach_Fx": PlotSpec("Fx0 & Mz", PAIR_ASPECT, "teachx"),
+    "teach_Mz": PlotSpec("Fx0 & Mz", PAIR_ASPECT, "teach"),
+    # Transient: step responses of the relaxation model (explorer.transient_view)
+    "tr_Fy": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Mz": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    "tr_Fx": PlotSpec("Transient", TRIPLE_ASPECT, "transient"),
+    # Sensitivity: a fan of one plot for one parameter (explorer.sensitivity)
+    "sens": PlotSpec("Sensitivity", PAIR_ASPECT, "sensitivity"),
+    # Playground: the Magic Formula from six numbers, no tyre (explorer.playground)
+    "play": PlotSpec("Playground", 2.0, "playground"),
 })
+
+# Blocks that are not sweeps of the one batch (computed by their own modules).
+OWN_BLOCKS = frozenset({"transient", "sensitivity", "playground"})
 
 
 def views_of(specs: Mapping[str, PlotSpec]) -> dict[str, tuple[str, ...]]:

@@ -39,10 +39,14 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from explorer.compute import PLOT_KEYS
+from explorer.panels.comparison import ComparisonPanel
 from explorer.panels.curves import CurvesPanel
 from explorer.panels.file import FilePanel
+from explorer.panels.history import HistoryPanel
 from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
+from explorer.panels.persistence import TabKeyPanel, TabStore
 from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
@@ -83,12 +87,15 @@ class TabView:
     """Builds and drives the GUI of one client (browser tab) around its own Session."""
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
-                 roads: dict[str, Path], timings: Timings | None = None) -> None:
+                 roads: dict[str, Path], timings: Timings | None = None,
+                 store: TabStore | None = None) -> None:
         self.client = client
         self.session = session
         self.presets = presets
         self.roads = roads
         self.timings = timings
+        self.store = store
+        self.tab_key: TabKeyPanel | None = None
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
         # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
@@ -116,14 +123,17 @@ class TabView:
     # -- the panels ----------------------------------------------------------------------
     def _build_controls(self, gui) -> None:
         self.summary = SummaryPanel(self, gui)
+        self.history = HistoryPanel(self, gui)
         tabs = gui.add_tab_group()
         with tabs.add_tab("Inputs"):
             self.inputs = InputsPanel(self, gui)
         self.tyre_controls = TyreControls(self, tabs.add_tab("Scaling λ"),
                                           tabs.add_tab("Parameters"))
+        if self.store is not None:  # edits survive a reload (explorer.panels.persistence)
+            self.tab_key = TabKeyPanel(self, gui, self.store)
 
     def _build_plots(self, gui) -> None:
-        plots = self.session.curves().plots
+        plots = self.session.curves(plots=PLOT_KEYS).plots
         self.plot_panel = gui.add_panel()
         # One tab of plots whose view the server chooses (see explorer.plot_views); views
         # of two or three plots each, so a view's curves are seen at once at 1400×900.
@@ -131,6 +141,7 @@ class TabView:
             self.curves_panel = CurvesPanel(self, gui, plots)
         with self.plot_panel.add_tab("File"):
             self.file_panel = FilePanel(self, gui)
+            self.comparison = ComparisonPanel(self, gui)
         swift_tab = self.plot_panel.add_tab("SWIFT 3-D")
         with swift_tab:
             self.swift = SwiftTab(self, gui, swift_tab, self.plot_panel)
@@ -220,12 +231,51 @@ class TabView:
             if rebuild:
                 self.tyre_controls.build()
             self.inputs.refresh()
+            self.curves_panel.sensitivity.refresh()
             self.swift.refresh()
         self.request_redraw()
 
+    def edits_changed(self) -> None:
+        """The edit set changed from outside the λ and parameter controls (undo, redo):
+        they show the session's values again, and the plots follow."""
+        with self.gui_lock, self.client.atomic():
+            self.tyre_controls.set_lambda_values()
+            self.tyre_controls.show_selected_param()
+        self.request_redraw()
+
+    def restore(self, session: Session, view_name: str) -> None:
+        """A reloaded tab: take the state it left and show it in every control."""
+        from explorer.panels.inputs import USE_MODES
+
+        self.session.adopt(session)
+        s = self.session
+        settings = s.settings
+        self.tyre_changed(rebuild=True)  # λ, parameters, model, sliders, sensitivity keys
+        with self.gui_lock, self.client.atomic():
+            inputs = self.inputs
+            inputs.beyond.value, inputs.limits.value = settings.beyond, settings.limits
+            inputs.load_family.value = settings.load_family
+            inputs.camber_family.value = settings.camber_family
+            label = next((k for k, v in USE_MODES.items() if v == settings.use_mode), None)
+            if label is not None:
+                inputs.use_mode.value = label
+            name = Path(s.baseline.document.name).name
+            self.file_panel.show_loaded(name, uploaded=name not in self.presets)
+            self.comparison.refresh()
+            self.curves_panel.restore(settings)
+            self.views.select(view_name)
+        s.set_settings(sensitivity_key=settings.sensitivity_key,
+                       sensitivity_plot=settings.sensitivity_plot)  # refresh() reset them
+        self.request_redraw()
+        self.notify("Restored", f"{name}: {len(s.edits())} edit(s), the operating point "
+                    "and the view of this tab before the reload")
+
     def close(self) -> None:
-        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread)."""
+        """The tab is gone: stop what runs on its behalf (the SWIFT playback thread) and
+        keep its state under its key (a reload gets it back)."""
         self.swift.close()
+        if self.tab_key is not None:
+            self.tab_key.close()
 
     # -- drawing -------------------------------------------------------------------------
     def _render(self) -> None:
@@ -275,6 +325,7 @@ class TabView:
         new_tyre = state.tyre is not self._last_tyre
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
         self.curves_panel.draw_text(curves, point_text(state), state.tyre.params)
+        self.history.draw_text()
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)

@@ -131,6 +131,7 @@ class CountingTyre:
     def __init__(self, tyre):
         self._tyre, self.params, self.calls = tyre, tyre.params, []
         self.spec = tyre.spec  # what the model takes (compute asks its registry spec)
+        self.use_mode = tyre.use_mode
 
     def evaluate(self, *args, **kwargs):
         self.calls.append(np.broadcast_shapes(*map(np.shape, args[:5])))
@@ -145,11 +146,12 @@ def test_one_vectorised_call_per_tyre():
     curves = compute_curves(tyre, tyre, point, settings)
     assert len(calls) == 1 and curves.evaluations == 1
     # Every curve, family and marker in that one call: the operating point itself (1);
-    # each sweep has the point's own x inserted (+1); the friction circle is 7
-    # constant-α rows; κ ≠ 0 adds the κ = 0 teaching sweep; 3 loads × (α, κ, γ sweeps)
-    # and 5 cambers × (α, κ sweeps).
+    # each sweep has the point's own x inserted (+1); the friction circles are 7
+    # constant-α rows (κ sweeps) and 7 constant-κ rows (α sweeps); κ ≠ 0 adds the κ = 0
+    # teaching sweep (α), α ≠ 0 the α = 0 one (κ, the Fx0 teaching plot); 3 loads × (α,
+    # κ, γ sweeps) and 5 cambers × (α, κ sweeps).
     na, nk, ng = N_ALPHA + 1, N_KAPPA + 1, N_GAMMA + 1
-    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 7 * N_ELLIPSE + na
+    main = 1 + na + nk + ng + (N_SPEED + 1) + (N_LOAD + 1) + 2 * 7 * N_ELLIPSE + na + nk
     families = 3 * (na + nk + ng) + 5 * (na + nk)
     assert calls[0] == (main + families,)
 
@@ -271,7 +273,8 @@ def test_a_subset_of_plots_equals_the_same_plots_of_the_full_set(session):
     full = session.curves()
     for keys in (("Fy_alpha", "Fx_kappa"), ("Mz_alpha", "Mx_alpha", "My_Vx"),
                  ("Fy_Fx", "Gxa_alpha", "Gyk_kappa"), ("Fy_gamma", "Re_Fz"),
-                 ("teach_Fy", "teach_t")):
+                 ("teach_Fy", "teach_t"), ("Fy_Fx", "Fy_Fx_alpha"),
+                 ("teach_Fx", "teach_Mz")):
         part = session.curves(plots=keys)
         assert set(part.plots) == set(keys)
         for key in keys:
@@ -755,3 +758,81 @@ def test_the_history_survives_a_model_switch(session):
     session.set_model(ModelKind.MF52)
     assert session.undo() and session.edits() == []
     assert session.model == ModelKind.MF52
+
+
+def test_a_comparison_tyre_is_drawn_on_every_plot(session):
+    other_path = PRESETS / "tyres" / "mfmc_120_70R17_front.tir"
+    label = session.load_comparison(other_path.read_bytes(), other_path.name)
+    assert label == "B: mfmc_120_70R17_front.tir"
+    session.set_point(alpha=math.radians(3.0), gamma=math.radians(2.0), Fz=3500.0)
+    curves = session.curves()
+    other = load_tyre(other_path)
+    p = session.point
+    for key, plot in curves.plots.items():
+        comp = [s for s in plot.series if s.role == "comparison"]
+        assert [s.label for s in comp] == [label], key
+        assert len(comp[0].y) == len(plot.x) and np.isfinite(comp[0].y).sum() > 20, key
+    # B's curve is B's model at the same sweep (evaluated here on its own).
+    plot = curves.plots["Fy_alpha"]
+    expected = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=np.radians(plot.x), gamma=p.gamma,
+                              Vx=p.Vx)["Fy"]
+    np.testing.assert_allclose(plot.series_named(label).y, expected, rtol=1e-12)
+    # The friction circle: B's block lies inside the x range like every other block.
+    fyfx = curves.plots["Fy_Fx"]
+    finite = fyfx.x[1:-1][np.isfinite(fyfx.x[1:-1])]
+    assert fyfx.x[0] < finite.min() and fyfx.x[-1] > finite.max()
+    b = fyfx.series_named(label)
+    assert np.isfinite(b.y).sum() == 61 and np.isfinite(fyfx.x[np.isfinite(b.y)]).all()
+    # Outputs at the point for the difference readout.
+    at = other.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=p.alpha, gamma=p.gamma, Vx=p.Vx)
+    assert curves.comparison_point["Fy"] == pytest.approx(float(at["Fy"]), rel=1e-12)
+    # An edit of A re-evaluates A only: B's samples come from the cache.
+    session.curves(plots=("Fy_alpha",))
+    session.edit("LMUY", 0.9)
+    assert session.curves(plots=("Fy_alpha",)).evaluations == 1
+    session.clear_comparison()
+    assert not any(s.role == "comparison" for s in session.curves().plots["Fy_alpha"].series)
+
+
+def test_a_frozen_snapshot_keeps_the_edits_it_was_taken_with(session):
+    session.edit("LMUY", 0.8)
+    label = session.freeze_comparison()
+    assert label == "B: swift_205_60R15_manual.tir + 1 edit (snapshot)"
+    frozen = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].current.y.copy()
+    session.edit("LMUY", 1.1)
+    plot = session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+    np.testing.assert_array_equal(plot.series_named(label).y, frozen)
+    assert not np.array_equal(plot.current.y, frozen)
+
+
+def test_the_comparison_follows_the_baseline_in_every_plot(session):
+    session.freeze_comparison()
+    session.set_settings(load_family=True, camber_family=True)
+    for key, plot in session.curves().plots.items():
+        roles = [s.role for s in plot.series]
+        assert roles[roles.index("baseline") + 1] == "comparison", key
+
+
+def test_the_alpha_sweep_friction_circle_and_the_friction_ellipse(session):
+    session.set_point(alpha=math.radians(3.0), kappa=0.04, Fz=3500.0)
+    curves = session.curves(plots=("Fy_Fx_alpha", "Fy_Fx"))
+    plot = curves.plots["Fy_Fx_alpha"]
+    p = session.point
+    current = plot.series_named("Fy at current κ")
+    ok = np.isfinite(current.y)
+    # The current row: α sweeping at the point's κ, as the model gives it.
+    alphas = np.radians(np.linspace(session.ranges()["alpha"].lo, session.ranges()["alpha"].hi,
+                                    61))
+    r = session.tyre.evaluate(Fz=p.Fz, kappa=p.kappa, alpha=alphas, gamma=p.gamma, Vx=p.Vx)
+    np.testing.assert_allclose(plot.x[ok], r["Fx"], rtol=1e-12)
+    np.testing.assert_allclose(current.y[ok], r["Fy"], rtol=1e-12)
+    # The ellipse (|Dx|, |Dy|) = (|μx|·Fz, |μy|·Fz), (20), (33), on both friction plots.
+    for key in ("Fy_Fx", "Fy_Fx_alpha"):
+        ring = curves.plots[key].series_named("friction ellipse (|μx|·Fz, |μy|·Fz)")
+        on = np.isfinite(ring.y)
+        ex, ey = curves.plots[key].x[on], ring.y[on]
+        radius = (ex / (abs(curves.point["mux"]) * p.Fz)) ** 2 + (
+            ey / (abs(curves.point["muy"]) * p.Fz)) ** 2
+        np.testing.assert_allclose(radius, 1.0, rtol=1e-9)
+        finite = curves.plots[key].x[1:-1][np.isfinite(curves.plots[key].x[1:-1])]
+        assert curves.plots[key].x[0] < finite.min() and curves.plots[key].x[-1] > finite.max()
