@@ -1,6 +1,6 @@
 """Validity ranges of an MF data set: the manual's "tire model output at extreme input values".
 
-The reading (../shared/notes/magic-formula.md, "Validity ranges") lives here, once:
+The reading (docs/readings.md, "Validity ranges") lives here, once:
 - with limits on, κ, α, γ are clipped to [KPUMIN, KPUMAX], [ALPMIN, ALPMAX],
   [CAMMIN, CAMMAX] before any formula is evaluated;
 - Fz above FZMAX is evaluated at FZMAX;
@@ -102,6 +102,7 @@ def apply_limits(
         Fz_eval = np.maximum(Fz, 0.0)
 
     # Output scale: 1 in range, Fz/FZMIN below FZMIN, 0 when lifted off.
+    scale: np.ndarray | float
     if low.any():
         scale = np.where(lift_off, 0.0, np.where(low, Fz / fz_min, 1.0))
     elif lift_off.any():

@@ -73,6 +73,20 @@ class Tyre:
         "spec",
         "use_mode",
     )
+    _asked: bool
+    _backend: Any
+    _edits: Any
+    _file_notes: tuple[str, ...]
+    _loaded: Mapping[str, float]
+    _notes: tuple[str, ...]
+    _numeric_keys: frozenset[str]
+    _prepared: Any
+    _warnings: tuple[str, ...]
+    document: Any
+    model: str  # the registry kind
+    params: Mapping[str, float]
+    spec: ModelSpec
+    use_mode: int
 
     def __init__(
         self,
@@ -91,6 +105,7 @@ class Tyre:
         changed = _changed_values(base, document, model, _changed)
         prepared = None
         if changed is not None:
+            assert base is not None  # (_changed_values gives None without a base)
             # Values of keys the file has changed, nothing else: the base tyre's
             # parameters, notes and numeric keys with those values, and its prepared
             # coefficients edited rather than rebuilt (the GUI's λ sliders land here).
@@ -144,7 +159,7 @@ class Tyre:
         set_(self, "_file_notes", file_notes)
         set_(self, "_numeric_keys", numeric_keys)
         set_(self, "_loaded", MappingProxyType(dict(loaded) if loaded is not None else params))
-        set_(self, "_backend", base._backend if prepared is not None else None)
+        set_(self, "_backend", base._backend if prepared is not None and base else None)
         set_(self, "_edits", None)
         set_(self, "_prepared", prepared)
         # Built once, here, so a bad parameter fails at load with file and key.
@@ -294,12 +309,15 @@ def load_tyre(
     *,
     name: str | None = None,
     model: str | ModelSpec | None = None,
+    strict: bool = True,
 ) -> Tyre:
     """Read a `.tir` file (path, or its bytes) and make the :class:`Tyre`.
 
     ``model`` (a registry kind, label or CLI name) overrides the detected model (e.g. to
     evaluate an MF-Tyre 6.x file with the MF-Tyre 5.2 equations). Raises
-    :class:`TyreFileError` for an unusable file or an unknown model.
+    :class:`TyreFileError` for an unusable file or an unknown model, and for a parameter
+    set that cannot be right (models.param_checks); ``strict=False`` loads the latter
+    anyway, each substitution listed in the warnings.
     """
     from models.tir import detect_model, read_tir
 
@@ -310,9 +328,22 @@ def load_tyre(
     document = read_tir(source, name=name)
     detected, notes = detect_model(document)
     if model is None:
-        return Tyre(document, detected, asked=False, notes=list(notes))
+        return _checked(document, detected, False, list(notes), strict)
     kind = registry.get(model).kind
     notes = list(notes)
     if kind != detected:
         notes.append(f"{document.name}: detected {detected}, evaluated as {kind} as asked")
-    return Tyre(document, kind, asked=True, notes=notes)
+    return _checked(document, kind, True, notes, strict)
+
+
+def _checked(document: Any, model: str, asked: bool, notes: list[str],
+             strict: bool) -> Tyre:
+    """The Tyre, after the parameter-set checks (models.param_checks) before and after
+    (those read the model's schema tables, ``spec.tables``)."""
+    from models import param_checks
+
+    tables = registry.get(model).tables
+    notes = [*notes, *param_checks.check_file(document, tables, strict=strict)]
+    tyre = Tyre(document, model, asked=asked, notes=notes)
+    extra = param_checks.check_outputs(tyre, strict=strict)
+    return Tyre(document, model, asked=asked, notes=notes + extra) if extra else tyre

@@ -2,7 +2,7 @@
 dampings and the derived vertical coefficient Q_FZ1 (221).
 
 The file's [INERTIA] and [STRUCTURAL] values are normalised; this module turns them into
-physical ones once per parameter set, following ../shared/notes/swift.md:
+physical ones once per parameter set, following docs/readings.md:
 - masses and inertias are fractions of m0 and I0 ("Masses and inertias");
 - every damping is k = 2·κ·√(m·c) with the mass (inertia) and stiffness of its own mode
   ("Damping"), see :func:`mode_damping`;
@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
+from typing import Any
 
 from models.errors import TyreFileError
 from models.schema import ModelKind
@@ -56,7 +57,7 @@ def as_params(tyre_or_params) -> tuple[Mapping[str, float], str | None]:
     return tyre_or_params, None
 
 
-# Ruling (../shared/notes/swift.md, "Vertical force"): (200) defines Ω̄ = Ω/Ω0, but a
+# Ruling (docs/readings.md, "Vertical force"): (200) defines Ω̄ = Ω/Ω0, but a
 # SWIFT-Tyre 1.0 (2002) file's Q_V2 already carries the factor Ω0 — the example's 2.4892 is
 # Ω0·0.0468 (Ω0 = V0/R0 = 53.2 rad/s) and TNO's later data for the same tyre has 0.04667.
 # So for a file *detected* as SWIFT-Tyre 1.0 the speed term of (220) is (Q_V2/Ω0)·|Ω̄|;
@@ -273,7 +274,8 @@ class SwiftParameters:
     def undamped(self) -> SwiftParameters:
         """The same tyre with every belt, residual and vertical damping set to zero."""
         zero = {f.name: 0.0 for f in fields(self) if f.name.startswith("k_")}
-        return replace(self, Kz=0.0, **zero)
+        changes: dict[str, Any] = {"Kz": 0.0, **zero}
+        return replace(self, **changes)
 
     # natural frequencies implied by the file, rim held fixed (note, "Checks")
     def belt_frequencies(self) -> dict[str, float]:
