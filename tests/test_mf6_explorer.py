@@ -247,3 +247,14 @@ def test_a_file_without_a_pressure_range_says_what_the_slider_offers(tmp_path, c
     line = capsys.readouterr().out
     assert ("pressure 130–390 kPa (INFLPRES 260 kPa) (no valid PRESMIN/PRESMAX in the file "
             "(the model sets no pressure limit): ±50% of INFLPRES offered)") in line
+
+
+def test_eval_refuses_a_pressure_that_is_not_positive(tmp_path):
+    from models.errors import TyreFileError
+
+    table = tmp_path / "in.csv"
+    table.write_text("Fz,kappa,alpha,gamma,p\n4000,0,0.1,0,2e5\n4000,0,0.1,0,0\n",
+                     encoding="utf-8")
+    with pytest.raises(TyreFileError, match="not a positive pressure") as err:
+        run(eval_command, MF61_FILE, "--input", table, "--output", tmp_path / "o.csv")
+    assert err.value.line == 3 and err.value.key == "p"

@@ -173,7 +173,3 @@ def test_eval_refuses_a_pressure_column_for_a_model_without_pressure(tmp_path):
     table.write_text("Fz,kappa,alpha,gamma,p\n4000,0,0.1,0,220000\n", encoding="utf-8")
     with pytest.raises(TyreFileError, match=r"column 'p': SWIFT-Tyre 1\.0 does not take it"):
         run(eval_command, MANUAL_TYRE, "--input", table, "--output", tmp_path / "o.csv")
-    table.write_text("Fz,kappa,alpha,gamma,p\n4000,0,0.1,0,0\n", encoding="utf-8")
-    with pytest.raises(TyreFileError, match="not a positive pressure") as err:
-        run(eval_command, MANUAL_TYRE, "--input", table, "--output", tmp_path / "o.csv")
-    assert err.value.line == 2 and err.value.key == "p"

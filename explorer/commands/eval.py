@@ -287,7 +287,7 @@ def run(args: argparse.Namespace) -> int:
         write_output(args.output, evaluate_and_write)
     if tyre.warnings:
         flags = " --lenient" if args.lenient else ""
-        flags += f" --model {args.model.value!r}" if args.model is not None else ""
+        flags += f" --model {str(args.model)!r}" if args.model is not None else ""
         say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
             f"(tyre-explorer check -v{flags} {args.tyre} lists them)")
     _report_clipping(args.tyre, counts)
