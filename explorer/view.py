@@ -33,7 +33,6 @@ from __future__ import annotations
 import asyncio
 import functools
 import logging
-import math
 import threading
 import time
 from collections.abc import Callable
@@ -53,6 +52,7 @@ from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
 from explorer.session import Session
+from explorer.teaching import point_text
 from models.errors import TyreFileError
 
 log = logging.getLogger(__name__)
@@ -90,6 +90,7 @@ class TabView:
 
     def __init__(self, client, session: Session, *, presets: dict[str, Path],
                  roads: dict[str, Path], timings: Timings | None = None,
+                 loop: asyncio.AbstractEventLoop | None = None,
                  store: TabStore | None = None, data=None) -> None:
         self.client = client
         self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
@@ -101,9 +102,9 @@ class TabView:
         self.tab_key: TabKeyPanel | None = None
         self.gui_lock = threading.RLock()  # GUI structure changes and redraws
         self._event_time = 0.0
-        # viser's event loop (a private attribute of viser 1.1.1's GuiApi; without it the
-        # redraw runs in the calling thread, as before)
-        self._loop: asyncio.AbstractEventLoop | None = getattr(client.gui, "_event_loop", None)
+        # viser's event loop (ViserServer.get_event_loop(); without it the redraw runs in
+        # the session's redraw thread)
+        self._loop = loop
         self._redraw_lock = threading.Lock()
         self._redraw_pending = False
         self._last_tyre = None
@@ -339,9 +340,3 @@ class TabView:
         if new_tyre:
             self._last_tyre = state.tyre
             self.file_panel.draw_text(state)
-
-
-def point_text(state) -> str:
-    p = state.point
-    return (f"α = {math.degrees(p.alpha):.2f}°, κ = {p.kappa:.3f}, "
-            f"γ = {math.degrees(p.gamma):.2f}°, Fz = {p.Fz:.0f} N, Vx = {p.Vx:.1f} m/s")

@@ -42,7 +42,7 @@ from explorer.commands.common import (
     write_output,
 )
 from models.errors import TyreFileError
-from models.result import OUTPUTS, MFResult
+from models.result import LOW_LOAD_SCALED, OUTPUTS, MFResult
 from models.tir.numbers import NUMBER, is_number, to_si
 from models.tir.reader import not_a_number_hint
 
@@ -254,12 +254,14 @@ def run(args: argparse.Namespace) -> int:
     check_output(args.output, [args.tyre, args.input], args.force)
     tyre = load_tyre(args.tyre, model=args.model, strict=not args.lenient)
     counts: dict[str, int] = {}
+    low_load = LOW_LOAD_SCALED
     bad_lines: list[int] = []
     with _open_in(args.input) as (handle, name):
         table = _Table(handle, name)
         extra = _model_inputs(tyre, table.columns, args, name)
 
         def evaluate_and_write(out: TextIO) -> None:
+            nonlocal low_load
             names: list[str] | None = None
             sources: list[str] = []
             for rows, values, lines in table.blocks():
@@ -278,6 +280,7 @@ def run(args: argparse.Namespace) -> int:
                 bad_lines.extend(np.asarray(lines)[~finite.reshape(-1)].tolist())
                 for key, value in result.clipped.counts().items():
                     counts[key] = counts.get(key, 0) + value
+                low_load = result.clipped.low_load
                 write_rows(out, rows, result, sources)
             if names is None:  # a header and no rows: the header of the output alone
                 taken = {n.lower() for n in table.header}
@@ -290,7 +293,7 @@ def run(args: argparse.Namespace) -> int:
         flags += f" --model {str(args.model)!r}" if args.model is not None else ""
         say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
             f"(tyre-explorer check -v{flags} {args.tyre} lists them)")
-    _report_clipping(args.tyre, counts)
+    _report_clipping(args.tyre, counts, low_load)
     if bad_lines:
         shown = ", ".join(map(str, bad_lines[:10])) + (" ..." if len(bad_lines) > 10 else "")
         why = ("inputs outside the file's validity range with --no-limits" if args.no_limits
@@ -314,15 +317,20 @@ def _model_inputs(tyre, columns, args: argparse.Namespace, name: str) -> dict[st
     return {"turn_slip": True} if args.turn_slip or "phit" in columns else {}
 
 
-def _report_clipping(tyre_name: str, counts: dict[str, int]) -> None:
-    """One line on stderr when points were clipped or lifted off (stdout stays data)."""
+def _report_clipping(tyre_name: str, counts: dict[str, int],
+                     low_load: str = LOW_LOAD_SCALED) -> None:
+    """One line on stderr when points were clipped or lifted off (stdout stays data);
+    ``low_load``: what the model does below FZMIN (``Clipped.low_load``)."""
     counts = dict(counts)
     lifted = counts.pop("lift_off", 0)
+    low = counts.pop("Fz_low", 0)  # not a clip in every model: its own wording
     clipped = {k: v for k, v in counts.items() if v}
     notes = []
     if clipped:
         detail = ", ".join(f"{k}: {v}" for k, v in clipped.items())
         notes.append(f"inputs outside the validity range were clipped ({detail})")
+    if low:
+        notes.append(f"{low} point(s) with 0 < Fz < FZMIN: {low_load}")
     if lifted:
         notes.append(f"{lifted} point(s) with Fz <= 0 give zero force")
     if notes:

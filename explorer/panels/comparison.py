@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from explorer.markup import md_text
+from explorer.server_guard import set_upload_cap
 from explorer.session import MAX_UPLOAD_BYTES
 
 
@@ -25,6 +27,7 @@ class ComparisonPanel:
             self.upload = gui.add_upload_button(
                 "Load B from .tir", mime_type="*/*",
                 hint=f"A second .tir (at most {MAX_UPLOAD_BYTES // 2**20} MiB), any model")
+            set_upload_cap(self.upload, MAX_UPLOAD_BYTES)  # refused while it arrives
             self.upload.on_upload(guard(self._on_upload))
             clear = gui.add_button("Clear B")
             clear.on_click(guard(self._on_clear))
@@ -33,7 +36,8 @@ class ComparisonPanel:
     def refresh(self) -> None:
         label = self.session.comparison_label
         self.status.content = (
-            f"Drawn on every plot: **{label}** (black dash-dot); the readout shows A − B."
+            f"Drawn on every plot: **{md_text(label)}** (black dash-dot); the readout shows "
+            "A − B."
             if label else "No comparison: freeze the present edits or load a second file.")
 
     def _changed(self) -> None:

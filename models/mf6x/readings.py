@@ -5,7 +5,8 @@ the list (also in ARCHITECTURE.md):
 1. EPS = 1e-6, added with the sign of the denominator (sgn 0 = +1) in B_x, B_y, K'_yα
    and V'_c (Pacejka 2012 (4.E6a)); MATLAB's sgn(0) = 0 elsewhere (:func:`sign0`).
 2. A_μ = 1 in the digressive friction factor (4.E8): λ'_μ = λ*_μ (book suggests 10).
-3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none).
+3. LMUV_DEFAULT = 0: λ_μV (4.E7) is 0 where the file has none (the 6.x files have none;
+   MFeval ignores one, we use a file's LMUV).
 4. α* = α, γ* = γ (TNO's choice; not tan α, sin γ of (4.E3)/(4.E4)); cos α' of
    (4.E6) is V_cx/V'_c, V'_c = V_c + ε, V_c = √(V_cx² + V_cy²), V_cy = tan α·|V_cx|.
 5. Turn slip off: every ζ_i = 1 (ζ_0 = 1 too, book p. 178).
@@ -15,8 +16,8 @@ the list (also in ARCHITECTURE.md):
 7. Backward speed: F_x0 and M_y change sign for V_cx < 0, M_zr through sgn(V_cx) in D_r.
 8. Limits (on): α, γ, κ, p clipped; F_z clipped at FZMAX only; FZMIN enters through
    F_z = max(F_z, FZMIN) in D_t and D_r of M_z, through F_z·(F_z/FZMIN)² in M_x and
-   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_yκ and the
-   turn-slip E_Hyφ ≤ 1 only with limits on, E_xα never limited.
+   F_z·(F_z/FZMIN) in M_y (those two also with limits off); E_x, E_y, E_t, E_xα, E_yκ
+   and the turn-slip E_Hyφ ≤ 1 only with limits on (MFeval's calculateFx caps E_xα too).
 9. D_t by the paper's (A60) (1 + q_Dz3·γ + q_Dz4·γ²), not |γ| of (4.E43); B_t by (A58)
    (q_Bz4·γ + q_Bz5·|γ|); α_eq by (A54)/(A55) arctan√(tan²α + (K_xκ/K'_yα)²κ²)·sgn α;
    s by (A56) with F_z0 (not F'_z0).
@@ -34,6 +35,17 @@ the list (also in ARCHITECTURE.md):
 14. 6.1 deflection from the quadratic in ρ/R0 (book A3.3), solved in the form that stays
     finite for q_Fz2 = 0; 6.2 loaded radius: the equation-manual F_z(R_l) solved for R_l.
 15. Mirroring (a negative USE_MODE, as for 5.2) negates α, γ and φ_t.
+
+Turn slip only (models.mf6x.turn_slip), where MATLAB MFeval itself gives NaN or 0/0:
+
+16. ZETA7_GUARD = 1e-15: ζ7 (4.100) = (2/π)·arccos of M_zφ90/max(|D_rφ|, ZETA7_GUARD)
+    clamped to [−1, 1]; at φ_t = 0 (0/0, MATLAB NaN, so NaN M_z with turn slip on) ζ7 = 1.
+17. MZP_INF_MIN = 1e-6: M_zφ∞ (4.95) kept ≥ 1e-6 (MATLAB replaces only negative values,
+    which do not occur); differs only at F_z → 0, where MATLAB gives 0/0 in D_Drφ (4.94).
+18. SHYP_AT_STANDSTILL = 0: S_Hyφ (4.80) is 0 where D_Hyφ (4.86) is 0 (V_cx = 0), not
+    MATLAB's NaN.
+19. With turn slip on, the F_y0(γ = 0) of combined M_z (4.E74) keeps the ζ2, ζ3, ζ4 of the
+    full spin φ (MFeval Solver.calculateMz; the MFeval Julia port has no turn slip there).
 """
 
 from __future__ import annotations
@@ -51,6 +63,20 @@ Array = np.ndarray
 def any_true(mask) -> bool:
     """np.any without its Python-level dispatch (every GUI redraw asks a dozen of these)."""
     return bool(mask.any()) if isinstance(mask, np.ndarray) else bool(mask)
+
+
+def times(x, *factors):
+    """x·f1·f2·… with the factors that are one number multiplied together first, and not
+    at all when that product is 1 (the scaling factors λ and, without turn slip, the ζ are
+    mostly 1): at most one full-array multiply for them. Equal to the product written out
+    to a few ulp (the order of the scalar products differs)."""
+    k = 1.0
+    for f in factors:
+        if np.ndim(f) == 0:
+            k *= float(f)
+        else:
+            x = x * f
+    return x if k == 1.0 else x * k
 
 
 def sign0(x) -> Array:
@@ -82,6 +108,13 @@ def low_speed_factors(Vx, vxlow: float) -> tuple[Array | float, Array | float]:
 def rolling_low_speed(My, kappa, Vx, vxlow: float) -> Array:
     """Reading 11: M_y faded near standstill, flipped for κ below the low limit, 0 at V = 0."""
     speed = np.abs(Vx)
+    # Nothing to do where no point stands still and every κ lies above both the highest
+    # upper limit h = VXLOW/|V_cx| − 1 and the highest lower limit −1 − VXLOW − h: a few
+    # reductions instead of the masks below.
+    lowest, highest = float(np.min(speed)), float(np.max(speed))
+    k_min = float(np.min(kappa))
+    if lowest > 0.0 and k_min > vxlow / lowest - 1.0 and k_min >= -vxlow - vxlow / highest:
+        return My
     with np.errstate(divide="ignore", invalid="ignore"):
         high = vxlow / speed - 1.0
         low = -1.0 - vxlow - high
