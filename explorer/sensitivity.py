@@ -26,6 +26,7 @@ from explorer.compute import (
     Settings,
     compute_curves,
     fy_construction,
+    point_inputs,
 )
 from explorer.construction import Construction
 
@@ -85,7 +86,8 @@ def _metrics(tyre, point: OperatingPoint, settings: Settings) -> dict[str, float
     alpha = np.concatenate([[0.0, -H, H], np.linspace(-0.35, 0.35, N_MZ)])
     with np.errstate(all="ignore"):
         r = tyre.evaluate(point.Fz, 0.0, alpha, point.gamma, point.Vx,
-                          use_mode=settings.use_mode, limits=settings.limits)
+                          use_mode=settings.use_mode, limits=settings.limits,
+                          **point_inputs(tyre, point, settings))  # p, turn slip (MF 6.x)
     at = r.values_at(0, ("Bx", "Cx", "Dx", "Ex", "SHx", "SVx", "By", "Cy", "Dy", "Ey",
                          "SHy", "SVy", "Bgam", "Cgam", "Egam", "gamma_y"))
     fx = Construction(at["Bx"], at["Cx"], at["Dx"], at["Ex"], at["SHx"], at.get("SVx", 0.0))

@@ -34,8 +34,9 @@ def _step_of(value: float, default: float) -> float:
 
 def _sigmas(tyre, point: OperatingPoint, vx: float, use_mode) -> tuple[float, float]:
     from models.transient import relaxation_lengths, transient_use_mode
+    from models.transient.simulate import run_use_mode
 
-    mode = transient_use_mode(tyre.use_mode if use_mode is None else use_mode)
+    mode = transient_use_mode(run_use_mode(tyre, use_mode))  # the model's reading (124)
     sk, sa, _notes = relaxation_lengths(tyre, point.Fz, point.gamma, vx, use_mode=mode)
     return float(sk), float(sa)
 

@@ -334,7 +334,7 @@ class TabView:
         (the caller holds the GUI lock and batches the messages)."""
         new_tyre = state.tyre is not self._last_tyre
         self.summary.draw_text(state, curves, new_tyre=new_tyre)
-        self.curves_panel.draw_text(curves, point_text(state))
+        self.curves_panel.draw_text(curves, point_text(state), state.tyre.params)
         self.history.draw_text()
         self.data_panel.draw_text(state)
         if new_tyre:

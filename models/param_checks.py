@@ -108,9 +108,10 @@ def use_mode(document: Any, params: Params, model: ModelKind) -> list[Finding]:
     error = use_mode_error(value, model)
     if error is None:
         return []
+    from models import registry
     from models.tir.detect import detect_model
 
-    detected = detect_model(document)[0]
+    detected = registry.get(detect_model(document)[0]).tables  # the file's model's tables
     if detected != model and use_mode_error(value, detected) is None:
         return []  # the file's own model's mode (an MF 6.x file's 124 read as another model)
     return [Finding(error, "USE_MODE", "4 (combined slip) is used")]
@@ -214,12 +215,14 @@ def check_document(document: Any, model: ModelKind, *, strict: bool = True,
                    asked: bool = False, notes: Sequence[str] = ()) -> list[str]:
     """Both checks on a document without keeping the Tyre (``tyre-explorer check``);
     ``notes`` are the detection's. Returns the warnings beyond the reader's and ``notes``."""
+    from models import registry
     from models.tyre import Tyre
 
-    warnings = check_file(document, model, strict=strict)
+    tables = registry.get(model).tables  # ``model``: a registry kind; the checks read tables
+    warnings = check_file(document, tables, strict=strict)
     tyre = Tyre(document, model, asked=asked, notes=[*notes, *warnings])
     warnings += check_outputs(tyre, strict=strict)
     # and what the Tyre says beyond the reader (USE_MODE, LONGVL, the model's own checks)
-    said = {str(w) for w in [*document.warnings, *document.default_warnings(model)]}
+    said = {str(w) for w in [*document.warnings, *document.default_warnings(tables)]}
     said.update(notes)
     return warnings + [w for w in tyre.warnings if w not in said and w not in warnings]

@@ -2,12 +2,15 @@
 
 The input is a CSV file with a header row naming at least the columns ``Fz``, ``kappa``,
 ``alpha`` and ``gamma`` (SI: N, -, rad, rad) and optionally ``Vx`` (m/s, default the file's
-LONGVL). Names match case-insensitively; other columns are passed through; blank lines
-and lines starting with ``#`` are skipped. The output repeats the input columns as written
-and adds ``Fx, Fy, Fz_out, Mx, My, Mz`` (an output whose name is an input column's gets
-``_out``: each column once; with ``--all`` also every intermediate by name and the
-validity-range flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad
-cell or a missing column is reported as ``FILE:LINE: message`` (exit status 2).
+LONGVL) and, for models that take them (MF-Tyre 6.x), ``p`` (inflation pressure, Pa,
+default INFLPRES) and ``phit`` (turn slip φ_t, 1/m; the turn-slip equations are used when
+the column is there or with ``--turn-slip``). Names match case-insensitively; other
+columns are passed through; blank lines and lines starting with ``#`` are skipped. The
+output repeats the input columns as written and adds ``Fx, Fy, Fz_out, Mx, My, Mz`` (an
+output whose name is an input column's gets ``_out``: each column once; with ``--all``
+also every intermediate by name and the validity-range flags ``clipped_*`` as 0/1).
+``-`` is standard input or output. A bad cell or a missing column is reported as
+``FILE:LINE: message`` (exit status 2).
 """
 
 from __future__ import annotations
@@ -45,7 +48,8 @@ from models.tir.reader import not_a_number_hint
 
 _ONE = Fraction(1)
 REQUIRED = ("Fz", "kappa", "alpha", "gamma")
-OPTIONAL = ("Vx",)
+OPTIONAL = ("Vx", "p", "phit")
+POSITIVE = ("p",)  # an inflation pressure ≤ 0 is no pressure (dp_i would be ≤ −1)
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -54,7 +58,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                          __doc__)
     add_tyre(parser)
     parser.add_argument("--input", "-i", required=True, metavar="IN.csv",
-                        help="CSV with columns Fz,kappa,alpha,gamma[,Vx] (SI, radians); "
+                        help="CSV with columns Fz,kappa,alpha,gamma[,Vx,p,phit] (SI, radians); "
                              "- for stdin")
     add_output(parser)
     parser.add_argument("--use-mode", type=use_mode_arg, default=None, metavar="N",
@@ -64,6 +68,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--all", action="store_true",
                         help="also write every intermediate quantity and the clipped flags")
     add_model(parser)
+    parser.add_argument("--turn-slip", action="store_true",
+                        help="use the model's turn-slip equations (MF-Tyre 6.1 "
+                             "[TURNSLIP_COEFFICIENTS]) at the phit column (default 0)")
     parser.set_defaults(func=run)
 
 
@@ -164,6 +171,12 @@ class _Table:
                     continue
             values[key] = np.array([_cell_number(cell, name, line, header[column])
                                     for cell, (line, _) in zip(cells, chunk, strict=True)])
+        for key in POSITIVE:
+            if key in values and not (values[key] > 0.0).all():
+                i = int(np.argmax(~(values[key] > 0.0)))
+                raise TyreFileError(f"{chunk[i][1][self.columns[key]].strip()!r} is not a "
+                                    "positive pressure (Pa)", file=name, line=chunk[i][0],
+                                    key=header[self.columns[key]])
         return [row for _, row in chunk], values, [line for line, _ in chunk]
 
 
@@ -245,6 +258,7 @@ def run(args: argparse.Namespace) -> int:
     bad_lines: list[int] = []
     with _open_in(args.input) as (handle, name):
         table = _Table(handle, name)
+        extra = _model_inputs(tyre, table.columns, args, name)
 
         def evaluate_and_write(out: TextIO) -> None:
             nonlocal low_load
@@ -255,6 +269,7 @@ def run(args: argparse.Namespace) -> int:
                     result = tyre.evaluate(
                         values["Fz"], values["kappa"], values["alpha"], values["gamma"],
                         values.get("Vx"), use_mode=args.use_mode, limits=not args.no_limits,
+                        **extra, **{k: values[k] for k in ("p", "phit") if k in values},
                     )
                 if names is None:
                     names, sources = output_names(table.header, result, args.all)
@@ -275,7 +290,7 @@ def run(args: argparse.Namespace) -> int:
         write_output(args.output, evaluate_and_write)
     if tyre.warnings:
         flags = " --lenient" if args.lenient else ""
-        flags += f" --model {args.model.value!r}" if args.model is not None else ""
+        flags += f" --model {str(args.model)!r}" if args.model is not None else ""
         say(f"{args.tyre}: {len(tyre.warnings)} warning(s) reading the tyre "
             f"(tyre-explorer check -v{flags} {args.tyre} lists them)")
     _report_clipping(args.tyre, counts, low_load)
@@ -286,6 +301,20 @@ def run(args: argparse.Namespace) -> int:
         say(f"{args.input}: {len(bad_lines)} row(s) give NaN or inf outputs (lines {shown}): "
             f"{why}")
     return 0
+
+
+def _model_inputs(tyre, columns, args: argparse.Namespace, name: str) -> dict[str, bool]:
+    """The turn-slip switch for the model; a ``p``/``phit`` column or ``--turn-slip`` for a
+    model that does not take it is refused (never ignored)."""
+    for column, takes, what in (("p", tyre.spec.takes_pressure, "inflation pressure"),
+                                ("phit", tyre.spec.takes_turn_slip, "turn slip")):
+        if column in columns and not takes:
+            raise TyreFileError(f"column {column!r}: {tyre.model} does not take it ({what})",
+                                file=name)
+    if args.turn_slip and not tyre.spec.takes_turn_slip:
+        raise TyreFileError(f"--turn-slip: {tyre.model} has no turn-slip equations",
+                            file=args.tyre)
+    return {"turn_slip": True} if args.turn_slip or "phit" in columns else {}
 
 
 def _report_clipping(tyre_name: str, counts: dict[str, int],

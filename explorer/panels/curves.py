@@ -15,6 +15,7 @@ from explorer.plot_specs import PLOT_SPECS
 from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import fx_mz_markdown, teaching_parts
+from explorer.teaching_pressure import pressure_markdown
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -150,7 +151,8 @@ class CurvesPanel:
         return {curves.plots[key].title: key for key in self.views.plots
                 if key in curves.plots}
 
-    def draw_text(self, curves, point_text: str) -> None:
+    def draw_text(self, curves, point_text: str, params=None) -> None:
+        """The teaching texts (``params``: the tyre's, for MF 6.x's pressure factors)."""
         if "teach_Fx" in curves.plots:  # the "Fx0 & Mz" view
             s = self.view.session.snapshot()
             text = fx_mz_markdown(curves.point, point_text, combined_mode(s.tyre, s.settings))
@@ -159,6 +161,9 @@ class CurvesPanel:
                 self._last_fx_mz = text
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
             parts = teaching_parts(curves.point, point_text)
+            pressure = pressure_markdown(curves.point, params) if params is not None else ""
+            if pressure:  # after the coefficient table the factors enter
+                parts = (f"{parts[0]}\n\n{pressure}", parts[1])
             if parts != self._last_teaching:
                 self.teaching.content, self.teaching_below.content = parts
                 self._last_teaching = parts
