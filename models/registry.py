@@ -30,7 +30,7 @@ from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 from models.errors import TyreFileError
 from models.schema import ModelKind, ParamSpec, defaults, scaling_factors
@@ -117,7 +117,8 @@ class ModelSpec:
     def backend(self) -> ModelBackend:
         """The model's module (imported on first use; then a sys.modules look-up)."""
         try:
-            return importlib.import_module(self.backend_module)  # type: ignore[return-value]
+            module: Any = importlib.import_module(self.backend_module)
+            return cast(ModelBackend, module)
         except ImportError as err:
             raise TyreFileError(f"the {self.kind} model is not available: {err}") from None
 

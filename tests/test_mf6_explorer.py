@@ -22,6 +22,7 @@ from explorer.commands import eval as eval_command
 from explorer.compute import OperatingPoint, Settings, compute_curves
 from explorer.session import Session
 from models import load_tyre, registry
+from models.errors import TyreFileError
 from models.tir import detect_model, read_tir
 from tests.conftest import SHARED
 
@@ -97,18 +98,45 @@ def test_eval_reads_the_pressure_column_in_pascal(tmp_path):
     assert rows[2]["Fy"] == pytest.approx(float(at_inflation.Fy[2]), rel=1e-14)
 
 
-def test_eval_phit_column_switches_the_turn_slip_equations_on(tmp_path):
+def test_eval_turn_slip_switch_uses_the_phit_column(tmp_path):
     table = tmp_path / "in.csv"
     table.write_text("Fz,kappa,alpha,gamma,phit\n4000,0,0.03,0,0.2\n4000,0,0.03,0,0\n",
                      encoding="utf-8")
     out = tmp_path / "out.csv"
-    assert run(eval_command, MF61_FILE, "--input", table, "--output", out) == 0
+    assert run(eval_command, MF61_FILE, "--input", table, "--output", out,
+               "--turn-slip") == 0
     rows = read_csv(out.read_text(encoding="utf-8"))
     tyre = load_tyre(MF61_FILE)
     on = tyre.evaluate(4000.0, 0.0, 0.03, 0.0, phit=np.array([0.2, 0.0]), turn_slip=True)
     assert [row["Mz"] for row in rows] == on.Mz.tolist()
     off = tyre.evaluate(4000.0, 0.0, 0.03, 0.0)
     assert rows[0]["Mz"] != float(off.Mz)  # φt = 0.2 1/m acts
+
+
+def test_eval_phit_column_of_zeros_is_turn_slip_off(tmp_path):
+    """As MFeval's mode 111: a φt column of zeros does not switch the turn-slip equations
+    on (they move Fy and Mz even at φt = 0, through the spin of camber)."""
+    table = tmp_path / "in.csv"
+    table.write_text("Fz,kappa,alpha,gamma,phit\n4000,0.02,0.05,0.03,0\n", encoding="utf-8")
+    out = tmp_path / "out.csv"
+    assert run(eval_command, MF61_FILE, "--input", table, "--output", out) == 0
+    row = read_csv(out.read_text(encoding="utf-8"))[0]
+    tyre = load_tyre(MF61_FILE)
+    off = tyre.evaluate(4000.0, 0.02, 0.05, 0.03)
+    on = tyre.evaluate(4000.0, 0.02, 0.05, 0.03, phit=0.0, turn_slip=True)
+    assert row["Mz"] == float(off.Mz) and row["Fy"] == float(off.Fy)
+    assert float(on.Fy) != float(off.Fy)  # the switch, not the column, decides
+
+
+def test_eval_nonzero_phit_without_the_switch_is_refused(tmp_path):
+    table = tmp_path / "in.csv"
+    table.write_text("Fz,kappa,alpha,gamma,phit\n4000,0,0.03,0,0\n4000,0,0.03,0,0.2\n",
+                     encoding="utf-8")
+    out = tmp_path / "out.csv"
+    with pytest.raises(TyreFileError) as err:
+        run(eval_command, MF61_FILE, "--input", table, "--output", out)
+    assert str(err.value).startswith(f"{table}:3:") and "--turn-slip" in str(err.value)
+    assert list(tmp_path.iterdir()) == [table]  # nothing written, no temporary left
 
 
 @pytest.mark.parametrize(("name", "kind"), [("mf52", "MF-Tyre 5.2"), ("mf62", MF62),

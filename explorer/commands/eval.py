@@ -3,12 +3,13 @@
 The input is a CSV file with a header row naming at least the columns ``Fz``, ``kappa``,
 ``alpha`` and ``gamma`` (SI: N, -, rad, rad) and optionally ``Vx`` (m/s, default the file's
 LONGVL) and, for models that take them (MF-Tyre 6.x), ``p`` (inflation pressure, Pa,
-default INFLPRES) and ``phit`` (turn slip φ_t, 1/m; the turn-slip equations are used when
-the column is there or with ``--turn-slip``). Names match case-insensitively; other
-columns are passed through; blank lines and lines starting with ``#`` are skipped. The
-output repeats the input columns as written and adds ``Fx, Fy, Fz_out, Mx, My, Mz`` (an
-output whose name is an input column's gets ``_out``: each column once; with ``--all``
-also every intermediate by name and the validity-range flags ``clipped_*`` as 0/1).
+default INFLPRES) and ``phit`` (turn slip φ_t, 1/m; used with ``--turn-slip`` only, which
+switches the turn-slip equations on: they change the result even at φ_t = 0, so a
+column of zeros does not switch them on; a non-zero φ_t without the switch is refused).
+Names match case-insensitively; other columns are passed through; blank lines and lines
+starting with ``#`` are skipped. The output repeats the input columns as written and adds
+``Fx, Fy, Fz_out, Mx, My, Mz`` (an output whose name is an input column's gets ``_out``:
+each column once; with ``--all`` also every intermediate by name and the validity-range flags ``clipped_*`` as 0/1).
 ``-`` is standard input or output. A bad cell or a missing column is reported as
 ``FILE:LINE: message`` (exit status 2).
 """
@@ -265,11 +266,13 @@ def run(args: argparse.Namespace) -> int:
             names: list[str] | None = None
             sources: list[str] = []
             for rows, values, lines in table.blocks():
+                _check_phit(values, lines, bool(extra), name)
                 with np.errstate(all="ignore"):
                     result = tyre.evaluate(
                         values["Fz"], values["kappa"], values["alpha"], values["gamma"],
                         values.get("Vx"), use_mode=args.use_mode, limits=not args.no_limits,
-                        **extra, **{k: values[k] for k in ("p", "phit") if k in values},
+                        **extra, **{k: values[k] for k in ("p", "phit")
+                                    if k in values and (k == "p" or extra)},
                     )
                 if names is None:
                     names, sources = output_names(table.header, result, args.all)
@@ -314,7 +317,19 @@ def _model_inputs(tyre, columns, args: argparse.Namespace, name: str) -> dict[st
     if args.turn_slip and not tyre.spec.takes_turn_slip:
         raise TyreFileError(f"--turn-slip: {tyre.model} has no turn-slip equations",
                             file=args.tyre)
-    return {"turn_slip": True} if args.turn_slip or "phit" in columns else {}
+    return {"turn_slip": True} if args.turn_slip else {}
+
+
+def _check_phit(values: dict[str, np.ndarray], lines, turn_slip: bool, name: str) -> None:
+    """A non-zero φ_t with the turn-slip equations off would be ignored: refused instead."""
+    phit = values.get("phit")
+    if turn_slip or phit is None:
+        return
+    nonzero = np.flatnonzero(np.asarray(phit) != 0.0)
+    if nonzero.size:
+        raise TyreFileError("column 'phit' is not zero here but the turn-slip equations are "
+                            "off: add --turn-slip (or leave the column out)", file=name,
+                            line=int(np.asarray(lines)[nonzero[0]]))
 
 
 def _report_clipping(tyre_name: str, counts: dict[str, int],

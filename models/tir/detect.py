@@ -70,7 +70,7 @@ def detect_model(doc: TirDocument) -> tuple[str, list[str]]:
         notes.append(f"PROPERTY_FILE_FORMAT {fmt!r} is not one of the Delft-Tyre models")
     fit_entry = doc.entry("FITTYP")  # falls back to FITITYP
     fittyp = fit_entry.value if fit_entry is not None else None
-    if isinstance(fittyp, float) and math.isfinite(fittyp):
+    if fit_entry is not None and isinstance(fittyp, float) and math.isfinite(fittyp):
         if not any(rank == registry.FITTYP for rank, *_ in votes):
             notes.append(f"{fit_entry.key} = {fittyp:g} is not a known Magic Formula "
                          "version")
