@@ -9,8 +9,8 @@ column of zeros does not switch them on; a non-zero φ_t without the switch is r
 Names match case-insensitively; other columns are passed through; blank lines and lines
 starting with ``#`` are skipped. The output repeats the input columns as written and adds
 ``Fx, Fy, Fz_out, Mx, My, Mz`` (an output whose name is an input column's gets ``_out``:
-each column once; with ``--all`` also every intermediate by name and the validity-range flags ``clipped_*`` as 0/1).
-``-`` is standard input or output. A bad cell or a missing column is reported as
+each column once; with ``--all`` also every intermediate by name and the validity-range
+flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad cell or a missing column is reported as
 ``FILE:LINE: message`` (exit status 2).
 """
 
