@@ -10,8 +10,8 @@ Names match case-insensitively; other columns are passed through; blank lines an
 starting with ``#`` are skipped. The output repeats the input columns as written and adds
 ``Fx, Fy, Fz_out, Mx, My, Mz`` (an output whose name is an input column's gets ``_out``:
 each column once; with ``--all`` also every intermediate by name and the validity-range
-flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad cell or a missing column is reported as
-``FILE:LINE: message`` (exit status 2).
+flags ``clipped_*`` as 0/1). ``-`` is standard input or output. A bad cell or a missing
+column is reported as ``FILE:LINE: message`` (exit status 2).
 """
 
 from __future__ import annotations
