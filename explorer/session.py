@@ -61,6 +61,15 @@ log = logging.getLogger(__name__)
 
 MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB)
 
+
+def check_upload_size(content: bytes, name: str) -> None:
+    """Refuse a file above the upload cap, before anything reads it (the server guard
+    refuses larger uploads while they arrive; this holds the cap for any other path)."""
+    if len(content) > MAX_UPLOAD_BYTES:
+        raise TyreFileError(
+            f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
+            f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+
 def read_tyre(content: bytes | str | Path, name: str | None, model: str | None):
     """``models.load_tyre`` (path or bytes; ``name`` for messages; ``model`` overrides)."""
     from models import load_tyre  # the model library, imported once it is needed
@@ -318,10 +327,7 @@ class Session:
         """A second `.tir` as the comparison B (its own model); its label.
 
         Raises TyreFileError like :meth:`load`; the comparison is then unchanged."""
-        if len(content) > MAX_UPLOAD_BYTES:
-            raise TyreFileError(
-                f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
-                f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+        check_upload_size(content, name)
         tyre = read_tyre(bytes(content), name, None)
         check_model(tyre)
         label = f"B: {name}"
@@ -509,10 +515,7 @@ class Session:
         malformed, or of a model the explorer does not evaluate; the session is then
         unchanged (tyre, edits and operating point kept).
         """
-        if len(content) > MAX_UPLOAD_BYTES:
-            raise TyreFileError(
-                f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
-                f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+        check_upload_size(content, name)
         tyre = read_tyre(bytes(content), name, None)
         check_model(tyre)
         self._replace_tyre(tyre)

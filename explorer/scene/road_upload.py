@@ -2,8 +2,8 @@
 
 The cap is the one the ``.tir`` upload has (:data:`explorer.session.MAX_UPLOAD_BYTES`).
 The server guard refuses a larger upload while it arrives (``set_upload_cap`` on the
-button, explorer/scene/panel.py); :func:`check_upload_size` holds the same cap for
-content that reaches this reader another way. A refused file raises :class:`TyreFileError`
+button, explorer/scene/panel.py); ``explorer.session.check_upload_size`` holds the same cap
+for content that reaches this reader another way. A refused file raises :class:`TyreFileError`
 (``FILE:LINE: message``); the caller keeps the current road and run.
 """
 
@@ -11,16 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from explorer.session import MAX_UPLOAD_BYTES
-from models.errors import TyreFileError
-
-
-def check_upload_size(content: bytes, name: str) -> None:
-    """Refuse an upload above the cap, before anything reads it."""
-    if len(content) > MAX_UPLOAD_BYTES:
-        raise TyreFileError(
-            f"file is {len(content) / 2**20:.1f} MiB; uploads are limited to "
-            f"{MAX_UPLOAD_BYTES // 2**20} MiB", file=name)
+from explorer.session import check_upload_size
 
 
 def read_uploaded_road(content: bytes, name: str | None):

@@ -18,11 +18,14 @@ suggestion in the warnings; the fit refuses it until the convention is given).
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
+from models.errors import TyreFileError
 from models.measured.channels import CHANNELS, INPUTS, OUTPUTS
 
 CONVENTIONS = ("iso", "sae", "adapted-sae")
@@ -33,6 +36,20 @@ _FLIPPED: dict[str, frozenset[str]] = {
     "sae": frozenset({"alpha", "Fy", "Fz", "My", "Mz"}),
     "adapted-sae": frozenset({"alpha", "Fy", "My", "Mz"}),
 }
+
+
+def read_source(source: str | os.PathLike[str] | bytes, name: str | None,
+                placeholder: str) -> tuple[bytes, str]:
+    """The bytes of a data file given as a path or as its content, and the name used in
+    messages (``placeholder`` for content without a name)."""
+    if isinstance(source, bytes | bytearray | memoryview):
+        return bytes(source), name or placeholder
+    path = Path(os.fspath(source))
+    name = name or str(path)
+    try:
+        return path.read_bytes(), name
+    except OSError as err:
+        raise TyreFileError(f"cannot read the file: {err.strerror}", file=name) from None
 
 
 def flipped_channels(convention: str) -> frozenset[str]:
@@ -122,7 +139,6 @@ def finalise(
     ``channels`` are SI arrays in the file's convention; ``constants`` SI values of
     channels the file gives once (a TYDEX ``**CONSTANTS`` ``FZW``).
     """
-    from models.errors import TyreFileError
 
     flipped_channels(convention)  # an unknown convention is refused before anything else
     notes = list(warnings or ())

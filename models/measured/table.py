@@ -15,14 +15,13 @@ from __future__ import annotations
 import io
 import os
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 
 from models.errors import TyreFileError
 from models.measured.channels import CHANNELS, RIG_NAMES, TYDEX_NAMES, unit_factor
 from models.measured.chunks import Progress, load_block
-from models.measured.data import MeasuredData, finalise, flipped_channels
+from models.measured.data import MeasuredData, finalise, flipped_channels, read_source
 from models.measured.tydex import NUMBER
 
 # Customary units of rig exports, for a rig/TYDEX name written without a unit.
@@ -111,15 +110,7 @@ def read_text_table(source: str | os.PathLike[str] | bytes, *, name: str | None 
     """Read a CSV / TSV table (header row, optional units row) into :class:`MeasuredData`
     (``progress(fraction)`` is called as the rows are parsed, see ``chunks``)."""
     flipped_channels(convention)
-    if isinstance(source, bytes | bytearray | memoryview):
-        raw, name = bytes(source), name or "<table>"
-    else:
-        path = Path(os.fspath(source))
-        name = name or str(path)
-        try:
-            raw = path.read_bytes()
-        except OSError as err:
-            raise TyreFileError(f"cannot read the file: {err.strerror}", file=name) from None
+    raw, name = read_source(source, name, "<table>")
     if b"\0" in raw[:4096]:
         raise TyreFileError("binary data (NUL bytes), not a text table", file=name)
     try:
@@ -214,15 +205,7 @@ def read_mat(source: str | os.PathLike[str] | bytes, *, name: str | None = None,
     import scipy.io
 
     flipped_channels(convention)
-    if isinstance(source, bytes | bytearray | memoryview):
-        raw, name = bytes(source), name or "<mat>"
-    else:
-        path = Path(os.fspath(source))
-        name = name or str(path)
-        try:
-            raw = path.read_bytes()
-        except OSError as err:
-            raise TyreFileError(f"cannot read the file: {err.strerror}", file=name) from None
+    raw, name = read_source(source, name, "<mat>")
     if raw[:19] == b"MATLAB 7.3 MAT-file" or raw[512:516] == b"\x89HDF":
         raise TyreFileError("a MATLAB v7.3 (HDF5) file: not supported; save it with "
                             "save(..., '-v7') in MATLAB", file=name)

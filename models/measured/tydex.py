@@ -25,7 +25,6 @@ import io
 import os
 import re
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 
@@ -37,7 +36,7 @@ from models.measured.channels import (
     unit_factor,
 )
 from models.measured.chunks import Progress, load_block
-from models.measured.data import MeasuredData, finalise, flipped_channels
+from models.measured.data import MeasuredData, finalise, flipped_channels, read_source
 
 # A number as a data file writes it (ASCII digits; nan and inf read, then dropped).
 NUMBER = re.compile(r"[-+]?((\d+\.?\d*|\.\d+)([eE][-+]?\d+)?|inf|infinity|nan)",
@@ -79,15 +78,7 @@ def read_tydex(source: str | os.PathLike[str] | bytes, *, name: str | None = Non
     """Read a TYDEX 1.3 file (path or bytes) into SI, ISO-axis :class:`MeasuredData`
     (``progress(fraction)`` is called as the rows are parsed, see ``chunks``)."""
     flipped_channels(convention)
-    if isinstance(source, bytes | bytearray | memoryview):
-        raw, name = bytes(source), name or "<tydex>"
-    else:
-        path = Path(os.fspath(source))
-        name = name or str(path)
-        try:
-            raw = path.read_bytes()
-        except OSError as err:
-            raise TyreFileError(f"cannot read the file: {err.strerror}", file=name) from None
+    raw, name = read_source(source, name, "<tydex>")
     if b"\0" in raw[:4096]:
         raise TyreFileError("binary data, not a TYDEX text file", file=name)
     text = raw.decode("latin-1")  # TYDEX is ASCII; latin-1 never fails and keeps columns
