@@ -177,11 +177,14 @@ def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
     big = tmp_path / "huge.rdf"
     big.write_bytes(b"[MODEL]\n" + b" " * (5 * 2**20 + 10))
     _upload_input(page).set_input_files(str(big))
-    # (viser's own "Uploading huge.rdf" notice comes first; ours names file and cap)
+    # The server guard refuses it while it arrives (set_upload_cap on the button): one
+    # notice naming file and cap, and never viser's "uploaded successfully".
     notice = page.locator(".mantine-Notification-root").filter(has_text="huge.rdf: ")
     notice.first.wait_for(timeout=120_000)
-    assert "Road not loaded" in notice.first.inner_text()
-    assert "uploads are limited to 5 MiB" in notice.first.inner_text()
+    text = notice.first.inner_text()
+    assert "Upload refused" in text and "accepts at most 5.0 MiB" in text, text
+    assert page.locator(".mantine-Notification-root").filter(
+        has_text="uploaded successfully").count() == 0
     assert panel._prepared is prepared and panel.session.road is road
     dismiss_notifications(page)
     assert page.errors == []
