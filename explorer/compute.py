@@ -545,6 +545,23 @@ def _append_parametric(plot: Plot, bx: np.ndarray, by: np.ndarray, label: str, r
     return replace(plot, x=x, series=tuple(old))
 
 
+def level_series(c: Construction, right: np.ndarray, *, phase: str = "") -> list[Series]:
+    """The peak and asymptote guides of one Magic Formula curve, each drawn on its side of
+    the shifted origin only (``right``: x at or beyond it); a side whose sine argument never
+    passes ±π/2 has no peak (it rises to its asymptote). ``phase`` labels a phase inside
+    the sine (MF-MCTyre's φγ)."""
+    levels: list[Series] = []
+    for sign, keep in ((1, right), (-1, ~right)):
+        s = c.side(sign)
+        if s.peak is not None:
+            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
+                                 np.where(keep, s.peak, np.nan)))
+        angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
+        levels.append(Series(f"asymptote D·sin({angle}{phase})", "level",
+                             np.where(keep, s.asymptote, np.nan)))
+    return levels
+
+
 def fy_construction(pt: Mapping[str, float]) -> Construction:
     """The construction of the pure-slip F_y0 curve from the point's coefficients: (12)
     with (29)–(39) in MF-Tyre 5.2; (128)–(141) in MF-MCTyre 1.1 (no S_Vy, the camber
@@ -564,21 +581,7 @@ def _teaching_plot(sw: _Sweeps, cur, base, pt: dict[str, float]) -> tuple[Plot, 
     right = x >= x0
     V0, slope_k = c.origin_value, c.slope
 
-    def side(level: float, keep: np.ndarray) -> np.ndarray:
-        return np.where(keep, level, np.nan)  # a horizontal guide on one side
-
-    # Each level is drawn on its side of the shifted origin only; a side whose sine
-    # argument never passes ±π/2 has no peak (it rises to its asymptote).
-    levels: list[Series] = []
-    phase = " + φγ" if mc else ""
-    for sign, keep in ((1, right), (-1, ~right)):
-        s = c.side(sign)
-        if s.peak is not None:
-            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
-                                 side(s.peak, keep)))
-        angle = ("" if s.angle - c.phi >= 0.0 else "−") + "Cπ/2"
-        levels.append(Series(f"asymptote D·sin({angle}{phase})", "level",
-                             side(s.asymptote, keep)))
+    levels = level_series(c, right, phase=" + φγ" if mc else "")
     line = V0 + slope_k * (x * DEG + c.SH)  # tangent at the shifted origin
     line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)
     origin = np.full(len(x), np.nan)
@@ -620,15 +623,7 @@ def _teaching_fx_plot(sw: _Sweeps, cur, base, pt: Mapping[str, float]) -> Plot:
     fx, fx_base = cur[block]["Fx"], base[block]["Fx"]
     c = fx_construction(pt)
     right = x >= c.origin
-    levels: list[Series] = []
-    for sign, keep in ((1, right), (-1, ~right)):
-        s = c.side(sign)
-        if s.peak is not None:
-            levels.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
-                                 np.where(keep, s.peak, np.nan)))
-        angle = ("" if s.angle >= 0.0 else "−") + "Cπ/2"
-        levels.append(Series(f"asymptote D·sin({angle})", "level",
-                             np.where(keep, s.asymptote, np.nan)))
+    levels = level_series(c, right)
     V0 = c.origin_value
     line = V0 + c.slope * (x - c.origin)
     line = np.where(np.abs(line - V0) <= 1.15 * abs(c.D), line, np.nan)

@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from explorer.compute import Plot, Series
+from explorer.compute import Plot, Series, level_series
 from explorer.construction import Construction
 
 NAMES = ("B", "C", "D", "E", "SH", "SV")
@@ -55,14 +55,7 @@ def playground_plot(values, previous=None) -> Plot:
     series = [Series("previous", "baseline",
                      curve(previous) if previous is not None else np.full(N, np.nan)),
               Series("y", "current", y)]
-    for sign, keep in ((1, right), (-1, ~right)):
-        s = c.side(sign)
-        if s.peak is not None:
-            series.append(Series(f"peak {'' if s.peak_sign > 0 else '−'}D", "level",
-                                 np.where(keep, s.peak, np.nan)))
-        angle = ("" if s.angle >= 0.0 else "−") + "Cπ/2"
-        series.append(Series(f"asymptote D·sin({angle})", "level",
-                             np.where(keep, s.asymptote, np.nan)))
+    series += level_series(c, right)
     line = c.origin_value + c.slope * (x - c.origin)
     bound = 1.15 * max(abs(c.D), 1e-9)
     series.append(Series("slope B·C·D at the shifted origin", "guide",
