@@ -17,6 +17,7 @@ first access.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
 
@@ -37,6 +38,9 @@ MODEL_NAME = "MF-Tyre 6.x"
 __all__ = ["MODEL_NAME", "Mode6", "evaluate", "intermediate_names", "parse_use_mode"]
 
 _OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
+# Intermediates of a GUI-sized evaluation computed only when first read: the 6.2
+# loaded-radius solve is most of a full pass's cost, and no plot needs it.
+LOADED_RADIUS_GROUP = ("rho", "Rl", "Cz", "a", "b")
 
 Arrays = dict[str, np.ndarray]
 
@@ -102,11 +106,16 @@ def evaluate(
     steady_mode = mode.steady.value
     if math.prod(shape) <= BLOCK:
         Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a = inputs
+        deferred: list[Callable[[], Arrays]] = []
         outputs, intermediates, clipped = _evaluate_arrays(
-            prm, Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a, mode, limits, full=True)
+            prm, Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a, mode, limits, full=True,
+            deferred=deferred)
         outputs = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
                    for k, v in outputs.items()}
+        # The loaded radius (the 6.2 solve), C_z and the contact patch when first read:
+        # no plot of the GUI reads them (models.mf6x.evaluate.LOADED_RADIUS_GROUP).
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
+                        names=intermediate_names(mode), compute_rest=deferred[0],
                         shape=shape, use_mode=steady_mode, model=MODEL_NAME)
     # Private copies (a caller reusing its arrays cannot change the lazy intermediates);
     # an input that is one number stays one number (V_x, p, φ_t often are).
@@ -136,9 +145,13 @@ def intermediate_names(mode: Mode6) -> list[str]:
 
 
 def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
-                     mode: Mode6, limits: bool, *, full: bool
+                     mode: Mode6, limits: bool, *, full: bool,
+                     deferred: list[Callable[[], Arrays]] | None = None
                      ) -> tuple[Arrays, Arrays, Clipped]:
-    """One vectorised pass: outputs, intermediates (``full``) and flags."""
+    """One vectorised pass: outputs, intermediates (``full``) and flags.
+
+    With a ``deferred`` list (and ``full``), the :data:`LOADED_RADIUS_GROUP` is left out
+    of the intermediates and a function computing it is appended to the list instead."""
     steady = mode.steady
     alpha_m, gamma_m = mirror_inputs(steady, alpha, gamma)
     phit_m = -phit if steady.mirrored else phit                              # reading 15
@@ -176,8 +189,17 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
                                     inp.p)                                   # (A48)
     outputs = {"Fx": Fx, "Fy": Fy, "Fz": inp.Fz_raw, "Mx": Mx, "My": My, "Mz": Mz}
     if full:
+        if radii is None:
+            radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, inp.Vx,
+                                                    b.dpi)
+        Romega, omega = radii[1], radii[2]
+        if deferred is None:
+            group = _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega)
+        else:  # Fx, Fy here are the model's (not yet mirrored or masked)
+            group = {}
+            deferred.append(lambda: _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega))
         intermediates = _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm,
-                                       spin, radii, Fx, Fy)
+                                       spin, radii, group)
         add_evaluation_point(steady, inp, intermediates)  # type: ignore[arg-type]
     else:
         intermediates = {}
@@ -187,7 +209,9 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
 
 
 def _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm, spin, radii,
-                   Fx, Fy) -> Arrays:
+                   group: Arrays) -> Arrays:
+    """The intermediates of a full pass, with ``group`` (the :data:`LOADED_RADIUS_GROUP`,
+    or nothing when it is deferred) after R_e, R_Ω, ω."""
     out: Arrays = {"dfz": b.dfz, "dpi": b.dpi, "p_eval": inp.p, "p_clipped": inp.p_clipped,
                    "cos_alpha_prime": b.cos_alpha_p}
     for part in (lon, lat, coef, cx, cy, {"Fy0_gamma0": lat0["Fy0"]}, pure_mz, cm):
@@ -196,23 +220,27 @@ def _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm, spin, r
         out.pop(name, None)
     out.pop("zeta2", None)
     out["Kz"] = aligning.aligning_stiffness(coef, b, lat["Ky"])
-    if radii is None:
-        radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, inp.Vx, b.dpi)
     Re, Romega, omega = radii
     out.update(Re=Re, R_omega=Romega, omega=omega)
+    out.update(group)
+    out["sigma_kappa"] = relaxation.longitudinal_relaxation_length(p, lon["Kx"], b.dfz, b.dpi)
+    out["sigma_alpha"] = relaxation.lateral_relaxation_length(p, lat["Ky"], b.dfz, b.dpi)
+    if spin is not None:
+        out.update(phi=spin.phi, phit_eval=spin.phit, eps_gamma=spin.eps_gamma)
+    return out
+
+
+def _loaded_radius_group(p: MF6Parameters, inp, b, Fx, Fy, omega, Romega) -> Arrays:
+    """The :data:`LOADED_RADIUS_GROUP`: ρ and R_l (6.1 deflection or the 6.2 solve), C_z,
+    the contact patch a, b."""
     if p.is_62:
         Rl, rho = radius.loaded_radius_62(p, inp.Fz_raw, inp.gamma, Fx, Fy, omega, Romega,
                                           b.dpi)
     else:
         rho = radius.deflection_61(p, inp.Fz_trail, Fx, Fy, omega, b.dpi)
         Rl = np.maximum(Romega - rho, 0.0)
-    out.update(rho=rho, Rl=Rl)
     Cz0 = radius.vertical_stiffness(p, b.dpi)
     with np.errstate(divide="ignore", invalid="ignore"):
-        out["Cz"] = np.where(rho > 1e-9, inp.Fz_raw / rho, Cz0)  # at F_z → 0: C_z of (5)
-    out["a"], out["b"] = radius.contact_patch(p, inp.Fz_raw, b.dpi)
-    out["sigma_kappa"] = relaxation.longitudinal_relaxation_length(p, lon["Kx"], b.dfz, b.dpi)
-    out["sigma_alpha"] = relaxation.lateral_relaxation_length(p, lat["Ky"], b.dfz, b.dpi)
-    if spin is not None:
-        out.update(phi=spin.phi, phit_eval=spin.phit, eps_gamma=spin.eps_gamma)
-    return out
+        Cz = np.where(rho > 1e-9, inp.Fz_raw / rho, Cz0)  # at F_z → 0: C_z of (5)
+    a, half_width = radius.contact_patch(p, inp.Fz_raw, b.dpi)
+    return {"rho": rho, "Rl": Rl, "Cz": Cz, "a": a, "b": half_width}

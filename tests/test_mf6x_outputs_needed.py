@@ -1,0 +1,70 @@
+"""MF-Tyre 6.x does the loaded-radius work (the 6.2 solve, the 6.1 deflection, C_z, the
+contact patch) only when one of those quantities is read (models.mf6x.evaluate)."""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+import pytest
+
+from explorer.compute import CURVE_QUANTITIES, POINT_QUANTITIES
+from models import mf6x
+from models.mf6x import radius
+from tests.mf6x_data import synthetic
+
+ev6 = importlib.import_module("models.mf6x.evaluate")  # the module, not the function
+
+
+def _gui_like_call(p6, **kw):
+    loads = np.array([1500.0, 4000.0, 7000.0])[:, None]
+    alpha = np.linspace(-0.3, 0.3, 101)
+    return mf6x.evaluate(p6, loads, 0.05, alpha, 0.02, p=2.4e5, **kw)
+
+
+@pytest.mark.parametrize("fittyp", [61.0, 62.0])
+def test_curves_and_readout_need_no_loaded_radius(monkeypatch, fittyp) -> None:
+    p6 = synthetic(FITTYP=fittyp)
+    ev6.intermediate_names(ev6.parse_use_mode(4))  # cached once per mode (a full pass)
+    calls: list[str] = []
+
+    def counted(name):
+        real = getattr(radius, name)
+
+        def wrapper(*args, **kwargs):
+            calls.append(name)
+            return real(*args, **kwargs)
+        return wrapper
+
+    for name in ("loaded_radius_62", "deflection_61", "contact_patch"):
+        monkeypatch.setattr(radius, name, counted(name))
+    r = _gui_like_call(p6)
+    for q in CURVE_QUANTITIES:
+        assert np.all(np.isfinite(r[q])), q
+    r.values_at(5, POINT_QUANTITIES)
+    assert calls == []  # what the GUI reads
+    rl = r["Rl"]  # first read: the group is computed, once
+    assert calls == ["loaded_radius_62" if fittyp == 62.0 else "deflection_61", "contact_patch"]
+    assert r["Cz"].shape == r["a"].shape == r["b"].shape == rl.shape == r.shape
+    assert len(calls) == 2
+
+
+@pytest.mark.parametrize("fittyp", [61.0, 62.0])
+@pytest.mark.parametrize("use_mode", [4, -4, 3])
+def test_the_deferred_group_equals_the_one_pass_values(fittyp, use_mode) -> None:
+    """Deferred or not, the same values (the block path computes everything in one pass)
+    and the same names in the same order."""
+    p6 = synthetic(FITTYP=fittyp)
+    r = _gui_like_call(p6, use_mode=use_mode)
+    shape = r.shape
+    deferred_names = r.names()
+    flat = [np.array(np.broadcast_to(x, shape), dtype=float).reshape(-1)
+            for x in (np.array([1500.0, 4000.0, 7000.0])[:, None], 0.05,
+                      np.linspace(-0.3, 0.3, 101), 0.02, p6.LONGVL, 2.4e5, 0.0)]
+    outputs, eager, _ = ev6._evaluate_arrays(p6, *flat, ev6.parse_use_mode(use_mode), True,
+                                             full=True)
+    assert deferred_names == list(eager)
+    for q in (*ev6.LOADED_RADIUS_GROUP, "Re", "Fx", "Fy", "Mz"):
+        value = outputs[q] if q in outputs else eager[q]
+        np.testing.assert_array_equal(np.asarray(r[q]).reshape(-1),
+                                      np.broadcast_to(value, flat[0].shape), err_msg=q)
