@@ -59,6 +59,44 @@ TRAIL_TIMES_LFZO = True  # reading 10
 
 Array = np.ndarray
 
+# The list above, one line each with the place in the code (module of models.mf6x, name),
+# as ARCHITECTURE.md lists it (tests/test_mf6x_readings_listed.py keeps the two equal).
+READINGS: tuple[tuple[int, str, str, str], ...] = (
+    (1, "EPS = 1e-6 with the denominator's sign (sgn 0 = +1) in B_x, B_y, K'_yα, V'_c; "
+        "MATLAB sgn elsewhere", "readings", "signed_eps"),
+    (2, "A_μ = 1 in the digressive friction factor (4.E8)", "readings", "A_MU"),
+    (3, "λ_μV (4.E7) is 0 where the file has none", "readings", "LMUV_DEFAULT"),
+    (4, "α* = α, γ* = γ; cos α' = V_cx/V'_c (4.E6)", "pure_slip", "basic"),
+    (5, "turn slip off: every ζ_i = 1 (ζ_0 too)", "pure_slip", "lateral"),
+    (6, "low speed: κ, α reduced, the shifts, t and M_zr faded below VXLOW", "readings",
+        "low_speed_factors"),
+    (7, "backward speed: F_x0 and M_y change sign, M_zr through sgn(V_cx) in D_r",
+        "pure_slip", "longitudinal"),
+    (8, "limits: α, γ, κ, p clipped, F_z at FZMAX only, FZMIN in D_t, D_r, M_x, M_y; "
+        "the E ≤ 1 with limits on", "inputs", "prepare_inputs"),
+    (9, "D_t (A60), B_t (A58), α_eq (A54)/(A55), s (A56) of the paper",
+        "aligning", "coefficients"),
+    (10, "combined trail t (4.E73) times λFz0, M_zr (4.E75) without cos α'",
+         "readings", "TRAIL_TIMES_LFZO"),
+    (11, "M_y by the paper's (A48) with F_z0, faded near standstill", "moments",
+         "rolling_resistance"),
+    (12, "M_x by the TNO equation-manual form (4.E69 plus q_sx12–14)", "moments",
+         "overturning"),
+    (13, "ω from R_e by iteration; φ_t times cos α, reduced and signed like κ",
+         "radius", "effective_rolling_radius"),
+    (14, "6.1 deflection from the quadratic (A3.3); 6.2 R_l from the equation manual's "
+         "F_z(R_l)", "radius", "loaded_radius_62"),
+    (15, "mirroring (negative USE_MODE) negates α, γ and φ_t", "evaluate",
+         "_evaluate_arrays"),
+    (16, "ζ7 (4.100): the arccos argument guarded and clamped (ζ7 = 1 at φ_t = 0)",
+         "turn_slip", "ZETA7_GUARD"),
+    (17, "M_zφ∞ (4.95) kept ≥ 1e-6", "turn_slip", "MZP_INF_MIN"),
+    (18, "S_Hyφ (4.80) = 0 where D_Hyφ = 0 (V_cx = 0)", "turn_slip",
+         "SHYP_AT_STANDSTILL"),
+    (19, "with turn slip, the F_y0(γ = 0) of combined M_z (4.E74) keeps ζ2, ζ3, ζ4",
+         "evaluate", "_evaluate_arrays"),
+)
+
 
 def any_true(mask) -> bool:
     """np.any without its Python-level dispatch (every GUI redraw asks a dozen of these)."""
