@@ -7,7 +7,8 @@ s = Vx·(t − t_step): a first-order lag reaches 1 − 1/e = 63.2 % of its step
 so the relaxation length σκ or σα is marked on each force curve (where the tyre's own
 curve passes it there, the response is that first-order lag; LSGKP and LSGAL stretch
 σ, LGYR scales the gyroscopic part of Mz). The step is the point's α (κ), or 2° (0.02)
-when the point has none, said in the chart's title.
+when the point has none, said in the chart's title. A model with inflation pressure
+(MF-Tyre 6.x) runs at the pressure slider's value, its relaxation lengths too.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ import math
 
 import numpy as np
 
-from explorer.compute import OperatingPoint, Plot, Series, Settings
+from explorer.compute import OperatingPoint, Plot, Series, Settings, pressure_of
 
 TRANSIENT_PLOTS = ("tr_Fy", "tr_Mz", "tr_Fx")
 STEP_ALPHA_DEFAULT = math.radians(2.0)
@@ -34,11 +35,18 @@ def _step_of(value: float, default: float) -> float:
 
 def _sigmas(tyre, point: OperatingPoint, vx: float, use_mode) -> tuple[float, float]:
     from models.transient import relaxation_lengths, transient_use_mode
-    from models.transient.simulate import run_use_mode
+    from models.transient.simulate import pressure_input, run_use_mode
 
     mode = transient_use_mode(run_use_mode(tyre, use_mode))  # the model's reading (124)
-    sk, sa, _notes = relaxation_lengths(tyre, point.Fz, point.gamma, vx, use_mode=mode)
+    sk, sa, _notes = relaxation_lengths(tyre, point.Fz, point.gamma, vx, use_mode=mode,
+                                        **pressure_input(_pressure(tyre, point)))
     return float(sk), float(sa)
+
+
+def _pressure(tyre, point: OperatingPoint) -> float | None:
+    """The slider's inflation pressure (Pa) for a model that takes one, else None."""
+    pressure = pressure_of(tyre, point)
+    return None if pressure is None else pressure.now
 
 
 @functools.lru_cache(maxsize=16)
@@ -48,7 +56,8 @@ def _runs(tyre, point: OperatingPoint, vx: float, use_mode, limits: bool, durati
     from models.transient import step_alpha, step_kappa
 
     common = dict(speed=vx, duration=duration, dt=duration / N_STEPS, at=duration * 0.05,
-                  Fz=point.Fz, gamma=point.gamma, use_mode=use_mode, limits=limits)
+                  Fz=point.Fz, gamma=point.gamma, use_mode=use_mode, limits=limits,
+                  p=_pressure(tyre, point))
     return (step_alpha(tyre, a_step, kappa=0.0, **common),
             step_kappa(tyre, k_step, alpha=0.0, **common))
 

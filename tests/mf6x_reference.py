@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -68,7 +69,8 @@ def evaluate(case: str) -> dict[str, np.ndarray]:
 
 def main() -> int:
     REFERENCE.parent.mkdir(exist_ok=True)
-    stored = {f"{case}/{q}": v for case in CASES for q, v in evaluate(case).items()}
+    stored: dict[str, Any] = {f"{case}/{q}": v for case in CASES
+                              for q, v in evaluate(case).items()}
     with np.errstate(all="ignore"):
         np.savez_compressed(REFERENCE, **stored)
     print(f"wrote {REFERENCE} ({len(stored)} arrays)")

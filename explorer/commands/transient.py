@@ -6,16 +6,20 @@ step-alpha (a step in slip angle to --alpha), step-kappa (a step in longitudinal
 --kappa), sine-alpha (slip angle --alpha·sin(2π·--frequency·t)) or sweep (gain and phase
 of Fy for a small sinusoidal slip angle, --f-min to --f-max Hz). Angles take a unit
 suffix (2deg, 2°, 0.035rad; a bare number is radians), κ may be given in percent (5%),
-the speed as 20, 20m/s or 72km/h. The CSV (SI units, radians) has t, the inputs Vx, Vsx,
-Vsy, kappa, alpha, gamma, Fz, the outputs Fx, Fy, Mz, Mx, My and the states u, v (plus
-kappa_prime, alpha_prime, sigma_kappa, sigma_alpha, Mz_gyr); for sweep it has frequency,
-gain, phase, normalised_gain and the first-order-lag theory. A summary goes to stderr.
+the speed as 20, 20m/s or 72km/h, and for a model with inflation pressure (MF-Tyre
+6.x) --pressure in kPa as the GUI's slider (230, 230kPa, 2.3bar; default the file's
+INFLPRES; the eval command's column p is in Pa). The CSV (SI units, radians) has t, the
+inputs Vx, Vsx, Vsy, kappa, alpha, gamma, Fz, the outputs Fx, Fy, Mz, Mx, My and the
+states u, v (plus kappa_prime, alpha_prime, sigma_kappa, sigma_alpha, Mz_gyr); for sweep
+it has frequency, gain, phase, normalised_gain and the first-order-lag theory. A summary
+goes to stderr.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import re
 
 import numpy as np
 
@@ -40,6 +44,18 @@ from explorer.commands.common import (
 from models.errors import TyreFileError
 
 MANOEUVRES = ("step-alpha", "step-kappa", "sine-alpha", "sweep")
+PRESSURE_MAX_KPA = 5000.0  # a sanity bound: above any road tyre's pressure
+_PRESSURE = re.compile(r"([-+]?(?:\d+\.?\d*|\.\d+)(?:e[-+]?\d+)?)\s*(kpa|bar|pa)?")
+
+
+def pressure_kpa_arg(text: str) -> float:
+    """A pressure in kPa from '230', '230kPa', '2.3bar' or '230000Pa'."""
+    match = _PRESSURE.fullmatch(text.strip().lower())
+    if not match:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a pressure (write e.g. 230 or "
+                                         "230kPa, 2.3bar)")
+    value = float(match.group(1))
+    return {"bar": 100.0, "pa": 1e-3}.get(match.group(2) or "kpa", 1.0) * value
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -67,6 +83,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--fz", type=in_range(0.0, 1e6, "N", parse=force_arg),
                         default=None, metavar="FZ",
                         help="vertical load in N or kN (default: the file's FNOMIN)")
+    parser.add_argument("--pressure", type=in_range(0.0, PRESSURE_MAX_KPA, "kPa",
+                                                    parse=pressure_kpa_arg, low_open=True),
+                        default=None, metavar="KPA",
+                        help="inflation pressure in kPa, as the GUI's slider (230, 230kPa, "
+                             "2.3bar; models with pressure, MF-Tyre 6.x; default: the "
+                             "file's INFLPRES; outside PRESMIN-PRESMAX it is clipped with "
+                             "limits on, said)")
     parser.add_argument("--frequency", type=in_range(0.0, 100.0, "Hz", low_open=True),
                         default=1.0, metavar="HZ",
                         help="frequency of sine-alpha (default 1 Hz)")
@@ -117,8 +140,9 @@ def run(args: argparse.Namespace) -> int:
     if not speed and args.manoeuvre == "sweep":
         raise TyreFileError("a frequency sweep needs a speed: give --speed", file=args.tyre)
     Fz = args.fz if args.fz is not None else tyre.params["FNOMIN"]
+    pressure = _pressure_pa(args, tyre)
     common = dict(speed=speed, Fz=Fz, gamma=args.gamma, use_mode=args.use_mode,
-                  limits=not args.no_limits)  # fmt: skip
+                  limits=not args.no_limits, p=pressure)  # fmt: skip
     timing = dict(duration=args.duration or 2.0, dt=args.dt, at=args.at)
     deg = math.degrees
     if args.manoeuvre == "sweep":
@@ -135,7 +159,7 @@ def run(args: argparse.Namespace) -> int:
             f"σα = {response.sigma_alpha:.4g} m; at {response.frequency[worst]:g} Hz gain "
             f"{response.normalised_gain[worst]:.3f} of static, phase "
             f"{response.phase[worst]:.1f}°")  # fmt: skip
-        _say_pressure(args.tyre, tyre)
+        _say_pressure(args.tyre, tyre, pressure, args.no_limits)
         return 0
     if args.manoeuvre == "step-alpha":
         alpha = args.alpha if args.alpha is not None else math.radians(1.0)
@@ -166,12 +190,32 @@ def run(args: argparse.Namespace) -> int:
         f"σ = {sigma0:.4g} m{tau}; {change}")
     for note in run_.notes:
         say(f"{args.tyre}: {note}")
-    _say_pressure(args.tyre, tyre)
+    _say_pressure(args.tyre, tyre, pressure, args.no_limits)
     return 0
 
 
-def _say_pressure(name: str, tyre) -> None:
-    """A model with inflation pressure runs at the file's INFLPRES: said, not implied."""
-    if tyre.spec.takes_pressure:
-        pressure = tyre.spec.pressure_range(tyre.params)[2]
-        say(f"{name}: at the file's inflation pressure INFLPRES = {pressure / 1e3:g} kPa")
+def _pressure_pa(args: argparse.Namespace, tyre) -> float | None:
+    """--pressure in Pa (None: the file's INFLPRES); refused for a model without one."""
+    if args.pressure is None:
+        return None
+    if not tyre.spec.takes_pressure:
+        raise TyreFileError(f"--pressure: {tyre.spec.kind} takes no inflation pressure",
+                            file=args.tyre)
+    return float(args.pressure) * 1e3
+
+
+def _say_pressure(name: str, tyre, pressure: float | None, no_limits: bool) -> None:
+    """The inflation pressure a model with pressure ran at: said, not implied (and where
+    the validity range clips it, that too)."""
+    if not tyre.spec.takes_pressure:
+        return
+    lo, hi, default = tyre.spec.pressure_range(tyre.params)
+    if pressure is None:
+        say(f"{name}: at the file's inflation pressure INFLPRES = {default / 1e3:g} kPa")
+        return
+    say(f"{name}: at inflation pressure {pressure / 1e3:g} kPa")
+    if not no_limits and not lo <= pressure <= hi:
+        used = min(max(pressure, lo), hi)
+        say(f"{name}: {pressure / 1e3:g} kPa is outside PRESMIN-PRESMAX "
+            f"({lo / 1e3:g}-{hi / 1e3:g} kPa): evaluated at {used / 1e3:g} kPa "
+            "(--no-limits evaluates it as given)")

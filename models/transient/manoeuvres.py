@@ -23,6 +23,7 @@ from models.transient.relaxation import relaxation_lengths
 from models.transient.signals import Sine, Step
 from models.transient.simulate import (
     TransientRun,
+    pressure_input,
     run_use_mode,
     simulate,
     time_grid,
@@ -45,26 +46,26 @@ def _on_grid(t: Array, at: float) -> float:
 def step_alpha(
     tyre, alpha: float, *, speed: float, duration: float = 2.0, dt: float = DEFAULT_DT,
     at: float = DEFAULT_AT, Fz=None, gamma: float = 0.0, kappa: float = 0.0,
-    use_mode: int | None = None, limits: bool = True,
+    use_mode: int | None = None, limits: bool = True, p: float | None = None,
 ) -> TransientRun:  # fmt: skip
     """A step in slip angle from 0 to ``alpha`` [rad] at ``at`` s, at constant ``speed``."""
     t = time_grid(duration, dt)
     return simulate(
         tyre, t, Vx=speed, kappa=kappa, alpha=Step(alpha, _on_grid(t, at)), gamma=gamma,
-        Fz=Fz, use_mode=use_mode, limits=limits,
+        Fz=Fz, use_mode=use_mode, limits=limits, p=p,
     )  # fmt: skip
 
 
 def step_kappa(
     tyre, kappa: float, *, speed: float, duration: float = 2.0, dt: float = DEFAULT_DT,
     at: float = DEFAULT_AT, Fz=None, gamma: float = 0.0, alpha: float = 0.0,
-    use_mode: int | None = None, limits: bool = True,
+    use_mode: int | None = None, limits: bool = True, p: float | None = None,
 ) -> TransientRun:  # fmt: skip
     """A step in longitudinal slip from 0 to ``kappa`` at ``at`` s, at constant ``speed``."""
     t = time_grid(duration, dt)
     return simulate(
         tyre, t, Vx=speed, kappa=Step(kappa, _on_grid(t, at)), alpha=alpha, gamma=gamma,
-        Fz=Fz, use_mode=use_mode, limits=limits,
+        Fz=Fz, use_mode=use_mode, limits=limits, p=p,
     )  # fmt: skip
 
 
@@ -72,6 +73,7 @@ def sine_alpha(
     tyre, amplitude: float, frequency: float, *, speed: float, duration: float | None = None,
     samples_per_period: int = 200, offset: float = 0.0, Fz=None, gamma: float = 0.0,
     kappa: float = 0.0, use_mode: int | None = None, limits: bool = True,
+    p: float | None = None,
 ) -> TransientRun:  # fmt: skip
     """α(t) = offset + amplitude·sin(2π·frequency·t) from rest; 5 periods (≥ 2 s) unless
     ``duration`` is given."""
@@ -83,7 +85,7 @@ def sine_alpha(
     return simulate(
         tyre, time_grid(duration, dt), Vx=speed, kappa=kappa,
         alpha=Sine(amplitude, frequency, offset), gamma=gamma, Fz=Fz,
-        use_mode=use_mode, limits=limits,
+        use_mode=use_mode, limits=limits, p=p,
     )  # fmt: skip
 
 
@@ -141,7 +143,7 @@ def frequency_sweep(
     tyre, *, speed: float, amplitude: float = math.radians(0.5), frequencies=None,
     offset: float = 0.0, Fz=None, gamma: float = 0.0, kappa: float = 0.0,
     samples_per_period: int = 256, measured_periods: int = 2,
-    use_mode: int | None = None, limits: bool = True,
+    use_mode: int | None = None, limits: bool = True, p: float | None = None,
 ) -> FrequencyResponse:  # fmt: skip
     """Gain and phase of F_y for α = offset + amplitude·sin(2πft), one run per frequency.
 
@@ -157,7 +159,8 @@ def frequency_sweep(
     Fz_value = tyre.params["FNOMIN"] if Fz is None else float(Fz)
     mode = transient_use_mode(run_use_mode(tyre, use_mode))
     _, sigma_alpha, _ = relaxation_lengths(
-        tyre, Fz_value, gamma, speed, use_mode=parse_use_mode(mode).value, limits=limits
+        tyre, Fz_value, gamma, speed, use_mode=parse_use_mode(mode).value, limits=limits,
+        **pressure_input(p),
     )
     sigma = float(sigma_alpha)
     settle = max(1, math.ceil(10.0 * sigma / abs(speed) * f.max()))
@@ -167,7 +170,7 @@ def frequency_sweep(
     t = cycles / f[None, :]
     run = simulate(
         tyre, t, Vx=speed, kappa=kappa, alpha=Sine(amplitude, f, offset), gamma=gamma,
-        Fz=Fz_value, use_mode=mode, limits=limits, initial="steady",
+        Fz=Fz_value, use_mode=mode, limits=limits, initial="steady", p=p,
     )  # fmt: skip
     window = slice(settle * samples_per_period, n)  # whole measured periods, no end node
     theta = 2.0 * math.pi * cycles[window]
@@ -176,7 +179,7 @@ def frequency_sweep(
     theta_s = np.linspace(0.0, 2.0 * math.pi, samples_per_period, endpoint=False)[:, None]
     alpha_s = offset + amplitude * np.sin(theta_s)
     steady = tyre.evaluate(Fz_value, kappa, alpha_s, gamma, speed, use_mode=run.use_mode,
-                           limits=limits)  # fmt: skip
+                           limits=limits, **pressure_input(p))  # fmt: skip
     static = float(
         (_first_harmonic(steady.Fy, theta_s) / _first_harmonic(alpha_s, theta_s)).real[0]
     )

@@ -75,6 +75,7 @@ class TransientRun:
     use_mode: int = 14
     limits: bool = True
     notes: tuple[str, ...] = ()
+    p: float | None = None  # inflation pressure (Pa; None: INFLPRES or no pressure model)
 
     def columns(self) -> dict[str, Array]:
         """The CSV columns (:data:`CSV_COLUMNS`) as full arrays."""
@@ -88,7 +89,7 @@ class TransientRun:
         alpha = np.arctan2(self.Vsy, np.abs(self.Vx))  # (10)
         return self.tyre.evaluate(
             self.Fz, kappa, alpha, self.gamma, self.Vx,
-            use_mode=self.use_mode, limits=self.limits,
+            use_mode=self.use_mode, limits=self.limits, **pressure_input(self.p),
         )  # fmt: skip
 
     def to_csv(self, target: str | os.PathLike[str] | io.TextIOBase) -> None:
@@ -136,6 +137,12 @@ def time_grid(duration: float, dt: float, start: float = 0.0) -> Array:
     return start + np.linspace(0.0, duration, steps + 1)
 
 
+def pressure_input(p: float | None) -> dict[str, Any]:
+    """The ``p=`` keyword of ``tyre.evaluate`` when a pressure is given (a model without
+    pressure refuses one, so none is passed for None)."""
+    return {} if p is None else {"p": float(p)}
+
+
 def simulate(
     tyre,
     t,
@@ -150,6 +157,7 @@ def simulate(
     use_mode: int | None = None,
     limits: bool = True,
     initial: str = "rest",
+    p: float | None = None,
 ) -> TransientRun:
     """Integrate u, v over the grid ``t`` and return forces and moments over time.
 
@@ -158,6 +166,7 @@ def simulate(
     longitudinal slip as ``kappa`` (V_sx = −κ·V_x, (9)) or ``Vsx``, the lateral one as
     ``alpha`` (V_sy = |V_x|·tan α, (10)) or ``Vsy``; missing slip is zero, ``Fz`` defaults
     to FNOMIN. ``use_mode``: the file's USE_MODE made transient (4 → 14) when None.
+    ``p``: the inflation pressure (Pa) of a model that takes it (None: the file's INFLPRES).
     ``initial``: "rest" (u = v = 0, undeformed) or "steady" (the steady deformation of
     the first instant).
     """
@@ -200,15 +209,16 @@ def simulate(
         Vsy_r, Vsy_l = np.abs(Vx_r) * np.tan(a_r), np.abs(Vx_l) * np.tan(a_l)  # (10)/(109)
 
     # -- relaxation lengths (88)–(89) / (189)–(190) / (236)–(237) at both limits
+    pressure = pressure_input(p)
     sk_r, sa_r, more = relaxation_lengths(
-        tyre, Fz_r, gamma_r, Vx_r, use_mode=steady_mode, limits=limits
+        tyre, Fz_r, gamma_r, Vx_r, use_mode=steady_mode, limits=limits, **pressure
     )
     notes += more
     if Fz_l is Fz_r and gamma_l is gamma_r and Vx_l is Vx_r:
         sk_l, sa_l = sk_r, sa_r
     else:
         sk_l, sa_l, _ = relaxation_lengths(
-            tyre, Fz_l, gamma_l, Vx_l, use_mode=steady_mode, limits=limits
+            tyre, Fz_l, gamma_l, Vx_l, use_mode=steady_mode, limits=limits, **pressure
         )
 
     # -- (86)–(87) / (187)–(188): du/dt = −(|Vx|/σκ)·u − Vsx, dv/dt = −(|Vx|/σα)·v + Vsy
@@ -238,7 +248,8 @@ def simulate(
     kappa_prime = u / sk_r * sgn(Vx_r)
     alpha_prime = np.arctan(v / sa_r)
     result = tyre.evaluate(
-        Fz_r, kappa_prime, alpha_prime, gamma_r, Vx_r, use_mode=steady_mode, limits=limits
+        Fz_r, kappa_prime, alpha_prime, gamma_r, Vx_r, use_mode=steady_mode, limits=limits,
+        **pressure,
     )
 
     # -- the gyroscopic couple (95)–(98) / (196)–(198), with dv/dt from (87)/(188)
@@ -274,4 +285,5 @@ def simulate(
         use_mode=mode_value,
         limits=limits,
         notes=tuple(dict.fromkeys(notes)),
+        p=None if p is None else float(p),
     )
