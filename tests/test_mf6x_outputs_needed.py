@@ -68,3 +68,65 @@ def test_the_deferred_group_equals_the_one_pass_values(fittyp, use_mode) -> None
         value = outputs[q] if q in outputs else eager[q]
         np.testing.assert_array_equal(np.asarray(r[q]).reshape(-1),
                                       np.broadcast_to(value, flat[0].shape), err_msg=q)
+
+
+# -- outputs=: only the named outputs, from what they need -------------------------------
+def _points(n: int, seed: int = 11):
+    rng = np.random.default_rng(seed)
+    return (np.concatenate([[0.0, 50.0], rng.uniform(100.0, 12000.0, n - 2)]),
+            rng.uniform(-0.5, 0.5, n), rng.uniform(-0.5, 0.5, n), rng.uniform(-0.2, 0.2, n),
+            rng.uniform(-3.0, 40.0, n), rng.uniform(1.0e5, 4.5e5, n), rng.uniform(-0.2, 0.2, n))
+
+
+@pytest.mark.parametrize("turn_slip", [False, True])
+@pytest.mark.parametrize("use_mode", [4, 3, 2, 1, -4])
+def test_each_output_alone_equals_the_full_evaluation_with_turn_slip(turn_slip, use_mode):
+    p6 = synthetic(FITTYP=62.0)
+    Fz, kappa, alpha, gamma, Vx, p, phit = _points(300)
+    kw = dict(p=p, phit=phit if turn_slip else None, turn_slip=turn_slip, use_mode=use_mode)
+    full = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, **kw)
+    for names in [(n,) for n in ("Fx", "Fy", "Fz", "Mx", "My", "Mz")] + [("Fy", "Mz")]:
+        part = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, outputs=names, **kw)
+        assert list(part) == [n for n in ("Fx", "Fy", "Fz", "Mx", "My", "Mz") if n in names]
+        for name in names:
+            np.testing.assert_array_equal(part[name], full[name], err_msg=name)
+
+
+def test_outputs_alone_in_blocks_equal_the_full_evaluation():
+    from models.blocks import BLOCK
+
+    p6 = synthetic()
+    Fz, kappa, alpha, gamma, Vx, p, _ = _points(BLOCK + 777)
+    full = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, 20.0, p=2.3e5)  # 0-d V_x and p
+    for name in ("Fx", "Fy", "Mx", "My", "Mz"):
+        part = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, 20.0, p=2.3e5, outputs=[name])
+        np.testing.assert_array_equal(part[name], full[name], err_msg=name)
+    part = mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, p=p, outputs=["Fy"])
+    np.testing.assert_array_equal(
+        part["Fy"], mf6x.evaluate(p6, Fz, kappa, alpha, gamma, Vx, p=p)["Fy"])
+
+
+def test_a_pure_fy_evaluation_skips_fx_mz_the_moments_and_the_radii(monkeypatch):
+    from models.mf6x import aligning, moments, pure_slip
+
+    p6 = synthetic(FITTYP=62.0)
+    calls: list[str] = []
+    spied = ((aligning, "coefficients"), (aligning, "aligning_torque"),
+             (moments, "overturning"), (moments, "rolling_resistance"),
+             (pure_slip, "longitudinal"), (radius, "effective_rolling_radius"),
+             (radius, "loaded_radius_62"))
+    for module, name in spied:
+        original = getattr(module, name)
+
+        def spy(*args, _name=name, _original=original, **kwargs):
+            calls.append(_name)
+            return _original(*args, **kwargs)
+
+        monkeypatch.setattr(module, name, spy)
+    alpha = np.linspace(-0.2, 0.2, 9)
+    r = mf6x.evaluate(p6, 4000.0, 0.01, alpha, 0.0, outputs=("Fy",))
+    assert calls == [] and list(r) == ["Fy"]
+    mf6x.evaluate(p6, 4000.0, 0.01, alpha, 0.0, outputs=("Mx",))
+    assert calls == ["overturning"]
+    with pytest.raises(KeyError, match="was not computed"):
+        r["Mz"]

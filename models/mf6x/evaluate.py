@@ -17,7 +17,7 @@ first access.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass
 from functools import cache
 
@@ -30,7 +30,7 @@ from models.mf6x import turn_slip as ts
 from models.mf6x.inputs import prepare_inputs
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.readings import any_true
-from models.result import Clipped, MFResult
+from models.result import OUTPUTS, Clipped, MFResult, asked_outputs
 from models.use_mode import UseMode, mask_outputs, mirror_inputs, mirror_outputs
 
 MODEL_NAME = "MF-Tyre 6.x"
@@ -87,12 +87,16 @@ def evaluate(
     use_mode: int = 4,
     limits: bool = True,
     turn_slip: bool = False,
+    outputs: Collection[str] | None = None,
 ) -> MFResult:
     """Forces, moments and intermediates at (F_z, κ, α, γ, V_x, p, φ_t), SI and radians.
 
     ``p`` (keyword, Pa; None: INFLPRES) is the inflation pressure, ``phit`` (1/m; None: 0)
-    the turn slip, used with ``turn_slip=True`` or USE_MODE 5.
+    the turn slip, used with ``turn_slip=True`` or USE_MODE 5. ``outputs`` (None: all six
+    and the intermediates): only the named outputs, computed from what they need, each
+    equal to its value in the full evaluation (no intermediates).
     """
+    asked = asked_outputs(outputs)
     prm = prepared
     mode = parse_use_mode(int(use_mode) if float(use_mode).is_integer() else use_mode,
                           bool(turn_slip))
@@ -104,6 +108,21 @@ def evaluate(
               as_float(0.0 if phit is None else phit)]
     shape = np.broadcast_shapes(*(x.shape for x in inputs))
     steady_mode = mode.steady.value
+    if asked is not None:
+        if math.prod(shape) <= BLOCK:
+            Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a = inputs
+            values, _, clipped = _evaluate_arrays(
+                prm, Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a, mode, limits,
+                full=False, outputs=asked)
+        else:
+            flat = [x if x.ndim == 0 else np.broadcast_to(x, shape).reshape(-1)
+                    for x in inputs]
+            values, _, clipped = in_blocks(_evaluate_arrays, prm, flat, shape, mode, limits,
+                                           full=False, outputs=asked)
+        values = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
+                  for k, v in values.items()}
+        return MFResult(values, {}, clipped=broadcast_clipped(clipped, shape), asked=asked,
+                        shape=shape, use_mode=steady_mode, model=MODEL_NAME)
     if math.prod(shape) <= BLOCK:
         Fz_a, kappa_a, alpha_a, gamma_a, Vx_a, p_a, phit_a = inputs
         deferred: list[Callable[[], Arrays]] = []
@@ -146,12 +165,17 @@ def intermediate_names(mode: Mode6) -> list[str]:
 
 def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
                      mode: Mode6, limits: bool, *, full: bool,
-                     deferred: list[Callable[[], Arrays]] | None = None
+                     deferred: list[Callable[[], Arrays]] | None = None,
+                     outputs: frozenset[str] | None = None,
                      ) -> tuple[Arrays, Arrays, Clipped]:
     """One vectorised pass: outputs, intermediates (``full``) and flags.
 
+    ``outputs`` (with ``full=False``): only those outputs and what they need (F_x for
+    F_x and M_y, F_y for F_y and M_x, in combined slip both and K_x for M_z).
+
     With a ``deferred`` list (and ``full``), the :data:`LOADED_RADIUS_GROUP` is left out
     of the intermediates and a function computing it is appended to the list instead."""
+    asked = outputs
     steady = mode.steady
     alpha_m, gamma_m = mirror_inputs(steady, alpha, gamma)
     phit_m = -phit if steady.mirrored else phit                              # reading 15
@@ -163,36 +187,60 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     if mode.turn_slip:
         radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, Vx, b.dpi)
         spin = ts.spin(p, inp.Fz, b.dfz, inp.alpha, inp.gamma, Vx, radii[2], inp.phit)
-    lon = pure_slip.longitudinal(p, b, spin)                                 # (4.E9)–(4.E18)
-    base = pure_slip.lateral_base(p, b)
-    lat = pure_slip.lateral(p, b, b.gamma, spin, base)                       # (4.E19)–(4.E30)
-    lat0 = pure_slip.lateral(p, b, 0.0, None, base, force_only=True)         # F_y0(γ = 0)
-    lat0_spin = pure_slip.lateral(p, b, 0.0, spin, base) if spin is not None else lat0
-    cx = combined.longitudinal(p, b, lon["Fx0"])                             # (4.E50)–(4.E57)
-    cy = combined.lateral(p, b, lat["muy"], lat["Fy0"], lat["zeta2"])        # (4.E58)–(4.E67)
-    coef = aligning.coefficients(p, b, inp.Fz_trail, lat, spin, cy["Gyk"])  # (4.E34)–(4.E47)
+    want = OUTPUTS if full or asked is None else asked
+    combined_slip = steady.combined
+    want_mz = "Mz" in want
+    want_fx = "Fx" in want or "My" in want or (want_mz and combined_slip)
+    want_fy = "Fy" in want or "Mx" in want or want_mz
+    lon = pure_slip.longitudinal(p, b, spin) if want_fx else {}             # (4.E9)–(4.E18)
+    lat: Arrays = {}
+    if want_fy:
+        base = pure_slip.lateral_base(p, b)
+        lat = pure_slip.lateral(p, b, b.gamma, spin, base)                   # (4.E19)–(4.E30)
+    if want_mz:
+        lat0 = pure_slip.lateral(p, b, 0.0, None, base, force_only=True)     # F_y0(γ = 0)
+        lat0_spin = pure_slip.lateral(p, b, 0.0, spin, base) if spin is not None else lat0
+    cx = (combined.longitudinal(p, b, lon["Fx0"])                            # (4.E50)–(4.E57)
+          if want_fx and (combined_slip or full) else {})
+    # G_yκ also enters the turn-slip ζ7, ζ8 of M_z in every mode
+    need_cy = want_fy and (combined_slip or full or (want_mz and spin is not None))
+    cy = (combined.lateral(p, b, lat["muy"], lat["Fy0"], lat["zeta2"])       # (4.E58)–(4.E67)
+          if need_cy else {})
+    if want_mz:
+        coef = aligning.coefficients(p, b, inp.Fz_trail, lat, spin,
+                                     cy.get("Gyk"))                         # (4.E34)–(4.E47)
     pure_mz = (aligning.pure_aligning(coef, b, lat0["Fy0"])                  # (4.E31)
-               if full or not steady.combined else {})
-    if steady.combined or full:
+               if full or (want_mz and not combined_slip) else {})
+    if want_mz and (combined_slip or full):
         cm = aligning.aligning_torque(p, b, coef, lon["Kx"], lat["Ky_prime"],
                                       cx["Fx_combined"], cy["Fy_combined"], lat0_spin["Fy0"],
                                       cy["Gyk"])                             # (4.E71)–(4.E78)
     else:
         cm = {}
-    if steady.combined:
-        Fx, Fy, Mz = cx["Fx_combined"], cy["Fy_combined"], cm["Mz_combined"]
+    forces: Arrays = {}
+    if combined_slip:
+        parts = (("Fx", cx, "Fx_combined"), ("Fy", cy, "Fy_combined"), ("Mz", cm, "Mz_combined"))
     else:  # modes 0–3: each output from its pure-slip formula
-        Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
+        parts = (("Fx", lon, "Fx0"), ("Fy", lat, "Fy0"), ("Mz", pure_mz, "Mz0"))
         cm = {**cm, "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]} if cm else cm
-    Mx = moments.overturning(p, inp.Fz, inp.gamma, Fy, b.dpi)                # (4.E69)
-    My = moments.rolling_resistance(p, inp.Fz_raw, Fx, Vx, inp.kappa_raw, inp.gamma,
-                                    inp.p)                                   # (A48)
-    outputs = {"Fx": Fx, "Fy": Fy, "Fz": inp.Fz_raw, "Mx": Mx, "My": My, "Mz": Mz}
+    for name, part, key in parts:
+        if part:
+            forces[name] = part[key]
+    if "Mx" in want:
+        forces["Mx"] = moments.overturning(p, inp.Fz, inp.gamma, forces["Fy"],
+                                           b.dpi)                            # (4.E69)
+    if "My" in want:
+        forces["My"] = moments.rolling_resistance(p, inp.Fz_raw, forces["Fx"], Vx,
+                                                  inp.kappa_raw, inp.gamma, inp.p)  # (A48)
+    if "Fz" in want:
+        forces["Fz"] = inp.Fz_raw
+    outputs = {name: forces[name] for name in OUTPUTS if name in want}
     if full:
         if radii is None:
             radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, inp.Vx,
                                                     b.dpi)
         Romega, omega = radii[1], radii[2]
+        Fx, Fy = forces["Fx"], forces["Fy"]
         if deferred is None:
             group = _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega)
         else:  # Fx, Fy here are the model's (not yet mirrored or masked)
