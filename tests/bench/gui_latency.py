@@ -20,6 +20,10 @@ for the operating-point slider (Fz) with the default curves. The λ slider (LMUY
 load + camber families, a comparison tyre (B) and the Sensitivity view's fan are measured
 too and reported against the same targets (the fan may take the browser's budget).
 
+``gui_latency.py --mf6x [TYRE6.tir]``: only issue 12's case, an MF-Tyre 6.x file (default
+the MF 6.1 example) with the pressure family on, next to the 5.2 default tyre
+(:func:`_run_mf6x_next_to_mf52`).
+
 ``gui_latency.py [TYRE.tir ...]``: the tyres to load (default: the explorer's default
 tyre, then the MF-Tyre 6.1 example of ../shared/tyre-files/tir6 when it is there, issue
 12); for a model with inflation pressure the pressure slider and the pressure family are
@@ -277,9 +281,68 @@ def _run(tyre: Path | None) -> None:
     print()
 
 
+def _open(p, server):
+    """A page on ``server``'s explorer, its first charts drawn."""
+    context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
+    page = context.new_page()
+    page.goto(server.url)
+    page.wait_for_function(
+        "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
+        timeout=30_000)
+    time.sleep(1.0)
+    dismiss_notifications(page)
+    return context, page
+
+
+def _run_mf6x_next_to_mf52(mf6x_tyre: Path = MF61_EXAMPLE) -> None:
+    """Issue 12's GUI targets with an MF-Tyre 6.x file loaded, next to the default 5.2
+    tyre in the same run: the Fz slider with the default curves for both, then for the
+    6.x file the Fz and p sliders with the pressure family on (three pressures of every
+    curve). A summary says each case's p95 against the targets."""
+    from playwright.sync_api import sync_playwright
+
+    forces = ["Fy_alpha", "Fx_kappa"]
+    rows: list[tuple[str, float, float, float]] = []
+
+    def case(title: str, page, server, label: str, key: str = "ArrowRight") -> None:
+        measured = _measure(page, server, label, forces, key=key)
+        _report(title, *measured)
+        rows.append((title, _percentiles(measured[0])[1], _percentiles(measured[1])[1],
+                     _percentiles(measured[2]["CPU time of the redraw"])[0]))
+
+    print(f"GUI latency, MF-Tyre 6.x ({mf6x_tyre.name}) next to MF-Tyre 5.2 (the default "
+          f"tyre), {CHANGES} slider changes each, view 'Forces'; load average "
+          f"{os.getloadavg()[0]:.1f} on {os.cpu_count()} cores\n")
+    for tyre in (None, mf6x_tyre):
+        server = Server(tyre)
+        try:
+            with sync_playwright() as p:
+                context, page = _open(p, server)
+                name = "MF 5.2 (default tyre)" if tyre is None else "MF 6.x"
+                case(f"{name}: Fz slider, default curves", page, server, "Fz (N)")
+                if tyre is not None:
+                    page.get_by_text("Pressure family").first.click()
+                    time.sleep(1.0)
+                    case(f"{name}: Fz slider, pressure family on", page, server, "Fz (N)",
+                         "ArrowLeft")
+                    case(f"{name}: p slider, pressure family on", page, server, "p (kPa)")
+                context.close()
+        finally:
+            server.close()
+    print(f"\nsummary (targets: server ≤ {SERVER_TARGET_MS:g} ms p95, browser ≤ "
+          f"{E2E_TARGET_MS:g} ms p95; load average {os.getloadavg()[0]:.1f}):")
+    for title, s95, e95, cpu50 in rows:
+        verdict = ("met" if s95 <= SERVER_TARGET_MS and e95 <= E2E_TARGET_MS else "MISSED")
+        print(f"  {title:40s} server p95 {s95:6.2f} ms, browser p95 {e95:6.1f} ms, "
+              f"redraw CPU p50 {cpu50:5.2f} ms: {verdict}")
+
+
 def main() -> int:
     if not CHROMIUM.exists():
         print(f"skipped: {CHROMIUM} is absent (make chromium)")
+        return 0
+    if sys.argv[1:2] == ["--mf6x"]:  # only issue 12's 6.x case (and 5.2 beside it)
+        _run_mf6x_next_to_mf52(*(Path(a) for a in sys.argv[2:3]))
         return 0
     tyres: list[Path | None] = [Path(a) for a in sys.argv[1:]]
     if not tyres:
