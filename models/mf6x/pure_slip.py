@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.fast_trig import magic_sine, sin_c_arctan
+from models.fast_trig import cos_half_tan, magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.readings import A_MU, EPS, any_true, sign1, signed_eps, times
@@ -32,7 +32,7 @@ class Basic:
     gamma: Array
     Vx: Array
     cos_alpha_p: Array   # cos α' = V_cx/V'_c (4.E6), reading 4
-    cos_alpha: Array     # cos α (of D_r (4.E47)), from the tan α of (4.E3)
+    cos_alpha: Array     # cos α (of D_r (4.E47) and V_c)
     LMUX_s: Array | float  # λ*_μx (4.E7)
     LMUY_s: Array | float  # λ*_μy (4.E7)
     LMUX_p: Array | float  # λ'_μx (4.E8)
@@ -47,16 +47,11 @@ def basic(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, limits: bool,
     dfz = (Fz - p.Fz0s) / p.Fz0s                                     # (4.E2a)
     dpi = (pres - p.p0) / p.p0                                       # (4.E2b)
     speed = np.abs(Vx)
-    tan_a = np.tan(alpha)
-    Vsy = tan_a * speed                                              # (4.E3), (2.12)
-    sec = np.sqrt(1.0 + tan_a * tan_a)                               # 1/|cos α|
-    Vc = speed * sec                                                 # (3.39) √(V_cx² + V_sy²)
+    cos_alpha = cos_half_tan(alpha)
+    Vc = speed / np.abs(cos_alpha)          # (3.39) √(V_cx² + V_sy²), V_sy = tan α·|V_cx| (4.E3)
     cos_alpha_p = Vx / (Vc + EPS)                                    # (4.E6), (4.E6a)
-    cos_alpha = 1.0 / sec
-    beyond = np.abs(alpha) > 0.5 * np.pi                             # cos α < 0 there
-    if any_true(beyond):
-        cos_alpha = np.where(beyond, np.cos(alpha), cos_alpha)
     if p.LMUV != 0.0:
+        Vsy = np.tan(alpha) * speed                                  # (4.E3), (2.12)
         Vsx = -kappa * speed                                         # (4.E5)
         Vs = np.sqrt(Vsx * Vsx + Vsy * Vsy)
         decay = 1.0 + p.LMUV * Vs / p.LONGVL
