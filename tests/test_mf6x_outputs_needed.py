@@ -1,5 +1,6 @@
-"""MF-Tyre 6.x does the loaded-radius work (the 6.2 solve, the 6.1 deflection, C_z, the
-contact patch) only when one of those quantities is read (models.mf6x.evaluate)."""
+"""MF-Tyre 6.x computes what no plot reads (models.mf6x.evaluate.DEFERRED: the 6.2 solve or
+6.1 deflection, C_z, the contact patch, M_z0 of combined slip, K_z, the relaxation lengths)
+only when one of them is read, and with ``outputs=`` only the named outputs."""
 
 from __future__ import annotations
 
@@ -64,7 +65,7 @@ def test_the_deferred_group_equals_the_one_pass_values(fittyp, use_mode) -> None
     outputs, eager, _ = ev6._evaluate_arrays(p6, *flat, ev6.parse_use_mode(use_mode), True,
                                              full=True)
     assert deferred_names == list(eager)
-    for q in (*ev6.LOADED_RADIUS_GROUP, "Re", "Fx", "Fy", "Mz"):
+    for q in (*ev6.DEFERRED, "Re", "Fx", "Fy", "Mz"):
         value = outputs[q] if q in outputs else eager[q]
         np.testing.assert_array_equal(np.asarray(r[q]).reshape(-1),
                                       np.broadcast_to(value, flat[0].shape), err_msg=q)

@@ -38,9 +38,11 @@ MODEL_NAME = "MF-Tyre 6.x"
 __all__ = ["MODEL_NAME", "Mode6", "evaluate", "intermediate_names", "parse_use_mode"]
 
 _OUTPUT_ALIASES = ("Fx_combined", "Fy_combined", "Mz_combined")
-# Intermediates of a GUI-sized evaluation computed only when first read: the 6.2
-# loaded-radius solve is most of a full pass's cost, and no plot needs it.
+# Intermediates of a GUI-sized evaluation computed only when first read (no plot of the
+# GUI reads them): the loaded radius (the 6.2 solve is most of a full pass's cost), C_z
+# and the contact patch; M_z0 of combined slip, K_z and the relaxation lengths.
 LOADED_RADIUS_GROUP = ("rho", "Rl", "Cz", "a", "b")
+DEFERRED = (*LOADED_RADIUS_GROUP, "t0", "Mzr0", "Mz0", "Kz", "sigma_kappa", "sigma_alpha")
 
 Arrays = dict[str, np.ndarray]
 
@@ -131,8 +133,7 @@ def evaluate(
             deferred=deferred)
         outputs = {k: np.broadcast_to(v, shape) if np.shape(v) != shape else v
                    for k, v in outputs.items()}
-        # The loaded radius (the 6.2 solve), C_z and the contact patch when first read:
-        # no plot of the GUI reads them (models.mf6x.evaluate.LOADED_RADIUS_GROUP).
+        # DEFERRED (the loaded radius, M_z0, K_z, σ …) when first read: no plot reads them
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
                         names=intermediate_names(mode), compute_rest=deferred[0],
                         shape=shape, use_mode=steady_mode, model=MODEL_NAME)
@@ -173,8 +174,9 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     ``outputs`` (with ``full=False``): only those outputs and what they need (F_x for
     F_x and M_y, F_y for F_y and M_x, in combined slip both and K_x for M_z).
 
-    With a ``deferred`` list (and ``full``), the :data:`LOADED_RADIUS_GROUP` is left out
-    of the intermediates and a function computing it is appended to the list instead."""
+    With a ``deferred`` list (and ``full``), the :data:`DEFERRED` intermediates are left
+    out and a function computing them is appended to the list instead (M_z0 only in
+    combined slip, where it is not an output)."""
     asked = outputs
     steady = mode.steady
     alpha_m, gamma_m = mirror_inputs(steady, alpha, gamma)
@@ -209,8 +211,9 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     if want_mz:
         coef = aligning.coefficients(p, b, inp.Fz_trail, lat, spin,
                                      cy.get("Gyk"))                         # (4.E34)–(4.E47)
+    # M_z0 of combined slip is an intermediate only: deferred with the others
     pure_mz = (aligning.pure_aligning(coef, b, lat0["Fy0"])                  # (4.E31)
-               if full or (want_mz and not combined_slip) else {})
+               if (want_mz and not combined_slip) or (full and deferred is None) else {})
     if want_mz and (combined_slip or full):
         cm = aligning.aligning_torque(p, b, coef, lon["Kx"], lat["Ky_prime"],
                                       cx["Fx_combined"], cy["Fy_combined"], lat0_spin["Fy0"],
@@ -240,14 +243,32 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
             radii = radius.effective_rolling_radius(p, inp.Fz_raw, inp.kappa_raw, inp.Vx,
                                                     b.dpi)
         Romega, omega = radii[1], radii[2]
-        Fx, Fy = forces["Fx"], forces["Fy"]
+        Fx, Fy = forces["Fx"], forces["Fy"]  # the model's (not yet mirrored or masked)
+
+        def late() -> Arrays:
+            out = _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega)
+            if not pure_mz:
+                out.update(aligning.pure_aligning(coef, b, lat0["Fy0"]))    # (4.E31)
+            out["Kz"] = aligning.aligning_stiffness(coef, b, lat["Ky"])
+            out["sigma_kappa"] = relaxation.longitudinal_relaxation_length(p, lon["Kx"],
+                                                                           b.dfz, b.dpi)
+            out["sigma_alpha"] = relaxation.lateral_relaxation_length(p, lat["Ky"], b.dfz,
+                                                                      b.dpi)
+            return out
+
         if deferred is None:
-            group = _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega)
-        else:  # Fx, Fy here are the model's (not yet mirrored or masked)
-            group = {}
-            deferred.append(lambda: _loaded_radius_group(p, inp, b, Fx, Fy, omega, Romega))
-        intermediates = _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm,
-                                       spin, radii, group)
+            now = late()
+        else:
+            now = {}
+
+            def deferred_part() -> Arrays:
+                out = late()
+                mirror_outputs(steady, out)  # M_z0, M_zr0 (as add_evaluation_point below)
+                return out
+
+            deferred.append(deferred_part)
+        intermediates = _intermediates(b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm,
+                                       spin, radii, now)
         add_evaluation_point(steady, inp, intermediates)  # type: ignore[arg-type]
     else:
         intermediates = {}
@@ -256,23 +277,24 @@ def _evaluate_arrays(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
     return outputs, intermediates, inp.clipped
 
 
-def _intermediates(p, b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm, spin, radii,
-                   group: Arrays) -> Arrays:
-    """The intermediates of a full pass, with ``group`` (the :data:`LOADED_RADIUS_GROUP`,
-    or nothing when it is deferred) after R_e, R_Ω, ω."""
+def _intermediates(b, inp, lon, lat, lat0, cx, cy, coef, pure_mz, cm, spin, radii,
+                   late: Arrays) -> Arrays:
+    """The intermediates of a full pass in their order, with those of :data:`DEFERRED`
+    that ``late`` holds (all of them, or none when they are deferred)."""
     out: Arrays = {"dfz": b.dfz, "dpi": b.dpi, "p_eval": inp.p, "p_clipped": inp.p_clipped,
                    "cos_alpha_prime": b.cos_alpha_p}
-    for part in (lon, lat, coef, cx, cy, {"Fy0_gamma0": lat0["Fy0"]}, pure_mz, cm):
+    pure = pure_mz or {k: late[k] for k in ("t0", "Mzr0", "Mz0") if k in late}
+    for part in (lon, lat, coef, cx, cy, {"Fy0_gamma0": lat0["Fy0"]}, pure, cm):
         out.update(part)
     for name in _OUTPUT_ALIASES:
         out.pop(name, None)
     out.pop("zeta2", None)
-    out["Kz"] = aligning.aligning_stiffness(coef, b, lat["Ky"])
+    if "Kz" in late:
+        out["Kz"] = late["Kz"]
     Re, Romega, omega = radii
     out.update(Re=Re, R_omega=Romega, omega=omega)
-    out.update(group)
-    out["sigma_kappa"] = relaxation.longitudinal_relaxation_length(p, lon["Kx"], b.dfz, b.dpi)
-    out["sigma_alpha"] = relaxation.lateral_relaxation_length(p, lat["Ky"], b.dfz, b.dpi)
+    out.update({k: late[k] for k in (*LOADED_RADIUS_GROUP, "sigma_kappa", "sigma_alpha")
+                if k in late})
     if spin is not None:
         out.update(phi=spin.phi, phit_eval=spin.phit, eps_gamma=spin.eps_gamma)
     return out
