@@ -40,6 +40,13 @@ def _tan_is_vectorised() -> bool:
 HALF_ANGLE = _tan_is_vectorised()  # sin/cos from tan(x/2) (else numpy's sin and cos)
 
 
+def _fits(factor, x) -> bool:
+    """``factor`` does not enlarge ``x`` (a number, or of x's shape); a float is checked
+    first, as np.ndim is slow for one."""
+    return (isinstance(factor, float) or np.ndim(factor) == 0
+            or np.shape(factor) == x.shape)
+
+
 def _owned(x) -> bool:
     """True for a fresh array this module may overwrite (not a scalar, not an input)."""
     return isinstance(x, np.ndarray) and x.ndim > 0
@@ -70,7 +77,7 @@ def _cos_from(h):
 
 def _half_tan(x, factor):
     """tan(factor·x), in place on a fresh ``x`` when ``factor`` does not enlarge it."""
-    if _owned(x) and (np.ndim(factor) == 0 or np.shape(factor) == x.shape):
+    if _owned(x) and _fits(factor, x):
         x *= factor
         return np.tan(x, out=x)
     return np.tan(factor * x)
@@ -78,7 +85,7 @@ def _half_tan(x, factor):
 
 def _scaled(x, factor):
     """factor·x, in place on a fresh ``x`` when ``factor`` does not enlarge it."""
-    if _owned(x) and (np.ndim(factor) == 0 or np.shape(factor) == x.shape):
+    if _owned(x) and _fits(factor, x):
         x *= factor
         return x
     return factor * x

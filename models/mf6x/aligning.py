@@ -13,7 +13,7 @@ from models.fast_trig import cos_c_arctan, magic_cosine
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.pure_slip import Basic
-from models.mf6x.readings import EPS, TRAIL_TIMES_LFZO, sign0, times
+from models.mf6x.readings import EPS, TRAIL_TIMES_LFZO, is_number, sign0, times
 from models.weighting import cos_arctan
 
 Array = np.ndarray
@@ -57,7 +57,7 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
                                     + (p.QDZ10 + p.QDZ11 * dfz) * np.abs(gamma))
                                    * gamma, p.LKZC, zeta0))
                * b.cos_alpha, p.R0, b.LMUY_s, sign0(b.Vx))
-    if not (np.ndim(zeta8) == 0 and zeta8 == 1.0):
+    if not (is_number(zeta8) and zeta8 == 1.0):
         Dr = Dr + zeta8 - 1.0                                                # (4.E47) + ζ8 − 1
     Br = times(p.QBZ9 * p.LKY / LMUY_s + p.QBZ10 * lat["By"] * lat["Cy"], zeta6)  # (4.E45)
     Cr = zeta7                                                               # (4.E46)
@@ -71,7 +71,7 @@ def coefficients(p: MF6Parameters, b: Basic, Fz_trail: Array, lat: dict[str, Arr
 def _cos_cr_arctan(Cr, x):
     """cos(C_r·arctan x) of (4.E36)/(4.E75); C_r = ζ7 = 1 without turn slip, where it is
     1/√(1 + x²) (one square root instead of arctan and tan)."""
-    if np.ndim(Cr) == 0 and Cr == 1.0:
+    if is_number(Cr) and Cr == 1.0:
         return cos_arctan(x)
     return cos_c_arctan(Cr, x)
 
@@ -104,7 +104,7 @@ def aligning_torque(p: MF6Parameters, b: Basic, c: dict[str, Array], Kx: Array,
     t = magic_cosine(c["Bt"], c["Ct"], c["Dt"], c["Et"], alpha_t_eq) * b.cos_alpha_p  # (4.E73)
     if TRAIL_TIMES_LFZO:
         t = times(t, p.LFZO)                                                 # reading 10
-    if not (np.ndim(b.smooth) == 0 and b.smooth == 1.0):
+    if not (is_number(b.smooth) and b.smooth == 1.0):
         t, Mzr = t * b.smooth, Mzr * b.smooth                                # reading 6
     Mz = -t * Fy_prime + Mzr + s * Fx                                        # (4.E71), (4.E72)
     return {

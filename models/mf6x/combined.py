@@ -7,7 +7,7 @@ import numpy as np
 from models.fast_trig import sin_c_arctan
 from models.mf6x.parameters import MF6Parameters
 from models.mf6x.pure_slip import Basic
-from models.mf6x.readings import times
+from models.mf6x.readings import is_number, times
 from models.weighting import cos_arctan, weighting
 
 Array = np.ndarray
@@ -53,7 +53,7 @@ def lateral(p: MF6Parameters, b: Basic, muy: Array, Fy0: Array, zeta2) -> dict[s
     DVyk = times(muy * b.Fz * (p.RVY1 + p.RVY2 * b.dfz + p.RVY3 * b.gamma)  # (4.E67)
                  * cos_arctan(p.RVY4 * b.alpha), zeta2)
     SVyk = times(DVyk * sin_c_arctan(p.RVY5, p.RVY6 * b.kappa), p.LVYKA)  # (4.E66)
-    if not (np.ndim(b.smooth) == 0 and b.smooth == 1.0):
+    if not (is_number(b.smooth) and b.smooth == 1.0):
         SVyk = SVyk * b.smooth                                         # reading 6
     out.update(DVyk=DVyk, SVyk=SVyk, Fy_combined=out["Gyk"] * Fy0 + SVyk)  # (4.E58)
     return out

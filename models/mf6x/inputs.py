@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import any_true, low_speed_factors
+from models.mf6x.readings import any_true, is_number, low_speed_factors
 from models.result import Clipped
 
 Array = np.ndarray
@@ -70,7 +70,7 @@ def prepare_inputs(p: MF6Parameters, Fz, kappa, alpha, gamma, Vx, pres, phit,
                        1.0, 1.0, flags, p_flag)
     linear, smooth = low_speed_factors(Vx, p.VXLOW)                     # reading 6
     phit_e = phit * np.cos(alpha) if any_true(phit != 0.0) else phit     # reading 13
-    if np.ndim(linear) or linear != 1.0:
+    if not is_number(linear) or linear != 1.0:
         kappa_e = kappa * linear
         phit_e = phit_e * linear
     else:

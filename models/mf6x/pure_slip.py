@@ -15,7 +15,7 @@ import numpy as np
 from models.fast_trig import cos_half_tan, magic_sine, sin_c_arctan
 from models.mf6x import turn_slip
 from models.mf6x.parameters import MF6Parameters
-from models.mf6x.readings import A_MU, EPS, any_true, sign1, signed_eps, times
+from models.mf6x.readings import A_MU, EPS, any_true, is_number, sign1, signed_eps, times
 
 Array = np.ndarray
 
@@ -70,7 +70,7 @@ def _zero_at_no_load(mu, Fz):
 
 
 def _scaled_by_speed(x, smooth):
-    return x if (np.ndim(smooth) == 0 and smooth == 1.0) else x * smooth
+    return x if (is_number(smooth) and smooth == 1.0) else x * smooth
 
 
 def longitudinal(p: MF6Parameters, b: Basic, spin: turn_slip.Spin | None) -> dict[str, Array]:
@@ -115,7 +115,7 @@ def cornering_stiffness(p: MF6Parameters, Fz, dpi, gamma, zeta3=1.0) -> Array:
         ratio = (Fz / p.Fz0s) / load
     Ky = times((1.0 + p.PPY1 * dpi) * sin_c_arctan(p.PKY4, ratio), p.PKY1 * p.Fz0s, zeta3,
                p.LKY)
-    if np.ndim(gamma) == 0 and gamma == 0.0:
+    if is_number(gamma) and gamma == 0.0:
         return Ky
     return Ky * (1.0 - p.PKY3 * np.abs(gamma))
 
@@ -142,7 +142,7 @@ def lateral(p: MF6Parameters, b: Basic, gamma, spin: turn_slip.Spin | None,
     does not need them (no camber, no turn slip)."""
     dfz, dpi, Fz = b.dfz, b.dpi, b.Fz
     base = lateral_base(p, b) if base is None else base
-    no_camber = np.ndim(gamma) == 0 and gamma == 0.0
+    no_camber = is_number(gamma) and gamma == 0.0
     if spin is None:
         zeta2 = zeta3 = 1.0                                           # reading 5
     else:

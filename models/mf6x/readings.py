@@ -103,6 +103,15 @@ def any_true(mask) -> bool:
     return bool(mask.any()) if isinstance(mask, np.ndarray) else bool(mask)
 
 
+def is_number(x) -> bool:
+    """``np.ndim(x) == 0`` without its cost for a Python float (np.ndim looks for an
+    ``ndim`` attribute first; a float's AttributeError costs microseconds a call, and a
+    GUI redraw asks some seventy of these)."""
+    if isinstance(x, np.ndarray):
+        return x.ndim == 0
+    return isinstance(x, (float, int)) or np.ndim(x) == 0
+
+
 def times(x, *factors):
     """x·f1·f2·… with the factors that are one number multiplied together first, and not
     at all when that product is 1 (the scaling factors λ and, without turn slip, the ζ are
@@ -110,7 +119,7 @@ def times(x, *factors):
     to a few ulp (the order of the scalar products differs)."""
     k = 1.0
     for f in factors:
-        if np.ndim(f) == 0:
+        if is_number(f):
             k *= float(f)
         else:
             x = x * f
