@@ -249,3 +249,56 @@ def test_closeup_camera_frames_the_contact_region_from_the_side():
     # nearer than the whole-tyre side view
     side, side_look = sc.side_view_camera(DIMS, 1.02, 0.29, aspect=1.0)
     assert distance < 0.6 * float(np.linalg.norm(side - side_look))
+
+
+# --- the road increment: the CLI's rule (issue 10, road sampling) --------------------
+@pytest.mark.parametrize("road_file, increment, says", [
+    # 50 mm long, shorter than twice the example tyre's ROAD_INCREMENT 0.1 m: 0.01 m, said
+    ("cleat_10x50mm.rdf", 0.01, "sampled every 0.01 m"),
+    # the manual's polyline, data every 0.1 m: the file's 0.1 m reproduces it, nothing said
+    ("manual_polyline.rdf", 0.1, None),
+])
+def test_the_tab_samples_a_road_as_the_cli_does(road_file, increment, says, tmp_path, capsys):
+    from explorer.cli import main
+    from explorer.scene.panel import notes_markdown
+    from explorer.scene.runs import make_road, prepare, run_notes
+    from models import load_tyre, rdf
+    from tests.conftest import MANUAL_TYRE
+
+    tyre = load_tyre(MANUAL_TYRE)
+    assert tyre.params["ROAD_INCREMENT"] == pytest.approx(0.1)
+    road = rdf.read_rdf(ROADS / road_file)
+    inputs = RunInputs(road_kind="session", speed=10.0, distance=0.1)  # the tab's defaults
+    assert inputs.increment is None
+    prepared = prepare(tyre, make_road(inputs, road), inputs)
+    assert prepared.run.increment == pytest.approx(increment)
+    assert prepared.effective_road.increment == pytest.approx(increment)  # drawn as run
+    # the command line, without --increment, on the same files
+    out = tmp_path / "run.csv"
+    assert main(["swift", str(MANUAL_TYRE), "--road", str(ROADS / road_file), "-o", str(out),
+                 "--speed", "10", "--duration", "0.01"]) == 0
+    cli_notes = [line.split(": note: ", 1)[1] for line in capsys.readouterr().err.splitlines()
+                 if ": note: " in line]
+    tab_notes = run_notes(prepared.run)
+    if says is None:
+        assert tab_notes == [] and not any("sampled every" in n for n in cli_notes)
+        assert notes_markdown(tab_notes) == ""
+        return
+    cli_line = next(n for n in cli_notes if says in n)
+    tab_line = next(n for n in tab_notes if says in n)
+    assert "50 mm" in tab_line and tab_line.count("\n") == 0
+    # the same line, in the tab's words: it has no --increment option of its own
+    assert tab_line == cli_line.replace("--increment sets it",
+                                        "the command line's --increment sets it")
+    assert f"- {tab_line}" in notes_markdown(tab_notes)
+
+
+def test_an_increment_given_is_used_as_given():
+    from explorer.scene.runs import make_road, simulate
+    from models import load_tyre, rdf
+    from tests.conftest import MANUAL_TYRE
+
+    road = rdf.read_rdf(ROADS / "cleat_10x50mm.rdf")
+    inputs = RunInputs(road_kind="session", distance=0.1, increment=0.01)
+    run = simulate(load_tyre(MANUAL_TYRE), make_road(inputs, road), inputs)
+    assert run.increment == 0.01 and not any("sampled every" in n for n in run.notes)

@@ -35,6 +35,7 @@ from explorer.scene.runs import (
     make_road,
     patch_half_length,
     prepare,
+    run_notes,
     slow_motion_factors,
 )
 from explorer.server_guard import set_upload_cap
@@ -433,10 +434,11 @@ class SwiftPanel:
         if self._runs.pending:
             return  # a newer run follows at once: keep the indicator up
         self.progress.visible = False
-        self.notes.content = notes_markdown(getattr(prepared.run, "notes", ()))
+        self.notes.content = notes_markdown(run_notes(prepared.run))
         d = prepared.anim.data
         self.status.content = (
-            f"**{md_text(prepared.road_name)}** at {inputs.speed:g} m/s — {len(d)} samples over "
+            f"**{md_text(prepared.road_name)}** at {inputs.speed:g} m/s, road sampled every "
+            f"{prepared.run.increment:g} m — {len(d)} samples over "
             f"{prepared.anim.duration:.3f} s, simulated in {self.last_run_seconds:.2f} s. "
             f"Peak Fz {d['Fz'].max() / 1000:.2f} kN, Fx {d['Fx'].min() / 1000:+.2f} … "
             f"{d['Fx'].max() / 1000:+.2f} kN.")

@@ -10,11 +10,16 @@ import dataclasses
 import math
 import threading
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from explorer.scene import geometry as g
 from explorer.scene import poses as p
+
+if TYPE_CHECKING:  # models.swift is imported when a run is made (the tab opens fast)
+    from models.swift.road import EffectiveRoad
+    from models.swift.simulate import SwiftRun
 
 ROAD_KINDS = ("cleat", "step", "plank", "session")  # "session": the tab's loaded .rdf
 
@@ -35,7 +40,10 @@ class RunInputs:
     slip_angle: float = 0.0  # [rad]
     camber: float = 0.0  # [rad]
     distance: float = 2.0  # [m] the run, starting at x = 0
-    increment: float = 0.01  # effective-road sample increment [m]; cleats need 1 cm
+    # ROAD_INCREMENT [m] of the effective road; None: the CLI's rule, chosen in
+    # models.swift.simulate by models.swift.road.choose_increment (the file's value, or
+    # 0.01 m for features shorter than twice it, said in the run's notes)
+    increment: float | None = None
 
     @property
     def duration(self) -> float:
@@ -66,7 +74,12 @@ def nominal_load(params) -> float:
 
 
 def simulate(tyre, road, inputs: RunInputs):
-    """Run ``models.swift.simulate`` for these inputs (the one place that calls it)."""
+    """Run ``models.swift.simulate`` for these inputs (the one place that calls it).
+
+    The increment is left to ``simulate`` as ``swift`` on the command line leaves it
+    (``increment=None`` there too): the same :func:`models.swift.road.choose_increment`
+    samples the road, so GUI and CLI run a road at the same increment and say why.
+    """
     from models.swift.simulate import simulate as swift_simulate
 
     kwargs: dict = dict(speed=inputs.speed, duration=inputs.duration, x0=0.0,
@@ -83,9 +96,9 @@ def simulate(tyre, road, inputs: RunInputs):
 class Prepared:
     """A finished run with everything the view needs to draw any instant of it."""
 
-    run: object  # models.swift.SwiftRun
+    run: SwiftRun
     anim: p.Animation
-    effective_road: object  # models.swift.road.EffectiveRoad
+    effective_road: EffectiveRoad
     dims: g.TyreDimensions
     fz0: float
     road_x: np.ndarray  # the drawn stretch of road
@@ -150,6 +163,22 @@ class Prepared:
                                    camber=self.inputs.camber)
 
 
+# The CLI's wording in a note, and what the tab says instead (the tab has no option).
+_CLI_WORDING = {"--increment sets it": "the command line's --increment sets it"}
+
+
+def run_notes(run) -> list[str]:
+    """The run's notes as the SWIFT tab shows them (models.swift.SwiftRun.notes: guards
+    that acted, the increment chosen and why, contact lost), in the tab's words."""
+    out = []
+    for note in getattr(run, "notes", ()) or ():
+        text = str(note)
+        for cli, gui in _CLI_WORDING.items():
+            text = text.replace(cli, gui)
+        out.append(text)
+    return out
+
+
 def patch_half_length(sample) -> float:
     """The contact patch drawn at an instant: the run's half length a (231) while the
     tyre touches the road, none while it is off (a, filtered, lags the lift-off)."""
@@ -174,8 +203,7 @@ def prepare(tyre, road, inputs: RunInputs) -> Prepared:
     x = anim.x
     margin = 1.2 * dims.unloaded_radius + 0.3
     lo, hi = float(x.min()) - margin, float(x.max()) + margin
-    effective = EffectiveRoad(road, tyre, getattr(run, "increment", inputs.increment),
-                              x_range=(lo, hi))
+    effective = EffectiveRoad(road, tyre, run.increment, x_range=(lo, hi))
     z = np.asarray(road.z_left, dtype=float) + float(getattr(road, "offset", 0.0))
     road_x, road_z = g.road_window(np.asarray(road.x, dtype=float), z, lo, hi)
     # long enough for the widest follower of the run (227) at its own contact length
