@@ -117,6 +117,40 @@ def test_basic_functions_are_drawn_one_per_step_in_alternating_colours(cleat_run
         assert np.all(np.diff(drawn) == 1)
 
 
+def test_layer_switches_hide_their_series_in_the_side_view(cleat_run):
+    """Each construction layer drawn in the 2-D side view (road, sampled road, basic
+    functions, basic curve, followers, effective plane) is hidden there by its switch:
+    its series all NaN, on the same grid; every other series unchanged."""
+    from explorer.scene import plots
+
+    _, prepared = cleat_run
+    i = int(np.argmax(prepared.run.data["w"]))  # on the cleat: every element has points
+    sample, c, _ = prepared.frame(float(prepared.run.data["t"][i]), exaggeration=1.0)
+    args = (c, (sample["x"], sample.axle_z), prepared.dims.unloaded_radius)
+    shown = plots.side_view(*args, origin=sample["x"])
+    columns = {  # the side view's series (after x) by what they draw
+        "road": [1], "sampled": [2], "basic_curve": [3], "plane": [4], "followers": [5],
+        "basic_functions": [7, 8]}
+    assert [plots.SIDE_VIEW_LAYERS[k - 1] for k in range(1, 9)] == [
+        "road", "sampled", "basic_curve", "plane", "followers", None, "basic_functions",
+        "basic_functions"]
+    assert set(columns) <= {layer.key for layer in ly.LAYERS}
+    for key, drawn in columns.items():
+        assert all(np.isfinite(shown[k]).any() for k in drawn), key
+        hidden = plots.side_view(*args, origin=sample["x"], hidden=[key])
+        assert len(hidden) == len(shown)
+        for k in range(len(shown)):
+            if k in drawn:
+                assert np.isnan(hidden[k]).all(), (key, k)
+            else:
+                np.testing.assert_array_equal(hidden[k], shown[k])
+    # layers not in the side view (patch, springs, forces, labels) change nothing there
+    others = plots.side_view(*args, origin=sample["x"],
+                             hidden=["patch", "springs", "forces", "labels"])
+    for a, b in zip(others, shown, strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
 # --- overlays ------------------------------------------------------------------------
 def _trace(**changes) -> ov.Trace:
     inputs = RunInputs(**changes)

@@ -696,9 +696,11 @@ class SwiftPanel:
         self.plot_spin.data = plots.with_cursor(h["x"], [h["domega"]], x, *r["spin"])
         # True to scale here (no exaggeration): the belt centre is axle + ρ.
         belt = (sample["x"] + sample["rho_bx"], sample.axle_z + sample["rho_bz"])
+        hidden = [key for key, on in self._layers.items() if not on]  # as in 3-D
         self.plot_side.data = plots.side_view(construction, belt,
                                               prepared.dims.unloaded_radius,
-                                              top=self._side_top / 1000.0, origin=sample["x"])
+                                              top=self._side_top / 1000.0, origin=sample["x"],
+                                              hidden=hidden)
 
     # -- export ------------------------------------------------------------------------
     def _current(self) -> Prepared | None:
@@ -762,6 +764,8 @@ class SwiftPanel:
             self._layers[key] = on
             if self._scene is not None:
                 self._scene.set_layer(key, on)
+            if key in plots.SIDE_VIEW_LAYERS and self._prepared is not None:
+                self._show(self._t, plots_too=True)  # the side view too, also when paused
 
     def _on_road_upload(self, event) -> None:
         """A road from the browser: read (size cap, then the reader) and made the tab's

@@ -8,12 +8,20 @@ interpolated value there, so their lines are unbroken.
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 import numpy as np
 
 from explorer.scene.overlays import level_mask
 from explorer.scene.poses import Animation, ConstructionView
 
 MAX_POINTS = 600  # per series: plenty for a 400 px wide chart
+
+# The side view's series after x (:func:`side_view`), each with the construction layer
+# (explorer.scene.layers) whose switch shows or hides it there as in 3-D; None: always.
+SIDE_VIEW_LAYERS: tuple[str | None, ...] = (
+    "road", "sampled", "basic_curve", "plane", "followers", None,  # None: the tyre
+    "basic_functions", "basic_functions")
 
 
 def _thin(n: int, max_points: int = MAX_POINTS) -> np.ndarray:
@@ -71,7 +79,7 @@ def padded_range(*arrays: np.ndarray, pad: float = 0.08,
 
 def side_view(c: ConstructionView, belt_centre: tuple[float, float],
               outer_radius: float, *, top: float | None = None,
-              origin: float = 0.0) -> tuple[np.ndarray, ...]:
+              origin: float = 0.0, hidden: Collection[str] = ()) -> tuple[np.ndarray, ...]:
     """The construction as aligned series over one x grid, heights in mm.
 
     x is in metres from ``origin`` (the wheel centre, so the chart's x range is fixed
@@ -83,7 +91,8 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
     filled in over the whole grid within its own range and NaN outside, so that drawn
     without spanning gaps (:data:`BASIC_FUNCTION_SERIES`) each step's function is its own
     curve. The tyre's outline is kept below ``top`` [m] (default: a little above the
-    construction).
+    construction). The series of a layer in ``hidden`` (keys of explorer.scene.layers,
+    switched off) are all NaN: not drawn, on the same grid, so nothing else moves.
     """
     curves: list[np.ndarray] = []
     road = c.road if c.road is not None else c.basic_curve[:0]
@@ -125,4 +134,7 @@ def side_view(c: ConstructionView, belt_centre: tuple[float, float],
         inside = (grid >= f[0, 0]) & (grid <= f[-1, 0])
         parity[step % 2][inside] = 1000.0 * np.interp(grid[inside], f[:, 0], f[:, 1])
     out.extend(parity)
+    for column, layer in enumerate(SIDE_VIEW_LAYERS, start=1):
+        if layer is not None and layer in hidden:
+            out[column] = np.full(grid.shape, np.nan)
     return tuple(out)
