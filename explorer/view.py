@@ -49,7 +49,7 @@ from explorer.panels.inputs import InputsPanel
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.persistence import TabKeyPanel, TabStore
 from explorer.panels.summary import SummaryPanel
-from explorer.panels.swift import SwiftTab
+from explorer.panels.swift import TAB_LABEL, SwiftTab
 from explorer.panels.tyre import TyreControls
 from explorer.session import Session
 from explorer.teaching import point_text
@@ -150,7 +150,7 @@ class TabView:
             self.data_panel = DataPanel(self, gui, initial=self.initial_data)
             self.fit_panel = FitPanel(self, gui, self.data_panel)
             self.fit_panel.data_changed()
-        swift_tab = self.plot_panel.add_tab("SWIFT 3-D")
+        swift_tab = self.plot_panel.add_tab(TAB_LABEL)
         with swift_tab:
             self.swift = SwiftTab(self, gui, swift_tab, self.plot_panel)
 

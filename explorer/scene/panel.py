@@ -7,6 +7,11 @@ Threads, and why:
 - One playback thread per tab sends frames at ``FPS``. viser merges node updates
   (newest value wins), so a slow browser shows the newest pose, never a backlog.
 - ``self._lock`` guards the current run, scene and playback position.
+
+Closing the view (its button, or leaving the tab: explorer.panels.swift) keeps what the
+user set up (:class:`KeptView`: the inputs, layers, position, the run and the earlier
+runs' traces); the next panel of the tab starts from it, without running again when the
+tyre and road are the ones of the kept run.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ import math
 import tempfile
 import threading
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -141,10 +147,37 @@ def force_series(labels: list[str], mf: bool) -> tuple[uplot.Series, ...]:
             *_previous_series(labels, (("Fz", FZ_RGB), ("Fx", FX_RGB))), *mf_series, CURSOR)
 
 
-class SwiftPanel:
-    """Everything SWIFT in one tab. Build it inside the tab's GUI container."""
+# The controls a closed view keeps (attribute names of SwiftPanel), in the order they are
+# given back: the axle mode before the height or load it shows.
+KEPT_CONTROLS = ("road_kind", "height", "length", "start", "speed", "axle_mode",
+                 "axle_height", "load", "inertia", "distance", "slip_angle", "camber",
+                 "rate", "exaggeration", "follow")
 
-    def __init__(self, client, session, *, autoplay: bool = True) -> None:
+
+@dataclass
+class KeptView:
+    """What a closed SWIFT view leaves for the next one of its tab (:meth:`SwiftPanel.keep`)."""
+
+    values: dict[str, object]  # KEPT_CONTROLS → value
+    height_touched: bool
+    layers: dict[str, bool]
+    playing: bool
+    t: float
+    camera_preset: str
+    previous: ov.PreviousRuns
+    prepared: Prepared | None
+    history: dict[str, np.ndarray] | None
+    mf: tuple[float, float, float] | None
+    made_of: tuple[object, object] | None  # (tyre, road file) the run was made with
+    seconds: float  # what the kept run took
+
+
+class SwiftPanel:
+    """Everything SWIFT in one tab. Build it inside the tab's GUI container; ``kept``:
+    what the tab's previous panel left (:class:`KeptView`), to start from."""
+
+    def __init__(self, client, session, *, autoplay: bool = True,
+                 kept: KeptView | None = None) -> None:
         self.client = client
         self.session = session
         self._lock = threading.RLock()
@@ -170,14 +203,25 @@ class SwiftPanel:
         self._previous = ov.PreviousRuns()
         self._overlay: dict[str, list[np.ndarray]] = {}
         self._series_labels: tuple | None = None
+        self._history: dict[str, np.ndarray] = {}  # the run's plotted series (plots.history)
+        self._mf: tuple[float, float, float] | None = None
+        self._made_of: tuple[object, object] | None = None
         self.frames_sent = 0  # for the benchmark
         self.last_run_seconds = math.nan
+        if kept is not None:
+            self._layers.update(kept.layers)
+            self._playing = kept.playing
+            self._camera_preset = kept.camera_preset
+            self._previous = kept.previous
         self._build_gui()
+        if kept is not None:
+            self._give_back(kept)
         self._unsubscribe = session.subscribe(lambda _s: self._on_session_change())
         self._thread = threading.Thread(target=self._playback_loop, daemon=True,
                                         name=f"swift-playback-{client.client_id}")
         self._thread.start()
-        self.request_run()
+        if not (kept is not None and self._resume(kept)):
+            self.request_run()
 
     # -- GUI ----------------------------------------------------------------------------
     def _build_gui(self) -> None:
@@ -196,7 +240,7 @@ class SwiftPanel:
             self.legend = gui.add_html(ly.legend_html())
             self.layer_boxes = {}
             for layer in ly.LAYERS:
-                box = gui.add_checkbox(layer.label, initial_value=True,
+                box = gui.add_checkbox(layer.label, initial_value=self._layers[layer.key],
                                        hint=f"Show or hide: {layer.meaning}")
                 box.on_update(lambda e, key=layer.key: self._on_layer(key, e))
                 self.layer_boxes[layer.key] = box
@@ -356,6 +400,58 @@ class SwiftPanel:
         self.height.visible = self.start.visible = synthetic
         self.length.visible = kind in ("Cleat", "Plank")
 
+    # -- closing and opening again ---------------------------------------------------
+    def keep(self) -> KeptView:
+        """What the next panel of this tab starts from (taken before :meth:`remove`)."""
+        with self._lock:
+            values = {name: getattr(self, name).value for name in KEPT_CONTROLS}
+            return KeptView(
+                values=values, height_touched=self._height_touched, layers=dict(self._layers),
+                playing=self._playing, t=self._t, camera_preset=self._camera_preset,
+                previous=self._previous, prepared=self._prepared,
+                history=self._history if self._prepared else None,
+                mf=self._mf, made_of=self._made_of, seconds=self.last_run_seconds)
+
+    def _give_back(self, kept: KeptView) -> None:
+        """The kept controls' values (set from here: their callbacks ignore them)."""
+        for name in KEPT_CONTROLS:
+            handle, value = getattr(self, name), kept.values.get(name)
+            if value is None:
+                continue
+            options = getattr(handle, "options", None)
+            if options is not None and value not in options:
+                continue  # e.g. the road file of the File tab has changed meanwhile
+            minimum, maximum = getattr(handle, "min", None), getattr(handle, "max", None)
+            if (minimum is not None and maximum is not None
+                    and not minimum <= float(value) <= maximum):  # type: ignore[arg-type]
+                continue  # another tyre's range
+            handle.value = value
+        self._height_touched = kept.height_touched
+        self._sync_road_controls()
+        self.play_button.label = "Pause" if self._playing else "Play"
+
+    def _resume(self, kept: KeptView) -> bool:
+        """Show the kept run again if it is still the run of these inputs on the tab's
+        tyre and road (then no new run is made); False: a new run is needed (the kept
+        one, if any, becomes an earlier run's trace)."""
+        prepared = kept.prepared
+        if prepared is None:
+            return False
+        same = (kept.made_of is not None and kept.made_of[0] is self.session.tyre
+                and kept.made_of[1] is self.session.road and prepared.inputs == self.inputs())
+        if not same:
+            if kept.history is not None:
+                self._previous.push(ov.Trace.of(prepared, kept.history))
+            return False
+        self.last_run_seconds = kept.seconds
+        self._install(prepared, kept.mf, made_of=kept.made_of)
+        with self._lock:
+            self._t = min(max(kept.t, float(prepared.anim.t[0])), float(prepared.anim.t[-1]))
+            self._show(self._t, plots_too=True)
+        self.progress.visible = False
+        self._describe(prepared)
+        return True
+
     # -- inputs -> runs -----------------------------------------------------------------
     def inputs(self) -> RunInputs:
         kind = self.road_kind.value
@@ -430,10 +526,15 @@ class SwiftPanel:
         self.last_run_seconds = time.perf_counter() - started
         if self._stop.is_set():
             return  # the tab closed while this ran
-        self._install(prepared, mf)
+        self._install(prepared, mf, made_of=(tyre, road_file))
         if self._runs.pending:
             return  # a newer run follows at once: keep the indicator up
         self.progress.visible = False
+        self._describe(prepared)
+
+    def _describe(self, prepared: Prepared) -> None:
+        """The run's status line and notes in the tab."""
+        inputs = prepared.inputs
         self.notes.content = notes_markdown(run_notes(prepared.run))
         d = prepared.anim.data
         self.status.content = (
@@ -443,15 +544,17 @@ class SwiftPanel:
             f"Peak Fz {d['Fz'].max() / 1000:.2f} kN, Fx {d['Fx'].min() / 1000:+.2f} … "
             f"{d['Fx'].max() / 1000:+.2f} kN.")
 
-    def _install(self, prepared: Prepared, mf: tuple[float, float, float] | None = None
-                 ) -> None:
+    def _install(self, prepared: Prepared, mf: tuple[float, float, float] | None = None,
+                 *, made_of: tuple[object, object] | None = None) -> None:
         """Make a finished run the current one: scene, plots, position range; ``mf``:
-        the Magic Formula's steady state (Fz, Fx, Fy) at the run's start."""
+        the Magic Formula's steady state (Fz, Fx, Fy) at the run's start; ``made_of``:
+        the (tyre, road file) it was run with."""
         with self._lock:
             if self._stop.is_set():
                 return  # the view was closed meanwhile
             old = self._prepared
             self._prepared = prepared
+            self._mf, self._made_of = mf, made_of
             scene = self._scene
             if scene is None or scene.dims != prepared.dims:
                 if scene is not None:
