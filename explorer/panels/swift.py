@@ -38,12 +38,14 @@ CLOSE_LABEL = "Close the 3-D view"
 
 # Installed once per page (a rebuilt GUI would add it again: the flag stops that). The
 # tab is found by its title; its pane stays mounted (hidden) once visited, so its Close
-# button can be clicked after the switch. Open appears once the server has closed the
-# view: it is waited for (at most 10 s, while the tab stays selected).
+# button can be clicked after the switch — also when it appears later (a view still
+# opening as the user left); each Close button once (it is a new element when the view
+# opens again). Open appears once the server has closed the view: it is waited for
+# (at most 10 s).
 TAB_HOOK = f"""<img alt="" src="data:," style="display:none" onerror="
 if (!window.__dteSwiftTab) {{
   window.__dteSwiftTab = true;
-  var shown = null, closedByLeaving = false, wait = null;
+  var shown = null, closedByLeaving = false, clicked = null, wait = null;
   function button(name) {{
     return Array.from(document.querySelectorAll('button')).find(function (b) {{
       return b.textContent.trim() === name; }});
@@ -52,13 +54,15 @@ if (!window.__dteSwiftTab) {{
     var tab = document.querySelector('[role=tab][title=&quot;{TAB_LABEL}&quot;]');
     if (!tab) return;
     var now = tab.getAttribute('aria-selected') === 'true';
+    if (!now) {{
+      var close = button('{CLOSE_LABEL}');
+      if (close && close !== clicked) {{
+        clicked = close; closedByLeaving = true; close.click(); }}
+    }}
     if (now === shown) return;
     shown = now;
     clearInterval(wait);
-    if (!now) {{
-      var close = button('{CLOSE_LABEL}');
-      if (close) {{ closedByLeaving = true; close.click(); }}
-    }} else if (closedByLeaving) {{
+    if (now && closedByLeaving) {{
       var tries = 0;
       wait = setInterval(function () {{
         var open = button('{OPEN_LABEL}');
