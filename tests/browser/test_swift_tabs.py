@@ -13,7 +13,6 @@ from explorer.panels.swift import CLOSE_LABEL, OPEN_LABEL, TAB_LABEL
 from explorer.scene import poses as p
 from explorer.scene.runs import run_notes
 from tests.browser.conftest import VIEWPORT, _wait_for_new_view, dismiss_notifications
-from tests.browser.conftest import number_box as _number_box
 from tests.browser.test_scene_gui import _open_swift
 
 HALF = VIEWPORT["width"] / 2
@@ -144,13 +143,12 @@ def test_leaving_the_tab_closes_the_scene_and_coming_back_restores_it(tab_page,
     panel = view._swift_panel
     page.wait_for_function(f"() => ({CANVAS_WIDTH})() >= {HALF}", timeout=30_000)
     assert page.evaluate(SWIFT_NODES_DRAWN) > 10
-    # what the user set up: a layer off, an exaggeration, a position (paused)
+    # what the user set up: a layer off (clicked), an exaggeration (set from here: typing
+    # into a number box can take the starved renderer longer than any timeout while the
+    # large software-WebGL canvas redraws; test_scene_view types into them), a position
     press(page, page.get_by_role("checkbox", name="Springs", exact=True))
     assert _wait(lambda: not panel._layers["springs"])
-    box = _number_box(page, "Exaggeration ×")
-    box.fill("12")
-    box.press("Enter")
-    assert _wait(lambda: panel.exaggeration.value == 12.0)
+    panel.exaggeration.value = 12.0
     prepared, t = panel._prepared, panel._t
     assert not panel._playing
 
