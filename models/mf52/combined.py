@@ -9,13 +9,16 @@ r_Bx3·γ² in B_xα (161) and r_By4·γ² in B_yκ (170), with γ unscaled as p
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from models.fast_trig import sin_c_arctan
 from models.mf52.parameters import MF52Parameters
 from models.weighting import cos_arctan, weighting
+
+if TYPE_CHECKING:
+    from models.mfmc._fields import MC11Fields
 
 Array = np.ndarray
 
@@ -33,7 +36,7 @@ MF52_TERMS = CombinedTerms()
 
 
 def longitudinal(
-    p: MF52Parameters,
+    p: MF52Parameters | MC11Fields,  # MF-MCTyre 1.1 (models.mfmc) reads r_Bx3, r_By4
     dfz: Array,
     kappa: Array,
     alpha: Array,
@@ -43,8 +46,9 @@ def longitudinal(
 ) -> dict[str, Array]:
     """(56) F_x = F_x0·G_xα with G_xα (64)."""
     Bxa: Any = p.RBX1  # a float, an array once γ or κ enter
-    if terms.camber_in_B and p.RBX3 != 0.0:
-        Bxa = Bxa + p.RBX3 * gamma**2                                  # (161) MC: + r_Bx3·γ²
+    rBx3 = getattr(p, "RBX3", 0.0) if terms.camber_in_B else 0.0  # MF-MCTyre only
+    if rBx3 != 0.0:
+        Bxa = Bxa + rBx3 * gamma**2                                    # (161) MC: + r_Bx3·γ²
     Bxa = Bxa * cos_arctan(p.RBX2 * kappa) * p.LXAL                    # (59)
     Cxa = p.RCX1                                                       # (60)
     Exa = p.REX1 + p.REX2 * dfz                                        # (62), no limit (note)
@@ -60,7 +64,7 @@ def longitudinal(
 
 
 def lateral_weighting(
-    p: MF52Parameters,
+    p: MF52Parameters | MC11Fields,  # MF-MCTyre 1.1 (models.mfmc) reads r_Bx3, r_By4
     dfz: Array,
     kappa: Array,
     alpha: Array,
@@ -69,8 +73,9 @@ def lateral_weighting(
 ) -> dict[str, Array]:
     """G_yκ (75) with its coefficients (67)–(72)."""
     Byk: Any = p.RBY1  # a float, an array once γ or α enter
-    if terms.camber_in_B and p.RBY4 != 0.0:
-        Byk = Byk + p.RBY4 * gamma * gamma                             # (170) MC: + r_By4·γ²
+    rBy4 = getattr(p, "RBY4", 0.0) if terms.camber_in_B else 0.0  # MF-MCTyre only
+    if rBy4 != 0.0:
+        Byk = Byk + rBy4 * gamma * gamma                               # (170) MC: + r_By4·γ²
     Byk = Byk * cos_arctan(p.RBY2 * (alpha - p.RBY3)) * p.LYKA         # (68)
     Cyk = p.RCY1                                                       # (69)
     Eyk = p.REY1 + p.REY2 * dfz                                        # (71), no limit (note)
@@ -84,7 +89,7 @@ def lateral_weighting(
 
 
 def lateral(
-    p: MF52Parameters,
+    p: MF52Parameters | MC11Fields,  # MF-MCTyre 1.1 (models.mfmc) reads r_Bx3, r_By4
     Fz: Array,
     dfz: Array,
     kappa: Array,

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import TYPE_CHECKING
 
 from models.errors import TyreFileError
 from models.limits import ValidityRange
 from models.magic import EPS
+from models.mf52._fields import MF52Fields
 
 # Tables 6–8: user scaling factors, default 1.
 SCALING = (
@@ -80,14 +80,12 @@ def _guard(value: float) -> float:
     return value + (EPS if value >= 0.0 else -EPS) if abs(value) < EPS else value
 
 
-class MF52Parameters:
+class MF52Parameters(MF52Fields):
     """Attribute access to every MF-Tyre 5.2 parameter, SI, plus a few derived constants."""
 
     __slots__ = KEYS + DERIVED + ("source", "valid")
     source: str
     valid: ValidityRange
-    if TYPE_CHECKING:  # every coefficient and derived constant is a float attribute
-        def __getattr__(self, name: str) -> float: ...
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         upper = {str(k).upper(): v for k, v in values.items()}

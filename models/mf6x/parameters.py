@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import TYPE_CHECKING
 
 from models.errors import TyreFileError
+from models.mf6x._fields import MF6Fields
 from models.mf6x.readings import LMUV_DEFAULT
 
 # Scaling factors (Pacejka 2012 Table 4.4 and the 6.x files), default 1 (LMUV: 0).
@@ -108,13 +108,11 @@ def _number(raw: object, *, source: str, key: str) -> float | None:
     return value
 
 
-class MF6Parameters:
+class MF6Parameters(MF6Fields):
     """Attribute access to every MF-Tyre 6.1/6.2 parameter, SI, plus derived constants."""
 
     __slots__ = KEYS + DERIVED + ("source",)
     source: str
-    if TYPE_CHECKING:  # every coefficient and derived constant is a float attribute
-        def __getattr__(self, name: str) -> float: ...
 
     def __init__(self, values: Mapping[str, float], *, source: str = "<parameters>") -> None:
         upper = {str(k).upper(): v for k, v in values.items()}

@@ -15,6 +15,7 @@ from types import MappingProxyType
 from models.errors import TyreFileError
 from models.limits import ValidityRange
 from models.magic import EPS
+from models.mfmc._fields import MC11Fields
 
 # Tables 28–30 (LVMX also in Table 24). LGYR is spelled "LGyr" in Table 30; keys are upper case.
 SCALING_FACTORS = (
@@ -64,7 +65,7 @@ _REBUILD_KEYS = frozenset(REQUIRED) | frozenset(OPTIONAL_POSITIVE) | {
 }
 
 
-class Prepared(Mapping[str, float]):
+class Prepared(MC11Fields, Mapping[str, float]):
     """An immutable, complete MF-MCTyre coefficient set: ``p["PCY2"]`` or ``p.PCY2``, SI.
 
     Attribute access lets the MF-Tyre 5.2 helpers that read ``p.KEY`` (and the derived
@@ -72,8 +73,9 @@ class Prepared(Mapping[str, float]):
     of the data set (models.limits), ``source`` the file name for messages.
     """
 
-    # The coefficients also sit in the instance __dict__, so ``p.PCY2`` is a plain attribute
-    # read (the shared 5.2 functions read dozens per call; __getattr__ would cost more).
+    # The coefficients sit in the instance __dict__, so ``p.PCY2`` is a plain attribute
+    # read (the shared 5.2 functions read dozens per call; __getattr__ would cost more);
+    # MC11Fields declares them for the type checker (generated: models.fields_gen).
     __slots__ = ("Fz0", "Fz0s", "Ky_over_muy", "R0", "__dict__", "_values", "inv_Vref",
                  "source", "valid")  # fmt: skip
     Fz0: float
@@ -112,12 +114,6 @@ class Prepared(Mapping[str, float]):
 
     def __getitem__(self, key: str) -> float:
         return self._values[key]
-
-    def __getattr__(self, key: str) -> float:
-        try:
-            return self._values[key]
-        except KeyError:
-            raise AttributeError(f"no MF-MCTyre coefficient {key!r}") from None
 
     def __setattr__(self, key: str, value: object) -> None:
         raise AttributeError("prepared parameters are immutable")
