@@ -53,7 +53,7 @@ from explorer.compute import (
     ranges_of,
 )
 from explorer.ranges import InputRange, nominal_load, slider_ranges
-from models import registry
+from models import param_checks, registry
 from models.errors import TyreFileError
 from models.schema import find
 
@@ -411,6 +411,8 @@ class Session:
         merged = {k: float(v) for k, v in merged.items()
                   if not (k in loaded and float(loaded[k]) == float(v))}
         tyre = self._baseline.with_params(**merged) if merged else self._baseline
+        if tyre is not self._baseline:  # the one checker of loads (models.param_checks)
+            param_checks.check_edit(self._tyre, tyre)
         before = self._edits
         self._edits = merged
         self._tyre = tyre

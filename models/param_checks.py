@@ -3,11 +3,16 @@
 
 Each concern is a function ``(document, params, model) -> list[Finding]`` in
 :data:`FILE_CHECKS` (on the file's values, before the model prepares them) or
-``(tyre) -> list[Finding]`` for :func:`finite_outputs` (on an evaluation). The model
-registry can point a model's "check parameters" entry at any of them; :func:`check_file`
-and :func:`check_outputs` run them all. ``load_tyre`` calls both, so the API, ``check``,
-``eval`` and a GUI upload refuse the same files with the same message
-(docs/readings.md, "Parameter sets").
+``(tyre) -> list[Finding]`` for :func:`finite_outputs` (on an evaluation);
+:func:`check_file` and :func:`check_outputs` run them all. ``load_tyre`` calls both, so
+the API, ``check``, ``eval`` and a GUI upload refuse the same files with the same message
+(docs/readings.md, "Parameter sets"); :func:`check_edit` holds a GUI edit to the same
+checks.
+
+The conditions a model states on its own data (MF-MCTyre 1.1: C_y + C_γ < 2 (129), …)
+are warnings, never refusals: a :data:`Conditions` function here, ``(prepared, *,
+source) -> warnings``, which the model's registry entry (``ModelSpec.check_parameters``)
+names and the Tyre runs on load and after every edit.
 """
 
 from __future__ import annotations
@@ -211,6 +216,47 @@ def check_outputs(tyre: Any, *, strict: bool = True) -> list[str]:
     return _raise_or_warn(finite_outputs(tyre), tyre.document, strict)
 
 
+# The checks an edit can fail: the values of the edited set (an edit is a number, so
+# unread_values cannot newly apply), then the outputs.
+EDIT_CHECKS: tuple[FileCheck, ...] = (inverted_ranges, positive_dimensions, use_mode)
+
+
+def _findings(tyre: Any, checks: Sequence[FileCheck]) -> list[tuple[str, Finding]]:
+    tables = tyre.spec.tables
+    params = {**schema.defaults(tables), **tyre.document.numeric_params()}
+    return [(check.__name__, f) for check in checks for f in check(tyre.document, params, tables)]
+
+
+def check_edit(before: Any, after: Any) -> None:
+    """Refuse the edit that turns the Tyre ``before`` into ``after`` when it makes the set
+    one that cannot be right (:data:`EDIT_CHECKS`, then :func:`finite_outputs`): raises
+    :class:`TyreFileError` with the checker's message and key, as a load would. Only what
+    the edit brought counts: a finding ``before`` already had (a file loaded with
+    ``strict=False``) does not block further edits. The model's own conditions
+    (:data:`Conditions`) stay warnings, in ``after.warnings``."""
+    found = _findings(after, EDIT_CHECKS)
+    if found:
+        had = {(name, f.key) for name, f in _findings(before, EDIT_CHECKS)}
+        found = [(name, f) for name, f in found if (name, f.key) not in had]
+    if not found:
+        outputs = finite_outputs(after)
+        if outputs and not finite_outputs(before):
+            found = [("finite_outputs", f) for f in outputs]
+    if found:
+        finding = found[0][1]
+        key, message = finding.key, finding.message
+        if key is None:  # the outputs: name what the edit changed
+            changed = sorted(k for k, v in after.params.items() if before.params.get(k) != v)
+            key = changed[0] if len(changed) == 1 else None
+            message += f" after the edit of {', '.join(changed)}" if changed else ""
+        entry = after.document.entry(key) if key else None
+        raise TyreFileError(f"{message}: the edit is not applied",
+                            file=after.document.name,
+                            line=entry.line if entry is not None else None,
+                            section=entry.section if entry is not None else None,
+                            key=key)
+
+
 def check_document(document: Any, model: ModelKind, *, strict: bool = True,
                    asked: bool = False, notes: Sequence[str] = ()) -> list[str]:
     """Both checks on a document without keeping the Tyre (``tyre-explorer check``);
@@ -226,3 +272,48 @@ def check_document(document: Any, model: ModelKind, *, strict: bool = True,
     said = {str(w) for w in [*document.warnings, *document.default_warnings(tables)]}
     said.update(notes)
     return warnings + [w for w in tyre.warnings if w not in said and w not in warnings]
+
+
+# -- the conditions a model states on its data (warnings; ModelSpec.check_parameters) ----
+Conditions = Callable[..., list[str]]  # (prepared, *, source: str | None = None) -> warnings
+
+
+def no_conditions(prepared: Any, *, source: str | None = None) -> list[str]:
+    """A model that states no conditions on its data beyond the checks above."""
+    return []
+
+
+def mc11_conditions(prepared: Any, *, source: str | None = None) -> list[str]:
+    """The conditions of the MF-MCTyre 1.1 chapter, as warnings (empty when all is well).
+
+    ``prepared``: a :class:`models.mfmc.params.Prepared` or a flat SI mapping. Each
+    warning starts with ``source: `` when a file name is given. (A missing LONGVL is the
+    Tyre's warning for every model, so it is not repeated here.)
+    """
+    from models.mfmc.params import prepare
+
+    p = prepare(prepared)
+    warnings: list[str] = []
+    Cy = p.PCY1 * p.LCY  # (131)
+    Cgam = p.PCY2 * p.LCC  # (138)
+    if not Cy + Cgam < 2.0:
+        warnings.append(
+            f"PCY1, PCY2: C_y + C_γ = PCY1·LCY + PCY2·LCC = {Cy:g} + {Cgam:g} = {Cy + Cgam:g}"
+            " is not below 2 (129): the sine of (128) passes its peak, so at large slip"
+            " angle and camber together the side force turns back and can change sign"
+        )
+    if Cgam == 0.0 and (p.PKY6 != 0.0 or p.PKY7 != 0.0):
+        warnings.append(
+            "PCY2: C_γ = PCY2·LCC = 0 (138) while the camber stiffness PKY6/PKY7 is not zero:"
+            " the camber force of (128) vanishes"
+        )
+    if p.PEY5 * p.LEC > 1.0:
+        warnings.append(
+            f"PEY5: E_γ = PEY5·LEC = {p.PEY5 * p.LEC:g} exceeds 1 and is clipped to 1 (140)"
+        )
+    if not p.WIDTH > 0.0:
+        warnings.append(
+            "WIDTH: missing or not positive: the normal load from compression (99) needs"
+            " the cross-section radius r_t = WIDTH/2"
+        )
+    return [f"{source}: {w}" for w in warnings] if source else warnings

@@ -14,7 +14,9 @@ A spec says everything the rest of the code needs to know about a model:
 - ``inputs``: the inputs beyond (F_z, κ, α, γ, V_x) it takes: inflation pressure,
   turn slip;
 - ``evaluated_as``: the other models a file of it may be evaluated as (the dropdown);
-- ``check_parameters``, ``relaxation_lengths``: per-model callables.
+- ``check_parameters``: the conditions the model states on its data, a function of the one
+  checker (:mod:`models.param_checks`);
+- ``relaxation_lengths``: a per-model callable.
 
 :func:`register` adds a model (a test registers a toy one and sees it in ``check``,
 ``eval --model``, the session's model list and the dropdown); :func:`get` finds one by
@@ -32,6 +34,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, Protocol, cast
 
+from models import param_checks
 from models.errors import TyreFileError
 from models.schema import ModelKind, ParamSpec, defaults, scaling_factors
 from models.use_mode import parse_use_mode
@@ -85,10 +88,6 @@ def _table18_use_mode(value: float) -> int:
     return parse_use_mode(value).value
 
 
-def _no_checks(prepared: Any, *, source: str | None = None) -> list[str]:
-    return []
-
-
 @dataclass(frozen=True, eq=False)  # one object per model: compared and hashed by identity
 class ModelSpec:
     """Everything the explorer knows about one model (module docstring)."""
@@ -103,7 +102,8 @@ class ModelSpec:
     yields_to: tuple[str, ...] = ()  # kinds whose indications take precedence over this one's
     inputs: frozenset[str] = frozenset()  # of EXTRA_INPUTS
     evaluated_note: str | None = None  # said about every tyre evaluated as this model
-    check_parameters: Callable[..., list[str]] | None = None  # None: the backend's, if any
+    # (prepared, *, source=) -> warnings: a models.param_checks function (Conditions)
+    check_parameters: Callable[..., list[str]] = param_checks.no_conditions
     relaxation_lengths: Callable[[Any, MFResult], tuple[Any, Any, list[str]]] = (
         _result_relaxation_lengths)
     steady_use_mode: Callable[[float], int] = _table18_use_mode
@@ -124,10 +124,8 @@ class ModelSpec:
 
     def checks(self) -> Callable[..., list[str]]:
         """``check(prepared, source=) -> warnings``: the conditions the model states on
-        its data (the spec's callable, else the backend's ``check_parameters``)."""
-        if self.check_parameters is not None:
-            return self.check_parameters
-        return getattr(self.backend(), "check_parameters", _no_checks)
+        its data: :attr:`check_parameters`, one of the checker's functions."""
+        return self.check_parameters
 
     # -- its tables ------------------------------------------------------------------
     def defaults(self) -> dict[str, float | str]:
@@ -432,7 +430,7 @@ MC11 = register(ModelSpec(
     kind=ModelKind.MC11, label="MF-MCTyre 1.1", cli_names=("mc11",),
     backend_module="models.mfmc", tables=ModelKind.MC11, detect=_detect_mc11,
     evaluated_as=(ModelKind.MF52,), gyroscopic_cosine_always=True,
-    scaling_tables="manual Tables 28–30",
+    scaling_tables="manual Tables 28–30", check_parameters=param_checks.mc11_conditions,
 ))
 # SWIFT-Tyre's steady state is MF-Tyre 5.2 (Table 53: "MF-Tyre"), so an MF-Tyre 5.2
 # indication agrees with it (MF52.yields_to).

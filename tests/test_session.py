@@ -680,10 +680,12 @@ def test_family_colours_do_not_depend_on_the_other_family(session):
     assert len(family) == len(set(family)) == 8 and set(family) <= set(FAMILY)
 
 
-def test_an_absurd_edit_draws_gaps_without_numpy_warnings(session):
+def test_an_absurd_edit_draws_gaps_without_numpy_warnings(manual_tyre):
     import warnings
 
-    session.edit("PKY1", 1e308)
+    # A GUI edit to it is refused (models.param_checks.check_edit); a tyre made so through
+    # the API is still drawn with gaps.
+    session = Session(manual_tyre.with_params(PKY1=1e308))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a RuntimeWarning would fail here
         curves = session.curves(plots=("Fy_alpha", "Fx_kappa"))

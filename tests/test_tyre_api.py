@@ -3,6 +3,7 @@ writer shares, model dispatch, and the shape of results."""
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import types
 
@@ -186,6 +187,12 @@ def test_mc11_is_dispatched_to_models_mfmc(monkeypatch, tyre) -> None:
 
     fake.evaluate = evaluate  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "models.mfmc", fake)
+    # The model's conditions (models.param_checks.mc11_conditions) read a real prepared
+    # set; the fake's tuple has none to read.
+    from models import param_checks, registry
+
+    monkeypatch.setitem(registry._SPECS, registry.MC11.kind, dataclasses.replace(
+        registry.MC11, check_parameters=param_checks.no_conditions))
     mc = load_tyre(MANUAL_TYRE, model=ModelKind.MC11)
     calls.clear()  # the load's own check of the outputs (models.param_checks) evaluated once
     assert mc.evaluate(3000.0, 0.1, 0.2, 0.03, use_mode=-13, limits=False) == "result"

@@ -222,7 +222,12 @@ class TyreControls:
         value = float(event.target.value)
         if not math.isfinite(value):
             raise ValueError(f"{key}: {value} is not a number")
-        self.session.edit(key, value)
+        try:
+            self.session.edit(key, value)
+        except TyreFileError:  # refused (the checker's message is the notice): the slider
+            with self.view.gui_lock:  # goes back to the value in force
+                self.set_lambda_values([key])
+            raise
         self.exact[key].value = number_text(value)
         self.view.request_redraw()
 
