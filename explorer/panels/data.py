@@ -15,12 +15,17 @@ import logging
 import math
 import threading
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from explorer.markup import md_code, md_text
 from explorer.server_guard import set_upload_cap
 from models.errors import TyreFileError
+
+if TYPE_CHECKING:
+    from models.measured import MeasuredData, Sweeps
+    from models.measured.sweeps import Group, Support
 
 log = logging.getLogger(__name__)
 
@@ -53,9 +58,9 @@ class DataPanel:
     def __init__(self, view, gui, *, initial=None) -> None:
         self.view = view
         self.session = view.session
-        self.data = None
-        self.sweeps = None
-        self.supports = []
+        self.data: MeasuredData | None = None
+        self.sweeps: Sweeps | None = None
+        self.supports: list[Support] = []
         self._group = None
         self._sent: dict[int, tuple[dict, tuple]] = {}  # scales and axes sent, per chart
         self._timer: threading.Timer | None = None
@@ -122,9 +127,10 @@ class DataPanel:
                 f"{len(content) / 2**20:.1f} MiB: a data upload is limited to "
                 f"{DATA_UPLOAD_BYTES // 2**20} MiB (larger files: serve --data PATH)",
                 file=name)
-        self._read(content, name)
-        self.view.notify("Data loaded", f"{name}: {len(self.data)} rows, "
-                         f"{len(self.sweeps.groups)} group(s)")
+        self._read(content, name)  # sets data and sweeps, or raises
+        if self.data is not None and self.sweeps is not None:
+            self.view.notify("Data loaded", f"{name}: {len(self.data)} rows, "
+                             f"{len(self.sweeps.groups)} group(s)")
 
     def _on_convention(self, _event) -> None:
         if self._raw is not None:
@@ -187,6 +193,8 @@ class DataPanel:
         if not self.snap.value or self.sweeps is None or not self.sweeps.groups:
             return False
         group = self._nearest()
+        if group is None:  # (there are groups: not reached)
+            return False
         p = self.session.point
         values = {"Fz": group.Fz, "gamma": group.gamma}
         if group.Vx is not None:
@@ -206,7 +214,9 @@ class DataPanel:
             self.all_md.content = self._all_data_text(self.session.tyre)
 
     # -- drawing --------------------------------------------------------------------------
-    def _nearest(self):
+    def _nearest(self) -> Group | None:
+        if self.data is None or self.sweeps is None:
+            return None
         p = self.session.point
         return self.sweeps.nearest(p.Fz, p.gamma, None, p.Vx if "Vx" in self.data else None)
 
@@ -217,6 +227,8 @@ class DataPanel:
         if self._snap_point():
             return  # the redraw at the group's point draws this panel again
         group = self._nearest()
+        if group is None:  # (there are groups: not reached)
+            return
         view = VIEWS[self.chart_choice.value]
         x_key, x_scale, x_label, channel = view
         rows_kind = _ROWS[channel]
@@ -310,16 +322,20 @@ class DataPanel:
         from models.fit.problem import evaluate
 
         d = self.data
+        if d is None:
+            raise ValueError("no measured data")
         inputs = {k: d[k][rows] for k in ("Fz", "kappa", "alpha", "gamma")}
         inputs["Vx"] = d["Vx"][rows] if "Vx" in d else None
         inputs["pressure"] = d["pressure"][rows] if "pressure" in d else None
         return evaluate(tyre, inputs, 4)
 
     def _all_data_text(self, tyre) -> str:
-        d = self.data
+        d, sweeps = self.data, self.sweeps
+        if d is None or sweeps is None:
+            raise ValueError("no measured data")
         lines = ["**All data** (every row in a group):", "",
                  "| channel | RMS | RMS / peak |", "|---|---|---|"]
-        rows = np.flatnonzero(self.sweeps.labels >= 0)
+        rows = np.flatnonzero(sweeps.labels >= 0)
         result = self._evaluate(tyre, rows)
         for name in d.outputs:
             res = d[name][rows] - np.asarray(result[name], dtype=float)

@@ -16,9 +16,13 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from models.fit import MODES, ORDER
 from models.fit.solver import FitProgress, FitResult
+
+if TYPE_CHECKING:
+    import viser
 
 PROGRESS_INTERVAL = 0.3  # s between curve updates during a fit
 
@@ -68,7 +72,7 @@ class FitPanel:
             # checkbox each, rebuilt when the mode or "λ only" changes), plus free keys.
             self._gui = gui
             self.checklist_folder = gui.add_folder("Parameters to fit")
-            self.checks: dict[str, object] = {}
+            self.checks: dict[str, viser.GuiCheckboxHandle] = {}
             self.other_keys = gui.add_text(
                 "Other keys", initial_value="",
                 hint="extra keys to fit as well, comma-separated (e.g. PHY1,RHY1)")
@@ -209,7 +213,7 @@ class FitPanel:
         self._cancel.set()
 
     def _on_restore(self, _event) -> None:
-        if self.running:
+        if self.running and self._thread is not None:
             self._cancel.set()
             self._thread.join(timeout=10.0)
         before = self._before or {}

@@ -7,10 +7,14 @@ from __future__ import annotations
 
 import importlib.util
 import logging
+from typing import TYPE_CHECKING
 
 from explorer.markup import md_text
 from explorer.panels.layout import PLOT_WIDTH, PLOT_WIDTH_WITH_SCENE
 from models.schema import ModelKind
+
+if TYPE_CHECKING:
+    from explorer.scene.panel import SwiftPanel
 
 log = logging.getLogger(__name__)
 
@@ -23,7 +27,7 @@ class SwiftTab:
         self.session = view.session
         self.tab = tab
         self.plot_panel = plot_panel
-        self.scene_panel = None  # explorer.scene.panel.SwiftPanel, once opened
+        self.scene_panel: SwiftPanel | None = None  # once opened
         self._available = importlib.util.find_spec("explorer.scene.panel") is not None
         self.note = gui.add_markdown("")
         self.open_button = gui.add_button(

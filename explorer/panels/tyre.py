@@ -19,10 +19,15 @@ from __future__ import annotations
 import functools
 import logging
 import math
+from typing import TYPE_CHECKING, TypedDict
 
+from explorer.gui_types import InputHandle, Removable
 from explorer.markup import md_text
 from models.errors import TyreFileError
 from models.schema import find
+
+if TYPE_CHECKING:
+    import viser
 
 log = logging.getLogger(__name__)
 
@@ -72,6 +77,15 @@ def number_text(value: float) -> str:
     return repr(float(value))
 
 
+class _ParamEditor(TypedDict, total=False):
+    """The parameter editor's controls (empty until built)."""
+
+    search: InputHandle
+    dropdown: InputHandle
+    info: viser.GuiMarkdownHandle
+    value: InputHandle
+
+
 class TyreControls:
     """The "Scaling λ" and "Parameters" tabs of one browser tab."""
 
@@ -80,11 +94,12 @@ class TyreControls:
         self.session = view.session
         self.lambda_tab = lambda_tab
         self.param_tab = param_tab
-        self.lambdas: dict[str, object] = {}  # key -> slider
-        self.exact: dict[str, object] = {}  # key -> exact-entry text field
-        self.status = None  # markdown: what became of the last exact entry
-        self._handles: list[object] = []  # removed on rebuild
-        self._param: dict[str, object] = {}
+        self.lambdas: dict[str, InputHandle] = {}  # key -> slider
+        self.exact: dict[str, InputHandle] = {}  # key -> exact-entry text field
+        # markdown: what became of the last exact entry
+        self.status: viser.GuiMarkdownHandle | None = None
+        self._handles: list[Removable] = []  # removed on rebuild
+        self._param: _ParamEditor = {}
         self._param_keys: list[str] = []
         self.build()
 
