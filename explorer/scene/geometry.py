@@ -74,15 +74,23 @@ class TyreDimensions:
         return self.unloaded_radius - 0.3 * self.section_height
 
 
+def _colors(mesh: trimesh.Trimesh) -> trimesh.visual.ColorVisuals:
+    """The colour visuals of a mesh built here (a Trimesh without texture has them)."""
+    visual = mesh.visual
+    if not isinstance(visual, trimesh.visual.ColorVisuals):
+        raise TypeError(f"a part's mesh has {type(visual).__name__}, not colour visuals")
+    return visual
+
+
 def _colored(vertices: np.ndarray, faces: np.ndarray, color: Color) -> trimesh.Trimesh:
     mesh = trimesh.Trimesh(vertices=vertices, faces=faces, process=False)
-    mesh.visual.face_colors = np.array([*color, 255], dtype=np.uint8)
+    _colors(mesh).face_colors = np.array([*color, 255], dtype=np.uint8)
     return mesh
 
 
 def mesh_color(mesh: trimesh.Trimesh) -> Color:
     """The single colour a part was built with."""
-    r, g, b = (int(c) for c in mesh.visual.face_colors[0][:3])
+    r, g, b = (int(c) for c in _colors(mesh).face_colors[0][:3])
     return (r, g, b)
 
 
@@ -245,7 +253,7 @@ def road_mesh(x: np.ndarray, z: np.ndarray, *, width: float,
     # Unshared vertices so that each face keeps its own colour in the GLB.
     mesh = trimesh.Trimesh(vertices=vertices[faces].reshape(-1, 3),
                            faces=np.arange(3 * len(faces)).reshape(-1, 3), process=False)
-    mesh.visual.face_colors = _road_colors(mesh, base=float(np.median(z)))
+    _colors(mesh).face_colors = _road_colors(mesh, base=float(np.median(z)))
     return mesh
 
 

@@ -11,8 +11,12 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from explorer.scene.runs import RunInputs
 
 MAX_PREVIOUS = 3
 # Faint colours of the previous runs' traces: Fz, Fx (and w), oldest palest.
@@ -24,7 +28,7 @@ LEVEL_TOLERANCE = 1e-6  # m and rad: w, β and road height as at the run's start
 class Trace:
     """One finished run as plotted (distance, kN, mm) with what it was run with."""
 
-    inputs: object  # explorer.scene.runs.RunInputs
+    inputs: RunInputs
     road_name: str
     tyre_name: str
     load: float  # the load at the run's start [N] (constant-load mode: the load)

@@ -102,7 +102,7 @@ def _line(label: str, color: str, *, scale: str = "y", width: float = 1.6,
 CURSOR = _line("now", "rgba(0,0,0,0.55)", width=1.2, dash=(4, 3))
 X_SERIES: uplot.Series = {"label": "x [m]"}
 FZ_RGB, FX_RGB, FY_RGB, W_RGB = (31, 111, 208), (208, 48, 48), (30, 158, 60), (31, 111, 208)
-UNUSED: uplot.Series = {"label": "", "show": False, "points": {"show": False}}  # type: ignore
+UNUSED: uplot.Series = {"label": "", "show": False, "points": {"show": False}}
 
 
 def _rgba(rgb: tuple[int, int, int], alpha: float) -> str:
@@ -142,6 +142,8 @@ def force_series(labels: list[str], mf: bool) -> tuple[uplot.Series, ...]:
 
 class SwiftPanel:
     """Everything SWIFT in one tab. Build it inside the tab's GUI container."""
+
+    _history: dict[str, np.ndarray]  # the current run's plotted series (set per run)
 
     def __init__(self, client, session, *, autoplay: bool = True) -> None:
         self.client = client

@@ -10,11 +10,16 @@ import dataclasses
 import math
 import threading
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from explorer.scene import geometry as g
 from explorer.scene import poses as p
+
+if TYPE_CHECKING:
+    from models.swift.road import EffectiveRoad
+    from models.swift.simulate import SwiftRun
 
 ROAD_KINDS = ("cleat", "step", "plank", "session")  # "session": the tab's loaded .rdf
 
@@ -83,9 +88,9 @@ def simulate(tyre, road, inputs: RunInputs):
 class Prepared:
     """A finished run with everything the view needs to draw any instant of it."""
 
-    run: object  # models.swift.SwiftRun
+    run: SwiftRun
     anim: p.Animation
-    effective_road: object  # models.swift.road.EffectiveRoad
+    effective_road: EffectiveRoad
     dims: g.TyreDimensions
     fz0: float
     road_x: np.ndarray  # the drawn stretch of road

@@ -6,6 +6,8 @@ private server's ``server.scene`` when recording a ``.viser`` file.
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 import trimesh
 import viser
@@ -152,7 +154,7 @@ class SwiftScene:
         h[p.LABEL_STATE] = s.add_label(p.LABEL_STATE, "", anchor="bottom-center")
 
     def set_plane_length(self, length: float) -> None:
-        self.handles[p.PLANE].scale = (float(length), 1.0, 1.0)
+        cast(viser.MeshHandle, self.handles[p.PLANE]).scale = (float(length), 1.0, 1.0)
 
     def set_road(self, road_x: np.ndarray, road_z: np.ndarray) -> None:
         """Draw (or redraw) the road: slab, its profile edge and distance ticks."""
@@ -230,7 +232,8 @@ class SwiftScene:
                     np.repeat(colors[:, None, :], 2, axis=1), thickness=0.006)
                 self._visible.pop(name, None)
             elif len(segments):
-                self.handles[name].points = np.asarray(segments, dtype=np.float32) + lift
+                cast(viser.LineSegmentsHandle, self.handles[name]).points = (
+                    np.asarray(segments, dtype=np.float32) + lift)
             self._set_visible(name, len(segments) > 0)
 
     def _set_visible(self, name: str, visible: bool) -> None:
@@ -245,19 +248,19 @@ class SwiftScene:
             if handle is not None:
                 handle.position = pose.position
                 handle.wxyz = pose.wxyz
-        h[p.PATCH].scale = (max(2.0 * half_length, 1e-3), 1.0, 1.0)
+        cast(viser.MeshHandle, h[p.PATCH]).scale = (max(2.0 * half_length, 1e-3), 1.0, 1.0)
         self._set_visible(p.PATCH, half_length > 0.0)  # no patch while lifted off
         for name, segments in state.segments.items():
             if len(segments):
-                h[name].points = segments.astype(np.float32)
+                cast(viser.LineSegmentsHandle, h[name]).points = segments.astype(np.float32)
             self._set_visible(name, len(segments) > 0)
         for name in (p.FORCE_FZ, p.FORCE_FX, p.FORCE_FY):
             points = state.arrows.get(name)
             if points is not None:
-                h[name].points = points[None].astype(np.float32)
+                cast(viser.ArrowsHandle, h[name]).points = points[None].astype(np.float32)
             self._set_visible(name, points is not None)
         for name in (p.LABEL_FZ, p.LABEL_FX, p.LABEL_FY, p.LABEL_STATE):
-            label = h[name]
+            label = cast(viser.LabelHandle, h[name])
             if name in state.labels:
                 text, position = state.labels[name]
                 if self._texts.get(name) != text:
