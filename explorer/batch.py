@@ -133,7 +133,9 @@ class Batch:
         width = 0
         rows_p: dict[tuple[float, float, float | None], int] = {}
         for name, b in blocks.items():
-            row = rows_p.setdefault((b.values["Fz"], b.values["gamma"], b.p), len(rows_p))
+            # (every value a float: checked above)
+            key = (float(b.values["Fz"]), float(b.values["gamma"]), b.p)
+            row = rows_p.setdefault(key, len(rows_p))
             if b.like is None:
                 places[name] = (row, slice(width, width + b.size))
                 bases.append(b)
@@ -187,7 +189,7 @@ def _same(a, b) -> bool:
     return a is b
 
 
-def _concatenate(parts: list[tuple[tuple[int, ...], int, float | np.ndarray]],
+def _concatenate(parts: list[tuple[tuple[int, ...], int, float | np.ndarray | None]],
                  n: int) -> np.ndarray:
     """The parts end to end (each broadcast to its block's shape), or one number when
     every part is that same number (0-d: the model then does its work once)."""

@@ -171,6 +171,8 @@ class Chart:
 
     @property
     def y_range(self) -> tuple[float, float]:
+        if self._y_range is None:  # (set in __init__: not reached)
+            raise RuntimeError("the chart has no y range yet")
         return self._y_range
 
     @property

@@ -39,9 +39,10 @@ import math
 import threading
 import time
 from collections import OrderedDict
-from collections.abc import Callable, Collection, Iterable
+from collections.abc import Callable, Collection, Iterable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from explorer.compute import (
     DEFAULT_PLOTS,
@@ -56,6 +57,11 @@ from explorer.ranges import InputRange, nominal_load, slider_ranges
 from models import param_checks, registry
 from models.errors import TyreFileError
 from models.schema import find
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    Samples = Mapping[str, Mapping[str, np.ndarray]]  # CurveSet.baseline_samples
 
 log = logging.getLogger(__name__)
 
@@ -164,11 +170,11 @@ class Session:
         # Baseline samples by what they depend on, newest last (a slider dragged back
         # and forth revisits its steps); cleared when the baseline tyre changes, so a
         # key's id(baseline) always names a live tyre.
-        self._baseline_cache: OrderedDict[tuple, object] = OrderedDict()
+        self._baseline_cache: OrderedDict[tuple, Samples] = OrderedDict()
         self._baseline_cache_of: object | None = None
         # The comparison tyre (B) and its legend label; its samples by what they depend on.
         self._comparison: tuple[object, str] | None = None
-        self._comparison_cache: OrderedDict[tuple, tuple] = OrderedDict()
+        self._comparison_cache: OrderedDict[tuple, tuple | None] = OrderedDict()
         self.redraw = LatestOnly()
         # Edit sets before (undo) and after (redo) the present one, newest last; the keys
         # and time of the last recorded change, to merge the steps of a drag.
@@ -347,7 +353,7 @@ class Session:
     # -- operating point and settings --------------------------------------------------
     def set_point(self, **values: float) -> OperatingPoint:
         """Change inputs of the operating point (SI, radians). Unknown names raise."""
-        clean: dict[str, float | None] = {}
+        clean: dict[str, Any] = {}  # float, or None for p (OperatingPoint's types)
         for name, value in values.items():
             if name not in OperatingPoint.__dataclass_fields__:
                 raise ValueError(f"no operating-point input {name!r}")

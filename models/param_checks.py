@@ -257,7 +257,7 @@ def check_edit(before: Any, after: Any) -> None:
                             key=key)
 
 
-def check_document(document: Any, model: ModelKind, *, strict: bool = True,
+def check_document(document: Any, model: str, *, strict: bool = True,
                    asked: bool = False, notes: Sequence[str] = ()) -> list[str]:
     """Both checks on a document without keeping the Tyre (``tyre-explorer check``);
     ``notes`` are the detection's. Returns the warnings beyond the reader's and ``notes``."""

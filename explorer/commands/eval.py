@@ -267,12 +267,13 @@ def run(args: argparse.Namespace) -> int:
             sources: list[str] = []
             for rows, values, lines in table.blocks():
                 _check_phit(values, lines, bool(extra), name)
+                columns: dict[str, np.ndarray] = {k: values[k] for k in ("p", "phit")
+                                                  if k in values and (k == "p" or extra)}
                 with np.errstate(all="ignore"):
                     result = tyre.evaluate(
                         values["Fz"], values["kappa"], values["alpha"], values["gamma"],
                         values.get("Vx"), use_mode=args.use_mode, limits=not args.no_limits,
-                        **extra, **{k: values[k] for k in ("p", "phit")
-                                    if k in values and (k == "p" or extra)},
+                        p=columns.get("p"), phit=columns.get("phit"), **extra,
                     )
                 if names is None:
                     names, sources = output_names(table.header, result, args.all)
