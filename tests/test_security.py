@@ -5,11 +5,11 @@ against a server on 127.0.0.1 with port 0 (explorer.server_guard is what holds).
 
 from __future__ import annotations
 
+import gc
 import http.client
 import logging
 import math
 import os
-import time
 import uuid
 
 import pytest
@@ -23,7 +23,8 @@ from explorer.server_guard import (
     upload_cap,
     value_refusal,
 )
-from tests.viser_wire import RawTab, connect, wait_until
+from tests.viser_wire import RawTab, connect
+from tests.waiting import loop_barrier, wait_until
 
 MiB = 2**20
 GUARD_LOG = "explorer.server_guard"
@@ -51,12 +52,8 @@ def open_tab(app, **options) -> tuple[RawTab, object]:
     """A raw client whose GUI the server has built: (client, its TabView)."""
     before = set(app.views)
     tab = RawTab(connect(app.port, **options))
-    deadline = time.monotonic() + 30
-    while not set(app.views) - before:
-        if time.monotonic() > deadline:
-            raise TimeoutError("no TabView for the raw client")
-        time.sleep(0.02)
-    return tab, app.views[(set(app.views) - before).pop()]
+    new = wait_until(lambda: set(app.views) - before, what="a TabView for the raw client")
+    return tab, app.views[new.pop()]
 
 
 def http_get(port: int, path: str = "/", headers: dict | None = None):
@@ -183,7 +180,10 @@ def test_malformed_frames_and_share_requests_are_one_log_line_each(app, caplog, 
     assert all(r.exc_info is None for r in caplog.records)
     assert sum("ShareUrl" in r.getMessage() for r in guard_lines) == 2
     assert app.server._share_tunnel is None  # no tunnel process was started
-    time.sleep(0.3)  # a failed viser task would print its traceback meanwhile
+    # A viser task that failed on one of the frames would print its traceback when it is
+    # collected: every task queued before has run once the loop has run a later callback.
+    loop_barrier(app.server.get_event_loop())
+    gc.collect()
     assert "Traceback" not in capfd.readouterr().err
     tab.close()
 
@@ -252,10 +252,21 @@ def send_parts(tab: RawTab, component: str, transfer: str, count: int, nbytes: i
                  part_index=i, content=chunk)
 
 
-def assert_refused_once(tab: RawTab, transfer: str, size: int) -> None:
+def settle(tab: RawTab, view, fz: float) -> None:
+    """Return when the server has handled every message ``tab`` sent so far and what it
+    sent because of them has arrived: it handles one client's messages in order, and the
+    redraw of a new load ``fz`` sends chart data after anything those caused."""
+    since = len(tab.messages())
+    tab.send("GuiUpdateMessage", uuid=uuid_of(view.inputs.sliders["Fz"]),
+             updates={"value": fz})
+    tab.wait_for(lambda m: m.get("type") == "GuiUpdateMessage"
+                 and "data" in (m.get("updates") or {}), since=since)
+
+
+def assert_refused_once(tab: RawTab, view, transfer: str, size: int) -> dict:
     refusal = tab.wait_for(lambda m: m.get("type") == "NotificationShowMessage"
                            and m["props"]["title"] == "Upload refused")
-    time.sleep(0.2)
+    settle(tab, view, 3900.0)  # anything else the upload would have said is here
     assert len(tab.notifications("Upload refused")) == 1, "told once"
     acks = [m for m in tab.messages("FileTransferPartAck") if m["transfer_uuid"] == transfer]
     # the browser's upload state ends without "File uploaded successfully." (which its
@@ -273,7 +284,7 @@ def test_an_upload_announced_too_large_is_refused_at_once_and_memory_stays_flat(
     tyre = view.session.tyre
     start = rss()
     transfer = start_upload(tab, component, 150 * 10**6)
-    refusal = assert_refused_once(tab, transfer, 150 * 10**6)
+    refusal = assert_refused_once(tab, view, transfer, 150 * 10**6)
     assert "at most 5.0 MiB" in refusal["props"]["body"]
     send_parts(tab, component, transfer, 120, MiB)  # what the client sends anyway: dropped
     wait_until(lambda: app.guard.refusals and not view.client.gui._current_file_upload_states,
@@ -291,7 +302,7 @@ def test_a_never_finishing_upload_is_refused_when_it_passes_its_size(app):
     start = rss()
     transfer = start_upload(tab, component, 4 * MiB, parts=8)  # within the cap
     send_parts(tab, component, transfer, 8, 3 * MiB // 2)  # parts three times their size
-    assert_refused_once(tab, transfer, 4 * MiB)
+    assert_refused_once(tab, view, transfer, 4 * MiB)
     send_parts(tab, component, transfer, 150, MiB)  # and on and on
     tab.send("GuiUpdateMessage", uuid=uuid_of(view.inputs.sliders["Fz"]), updates={"value": 4200.0})
     wait_until(lambda: view.session.point.Fz == 4200.0, what="the parts to be consumed")

@@ -7,14 +7,13 @@ download)."""
 from __future__ import annotations
 
 import os
-import time
 import uuid
 from pathlib import Path
 
 from explorer.app import ExplorerApp
 from tests.conftest import PRESETS, ROOT
 from tests.test_security import open_tab, uuid_of
-from tests.viser_wire import wait_until
+from tests.waiting import gui_settled, wait_until
 
 SKIP_DIRS = {".git", ".venv", "__pycache__", ".pytest_cache", ".ruff_cache", ".hypothesis",
              "artifacts", "build", ".mypy_cache"}
@@ -41,6 +40,7 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
             tab.send("GuiUpdateMessage", uuid=uuid_of(handle), updates={"value": value})
 
         content = (PRESETS / "tyres" / "swift_205_60R15_manual.tir").read_bytes()
+        old_slider = view.tyre_controls.lambdas["LMUY"]  # the loaded tyre's, replaced
         transfer = str(uuid.uuid4())
         tab.send("FileTransferStartUpload", source_component_uuid=uuid_of(view.file_panel.upload),
                  transfer_uuid=transfer, filename="uploaded.tir", mime_type="",
@@ -48,9 +48,9 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
         tab.send("FileTransferPart", source_component_uuid=uuid_of(view.file_panel.upload),
                  transfer_uuid=transfer, part_index=0, content=content)
         wait_until(lambda: view.session.tyre.document.name == "uploaded.tir"
-                   and "LMUY" in view.tyre_controls.lambdas
+                   and view.tyre_controls.lambdas.get("LMUY") not in (None, old_slider)
                    and view.tyre_controls.lambdas["LMUY"]._impl.removed is False, what="upload")
-        time.sleep(0.3)  # the controls of the new tyre are in place
+        gui_settled(view)  # the controls of the new tyre are all in place
         set_value(view.inputs.sliders["alpha"], 3.0)
         set_value(view.inputs.sliders["Fz"], 4500.0)
         set_value(view.tyre_controls.lambdas["LMUY"], 0.8)
@@ -83,7 +83,7 @@ def test_serving_and_using_the_gui_writes_nothing_into_the_tree():
         set_value(discard_button(), True)
         wait_until(lambda: view.session.tyre.document.name == "mf52_205_60R15_car.tir",
                    what="the preset")
-        time.sleep(0.5)
+        gui_settled(view)  # its controls rebuilt and the plots drawn
         tab.close()
     finally:
         app.stop()

@@ -9,7 +9,6 @@ viser 1.1.1's wire format: the client sends one msgpack map per frame (``{"type"
 from __future__ import annotations
 
 import threading
-import time
 from collections.abc import Callable
 
 import msgspec
@@ -17,6 +16,10 @@ import viser
 import websockets.sync.client
 import zstandard
 from websockets.typing import Origin, Subprotocol
+
+from tests.waiting import wait_until
+
+__all__ = ["RawTab", "connect", "decode_window", "wait_until"]
 
 SUBPROTOCOL = Subprotocol(f"viser-v{viser.__version__}")
 
@@ -45,6 +48,7 @@ class RawTab:
         self.ws = ws
         self.received: list[dict] = []
         self._lock = threading.Lock()
+        self._arrived = threading.Condition(self._lock)  # notified on every window
         self._reader = threading.Thread(target=self._read, daemon=True)
         self._reader.start()
         # viser counts a client as connected (and builds its GUI) on its first camera
@@ -57,8 +61,9 @@ class RawTab:
             for frame in self.ws:
                 if isinstance(frame, bytes):
                     messages = decode_window(frame)
-                    with self._lock:
+                    with self._arrived:
                         self.received += messages
+                        self._arrived.notify_all()
         except Exception:  # closed
             pass
 
@@ -72,14 +77,21 @@ class RawTab:
         with self._lock:
             return [m for m in self.received if kind is None or m.get("type") == kind]
 
-    def wait_for(self, predicate: Callable[[dict], bool], timeout: float = 20.0) -> dict:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            for message in self.messages():
-                if predicate(message):
-                    return message
-            time.sleep(0.02)
-        raise TimeoutError("the server did not send the expected message")
+    def wait_for(self, predicate: Callable[[dict], bool], timeout: float = 20.0, *,
+                 since: int = 0) -> dict:
+        """The first message (from index ``since`` of :attr:`received`) that satisfies
+        ``predicate``, waiting for the server's windows as they arrive."""
+        found: list[dict] = []
+
+        def arrived() -> bool:
+            found[:] = [m for m in self.received[since:] if predicate(m)][:1]
+            return bool(found)
+
+        with self._arrived:
+            if not self._arrived.wait_for(arrived, timeout):
+                raise TimeoutError(f"the server did not send the expected message within "
+                                   f"{timeout:g} s")
+        return found[0]
 
     def notifications(self, title: str) -> list[dict]:
         return [m for m in self.messages("NotificationShowMessage")
@@ -88,12 +100,3 @@ class RawTab:
     def close(self) -> None:
         self.ws.close()
         self._reader.join(timeout=5)
-
-
-def wait_until(condition: Callable[[], object], timeout: float = 20.0, what: str = "") -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return
-        time.sleep(0.02)
-    raise TimeoutError(f"timed out waiting for {what or condition}")
