@@ -547,11 +547,11 @@ def _wrapping_serve(guard: Guard) -> Iterator[None]:
         return original(guarded_handler, *args, process_request=guarded_request, **kwargs)
 
     with _install_lock:
-        ws_server.serve = serve  # type: ignore[misc, assignment]
+        ws_server.serve = serve  # type: ignore[misc, assignment]  # the wrap of a module function
         try:
             yield
         finally:
-            ws_server.serve = original  # type: ignore[misc]
+            ws_server.serve = original  # type: ignore[misc]  # and its restoration
 
 
 def guarded_server(access: Access, **viser_kwargs):

@@ -223,7 +223,7 @@ EDIT_CHECKS: tuple[FileCheck, ...] = (inverted_ranges, positive_dimensions, use_
 
 def _findings(tyre: Any, checks: Sequence[FileCheck]) -> list[tuple[str, Finding]]:
     tables = tyre.spec.tables
-    params = {**schema.defaults(tables), **tyre.document.numeric_params()}
+    params = tyre.params  # the schema's defaults and the document's numbers, as check_file's
     return [(check.__name__, f) for check in checks for f in check(tyre.document, params, tables)]
 
 

@@ -158,7 +158,7 @@ def as_json(doc: TirDocument, model: str, notes: list[str]) -> dict[str, Any]:
             }
         sections.append(section)
     numbers = doc.numeric_params()
-    known = {key: doc.entry(key).known for key in numbers}  # type: ignore[union-attr]
+    known = {key: entry.known for key in numbers if (entry := doc.entry(key)) is not None}
     pressure = pressure_range(doc, model)
     effective = _effective_coefficients(doc, numbers)
     return {

@@ -17,6 +17,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 from viser import uplot
@@ -96,7 +97,7 @@ def _line(label: str, color: str, *, scale: str = "y", width: float = 1.6,
                                        "stroke": color})
     else:
         series["points"] = {"show": False}
-    return series  # type: ignore[return-value]
+    return cast(uplot.Series, series)  # built as a plain dict (a TypedDict's keys)
 
 
 CURSOR = _line("now", "rgba(0,0,0,0.55)", width=1.2, dash=(4, 3))

@@ -25,6 +25,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.waiting import wait_until
+
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
     "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -104,13 +106,8 @@ def open_page(chromium, explorer_app):
 def _wait_for_new_view(app, before: set, timeout: float = 30.0):
     """The TabView of the tab that just connected (a page reports 'connected' before
     the server lists it, ../shared/notes/viser.md)."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        new = set(app.views) - before
-        if new:
-            return app.views[new.pop()]
-        time.sleep(0.02)
-    raise TimeoutError("the tab's GUI was not built")
+    new = wait_until(lambda: set(app.views) - before, timeout, what="the tab's GUI (TabView)")
+    return app.views[new.pop()]
 
 
 def _exact(text: str) -> re.Pattern:

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import math
 import re
-import time
 
 import numpy as np
 import pytest
@@ -24,6 +23,7 @@ from tests.browser.conftest import (
     wait_for_uplot_change,
 )
 from tests.conftest import MANUAL_TYRE, PRESETS
+from tests.waiting import wait_until
 
 expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
 
@@ -55,12 +55,6 @@ def _open_view(page, name: str) -> None:
     expect(_view_button(page, name)).to_have_text(f"● {name}", timeout=10_000)
 
 
-def _wait_until(condition, timeout: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition() and time.monotonic() < deadline:
-        time.sleep(0.05)
-
-
 def _set_number(page, label: str, value: str) -> None:
     box = number_box(page, label)
     box.fill(value)
@@ -87,17 +81,20 @@ def test_fz_slider_changes_the_plotted_fy_peak(open_page):
         thumb.press("ArrowRight")
     page.wait_for_function("(t) => t.getAttribute('aria-valuenow') === '4200'",
                            arg=thumb.element_handle())
-    _wait_until(lambda: page.view.session.point.Fz == 4200.0)
+    wait_until(lambda: page.view.session.point.Fz == 4200.0,
+               what="page.view.session.point.Fz == 4200.0")
     assert page.view.session.point.Fz == 4200.0
     # What the page draws is what the session computes for that point (the page may
     # first show an intermediate step of the 20: wait for the last one's curve).
     expected = page.view.session.curves().plots["Fy_alpha"].current.y
-    after = wait_for_uplot_change(page, uuid, before)
-    deadline = time.monotonic() + 15
-    while (not np.allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
-           and time.monotonic() < deadline):
-        time.sleep(0.05)
-        after = uplot_data(page, uuid)
+    wait_for_uplot_change(page, uuid, before)
+
+    def drawn() -> list[list[float]] | None:
+        data = uplot_data(page, uuid)
+        return data if np.allclose(np.asarray(data[CURRENT], dtype=float), expected,
+                                   rtol=1e-12) else None
+
+    after = wait_until(drawn, 15, what="the page to draw the session's Fy(α) at 4200 N")
     np.testing.assert_allclose(np.asarray(after[CURRENT], dtype=float), expected, rtol=1e-12)
     # The peak follows the load: D_y = μ_y·F_z (33) with μ_y falling with load (34),
     # PDY2 = 0.14522 > 0 with PDY1 < 0, so |D_y| grows less than F_z.
@@ -255,7 +252,8 @@ def test_screenshots_of_the_main_views(open_page, artifacts_dir):
     _set_number(page, "λμy (LMUY)", "0.85")
     session = page.view.session
     # The server applies the edits on its own event loop: wait for them, not a fixed time.
-    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.85)])
+    wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.85)],
+               what="session.edits() == [('LMUY', 1.0, 0.85)]")
     page.wait_for_timeout(800)
     assert math.degrees(session.point.alpha) == pytest.approx(4.0)
     assert session.settings.load_family and session.edits() == [("LMUY", 1.0, 0.85)]
@@ -282,11 +280,13 @@ def test_a_typed_lambda_is_kept_exactly_in_the_export(open_page, tmp_path):
     _open_tab(page, "Scaling λ")
     field = labelled(page, "LMUY =")
     field.fill("0.8123456789")  # the slider box would round this to 0.81
-    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8123456789)],
+               what="session.edits() == [('LMUY', 1.0, 0.8123456789)]")
     assert session.tyre.params["LMUY"] == 0.8123456789
     # Outside the slider's 0…2: taken as typed, the slider at its end, said in the tab.
     field.fill("2.5")
-    _wait_until(lambda: session.tyre.params["LMUY"] == 2.5)
+    wait_until(lambda: session.tyre.params["LMUY"] == 2.5,
+               what="session.tyre.params['LMUY'] == 2.5")
     page.get_by_text("outside the usual range").first.wait_for(timeout=10_000)
     expect(number_box(page, "λμy (LMUY)")).to_have_value("2")
     # A value the model cannot take is refused, with the reason; nothing changes.
@@ -295,7 +295,8 @@ def test_a_typed_lambda_is_kept_exactly_in_the_export(open_page, tmp_path):
     page.get_by_text("LFZO = 0 refused").first.wait_for(timeout=10_000)
     assert session.tyre.params["LFZO"] == 1.0 and [k for k, *_ in session.edits()] == ["LMUY"]
     field.fill("0.8123456789")
-    _wait_until(lambda: session.tyre.params["LMUY"] == 0.8123456789)
+    wait_until(lambda: session.tyre.params["LMUY"] == 0.8123456789,
+               what="session.tyre.params['LMUY'] == 0.8123456789")
     _open_tab(page, "File")
     with page.expect_download(timeout=15_000) as info:
         click(page, page.get_by_role("button", name="Download edited .tir"))
@@ -324,10 +325,11 @@ def test_undo_redo_by_button_and_keys(open_page):
     # Ctrl+Shift+Z redoes, Ctrl+Z undoes (outside a text field).
     page.locator("body").click(position={"x": 700, "y": 880})
     page.keyboard.press("Control+Shift+Z")
-    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)])
+    wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)],
+               what="session.edits() == [('LMUY', 1.0, 0.8)]")
     expect(number_box(page, "λμy (LMUY)")).to_have_value("0.8")
     page.keyboard.press("Control+z")
-    _wait_until(lambda: session.edits() == [])
+    wait_until(lambda: session.edits() == [], what="session.edits() == []")
     assert page.errors == []
 
 
@@ -336,7 +338,8 @@ def test_loading_a_preset_over_edits_asks_first(open_page):
     session = page.view.session
     _open_tab(page, "Scaling λ")
     _set_number(page, "λμy (LMUY)", "0.8")
-    _wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)])
+    wait_until(lambda: session.edits() == [("LMUY", 1.0, 0.8)],
+               what="session.edits() == [('LMUY', 1.0, 0.8)]")
     _open_tab(page, "File")
     click(page, page.get_by_role("button", name="Load preset"))
     page.get_by_text("Discard 1 edit?").first.wait_for(timeout=10_000)
@@ -345,11 +348,13 @@ def test_loading_a_preset_over_edits_asks_first(open_page):
     assert session.edits() == [("LMUY", 1.0, 0.8)]
     click(page, page.get_by_role("button", name="Load preset"))
     click(page, page.get_by_role("button", name="Load it, discard the edits"))
-    _wait_until(lambda: session.edits() == [])
+    wait_until(lambda: session.edits() == [],
+               what="session.edits() == []")
     # An upload is named in the preset dropdown as what is loaded.
     page.locator("input[type=file]").first.set_input_files(
         str(PRESETS / "tyres" / "mfmc_120_70R17_front.tir"))
-    _wait_until(lambda: session.tyre.document.name == "mfmc_120_70R17_front.tir")
+    wait_until(lambda: session.tyre.document.name == "mfmc_120_70R17_front.tir",
+               what="session.tyre.document.name == 'mfmc_120_70R17_front.tir'")
     expect(labelled(page, "Preset tyre")).to_have_value(
         "mfmc_120_70R17_front.tir (uploaded)", timeout=10_000)
     assert page.errors == []
@@ -365,7 +370,7 @@ def test_a_comparison_is_drawn_with_its_legend_and_difference(open_page):
     edited = wait_for_uplot_change(page, uuid, before)
     _open_tab(page, "File")
     click(page, page.get_by_role("button", name="Freeze current as B"))
-    _wait_until(lambda: session.comparison is not None)
+    wait_until(lambda: session.comparison is not None, what="session.comparison is not None")
     _open_tab(page, "Plots")
     drawn = wait_for_uplot_change(page, uuid, edited)
     assert len(drawn) == len(edited) + 1  # one more series: B
@@ -407,10 +412,10 @@ def test_a_chart_exports_as_png_and_csv_and_fills_the_window(open_page, tmp_path
     # Full window: the chart alone, the other chart of the view hidden, then back.
     fx = page.view.charts.charts["Fx_kappa"].handle
     click(page, page.get_by_role("button", name="Full window", exact=True))
-    _wait_until(lambda: not fx.visible)
+    wait_until(lambda: not fx.visible, what="not fx.visible")
     expect(page.get_by_role("button", name="Back to the view")).to_be_visible(timeout=10_000)
     click(page, page.get_by_role("button", name="Back to the view"))
-    _wait_until(lambda: fx.visible)
+    wait_until(lambda: fx.visible, what="fx.visible")
     assert page.errors == []
 
 
@@ -502,11 +507,12 @@ def test_the_teaching_table_and_its_plot_are_seen_together(open_page):
 def test_a_reload_brings_back_the_tabs_edits_point_and_view(open_page, explorer_app):
     page = open_page()
     first = page.view
-    _wait_until(lambda: first.tab_key.key is not None)
+    wait_until(lambda: first.tab_key.key is not None, what="first.tab_key.key is not None")
     key = first.tab_key.key
     _open_tab(page, "Scaling λ")
     labelled(page, "LMUY =").fill("0.8123456789")
-    _wait_until(lambda: first.session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    wait_until(lambda: first.session.edits() == [("LMUY", 1.0, 0.8123456789)],
+               what="first.session.edits() == [('LMUY', 1.0, 0.8123456789)]")
     first.session.set_point(alpha=math.radians(3.0))
     _open_view(page, "Teaching")
     before = set(explorer_app.views)
@@ -515,16 +521,20 @@ def test_a_reload_brings_back_the_tabs_edits_point_and_view(open_page, explorer_
 
     second = _wait_for_new_view(explorer_app, before)
     assert second is not first
-    _wait_until(lambda: second.tab_key is not None and second.tab_key.key == key)
-    _wait_until(lambda: second.session.edits() == [("LMUY", 1.0, 0.8123456789)])
+    wait_until(lambda: second.tab_key is not None and second.tab_key.key == key,
+               what="second.tab_key is not None and second.tab_key.key == key")
+    wait_until(lambda: second.session.edits() == [("LMUY", 1.0, 0.8123456789)],
+               what="second.session.edits() == [('LMUY', 1.0, 0.8123456789)]")
     assert second.session.point.alpha == pytest.approx(math.radians(3.0))
-    _wait_until(lambda: second.views.current == "Teaching")
+    wait_until(lambda: second.views.current == "Teaching",
+               what="second.views.current == 'Teaching'")
     expect(_view_button(page, "Teaching")).to_have_text("● Teaching", timeout=15_000)
     _open_tab(page, "Scaling λ")
     expect(labelled(page, "LMUY =")).to_have_value("0.8123456789", timeout=15_000)
     assert second.session.undo() and second.session.edits() == []  # the history came too
     # Another tab has its own key and its own state.
     other = open_page()
-    _wait_until(lambda: other.view.tab_key.key is not None)
+    wait_until(lambda: other.view.tab_key.key is not None,
+               what="other.view.tab_key.key is not None")
     assert other.view.tab_key.key != key and other.view.session.edits() == []
     assert page.errors == [] and other.errors == []

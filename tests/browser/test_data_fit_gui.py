@@ -4,13 +4,12 @@ restore the pre-fit state."""
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
 from tests.browser.conftest import click, dismiss_notifications, labelled, uplot_data
 from tests.conftest import PRESETS
+from tests.waiting import wait_until
 
 expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
 
@@ -58,9 +57,8 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
 
     # the switch snaps the operating point to the nearest group (here γ = 0, Fz ≈ 4 kN)
     click(page, page.get_by_label("Snap to groups"))
-    deadline = time.monotonic() + 30
-    while abs(view.session.point.Fz - group.Fz) > 1e-6 and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: abs(view.session.point.Fz - group.Fz) <= 1e-6,
+               what=f"the point snapped to the group's Fz = {group.Fz:g} N")
     assert view.session.point.Fz == pytest.approx(group.Fz, abs=1e-6)
     assert view.session.point.gamma == pytest.approx(group.gamma, abs=1e-12)
     click(page, page.get_by_label("Snap to groups"))  # off again
@@ -91,9 +89,7 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     expect(page.get_by_label("PVY4", exact=True)).not_to_be_checked(timeout=10_000)
     labelled(page, "Other keys").fill("LMUY")
     labelled(page, "Other keys").press("Enter")
-    deadline = time.monotonic() + 30
-    while fit_panel.other_keys.value != "LMUY" and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: fit_panel.other_keys.value == "LMUY", what="'Other keys' = LMUY")
     keys = fit_panel.selected_keys()
     assert "PVY4" not in keys and keys[0] == "PCY1" and keys[-1] == "LMUY"
     page.screenshot(path=str(artifacts_dir / "fit-panel-checklist.png"), full_page=True)

@@ -5,8 +5,6 @@ Skips with the reason when ../shared/tyre-files/tir6 is absent."""
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
@@ -19,6 +17,7 @@ from tests.browser.conftest import (
 )
 from tests.browser.test_curves_gui import CURRENT, _chart, _open_view
 from tests.conftest import SHARED
+from tests.waiting import wait_until
 
 MF61_FILE = SHARED / "tyre-files" / "tir6" / "mfeval_mf61_example_pressure_turnslip_crlf.tir"
 
@@ -34,13 +33,6 @@ def explorer_app():
         yield app
     finally:
         app.stop()
-
-
-def _wait_until(condition, timeout: float = 30.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while not condition() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    return condition()
 
 
 def test_a_6x_file_loads_as_its_model_with_a_pressure_slider(open_page, artifacts_dir):
@@ -67,12 +59,14 @@ def test_moving_the_pressure_slider_changes_the_curves(open_page):
         thumb.press("ArrowRight")
     page.wait_for_function("(t) => t.getAttribute('aria-valuenow') === '280'",
                            arg=thumb.element_handle())
-    assert _wait_until(lambda: page.view.session.point.p == 280e3)
+    wait_until(lambda: page.view.session.point.p == 280e3,
+               what="page.view.session.point.p == 280e3")
     # What the page draws is the session's curve at 280 kPa (wait for the last step's)...
     expected = page.view.session.curves().plots["Fy_alpha"].current.y
     wait_for_uplot_change(page, uuid, before)
-    assert _wait_until(lambda: np.allclose(
-        np.asarray(uplot_data(page, uuid)[CURRENT], dtype=float), expected, rtol=1e-12))
+    wait_until(lambda: np.allclose(
+        np.asarray(uplot_data(page, uuid)[CURRENT], dtype=float), expected, rtol=1e-12),
+        what="the page to draw the session's Fy(α) at 280 kPa")
     # ...which is the model at that pressure, and not the curve at INFLPRES it replaced.
     tyre = page.view.session.tyre
     alpha = np.radians(np.asarray(before[0], dtype=float))
@@ -89,16 +83,19 @@ def test_pressure_family_and_turn_slip_controls(open_page, artifacts_dir):
     uuid = _chart(page, "Fy_alpha")
     before = uplot_data(page, uuid)
     click(page, page.get_by_text("Pressure family", exact=True).first)
-    assert _wait_until(lambda: page.view.session.settings.pressure_family)
+    wait_until(lambda: page.view.session.settings.pressure_family,
+               what="page.view.session.settings.pressure_family")
     after = wait_for_uplot_change(page, uuid, before)
     assert len(after) == len(before) + 3  # PRESMIN, INFLPRES, PRESMAX
     click(page, page.get_by_text("Turn slip", exact=True).first)
-    assert _wait_until(lambda: page.view.session.settings.turn_slip)
+    wait_until(lambda: page.view.session.settings.turn_slip,
+               what="page.view.session.settings.turn_slip")
     phit = labelled(page, "φt (1/m)")
     phit.wait_for(state="visible", timeout=15_000)
     phit.fill("0.05")
     phit.press("Enter")
-    assert _wait_until(lambda: page.view.session.point.phit == 0.05)
+    wait_until(lambda: page.view.session.point.phit == 0.05,
+               what="page.view.session.point.phit == 0.05")
     page.screenshot(path=artifacts_dir / "gui_mf61_families.png")
     assert page.errors == []
 
@@ -119,7 +116,8 @@ def test_switching_to_a_model_without_pressure_hides_its_controls(open_page):
     option = page.get_by_role("option", name="MF-Tyre 5.2", exact=True)
     option.wait_for(timeout=15_000)
     click(page, option)
-    assert _wait_until(lambda: view.session.model == "MF-Tyre 5.2")
+    wait_until(lambda: view.session.model == "MF-Tyre 5.2",
+               what="view.session.model == 'MF-Tyre 5.2'")
     label = page.locator("label").filter(has_text="p (kPa)").first
     label.wait_for(state="hidden", timeout=15_000)
     assert not page.get_by_text("Turn slip", exact=True).first.is_visible()

@@ -4,14 +4,13 @@ one evaluates the tyre as that model (tests/test_registry.py has the toy model).
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from models import registry
 from models.schema import ModelKind
 from tests.browser.conftest import click, labelled
 from tests.test_registry import TOY_KIND, toy_file, toy_spec
+from tests.waiting import wait_until
 
 
 @pytest.fixture(scope="module")
@@ -41,8 +40,7 @@ def test_the_toy_model_is_in_the_dropdown_and_can_be_chosen(open_page):
     page.wait_for_function(
         "() => [...document.querySelectorAll('input')].some(i => i.value === 'MF-Tyre 5.2')",
         timeout=15_000)
-    end = time.monotonic() + 15.0  # the server hears the choice in its own time
-    while view.session.model != ModelKind.MF52 and time.monotonic() < end:
-        time.sleep(0.05)
+    # the server hears the choice in its own time
+    wait_until(lambda: view.session.model == ModelKind.MF52, 15, what="the model MF-Tyre 5.2")
     assert view.session.model == ModelKind.MF52
     assert not page.errors, page.errors

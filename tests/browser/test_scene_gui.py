@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import io
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -21,6 +20,7 @@ from tests.browser.conftest import (
     dismiss_notifications,
     number_box,
 )
+from tests.waiting import wait_until
 
 CLEAT_START, CLEAT_LENGTH = 1.0, 0.05  # presets/roads/cleat_10x50mm.rdf
 
@@ -29,17 +29,13 @@ def _open_swift(page):
     """Open the SWIFT 3-D tab and its scene; returns the tab's SwiftPanel."""
     click(page, page.get_by_role("tab", name="SWIFT 3-D", exact=True).first)
     click(page, page.get_by_role("button", name="Open the 3-D view"))
-    deadline = time.monotonic() + 30
-    while page.view._swift_panel is None and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: page.view._swift_panel is not None, what="the SWIFT panel")
     panel = page.view._swift_panel
     assert panel is not None, "the SWIFT panel was not built"
     page.wait_for_function(
         "() => window.__viserMutable?.nodeRefFromName?.['/swift/wheel/belt/tread'] "
         "!== undefined", timeout=60_000)
-    deadline = time.monotonic() + 60
-    while panel._prepared is None and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: panel._prepared is not None, 60, what="the first SWIFT run")
     assert panel._prepared is not None, "the first SWIFT run did not finish"
     # The scene looks washed out for its first seconds in software WebGL (viser.md).
     page.wait_for_timeout(5000)
@@ -98,9 +94,7 @@ def test_scene_is_drawn_and_plays(swift_page, artifacts_dir):
 def test_scrubbing_puts_the_wheel_on_the_cleat(swift_page, artifacts_dir):
     page, panel = swift_page
     page.get_by_role("button", name="Pause").click()
-    deadline = time.monotonic() + 10
-    while panel._playing and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: not panel._playing, 10, what="the playback to pause")
     assert not panel._playing
     on_cleat = CLEAT_START + CLEAT_LENGTH / 2
     box = number_box(page, "Position [m]")
@@ -146,9 +140,7 @@ def test_changing_speed_resimulates_without_freezing(swift_page):
     finally:
         release.set()
         panel._run = real_run
-    deadline = time.monotonic() + 60
-    while "15 m/s" not in panel.status.content and time.monotonic() < deadline:
-        time.sleep(0.05)
+    wait_until(lambda: "15 m/s" in panel.status.content, 60, what="the run at 15 m/s")
     # ... and the new run replaces the old one.
     assert panel._prepared is not first
     assert panel._prepared.inputs.speed == 15.0

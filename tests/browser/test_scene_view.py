@@ -6,7 +6,6 @@ order; the last test closes the view). Screenshots go to tests/artifacts/ (swift
 from __future__ import annotations
 
 import io
-import time
 import zipfile
 
 import pytest
@@ -20,6 +19,7 @@ from tests.browser.conftest import (
 )
 from tests.browser.test_scene_gui import _open_swift
 from tests.conftest import ROOT
+from tests.waiting import wait_until
 
 ROADS = ROOT / "presets" / "roads"
 
@@ -64,15 +64,6 @@ def _canvas_width(page) -> float:
         ".map(c => c.getBoundingClientRect().width))")
 
 
-def _wait(predicate, timeout: float = 30.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.05)
-    return True
-
-
 def test_the_scene_gets_at_least_half_the_window(view_page, artifacts_dir):
     page, _ = view_page
     page.wait_for_function(
@@ -85,7 +76,7 @@ def test_the_scene_gets_at_least_half_the_window(view_page, artifacts_dir):
     # The rest of the module works on a still picture: software WebGL on a large canvas
     # takes the browser's time while the wheel rolls.
     press(page, page.get_by_role("button", name="Pause"))
-    assert _wait(lambda: not view_page[1]._playing)
+    wait_until(lambda: not view_page[1]._playing, what="not view_page[1]._playing")
 
 
 def test_the_key_names_every_construction_element(view_page):
@@ -131,18 +122,19 @@ def test_construction_close_up(view_page, artifacts_dir):
     assert not panel._playing
     far = panel.client.camera.position[1]
     press(page, page.get_by_role("button", name="Construction close-up"))
-    assert _wait(lambda: panel._camera_preset == "closeup")
+    wait_until(lambda: panel._camera_preset == "closeup",
+               what="panel._camera_preset == 'closeup'")
     # The browser reports the new camera: much nearer the sidewall, looking at the
     # contact under the belt centre.
     s = panel._prepared.anim.sample(panel._t)
     camera = panel.client.camera
-    assert _wait(lambda: abs(camera.position[1]) < 0.6 * abs(far)
-                 and abs(camera.look_at[0] - (s["x"] + s["rho_bx"])) < 0.01, 30), (
-        camera.position, camera.look_at, s["x"])
+    wait_until(lambda: abs(camera.position[1]) < 0.6 * abs(far)
+               and abs(camera.look_at[0] - (s["x"] + s["rho_bx"])) < 0.01, 30,
+               what=f"the close-up camera at the contact (x = {s['x'] + s['rho_bx']:.3f} m)")
     page.wait_for_timeout(2500)
     page.screenshot(path=str(artifacts_dir / "swift_closeup.png"), timeout=120_000)
     press(page, page.get_by_role("button", name="Side view"))
-    assert _wait(lambda: panel._camera_preset == "side")
+    wait_until(lambda: panel._camera_preset == "side", what="panel._camera_preset == 'side'")
     assert page.errors == []
 
 
@@ -195,9 +187,9 @@ def test_a_good_road_becomes_the_run(view_page):
     _upload_input(page).set_input_files(str(ROADS / "cleat_20x50mm.rdf"))
     page.locator(".mantine-Notification-root").filter(has_text="Road loaded").first.wait_for(
         timeout=120_000)
-    assert _wait(lambda: panel._prepared is not None
-                 and panel._prepared.road_name.endswith("cleat_20x50mm.rdf")
-                 and not panel._runs.pending, 60)
+    wait_until(lambda: panel._prepared is not None
+               and panel._prepared.road_name.endswith("cleat_20x50mm.rdf")
+               and not panel._runs.pending, 60, what="the run on cleat_20x50mm.rdf")
     assert panel.road_kind.value.endswith("cleat_20x50mm.rdf")
     assert max(panel._prepared.road_z) == pytest.approx(0.02)
     dismiss_notifications(page)
@@ -239,10 +231,10 @@ def test_the_wheel_is_drawn_steered_and_cambered(view_page):
         box = number_box(page, label)
         box.fill(value)
         box.press("Enter")
-    assert _wait(lambda: panel._prepared is not None
-                 and panel._prepared.inputs.slip_angle == pytest.approx(math.radians(4))
-                 and panel._prepared.inputs.camber == pytest.approx(math.radians(-2))
-                 and not panel._runs.pending, 90)
+    wait_until(lambda: panel._prepared is not None
+               and panel._prepared.inputs.slip_angle == pytest.approx(math.radians(4))
+               and panel._prepared.inputs.camber == pytest.approx(math.radians(-2))
+               and not panel._runs.pending, 90, what="the run at α = 4°, γ = -2°")
     expected = p.wheel_orientation(math.radians(4.0), math.radians(-2.0))
     page.wait_for_function(
         """(q) => { const o = window.__viserMutable.nodeRefFromName['/swift/wheel'];
