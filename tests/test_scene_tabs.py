@@ -10,7 +10,8 @@ from types import SimpleNamespace
 import pytest
 
 from explorer.panels.swift import CLOSE_LABEL, OPEN_LABEL, TAB_HOOK, TAB_LABEL
-from tests.viser_wire import RawTab, connect, wait_until
+from tests.viser_wire import RawTab, connect
+from tests.waiting import wait_until
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,7 @@ def view(app):
     before = set(app.views)
     tab = RawTab(connect(app.port))
     try:
-        wait_until(lambda: set(app.views) - before, 30, "the tab's GUI")
+        wait_until(lambda: set(app.views) - before, 30, what="the tab's GUI")
         yield app.views[(set(app.views) - before).pop()]
     finally:
         tab.close()
@@ -57,7 +58,7 @@ def test_a_closed_view_comes_back_as_it_was_left(view):
     swift = view.swift
     swift._on_open(None)
     panel = swift.scene_panel
-    wait_until(lambda: _finished(panel), 120, "the first run")
+    wait_until(lambda: _finished(panel), 120, what="the first run")
     panel.set_playing(False)
     panel.exaggeration.value = 12.0
     _switch(panel, "springs", False)
@@ -88,7 +89,7 @@ def test_a_view_kept_over_another_tyre_runs_again_with_the_inputs_kept(view):
     swift = view.swift
     swift._on_open(None)
     panel = swift.scene_panel
-    wait_until(lambda: _finished(panel), 120, "the first run")
+    wait_until(lambda: _finished(panel), 120, what="the first run")
     panel.speed.value = 12.5  # set from here: no run of its own (callbacks skip it)
     panel.request_run()
     wait_until(lambda: _finished(panel) and panel._prepared.inputs.speed == 12.5, 120,
@@ -99,7 +100,7 @@ def test_a_view_kept_over_another_tyre_runs_again_with_the_inputs_kept(view):
     swift._on_open(None)
     again = swift.scene_panel
     assert again._prepared is None  # not the stale run: a new one is under way
-    wait_until(lambda: _finished(again), 120, "the run on the edited tyre")
+    wait_until(lambda: _finished(again), 120, what="the run on the edited tyre")
     assert again._prepared is not prepared
     assert again._prepared.inputs.speed == 12.5  # the inputs kept
     # the kept run is now the newest earlier run's trace (as after any new run)

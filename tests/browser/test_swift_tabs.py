@@ -5,8 +5,6 @@ Screenshots go to tests/artifacts/ (swift_notes.png, swift_left_tab.png)."""
 
 from __future__ import annotations
 
-import time
-
 import pytest
 
 from explorer.panels.swift import CLOSE_LABEL, OPEN_LABEL, TAB_LABEL
@@ -14,6 +12,7 @@ from explorer.scene import poses as p
 from explorer.scene.runs import run_notes
 from tests.browser.conftest import VIEWPORT, _wait_for_new_view, dismiss_notifications
 from tests.browser.test_scene_gui import _open_swift
+from tests.waiting import wait_until
 
 HALF = VIEWPORT["width"] / 2
 # The 3-D canvas's width (uPlot draws its charts on canvases too: those are left out)
@@ -36,15 +35,6 @@ SIDE_FUNCTION_POINTS = """(id) => {
     return [7, 8].map(k => Array.from(d[k]).filter(v => v !== null && Number.isFinite(v))
                                           .length).reduce((a, b) => a + b, 0);
 }"""
-
-
-def _wait(predicate, timeout: float = 60.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while not predicate():
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.05)
-    return True
 
 
 def press(page, locator, timeout: float = 20_000) -> None:
@@ -98,7 +88,8 @@ def test_the_runs_notes_are_in_the_tab(tab_page, artifacts_dir):
     ROAD_INCREMENT 0.1 m: the run samples it at 0.01 m, as the CLI does, and says so."""
     page = tab_page
     panel = page.view._swift_panel
-    assert _wait(lambda: panel._prepared is not None and not panel._runs.pending)
+    wait_until(lambda: panel._prepared is not None and not panel._runs.pending, 60,
+               what="the first run")
     notes = run_notes(panel._prepared.run)
     assert panel._prepared.run.increment == 0.01
     line = next(n for n in notes if "sampled every 0.01 m" in n)
@@ -110,7 +101,7 @@ def test_the_runs_notes_are_in_the_tab(tab_page, artifacts_dir):
     assert "the command line's --increment sets it" in text
     assert "road sampled every 0.01 m" in text  # the status line
     press(page, page.get_by_role("button", name="Pause"))
-    assert _wait(lambda: not panel._playing)
+    wait_until(lambda: not panel._playing, 60, what="the view paused")
     page.screenshot(path=str(artifacts_dir / "swift_notes.png"), timeout=120_000)
     assert page.errors == []
 
@@ -147,7 +138,7 @@ def test_leaving_the_tab_closes_the_scene_and_coming_back_restores_it(tab_page,
     # into a number box can take the starved renderer longer than any timeout while the
     # large software-WebGL canvas redraws; test_scene_view types into them), a position
     press(page, page.get_by_role("checkbox", name="Springs", exact=True))
-    assert _wait(lambda: not panel._layers["springs"])
+    wait_until(lambda: not panel._layers["springs"], 60, what="the springs off")
     panel.exaggeration.value = 12.0
     prepared, t = panel._prepared, panel._t
     assert not panel._playing
@@ -158,7 +149,7 @@ def test_leaving_the_tab_closes_the_scene_and_coming_back_restores_it(tab_page,
     page.wait_for_function(f"() => ({SWIFT_NODES_DRAWN})() === 0", timeout=120_000)
     page.wait_for_function(f"() => ({CANVAS_WIDTH})() <= {page.closed_width + 2}",
                            timeout=60_000)
-    assert _wait(lambda: view._swift_panel is None)
+    wait_until(lambda: view._swift_panel is None, 60, what="the view closed")
     assert panel._stop.is_set()  # its playback thread stopped
     assert page.evaluate(CANVAS_WIDTH) < HALF
     assert _tab(page, "Inputs").is_visible()  # the control panel is back
@@ -167,7 +158,7 @@ def test_leaving_the_tab_closes_the_scene_and_coming_back_restores_it(tab_page,
     switch_to(page, TAB_LABEL)
     page.wait_for_function(f"() => ({SWIFT_NODES_DRAWN})() > 10", timeout=120_000)
     page.wait_for_function(f"() => ({CANVAS_WIDTH})() >= {HALF}", timeout=60_000)
-    assert _wait(lambda: view._swift_panel is not None)
+    wait_until(lambda: view._swift_panel is not None, 60, what="the view open again")
     again = view._swift_panel
     assert again is not panel
     # as it was left: the same run (not simulated again), position, layers, exaggeration
@@ -187,7 +178,7 @@ def test_a_view_the_user_closed_stays_closed_until_opened(tab_page):
     view = page.view
     press(page, page.get_by_role("button", name=CLOSE_LABEL))
     page.wait_for_function(f"() => ({SWIFT_NODES_DRAWN})() === 0", timeout=120_000)
-    assert _wait(lambda: view._swift_panel is None)
+    wait_until(lambda: view._swift_panel is None, 60, what="the view closed")
     switch_to(page, "File")
     switch_to(page, TAB_LABEL)
     page.get_by_role("button", name=OPEN_LABEL).wait_for(timeout=30_000)
@@ -198,6 +189,6 @@ def test_a_view_the_user_closed_stays_closed_until_opened(tab_page):
     prepared = view.swift.kept.prepared
     press(page, page.get_by_role("button", name=OPEN_LABEL))
     page.wait_for_function(f"() => ({SWIFT_NODES_DRAWN})() > 10", timeout=120_000)
-    assert _wait(lambda: view._swift_panel is not None)
+    wait_until(lambda: view._swift_panel is not None, 60, what="the view open again")
     assert view._swift_panel._prepared is prepared
     assert page.errors == []
