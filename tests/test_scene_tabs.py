@@ -93,7 +93,7 @@ def test_a_view_kept_over_another_tyre_runs_again_with_the_inputs_kept(view):
     panel.speed.value = 12.5  # set from here: no run of its own (callbacks skip it)
     panel.request_run()
     wait_until(lambda: _finished(panel) and panel._prepared.inputs.speed == 12.5, 120,
-               "the 12.5 m/s run")
+               what="the 12.5 m/s run")
     prepared = panel._prepared
     swift._on_close(None)
     view.session.edit("LMUX", 0.9)  # the tab's tyre changes while the view is closed
