@@ -53,7 +53,8 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
-         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
+         "origin", "measured")  # "part": a term of a sum drawn with it (the M_z parts)
+# "measured": the dots of measured data (explorer.overlay).
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 

@@ -18,6 +18,17 @@ TRIPLE_ASPECT = 4.2
 
 
 @dataclass(frozen=True, slots=True)
+class Measured:
+    """The measured points a plot shows as dots when data is loaded (explorer.overlay):
+    channel ``y`` of the data against channel ``x`` (in the plot's units: angles in
+    degrees), from the rows of one kind of slip of the group nearest the operating point."""
+
+    x: str  # a data channel: "alpha", "kappa", "Fx"
+    y: str  # "Fy", "Fx", "Mz", "Mx"
+    rows: str  # "lateral" (κ ≈ 0), "longitudinal" (α ≈ 0) or "combined" (both slips)
+
+
+@dataclass(frozen=True, slots=True)
 class PlotSpec:
     """One plot: where it is shown and what it draws.
 
@@ -38,19 +49,24 @@ class PlotSpec:
     y_label: str = ""
     families: str = ""  # "load+camber", "load" (no camber family of Fy–γ), "": none
     scale: float = 1.0  # plot units per SI unit
+    measured: Measured | None = None  # the measured dots drawn behind the curves
 
 
 PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     # Forces
     "Fy_alpha": PlotSpec("Forces", PAIR_ASPECT, "alpha", "Fy", "Lateral force Fy–α",
-                         "α (deg)", "Fy (N)", "load+camber"),
+                         "α (deg)", "Fy (N)", "load+camber",
+                         measured=Measured("alpha", "Fy", "lateral")),
     "Fx_kappa": PlotSpec("Forces", PAIR_ASPECT, "kappa", "Fx", "Longitudinal force Fx–κ",
-                         "κ (–)", "Fx (N)", "load+camber"),
+                         "κ (–)", "Fx (N)", "load+camber",
+                         measured=Measured("kappa", "Fx", "longitudinal")),
     # Moments
     "Mz_alpha": PlotSpec("Moments", 3.3, "alpha", "Mz", "Aligning moment Mz–α",
-                         "α (deg)", "Mz (N·m)", "load+camber"),
+                         "α (deg)", "Mz (N·m)", "load+camber",
+                         measured=Measured("alpha", "Mz", "lateral")),
     "Mx_alpha": PlotSpec("Moments", 4.6, "alpha", "Mx", "Overturning moment Mx–α",
-                         "α (deg)", "Mx (N·m)", "load+camber"),
+                         "α (deg)", "Mx (N·m)", "load+camber",
+                         measured=Measured("alpha", "Mx", "lateral")),
     "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
                       "Vx (m/s)", "My (N·m)"),
     # Combined: the weighting functions
@@ -59,8 +75,10 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     "Gyk_kappa": PlotSpec("Combined", PAIR_ASPECT, "kappa", "Gyk",
                           "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
     # Friction: Fy–Fx with κ sweeping at constant α, and α sweeping at constant κ
-    "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse"),
-    "Fy_Fx_alpha": PlotSpec("Friction", PAIR_ASPECT, "ellipse_a"),
+    "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse",
+                      measured=Measured("Fx", "Fy", "combined")),
+    "Fy_Fx_alpha": PlotSpec("Friction", PAIR_ASPECT, "ellipse_a",
+                            measured=Measured("Fx", "Fy", "combined")),
     # Camber & load
     "Fy_gamma": PlotSpec("Camber & load", PAIR_ASPECT, "gamma", "Fy",
                          "Lateral force Fy–γ (camber)", "γ (deg)", "Fy (N)", "load"),

@@ -35,6 +35,7 @@ from explorer.compute import Plot, nice_range
 CURRENT = "#1565c0"
 BASELINE = "#6b6b6b"
 MARKER = "#d32f2f"
+MEASURED = "#75757599"  # measured dots: grey, translucent, behind the curves
 COMPARISON = "#212121"  # B: black dash-dot, unlike any family colour or the baseline
 FAMILY = ("#ef6c00", "#2e7d32", "#6a1b9a", "#00838f", "#ad1457", "#827717", "#4e342e",
           "#f9a825")  # none close to the current curve's blue
@@ -73,6 +74,10 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": MARKER, "width": 0,
                 "points": {"show": True, "size": 11, "fill": MARKER, "stroke": "#ffffff",
                            "width": 1.5}}
+    if role == "measured":  # points only (width 0: no path between them)
+        return {"label": label, "stroke": MEASURED, "fill": MEASURED, "width": 0,
+                "points": {"show": True, "size": 5, "fill": MEASURED, "stroke": MEASURED,
+                           "width": 0}}
     if role == "origin":
         return {"label": label, "stroke": "#212121", "width": 0,
                 "points": {"show": True, "size": 9, "fill": "#212121", "stroke": "#ffffff",

@@ -6,8 +6,9 @@ and sends its charts only; each chart's aspect comes from explorer.plot_specs.
 
 from __future__ import annotations
 
-from explorer.compute import combined_mode
+from explorer.compute import combined_mode, pressure_of
 from explorer.export import filename, plot_csv, plot_png
+from explorer.overlay import MeasuredOverlay, apply_dots
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.playground import PlaygroundPanel
 from explorer.panels.sensitivity import SensitivityPanel
@@ -28,6 +29,7 @@ class CurvesPanel:
     def __init__(self, view, gui, plots) -> None:
         self.view = view
         self.charts = Charts()
+        self.overlay = MeasuredOverlay()  # the Data tab's measured dots on the charts
         self._last_teaching: tuple[str, str] = ("", "")
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
@@ -96,7 +98,7 @@ class CurvesPanel:
         action = str(event.target.value)
         key = self._chosen()
         if action in (PNG, CSV):
-            plot = self.view.session.curves(plots=(key,)).plots[key]
+            plot = self.with_measured(self.view.session.curves(plots=(key,)).plots)[key]
             chart = self.charts.charts[key]
             if action == PNG:
                 data, name = plot_png(plot, chart.y_range), filename(plot, "png")
@@ -137,7 +139,7 @@ class CurvesPanel:
     def update(self, curves) -> bool:
         """Send the curves; show a newly chosen view. True if the view switched (the
         caller then draws the text in the same batch). GUI lock held, batched."""
-        self.charts.update(curves.plots)
+        self.charts.update(self.with_measured(curves.plots))
         switched = self.views.pending
         if switched:
             self.views.apply()
@@ -146,6 +148,23 @@ class CurvesPanel:
             self.export_chart.options = titles
             self.export_chart.value = titles[0]
         return switched
+
+    def with_measured(self, plots):
+        """The plots with the measured dots of the Data tab's group nearest the point
+        (explorer.overlay; the dots are taken again only when that group changes)."""
+        panel = getattr(self.view, "data_panel", None)  # built after this panel
+        data = getattr(panel, "data", None)
+        if panel is None or data is None:
+            return plots
+        session = self.view.session
+        p = session.point
+        pressure = p.p
+        if pressure is None:  # INFLPRES of a model that takes pressure, else none
+            nominal = pressure_of(session.tyre, p)
+            pressure = None if nominal is None else nominal.now
+        dots = self.overlay.dots(data, panel.sweeps, Fz=p.Fz, gamma=p.gamma,
+                                 pressure=pressure, Vx=p.Vx)
+        return apply_dots(plots, dots) if dots else plots
 
     def _titles_of(self, curves) -> dict[str, str]:
         return {curves.plots[key].title: key for key in self.views.plots
