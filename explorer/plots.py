@@ -74,8 +74,8 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": MARKER, "width": 0,
                 "points": {"show": True, "size": 11, "fill": MARKER, "stroke": "#ffffff",
                            "width": 1.5}}
-    if role == "measured":  # points only (width 0: no path between them)
-        return {"label": label, "stroke": MEASURED, "fill": MEASURED, "width": 0,
+    if role == "measured":  # points only (width 0 and no fill: no path drawn)
+        return {"label": label, "stroke": MEASURED, "width": 0,
                 "points": {"show": True, "size": 5, "fill": MEASURED, "stroke": MEASURED,
                            "width": 0}}
     if role == "origin":

@@ -1,0 +1,102 @@
+"""The measured dots on the main charts and the comparison B on every view, in headless
+Chromium: upload the synthetic data set, find the dots series on the Fy–α chart (the
+group nearest the operating point, drawn first, as points), and see them follow the group
+when the load moves."""
+
+from __future__ import annotations
+
+import re
+import time
+
+import numpy as np
+import pytest
+
+from tests.browser.conftest import click, uplot_data
+from tests.conftest import PRESETS
+
+expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
+
+DATA = PRESETS / "data" / "synthetic_205_60R15.csv"
+
+
+def _open_tab(page, name: str) -> None:
+    click(page, page.get_by_role("tab", name=name, exact=True).first)
+
+
+def _open_view(page, name: str) -> None:
+    _open_tab(page, "Plots")
+    button = page.get_by_role("button", name=re.compile(rf"^[●○] {re.escape(name)}$")).first
+    click(page, button)
+    expect(button).to_have_text(f"● {name}", timeout=10_000)
+
+
+def _wait_until(condition, timeout: float = 30.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert condition()
+
+
+def _labels(page, uuid: str) -> list[str]:
+    return page.evaluate(
+        "(id) => window.__viserTestpoints.uplots[id].chart.series.map(s => s.label)", uuid)
+
+
+def _wait_for_label(page, uuid: str, prefix: str, timeout=60_000) -> None:
+    page.wait_for_function(
+        "([id, p]) => { const c = window.__viserTestpoints?.uplots?.[id]?.chart;"
+        " return !!c && c.series.some(s => String(s.label).startsWith(p)); }",
+        arg=[uuid, prefix], timeout=timeout)
+
+
+def _upload_data(page) -> None:
+    _open_tab(page, "Data")
+    button = page.get_by_role("button", name="Upload measured data", exact=True).first
+    page.locator(f"[id='file_upload_{button.get_attribute('id')}']").set_input_files(str(DATA))
+    page.get_by_text("Group on screen:").first.wait_for(timeout=60_000)
+
+
+def test_measured_dots_are_drawn_on_the_fy_alpha_chart(open_page, artifacts_dir):
+    page = open_page()
+    view = page.view
+    uuid = view.charts.charts["Fy_alpha"].uuid
+    assert not any(str(s).startswith("measured") for s in _labels(page, uuid))  # no data yet
+    _upload_data(page)
+    _open_view(page, "Forces")
+    _wait_for_label(page, uuid, "measured (group ")
+    labels = _labels(page, uuid)
+    assert labels[1].startswith("measured (group ")  # first after x: behind the curves
+    style = page.evaluate(
+        "(id) => { const u = window.__viserTestpoints.uplots[id].chart, s = u.series[1];"
+        " const show = s.points.show;"  # uPlot keeps it as a function of (chart, index)
+        " return [s.width, typeof show === 'function' ? show(u, 1) : show]; }", uuid)
+    assert style[0] == 0 and style[1] is True  # points only
+    data = [np.asarray(a, dtype=float) for a in uplot_data(page, uuid)]
+    x, dots = data[0], data[1]
+    shown = np.isfinite(dots)
+    assert 100 < shown.sum() <= 400 and np.all(np.diff(x) >= 0.0)
+    # the dots are the Data tab's group's measured (α, Fy): |Fy| of a few kN over ±12°
+    group = view.data_panel.sweeps.nearest(view.session.point.Fz, view.session.point.gamma,
+                                           None, view.session.point.Vx)
+    assert labels[1].startswith(f"measured (group {group.index + 1}:")
+    assert x[shown].min() <= -11.0 and x[shown].max() >= 11.0
+    assert np.nanmax(np.abs(dots)) > 0.5 * group.Fz
+    # the current curve is drawn at the grid's x with the values the session computes
+    plot = view.session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"]
+    current = labels.index("Fy")
+    np.testing.assert_array_equal(x[~shown], plot.x)
+    np.testing.assert_array_equal(data[current][~shown], plot.current.y)
+    page.screenshot(path=str(artifacts_dir / "overlay-forces.png"))
+    _open_view(page, "Friction")
+    friction = view.charts.charts["Fy_Fx"].uuid
+    _wait_for_label(page, friction, "measured (group ")
+    page.screenshot(path=str(artifacts_dir / "overlay-friction.png"))
+    # another load: the dots follow the group
+    _open_view(page, "Forces")
+    far = max(view.data_panel.sweeps.groups, key=lambda g: g.Fz)
+    with view.gui_lock:
+        view.session.set_point(Fz=far.Fz, gamma=far.gamma)
+        view.inputs.sync_sliders()
+    view.request_redraw()
+    _wait_for_label(page, uuid, f"measured (group {far.index + 1}:")
+    assert page.errors == []
