@@ -74,6 +74,8 @@ PLOT_KEYS = tuple(PLOT_BLOCKS)
 # Transient view's step responses are time simulations, computed only when asked for).
 DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
+# The comparison B is drawn on every plot of a tyre; the playground has no tyre.
+PLAYGROUND_NO_B = "B not drawn: the playground is the formula alone, no tyre file"
 
 
 @dataclass(frozen=True, slots=True)
@@ -772,16 +774,20 @@ def compute_curves(
     if transient:
         from explorer.transient_view import transient_plots
 
-        out.update(transient_plots(tyre, baseline, point, settings, transient))
+        out.update(transient_plots(tyre, baseline, point, settings, transient,
+                                   comparison, comparison_label))
     if "sens" in wanted:
         from explorer.sensitivity import fan_plot
 
         out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
-                               settings.sensitivity_plot)
+                               settings.sensitivity_plot, comparison, comparison_label)
     if "play" in wanted:
         from explorer.playground import playground_plot
 
-        out["play"] = playground_plot(settings.playground, settings.playground_previous)
+        play = playground_plot(settings.playground, settings.playground_previous)
+        if comparison is not None:  # said where the user looks, not silently left out
+            play = replace(play, title=f"{play.title} · {PLAYGROUND_NO_B}")
+        out["play"] = play
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()
@@ -793,6 +799,7 @@ def compute_curves(
                 inputs=model_inputs(comparison, point, settings))
             comparison_samples = (samples, comp_pt)
             evaluations += 1
+        # (the transient and sensitivity plots drew B themselves; the playground has none)
         out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
                if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(

@@ -48,12 +48,16 @@ def fan_values(value: float) -> tuple[tuple[float, str], ...]:
 
 
 def fan_plot(tyre, baseline, point: OperatingPoint, settings: Settings, key: str,
-             plot_key: str) -> Plot:
-    """``plot_key`` for the tyre, its baseline, and the fan of ``key`` (as "family")."""
+             plot_key: str, comparison=None, comparison_label: str = "B") -> Plot:
+    """``plot_key`` for the tyre, its baseline, the comparison tyre (``comparison``, drawn
+    as ``comparison_label``, over the fan) if given, and the fan of ``key`` (as
+    "family")."""
     if plot_key not in FAN_PLOTS:
         raise ValueError(f"no fan of {plot_key!r}: one of {', '.join(FAN_PLOTS)}")
     plain = replace(settings, load_family=False, camber_family=False)
-    base = compute_curves(tyre, baseline, point, plain, plots=(plot_key,)).plots[plot_key]
+    base = compute_curves(tyre, baseline, point, plain, plots=(plot_key,),
+                          comparison=comparison, comparison_label=comparison_label
+                          ).plots[plot_key]
     value = float(tyre.params.get(key, 0.0))
     fan: list[Series] = []
     for v, suffix in fan_values(value):

@@ -7,7 +7,9 @@ s = Vx·(t − t_step): a first-order lag reaches 1 − 1/e = 63.2 % of its step
 so the relaxation length σκ or σα is marked on each force curve (where the tyre's own
 curve passes it there, the response is that first-order lag; LSGKP and LSGAL stretch
 σ, LGYR scales the gyroscopic part of Mz). The step is the point's α (κ), or 2° (0.02)
-when the point has none, said in the chart's title.
+when the point has none, said in the chart's title. A comparison tyre B is run the same
+way on the same grid and drawn as its own curve (where B cannot be run, its legend entry
+says why).
 """
 
 from __future__ import annotations
@@ -54,20 +56,34 @@ def _runs(tyre, point: OperatingPoint, vx: float, use_mode, limits: bool, durati
 
 
 def transient_plots(tyre, baseline, point: OperatingPoint, settings: Settings,
-                    wanted) -> dict[str, Plot]:
-    """The step-response plots of ``wanted`` (keys of TRANSIENT_PLOTS)."""
+                    wanted, comparison=None, comparison_label: str = "B") -> dict[str, Plot]:
+    """The step-response plots of ``wanted`` (keys of TRANSIENT_PLOTS), with the
+    comparison tyre's responses (``comparison``, drawn as ``comparison_label``) if given."""
     vx = max(point.Vx, V_MIN)
     speed_note = (f", Vx = {vx:g} m/s (the point's {point.Vx:g} m/s hardly rolls)"
                   if point.Vx < V_MIN else f", Vx = {vx:.3g} m/s")
     sk, sa = _sigmas(tyre, point, vx, settings.use_mode)
     sk0, sa0 = _sigmas(baseline, point, vx, settings.use_mode)
-    distance = SIGMAS_SHOWN * max(sk, sa, sk0, sa0)
+    sigmas = [sk, sa, sk0, sa0]
+    comp_error = ""
+    if comparison is not None:
+        try:
+            sigmas += _sigmas(comparison, point, vx, settings.use_mode)
+        except (ValueError, ArithmeticError) as err:  # e.g. a USE_MODE with turn slip
+            comp_error = str(err)
+    distance = SIGMAS_SHOWN * max(sigmas)
     duration = distance / vx / 0.95  # 5 % straight running before the step
     a_step = _step_of(point.alpha, STEP_ALPHA_DEFAULT)
     k_step = _step_of(point.kappa, STEP_KAPPA_DEFAULT)
     args = (vx, settings.use_mode, settings.limits, duration, a_step, k_step)
     run_a, run_k = _runs(tyre, point, *args)
     base_a, base_k = (run_a, run_k) if baseline is tyre else _runs(baseline, point, *args)
+    comp_a = comp_k = None
+    if comparison is not None and not comp_error:
+        try:
+            comp_a, comp_k = _runs(comparison, point, *args)
+        except (ValueError, ArithmeticError) as err:
+            comp_error = str(err)
     t_step = duration * 0.05
     out: dict[str, Plot] = {}
     a_text = f"α: 0 → {math.degrees(a_step):.3g}°"
@@ -83,6 +99,13 @@ def transient_plots(tyre, baseline, point: OperatingPoint, settings: Settings,
         y = np.asarray(getattr(run, quantity), dtype=float)
         series = [Series("as loaded", "baseline", np.asarray(getattr(base, quantity), float)),
                   Series(quantity, "current", y)]
+        comp = comp_a if run is run_a else comp_k
+        if comp is not None:  # after the baseline, under the current curve
+            series.insert(1, Series(comparison_label, "comparison",
+                                    np.asarray(getattr(comp, quantity), float)))
+        elif comparison is not None:  # B could not be run: its legend entry says why
+            series.insert(1, Series(f"{comparison_label} (no step response: {comp_error})",
+                                    "comparison", np.full(len(s), np.nan)))
         if sigma is not None:
             before, final = float(y[0]), float(y[-1])
             level = before + LAG_63 * (final - before)

@@ -1,6 +1,7 @@
 """Comparison (A/B): a second `.tir` or a frozen snapshot of the present edits, drawn on
-every plot as "B: …" (black dash-dot) beside the dashed "as loaded" baseline; the
-readout then shows A, B and A − B at the operating point."""
+every plot of a tyre as "B: …" (black dash-dot) beside the dashed "as loaded" baseline
+(the Transient and Sensitivity views draw B themselves; the Playground, which has no tyre,
+says in its title that B is not drawn); the readout then shows A, B and A − B."""
 
 from __future__ import annotations
 
@@ -36,8 +37,9 @@ class ComparisonPanel:
     def refresh(self) -> None:
         label = self.session.comparison_label
         self.status.content = (
-            f"Drawn on every plot: **{md_text(label)}** (black dash-dot); the readout shows "
-            "A − B."
+            f"Drawn on every plot of a tyre: **{md_text(label)}** (black dash-dot; on the "
+            "Transient view its step responses, on Sensitivity its curve over the fan); the "
+            "readout shows A − B. Not on the Playground: it has no tyre."
             if label else "No comparison: freeze the present edits or load a second file.")
 
     def _changed(self) -> None:
