@@ -75,7 +75,7 @@ PLOT_KEYS = tuple(PLOT_BLOCKS)
 DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
 # The comparison B is drawn on every plot of a tyre; the playground has no tyre.
-PLAYGROUND_NO_B = "B not drawn: the playground is the formula alone, no tyre file"
+PLAYGROUND_NO_B = "B not drawn (the playground has no tyre)"
 
 
 @dataclass(frozen=True, slots=True)

@@ -100,3 +100,56 @@ def test_measured_dots_are_drawn_on_the_fy_alpha_chart(open_page, artifacts_dir)
     view.request_redraw()
     _wait_for_label(page, uuid, f"measured (group {far.index + 1}:")
     assert page.errors == []
+
+
+def _series_of(page, uuid: str, n: int) -> None:
+    page.wait_for_function(
+        "([id, n]) => window.__viserTestpoints?.uplots?.[id]?.chart?.data.length === n",
+        arg=[uuid, n], timeout=30_000)
+
+
+def test_b_is_drawn_on_the_transient_and_sensitivity_views(open_page, artifacts_dir):
+    page = open_page()
+    view = page.view
+    session = view.session
+    with view.gui_lock:
+        session.edit("LSGAL", 1.6)  # B: a longer lateral lag and a lower peak
+        session.edit("LMUY", 0.85)
+    _open_tab(page, "File")
+    click(page, page.get_by_role("button", name="Freeze current as B"))
+    _wait_until(lambda: session.comparison is not None)
+    label = session.comparison_label
+    with view.gui_lock:
+        session.edit("LSGAL", 1.0)
+        session.edit("LMUY", 1.0)
+    view.request_redraw()
+    # Transient: B's own step response, on the plot's distance grid
+    _open_view(page, "Transient")
+    uuid = view.charts.charts["tr_Fy"].uuid
+    expected = session.curves(plots=("tr_Fy",)).plots["tr_Fy"]
+    _series_of(page, uuid, len(expected.series) + 1)
+    _wait_for_label(page, uuid, label)
+    labels = _labels(page, uuid)
+    page.wait_for_function(
+        "([id, n]) => window.__viserTestpoints.uplots[id].chart.data[0].length === n",
+        arg=[uuid, len(expected.x)], timeout=30_000)
+    drawn = np.asarray(uplot_data(page, uuid)[labels.index(label)], dtype=float)
+    np.testing.assert_array_equal(drawn, expected.series_named(label).y)
+    expect(page.locator(".u-legend").filter(has_text=label).first).to_be_visible()
+    page.screenshot(path=str(artifacts_dir / "comparison-transient.png"))
+    # Sensitivity: B's curve over the fan
+    _open_view(page, "Sensitivity")
+    uuid = view.charts.charts["sens"].uuid
+    expected = session.curves(plots=("sens",)).plots["sens"]
+    _series_of(page, uuid, len(expected.series) + 1)
+    _wait_for_label(page, uuid, label)
+    labels = _labels(page, uuid)
+    drawn = np.asarray(uplot_data(page, uuid)[labels.index(label)], dtype=float)
+    np.testing.assert_array_equal(drawn, expected.series_named(label).y)
+    page.screenshot(path=str(artifacts_dir / "comparison-sensitivity.png"))
+    # Playground: no tyre, so no B; its title says so
+    _open_view(page, "Playground")
+    expect(page.get_by_text("B not drawn (the playground has no tyre)").first
+           ).to_be_visible(timeout=30_000)
+    page.screenshot(path=str(artifacts_dir / "comparison-playground.png"))
+    assert page.errors == []
