@@ -6,10 +6,11 @@ keeps them), at most :data:`MAX_DOTS` a chart, evenly spread over the rows sorte
 and merged into each redraw's plots by :func:`with_dots`:
 
 - uPlot draws every series of a chart against one x array, so a plain plot gets the sorted
-  union of its grid and the dots' x. Each curve is given its own straight-line
-  interpolation at the dots' x: the polyline the page draws is the same as before (the
-  added points lie on its segments; no reliance on how uPlot bridges NaN), and its values
-  at the grid's x are unchanged. Point-like series (the operating-point marker, the shifted
+  union of its grid and the dots' x. Each curve gets, at the dots' x, the points on its
+  own straight segments: the polyline the page draws is the same as before (no reliance
+  on how uPlot bridges NaN, which is not its null gap), and its values at the grid's x
+  are unchanged. The merge depends on the grid and the dots only (:class:`Merge`, kept
+  while both stay). Point-like series (the operating-point marker, the shifted
   origin) are NaN there. The dots' series is NaN at the grid's x and drawn as points only.
   Dots beyond the grid's x range are left out: the axes keep following the file's
   validity ranges, and the Data tab shows the whole group.
@@ -82,36 +83,94 @@ def measured_dots(data, sweeps, group, measured: Measured, *, scale: float = 1.0
                 np.array(y[keep], dtype=float))
 
 
-def with_dots(plot: Plot, dots: Dots) -> Plot:
-    """``plot`` with the measured dots as its first series (see the module docstring)."""
+@dataclass(frozen=True, slots=True)
+class Merge:
+    """Where a plain plot's grid and its dots go in the merged x, and each dot's place on
+    the grid's segments (a curve there: y[lo] + w·(y[lo + 1] − y[lo]), the point on the
+    drawn straight segment). Depends on the grid and the dots only: kept across redraws
+    that leave both (a slider other than the plot's own x)."""
+
+    grid: np.ndarray  # the grid it was made for (compared by identity)
+    dots: Dots
+    x: np.ndarray  # the merged x, sorted
+    grid_at: np.ndarray  # index in x of each grid point
+    dots_at: np.ndarray  # index in x of each dot inside the grid's range
+    dy: np.ndarray  # those dots' y
+    lo: np.ndarray  # the grid segment [lo, hi = lo + 1] each of them lies on
+    hi: np.ndarray
+    w: np.ndarray  # and where on it (0 … 1)
+
+
+def fits(merge: Merge | None, x: np.ndarray, dots: Dots) -> bool:
+    """Whether ``merge`` was made for this very grid and these dots."""
+    return merge is not None and merge.grid is x and merge.dots is dots
+
+
+def merge_of(x: np.ndarray, dots: Dots) -> Merge:
+    """The :class:`Merge` of the sorted grid ``x`` (two points or more) and ``dots``."""
+    inside = (dots.x >= x[0]) & (dots.x <= x[-1])
+    dx = dots.x[inside]
+    n, m = len(x), len(dx)
+    # A dot goes after every grid x at or below it: grid points first among equals.
+    after = np.searchsorted(x, dx, side="right")
+    dots_at = after + np.arange(m)
+    is_dot = np.zeros(n + m, dtype=bool)
+    is_dot[dots_at] = True
+    grid_at = np.flatnonzero(~is_dot)
+    merged = np.empty(n + m)
+    merged[grid_at] = x
+    merged[dots_at] = dx
+    # x[after − 1] ≤ dot < x[after]; a dot at the last x lies on the last segment (w = 1).
+    lo = np.minimum(after - 1, n - 2)
+    hi = lo + 1
+    width = x[hi] - x[lo]  # 0 only between equal grid x, where the dot is that x: w = 0
+    w = (dx - x[lo]) / np.where(width > 0.0, width, 1.0)
+    return Merge(x, dots, merged, grid_at, dots_at, dots.y[inside], lo, hi, w)
+
+
+def with_dots(plot: Plot, dots: Dots, merge: Merge | None = None) -> Plot:
+    """``plot`` with the measured dots as its first series (see the module docstring);
+    ``merge``: :func:`merge_of` its x and ``dots``, if known."""
     if plot.parametric:
         return _parametric_with_dots(plot, dots)
-    x = plot.x
-    inside = (dots.x >= x[0]) & (dots.x <= x[-1])
-    dx, dy = dots.x[inside], dots.y[inside]
-    merged = np.concatenate([x, dx])
-    order = np.argsort(merged, kind="stable")  # a grid x before an equal dot x
-    gap = np.full(len(dx), np.nan)
-    series = [Series(dots.label, ROLE, np.concatenate([np.full(len(x), np.nan), dy])[order])]
+    if len(plot.x) < 2:  # no segment to lay the dots along
+        return plot
+    if merge is None or not fits(merge, plot.x, dots):
+        merge = merge_of(plot.x, dots)
+    total, lo, hi, w = len(merge.x), merge.lo, merge.hi, merge.w
+    first = np.full(total, np.nan)
+    first[merge.dots_at] = merge.dy
+    series = [Series(dots.label, ROLE, first)]
     for s in plot.series:
-        between = gap if s.role in POINT_ROLES else np.interp(dx, x, s.y)
-        series.append(replace(s, y=np.concatenate([s.y, between])[order]))
-    return replace(plot, x=merged[order], series=tuple(series))
+        y = np.empty(total)
+        y[merge.grid_at] = s.y
+        if s.role in POINT_ROLES:
+            y[merge.dots_at] = np.nan
+        else:
+            y0 = s.y[lo]
+            y[merge.dots_at] = y0 + w * (s.y[hi] - y0)
+        series.append(Series(s.label, s.role, y))
+    return Plot(plot.key, plot.title, plot.x_label, plot.y_label, merge.x, tuple(series),
+                plot.parametric)
 
 
 def _parametric_with_dots(plot: Plot, dots: Dots) -> Plot:
     """The dots as one more NaN-separated block before the closing unplotted x."""
-    n = len(dots.x)
+    n0, n = len(plot.x), len(dots.x)
     x = np.concatenate([plot.x[:-1], dots.x, plot.x[-1:]])
     finite = x[1:-1][np.isfinite(x[1:-1])]
     lo, hi = float(finite.min()), float(finite.max())
     pad = 0.005 * max(hi - lo, 1.0)  # the unplotted ends just beyond the data, as compute's
     x[0], x[-1] = min(x[0], lo - pad), max(x[-1], hi + pad)
-    gap = np.full(n, np.nan)
-    series = [replace(s, y=np.concatenate([s.y[:-1], gap, s.y[-1:]])) for s in plot.series]
-    y = np.full(len(x), np.nan)
-    y[len(plot.x) - 1:-1] = dots.y
-    return replace(plot, x=x, series=(Series(dots.label, ROLE, y), *series))
+    first = np.full(n0 + n, np.nan)
+    first[n0 - 1:-1] = dots.y
+    series = [Series(dots.label, ROLE, first)]
+    for s in plot.series:
+        y = np.full(n0 + n, np.nan)
+        y[:n0 - 1] = s.y[:-1]
+        y[-1] = s.y[-1]
+        series.append(Series(s.label, s.role, y))
+    return Plot(plot.key, plot.title, plot.x_label, plot.y_label, x, tuple(series), True)
 
 
 class MeasuredOverlay:
@@ -121,6 +180,7 @@ class MeasuredOverlay:
         self._key: tuple | None = None
         self._data: object | None = None
         self._dots: dict[str, Dots] = {}
+        self._merges: dict[str, Merge] = {}  # per plain plot: its grid's last merge
         self._combined_of: object | None = None
         self._combined: Sweeps | None = None  # the sweeps' groups with combined rows
 
@@ -151,8 +211,17 @@ class MeasuredOverlay:
         self._key, self._data, self._dots = key, data, out
         return out
 
+    def apply(self, plots: Mapping[str, Plot], dots: Mapping[str, Dots]) -> dict[str, Plot]:
+        """The plots with their dots (plots without dots: the same objects)."""
+        out: dict[str, Plot] = {}
+        for key, plot in plots.items():
+            if key not in dots:
+                out[key] = plot
+                continue
+            merge = self._merges.get(key)
+            if not plot.parametric and len(plot.x) >= 2 and not fits(merge, plot.x, dots[key]):
+                merge = self._merges[key] = merge_of(plot.x, dots[key])
+            out[key] = with_dots(plot, dots[key], merge)
+        return out
 
-def apply_dots(plots: Mapping[str, Plot], dots: Mapping[str, Dots]) -> dict[str, Plot]:
-    """The plots with their dots (the plots without any unchanged, the same objects)."""
-    return {key: with_dots(plot, dots[key]) if key in dots else plot
-            for key, plot in plots.items()}
+

@@ -15,7 +15,6 @@ from explorer.overlay import (
     MEASURED_PLOTS,
     Dots,
     MeasuredOverlay,
-    apply_dots,
     group_label,
     measured_dots,
     with_dots,
@@ -49,15 +48,16 @@ def _curve_part(plot: Plot) -> np.ndarray:
 
 def test_dots_merge_into_a_plain_plots_x_and_the_curves_keep_their_values():
     x = np.linspace(-10.0, 10.0, 21)
-    x = np.insert(x, 13, 2.5)  # the operating point's x, as compute inserts it
+    x = np.insert(x, 13, 3.0)  # the operating point's x, as compute inserts it (here on
+    # a grid x: two equal x)
     current = 3.0 * x + 1.0
     marker = np.full(len(x), np.nan)
     marker[13] = current[13]
     plot = Plot("Fy_alpha", "t", "α (deg)", "Fy (N)", x,
                 (Series("as loaded", "baseline", x ** 2), Series("Fy", "current", current),
                  Series("operating point", "marker", marker)))
-    dots = Dots("measured (group 1: …)", np.array([-12.0, -3.3, 0.0, 2.5, 7.25]),
-                np.array([5.0, -9.0, 1.5, 8.0, 22.0]))
+    dots = Dots("measured (group 1: …)", np.array([-12.0, -3.3, 0.0, 2.5, 3.0, 7.25, 10.0]),
+                np.array([5.0, -9.0, 1.5, 8.0, 9.5, 22.0, 31.0]))
     out = with_dots(plot, dots)
     assert np.all(np.diff(out.x) >= 0.0)  # one sorted x for uPlot
     assert out.series[0].role == "measured" and out.series[0].label == dots.label
@@ -75,6 +75,15 @@ def test_dots_merge_into_a_plain_plots_x_and_the_curves_keep_their_values():
     assert np.allclose(out.series[1].y[~grid], np.interp(dots.x[1:], x, x ** 2))
     assert np.all(np.isnan(out.series[3].y[~grid]))
     assert np.nansum(np.isfinite(out.series[3].y)) == 1  # the marker is still one point
+    # A merge kept from an earlier redraw (same grid, same dots) gives the same plot.
+    overlay = MeasuredOverlay()
+    first = overlay.apply({"Fy_alpha": plot}, {"Fy_alpha": dots})["Fy_alpha"]
+    kept = overlay._merges["Fy_alpha"]
+    again = overlay.apply({"Fy_alpha": plot}, {"Fy_alpha": dots})["Fy_alpha"]
+    assert overlay._merges["Fy_alpha"] is kept
+    for a, b, c in zip(out.series, first.series, again.series, strict=True):
+        assert np.array_equal(a.y, b.y, equal_nan=True) and np.array_equal(b.y, c.y,
+                                                                           equal_nan=True)
 
 
 def test_measured_style_is_points_only_and_first():
@@ -103,7 +112,7 @@ def test_fy_alpha_gets_the_nearest_groups_pure_lateral_points(tyre, measured):
                                   pressure=None, Vx=point.Vx)
     group = sweeps.nearest(point.Fz, point.gamma, None, point.Vx if "Vx" in data else None)
     assert round(group.Fz, -2) == 4000 and dots["Fy_alpha"].label == group_label(group)
-    out = apply_dots(plots, dots)
+    out = MeasuredOverlay().apply(plots, dots)
     fy = out["Fy_alpha"]
     grid = _curve_part(fy)
     assert np.array_equal(fy.x[grid], plots["Fy_alpha"].x)

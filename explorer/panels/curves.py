@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from explorer.compute import combined_mode, pressure_of
 from explorer.export import filename, plot_csv, plot_png
-from explorer.overlay import MeasuredOverlay, apply_dots
+from explorer.overlay import MeasuredOverlay
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.playground import PlaygroundPanel
 from explorer.panels.sensitivity import SensitivityPanel
@@ -164,7 +164,7 @@ class CurvesPanel:
             pressure = None if nominal is None else nominal.now
         dots = self.overlay.dots(data, panel.sweeps, Fz=p.Fz, gamma=p.gamma,
                                  pressure=pressure, Vx=p.Vx)
-        return apply_dots(plots, dots) if dots else plots
+        return self.overlay.apply(plots, dots) if dots else plots
 
     def _titles_of(self, curves) -> dict[str, str]:
         return {curves.plots[key].title: key for key in self.views.plots
