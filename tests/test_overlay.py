@@ -187,3 +187,18 @@ def test_a_channel_the_data_lacks_draws_no_dots(measured):
     lacking = data.subset(np.arange(len(data)))
     del lacking.channels["Mx"]
     assert measured_dots(lacking, sweeps, group, MEASURED_PLOTS["Mx_alpha"]) is None
+
+
+def test_a_chart_with_dots_exports_them(tyre, measured):
+    from explorer.export import plot_csv, plot_png
+
+    data, sweeps = measured
+    point = OperatingPoint(Fz=4000.0)
+    plots = compute_curves(tyre, tyre, point, Settings(), plots=("Fy_alpha",)).plots
+    dots = MeasuredOverlay().dots(data, sweeps, Fz=4000.0, gamma=0.0, pressure=None,
+                                  Vx=point.Vx)
+    plot = MeasuredOverlay().apply(plots, dots)["Fy_alpha"]
+    rows = plot_csv(plot).decode("utf-8").splitlines()
+    assert rows[0].startswith('α [deg],"measured (group ')
+    assert len(rows) == 1 + len(plot.x)
+    assert plot_png(plot, (-6000.0, 6000.0)).startswith(b"\x89PNG")

@@ -87,6 +87,10 @@ def test_measured_dots_are_drawn_on_the_fy_alpha_chart(open_page, artifacts_dir)
     np.testing.assert_array_equal(x[~shown], plot.x)
     np.testing.assert_array_equal(data[current][~shown], plot.current.y)
     page.screenshot(path=str(artifacts_dir / "overlay-forces.png"))
+    _open_view(page, "Moments")
+    for key in ("Mz_alpha", "Mx_alpha"):
+        _wait_for_label(page, view.charts.charts[key].uuid, "measured (group ")
+    page.screenshot(path=str(artifacts_dir / "overlay-moments.png"))
     _open_view(page, "Friction")
     friction = view.charts.charts["Fy_Fx"].uuid
     _wait_for_label(page, friction, "measured (group ")
