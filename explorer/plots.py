@@ -74,10 +74,11 @@ def series_style(label: str, role: str, index: int) -> dict:
         return {"label": label, "stroke": MARKER, "width": 0,
                 "points": {"show": True, "size": 11, "fill": MARKER, "stroke": "#ffffff",
                            "width": 1.5}}
-    if role == "measured":  # points only (width 0 and no fill: no path drawn)
+    if role == "measured":  # points only (width 0 and no fill: no path drawn); the
+        # points' outline gives the legend its swatch (uPlot takes it when width is 0)
         return {"label": label, "stroke": MEASURED, "width": 0,
-                "points": {"show": True, "size": 5, "fill": MEASURED, "stroke": MEASURED,
-                           "width": 0}}
+                "points": {"show": True, "size": 4, "fill": MEASURED, "stroke": MEASURED,
+                           "width": 1}}
     if role == "origin":
         return {"label": label, "stroke": "#212121", "width": 0,
                 "points": {"show": True, "size": 9, "fill": "#212121", "stroke": "#ffffff",
