@@ -812,6 +812,14 @@ def compute_curves(
     )
 
 
+# What B draws on a teaching plot: ((its pure-slip block, the sweep that is it when the
+# point has no other slip), quantity); as the builders _teaching_plot, _teaching_fx_plot
+# and _mz_parts_plot read them.
+TEACHING_COMPARISON: Mapping[str, tuple[tuple[str, str], str]] = MappingProxyType({
+    "teach_Fy": (("teach", "alpha"), "Fy"), "teach_t": (("teach", "alpha"), "t"),
+    "teach_Fx": (("teachx", "kappa"), "Fx"), "teach_Mz": (("teach", "alpha"), "Mz")})
+
+
 def _with_comparison(plot: Plot, comp, label: str) -> Plot:
     """The plot with the comparison tyre's curve drawn after the baseline (see module)."""
     if plot.parametric:  # Fy–Fx: B's current row is one more NaN-separated block
@@ -823,9 +831,9 @@ def _with_comparison(plot: Plot, comp, label: str) -> Plot:
         y = comp[spec.block][spec.quantity]
         if spec.scale != 1.0:
             y = y * spec.scale
-    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
-        block = "teach" if "teach" in comp else "alpha"
-        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    else:  # the teaching plots: B's own pure-slip curve of the plot's quantity
+        blocks, quantity = TEACHING_COMPARISON[plot.key]
+        y = comp[blocks[0] if blocks[0] in comp else blocks[1]][quantity]
     series = list(plot.series)
     at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
     series.insert(at, Series(label, "comparison", y))

@@ -104,3 +104,27 @@ def test_the_playground_says_b_is_not_drawn(session):
     assert not any(s.role == "comparison" for s in plot.series)
     session.clear_comparison()
     assert PLAYGROUND_NO_B not in session.curves(plots=("play",)).plots["play"].title
+
+
+@pytest.mark.parametrize("alpha, kappa", [(0.0, 0.0), (math.radians(3.0), 0.04)])
+def test_b_on_the_teaching_plots_is_bs_own_curve_of_each_plot(alpha, kappa):
+    """B on Fy0, t, Fx0 and Mz's parts is B's own pure-slip curve of that quantity (it was
+    once its trail t on every teaching plot), with or without the point's other slip."""
+    session = Session.from_file(MANUAL_TYRE)
+    session.set_point(alpha=alpha, kappa=kappa)
+    session.edit("LMUX", 0.8)
+    session.edit("LMUY", 0.85)
+    session.freeze_comparison()
+    session.edit("LMUX", 1.0)
+    session.edit("LMUY", 1.0)
+    keys = ("teach_Fy", "teach_t", "teach_Fx", "teach_Mz")
+    plots = session.curves(plots=keys).plots
+    b_tyre = session.comparison
+    alone = compute_curves(b_tyre, b_tyre, session.point, session.settings, plots=keys).plots
+    for key in keys:
+        b = _b(plots[key], session.comparison_label)
+        np.testing.assert_array_equal(b.y, alone[key].current.y, err_msg=key)
+    # B's Fx0 peak is its own μx: 0.8 of A's (LMUX scales Dx, (19))
+    ratio = np.max(np.abs(_b(plots["teach_Fx"], session.comparison_label).y)) / np.max(
+        np.abs(plots["teach_Fx"].current.y))
+    assert ratio == pytest.approx(0.8, rel=0.01)
