@@ -1,17 +1,19 @@
 """Measured points on the main charts: the dots of the group nearest the operating point.
 
 Which channel each plot shows, and from which rows, is its spec's ``measured``
-(explorer.plot_specs). The dots are taken once per group change (:class:`MeasuredOverlay`
-keeps them), at most :data:`MAX_DOTS` a chart, evenly spread over the rows sorted along x,
-and merged into each redraw's plots by :func:`with_dots`:
+(explorer.plot_specs): the α plots the group's κ ≈ 0 rows, Fx–κ its α ≈ 0 rows, the
+friction circles the combined rows of the nearest group that has any. The dots are taken
+once per group change (:class:`MeasuredOverlay` keeps them), at most :data:`MAX_DOTS` a
+chart, evenly spread over the rows sorted along x, and merged into each redraw's plots by
+:func:`with_dots`:
 
 - uPlot draws every series of a chart against one x array, so a plain plot gets the sorted
-  union of its grid and the dots' x. Each curve gets, at the dots' x, the points on its
-  own straight segments: the polyline the page draws is the same as before (no reliance
-  on how uPlot bridges NaN, which is not its null gap), and its values at the grid's x
-  are unchanged. The merge depends on the grid and the dots only (:class:`Merge`, kept
-  while both stay). Point-like series (the operating-point marker, the shifted
+  union of its grid and the dots' x. At the dots' x each curve gets the points on its own
+  straight segments, so the polyline the page draws is the one it drew before (no
+  reliance on how uPlot bridges NaN, which is not its null gap) and the values at the
+  grid's x are unchanged; point-like series (the operating-point marker, the shifted
   origin) are NaN there. The dots' series is NaN at the grid's x and drawn as points only.
+  The merge depends on the grid and the dots only (:class:`Merge`, kept while both stay).
   Dots beyond the grid's x range are left out: the axes keep following the file's
   validity ranges, and the Data tab shows the whole group.
 - the friction circle is parametric (NaN-separated blocks, explorer.compute): the dots are
