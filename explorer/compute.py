@@ -53,7 +53,8 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
-         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
+         "origin", "measured")  # "part": a term of a sum drawn with it (the M_z parts)
+# "measured": the dots of measured data (explorer.overlay).
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 
@@ -73,6 +74,8 @@ PLOT_KEYS = tuple(PLOT_BLOCKS)
 # Transient view's step responses are time simulations, computed only when asked for).
 DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
+# The comparison B is drawn on every plot of a tyre; the playground has no tyre.
+PLAYGROUND_NO_B = "B not drawn (the playground has no tyre)"
 
 
 @dataclass(frozen=True, slots=True)
@@ -771,16 +774,20 @@ def compute_curves(
     if transient:
         from explorer.transient_view import transient_plots
 
-        out.update(transient_plots(tyre, baseline, point, settings, transient))
+        out.update(transient_plots(tyre, baseline, point, settings, transient,
+                                   comparison, comparison_label))
     if "sens" in wanted:
         from explorer.sensitivity import fan_plot
 
         out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
-                               settings.sensitivity_plot)
+                               settings.sensitivity_plot, comparison, comparison_label)
     if "play" in wanted:
         from explorer.playground import playground_plot
 
-        out["play"] = playground_plot(settings.playground, settings.playground_previous)
+        play = playground_plot(settings.playground, settings.playground_previous)
+        if comparison is not None:  # said where the user looks, not silently left out
+            play = replace(play, title=f"{play.title} · {PLAYGROUND_NO_B}")
+        out["play"] = play
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()
@@ -792,6 +799,7 @@ def compute_curves(
                 inputs=model_inputs(comparison, point, settings))
             comparison_samples = (samples, comp_pt)
             evaluations += 1
+        # (the transient and sensitivity plots drew B themselves; the playground has none)
         out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
                if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(
@@ -802,6 +810,14 @@ def compute_curves(
         baseline_samples=baseline_samples,
         comparison_samples=comparison_samples,
     )
+
+
+# What B draws on a teaching plot: ((its pure-slip block, the sweep that is it when the
+# point has no other slip), quantity); as the builders _teaching_plot, _teaching_fx_plot
+# and _mz_parts_plot read them.
+TEACHING_COMPARISON: Mapping[str, tuple[tuple[str, str], str]] = MappingProxyType({
+    "teach_Fy": (("teach", "alpha"), "Fy"), "teach_t": (("teach", "alpha"), "t"),
+    "teach_Fx": (("teachx", "kappa"), "Fx"), "teach_Mz": (("teach", "alpha"), "Mz")})
 
 
 def _with_comparison(plot: Plot, comp, label: str) -> Plot:
@@ -815,9 +831,9 @@ def _with_comparison(plot: Plot, comp, label: str) -> Plot:
         y = comp[spec.block][spec.quantity]
         if spec.scale != 1.0:
             y = y * spec.scale
-    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
-        block = "teach" if "teach" in comp else "alpha"
-        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    else:  # the teaching plots: B's own pure-slip curve of the plot's quantity
+        blocks, quantity = TEACHING_COMPARISON[plot.key]
+        y = comp[blocks[0] if blocks[0] in comp else blocks[1]][quantity]
     series = list(plot.series)
     at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
     series.insert(at, Series(label, "comparison", y))
