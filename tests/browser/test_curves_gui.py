@@ -181,7 +181,10 @@ def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
     _open_tab(page, "File")
     upload = page.locator("input[type=file]").first
     upload.set_input_files(str(PRESETS / "tyres" / "mfmc_120_70R17_front.tir"))
-    loaded = page.locator(".mantine-Notification-root").filter(has_text="Loaded")
+    # Case-sensitive, with the file's name: a plain "Loaded" would also match viser's own
+    # "File uploaded successfully", which comes before the server has applied the file.
+    loaded = page.locator(".mantine-Notification-root").filter(
+        has_text=re.compile(r"Loaded.*mfmc_120_70R17_front\.tir"))
     loaded.first.wait_for(timeout=15_000)
     session = page.view.session
     assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
