@@ -202,6 +202,7 @@ POINT_QUANTITIES = (
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t", "teach_Fx", "teach_Mz"})
+WEIGHTING_PLOTS = frozenset({"Gxa_alpha", "Gyk_kappa"})  # explorer.weighting_view
 # Read for the M_z parts: (76) −t·F'_y + M_zr + s·F_x; (41) / (143) −t·F_y0 + M_zr.
 MZ_PART_QUANTITIES = ("Mzr", "Fy_prime", "s", "Fy0", "Fy0_gamma0")
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
@@ -729,10 +730,13 @@ def compute_curves(
     _add_blocks(batch, sw, point, settings, fz0, ranges, blocks, family_blocks,
                 all_ellipse_rows=True, pressure=pressure)
     # The point's intermediates are read only for the teaching view (or all plots).
-    point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
+    # (and for the weighting functions' construction: their B, C, E, S_H at the point).
+    point_names = POINT_QUANTITIES if wanted & (TEACHING_PLOTS | WEIGHTING_PLOTS) \
+        or plots is None \
         else OUTPUT_QUANTITIES + (("Dx", "Dy", "mux", "muy")  # the friction ellipse
                                   if wanted & {"Fy_Fx", "Fy_Fx_alpha"} else ())
-    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
+    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ()) \
+        + (("alpha_s", "kappa_s") if wanted & WEIGHTING_PLOTS else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
                                       quantities, point=("point", 0),
                                       point_names=point_names, inputs=inputs)
@@ -757,6 +761,12 @@ def compute_curves(
                                   camber="camber" in c.families,
                                   pressure=pressure) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
+    if wanted & WEIGHTING_PLOTS:  # G_xα, G_yκ with their construction (one module)
+        from explorer.weighting_view import with_construction
+
+        for key, x_name in (("Gxa_alpha", "alpha_s"), ("Gyk_kappa", "kappa_s")):
+            if key in out and x_name in cur[PLOT_BLOCKS[key]]:
+                out[key] = with_construction(out[key], pt, cur[PLOT_BLOCKS[key]][x_name])
     for key in ("Fy_Fx", "Fy_Fx_alpha"):
         if key in wanted:
             out[key] = _ellipse_plot(sw, cur, base, pt, families=True, key=key)

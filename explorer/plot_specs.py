@@ -53,7 +53,7 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
                          "α (deg)", "Mx (N·m)", "load+camber"),
     "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
                       "Vx (m/s)", "My (N·m)"),
-    # Combined: the weighting functions
+    # Combined: the weighting functions, with their construction (explorer.weighting_view)
     "Gxa_alpha": PlotSpec("Combined", PAIR_ASPECT, "alpha", "Gxa",
                           "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
     "Gyk_kappa": PlotSpec("Combined", PAIR_ASPECT, "kappa", "Gyk",

@@ -45,6 +45,7 @@ GUIDES = (  # teaching construction, by label prefix: (colour, dash, width)
     ("peak", ("#2e7d32", [3, 3], 1.5)),
     ("asymptote", ("#8e24aa", [10, 4, 2, 4], 1.5)),
     ("slope", ("#ef6c00", None, 1.75)),
+    ("top curvature", ("#ef6c00", None, 1.75)),  # explorer.weighting_view
     ("SV level", ("#9e9e9e", [2, 4], 1.0)),
     ("D·sin φγ level", ("#9e9e9e", [2, 4], 1.0)),
 )

@@ -23,7 +23,11 @@ session's lock, and readers take a consistent :meth:`snapshot`.
 Undo / redo: every change of the edit set (edit, reset, undo, redo) is one step of
 :meth:`Session.undo` / :meth:`Session.redo`; the steps of one slider drag (the same keys
 changed again within UNDO_MERGE_SECONDS) are one step; so are all the changes inside
-``with session.one_step():`` (a fit's progress updates and its result). Loading another
+``with session.one_step():`` (a fit's progress updates and its result). A fit's step is
+*exclusive* (``one_step(exclusive="a fit")``): while it runs, edits from any other thread are
+refused (:class:`EditsLockedError`), since the fit works on the tyre as it was when it started
+and its step would otherwise swallow them (Undo would take them back with the fit; Redo
+would put the fit back without them). Loading another
 tyre starts a new history (the GUI asks before it discards edits); a model switch keeps
 the edits and their history.
 
@@ -58,6 +62,10 @@ from models.errors import TyreFileError
 from models.schema import find
 
 log = logging.getLogger(__name__)
+
+class EditsLockedError(ValueError):
+    """An edit refused because an exclusive step (a running fit) owns the edit set."""
+
 
 MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB)
 
@@ -179,6 +187,8 @@ class Session:
         # tyre replaced the history it belonged to).
         self._step_depth = 0
         self._step_before: dict[str, float] | None = None
+        # The thread of an exclusive step (a fit) and what it is, for the refusal's text
+        self._step_owner: tuple[int, str] | None = None
         self.clock: Callable[[], float] = time.monotonic
 
     # -- construction ------------------------------------------------------------------
@@ -384,6 +394,7 @@ class Session:
 
     def edit_many(self, edits: dict[str, float]) -> None:
         with self._lock:
+            self._check_unlocked()
             merged = dict(self._edits)
             for key, value in edits.items():
                 name = key.strip().upper()
@@ -397,6 +408,7 @@ class Session:
     def reset(self, keys: Iterable[str] | None = None) -> None:
         """Undo the edits of ``keys`` (all edits when None)."""
         with self._lock:
+            self._check_unlocked()
             if keys is None:
                 merged: dict[str, float] = {}
             else:
@@ -419,26 +431,48 @@ class Session:
             self._record(before, merged)
 
     @contextlib.contextmanager
-    def one_step(self):
+    def one_step(self, *, exclusive: str = ""):
         """The edit changes made inside are ONE undo step (from the edit set at entry to
         the one at exit): a fit's many progress updates undo at once. Undo and redo are
-        refused inside (the next update would overwrite them); nests."""
+        refused inside (the next update would overwrite them); nests.
+
+        ``exclusive`` (what runs, e.g. "a fit"): only this thread may change the edits
+        until the step ends; an edit or reset from another thread raises
+        :class:`EditsLockedError` (said in the tab), so it never becomes part of the step."""
         with self._lock:
+            self._check_unlocked()
             self._step_depth += 1
             if self._step_depth == 1:
                 self._step_before = dict(self._edits)
+                if exclusive:
+                    self._step_owner = (threading.get_ident(), exclusive)
         try:
             yield self
         finally:
             with self._lock:
                 self._step_depth -= 1
                 if self._step_depth == 0:
+                    self._step_owner = None
                     before, self._step_before = self._step_before, None
                     if before is not None and before != self._edits:
                         self._undo.append(before)
                         del self._undo[:-UNDO_DEPTH]
                         self._redo.clear()
                     self._last_change = None  # the next edit is a step of its own
+
+    def _check_unlocked(self) -> None:
+        """Raise EditsLockedError if an exclusive step of another thread owns the edits."""
+        owner = self._step_owner
+        if owner is not None and owner[0] != threading.get_ident():
+            raise EditsLockedError(f"{owner[1]} is running: edits are locked until it ends (it "
+                              "works on the tyre as it was when it started; Cancel it to "
+                              "edit)")
+
+    @property
+    def edits_locked(self) -> str:
+        """What holds the edits (e.g. "a fit"), or "" when they are free."""
+        owner = self._step_owner
+        return owner[1] if owner is not None else ""
 
     @property
     def in_step(self) -> bool:

@@ -182,8 +182,8 @@ def _drawn(p: Mapping[str, float], c: Construction, mc: bool, eq: dict) -> list[
 
 
 def fx_mz_markdown(p: Mapping[str, float], point_text: str, combined: bool) -> str:
-    """The "Fx0 & Mz" view's text: F_x0's construction, M_z's parts at the point and
-    what B, C, E of the weighting functions (56)–(75) do, with the point's numbers."""
+    """The "Fx0 & Mz" view's text: F_x0's construction and M_z's parts at the point (the
+    weighting functions are taught in the Combined view: explorer.weighting_view)."""
     mc = "Cgam" in p
     eq = _EQ[mc]
     v = lambda key: fmt(p.get(key, math.nan))  # noqa: E731
@@ -226,20 +226,8 @@ def fx_mz_markdown(p: Mapping[str, float], point_text: str, combined: bool) -> s
             f"−({fmt(t)} m)·({fmt(f_value)} N) + {fmt(mzr)} N·m = "
             f"**{fmt(-t * f_value + mzr)} N·m** (M<sub>z</sub> = {v('Mz')} N·m).")
     if "Bxa" in p:
-        lines += [
-            "",
-            f"**Weighting functions**: F<sub>x</sub> = F<sub>x0</sub>·G<sub>xα</sub>, "
-            f"G<sub>xα</sub> = cos[C<sub>xα</sub>·arctan{{B<sub>xα</sub>·α<sub>S</sub> − "
-            f"E<sub>xα</sub>(B<sub>xα</sub>α<sub>S</sub> − arctan B<sub>xα</sub>α<sub>S</sub>)}}]"
-            f" / cos[… at S<sub>Hxα</sub>], α<sub>S</sub> = α + S<sub>Hxα</sub> "
-            f"{'(158)–(166)' if mc else '(56)–(64)'}: B<sub>xα</sub> = {v('Bxa')} (how fast "
-            f"F<sub>x</sub> falls as α grows; it shrinks with κ), C<sub>xα</sub> = {v('Cxa')} "
-            f"(the width of the bell), E<sub>xα</sub> = {v('Exa')} (its flanks), "
-            f"S<sub>Hxα</sub> = {v('SHxa')}; G<sub>xα</sub> = {v('Gxa')} here. "
-            f"F<sub>y</sub> = F<sub>y0</sub>·G<sub>yκ</sub> + S<sub>Vyκ</sub> "
-            f"{'(167)–(177)' if mc else '(65)–(75)'}: B<sub>yκ</sub> = {v('Byk')}, "
-            f"C<sub>yκ</sub> = {v('Cyk')}, E<sub>yκ</sub> = {v('Eyk')}, S<sub>Hyκ</sub> = "
-            f"{v('SHyk')}, D<sub>Vyκ</sub> = {v('DVyk')} N; G<sub>yκ</sub> = {v('Gyk')} here "
-            "(the Combined view plots both).",
-        ]
+        lines += ["", f"**Weighting functions**: F<sub>x</sub> = F<sub>x0</sub>·G<sub>xα</sub> "
+                  f"(G<sub>xα</sub> = {v('Gxa')} here), F<sub>y</sub> = F<sub>y0</sub>·"
+                  f"G<sub>yκ</sub> + S<sub>Vyκ</sub> (G<sub>yκ</sub> = {v('Gyk')}): the "
+                  "Combined view draws both with what their B, C, E and S<sub>H</sub> do."]
     return "\n".join(lines)

@@ -51,7 +51,7 @@ from explorer.panels.persistence import TabKeyPanel, TabStore
 from explorer.panels.summary import SummaryPanel
 from explorer.panels.swift import SwiftTab
 from explorer.panels.tyre import TyreControls
-from explorer.session import Session
+from explorer.session import EditsLockedError, Session
 from explorer.teaching import point_text
 from models.errors import TyreFileError
 
@@ -186,6 +186,9 @@ class TabView:
                 fn(event)
             except TyreFileError as err:
                 self.notify("Not applied", str(err), error=True)
+            except EditsLockedError as err:  # a fit runs: the controls show its values again
+                self.notify("Not applied", str(err), error=True)
+                self.edits_changed()
             except (ValueError, TypeError, OverflowError) as err:
                 self.notify("Not applied", str(err), error=True)
             except Exception as err:  # keep the server alive and the log clean

@@ -16,6 +16,7 @@ from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import fx_mz_markdown, teaching_parts
 from explorer.teaching_pressure import pressure_markdown
+from explorer.weighting_view import weighting_markdown
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -46,6 +47,9 @@ class CurvesPanel:
         self.fx_mz = gui.add_markdown("", visible=False)
         members["Fx0 & Mz"].append(self.fx_mz)
         self._last_fx_mz = ""
+        self.weighting = gui.add_markdown("", visible=False)
+        members["Combined"].append(self.weighting)
+        self._last_weighting = ""
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
@@ -159,6 +163,13 @@ class CurvesPanel:
             if text != self._last_fx_mz:
                 self.fx_mz.content = text
                 self._last_fx_mz = text
+        if "Gxa_alpha" in curves.plots:  # the Combined view: G_xα, G_yκ taught
+            s = self.view.session.snapshot()
+            text = weighting_markdown(curves.point, point_text,
+                                      combined_mode(s.tyre, s.settings))
+            if text != self._last_weighting:
+                self.weighting.content = text
+                self._last_weighting = text
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
             parts = teaching_parts(curves.point, point_text)
             pressure = pressure_markdown(curves.point, params) if params is not None else ""

@@ -3,7 +3,10 @@
 A fit runs in a thread of its own (``models.fit.fit`` on the present tyre, with its edits,
 and the Data tab's data set); a few times a second its best values so far become the
 session's edits, so the curves follow the fit; Cancel stops it at its next evaluation
-(the best values reached stay, said). A whole fit — its progress updates and its result,
+(the best values reached stay, said). While a fit runs, other edits (sliders, exact
+entries, resets) are refused with a notice, and the tab says so: the fit works on the
+tyre as it was when Fit was pressed, and an edit made meanwhile would otherwise become
+part of its undo step. A whole fit — its progress updates and its result,
 or the values reached when it was cancelled — is ONE undo step (:func:`fit_as_one_step`):
 Undo puts back the edits as they were when Fit was pressed, Redo the fitted values.
 "Restore pre-fit state" does the same in one click (itself one undo step). The dashed
@@ -21,6 +24,8 @@ from models.fit import MODES, ORDER
 from models.fit.solver import FitProgress, FitResult
 
 PROGRESS_INTERVAL = 0.3  # s between curve updates during a fit
+LOCKED_NOTE = ("*Edits are locked until the fit ends* (it works on the tyre as it was "
+               "when Fit was pressed): Cancel to edit.")
 
 
 def fit_as_one_step(session, data, *, mode: str | None, keys: list[str],
@@ -39,7 +44,7 @@ def fit_as_one_step(session, data, *, mode: str | None, keys: list[str],
         if progress is not None:
             progress(p)
 
-    with session.one_step():
+    with session.one_step(exclusive="a fit"):  # other edits refused meanwhile (said)
         result = fit(tyre, data, mode=mode, params=keys, progress=on_progress,
                      progress_interval=progress_interval, cancel=cancel)
         session.edit_many(result.edits)
@@ -145,7 +150,8 @@ class FitPanel:
             self.restore_button.disabled = False
             self.progress.value = 0.0
             self.progress.animated = True
-            self.status.content = f"Fitting {', '.join(keys)} ({self.mode.value}) …"
+            self.status.content = (f"Fitting {', '.join(keys)} ({self.mode.value}) … "
+                                   f"{LOCKED_NOTE}")
         mode = self.mode.value
         self._thread = threading.Thread(
             target=self._run, args=(data, mode, keys), daemon=True,
@@ -162,7 +168,8 @@ class FitPanel:
             with self.view.gui_lock:
                 self.progress.value = 100.0 * fraction
                 self.status.content = (f"Fitting … {p.evaluations} evaluations, "
-                                       f"cost {p.cost:.4g}, {p.elapsed:.1f} s")
+                                       f"cost {p.cost:.4g}, {p.elapsed:.1f} s. "
+                                       f"{LOCKED_NOTE}")
             self.view.edits_changed()
 
         try:
