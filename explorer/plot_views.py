@@ -17,17 +17,24 @@ from explorer.plot_specs import PLOT_SPECS, views_of
 # View name -> the plot keys it shows, top to bottom (from the one table of plots).
 VIEWS: Mapping[str, tuple[str, ...]] = MappingProxyType(views_of(PLOT_SPECS))
 DEFAULT_VIEW = "Forces"
-SELECTED, UNSELECTED = "● ", "○ "  # a button group shows no selection of its own
+# A button group shows no selection of its own: the selected view's label is marked.
+# Only that one: ten views then fit one row of the plot panel at 1400×900 (with a mark
+# on every button they wrapped onto two rows).
+SELECTED, UNSELECTED = "● ", ""
+# Shorter labels where a view's name is long (the view keeps its name elsewhere).
+SHORT = {"Camber & load": "Camber, Fz", "Sensitivity": "Sensitivity"}
 
 
 def button_labels(selected: str) -> tuple[str, ...]:
     """The view buttons' labels, the selected one marked."""
-    return tuple((SELECTED if name == selected else UNSELECTED) + name for name in VIEWS)
+    return tuple((SELECTED if name == selected else UNSELECTED) + SHORT.get(name, name)
+                 for name in VIEWS)
 
 
 def view_of(label: str) -> str:
     """The view a button label names (with or without its mark); ValueError if none."""
-    name = label.removeprefix(SELECTED).removeprefix(UNSELECTED).strip()
+    name = label.removeprefix(SELECTED).removeprefix("○ ").strip()
+    name = next((full for full, short in SHORT.items() if short == name), name)
     if name not in VIEWS:
         raise ValueError(f"no plot view {label!r}")
     return name

@@ -5,9 +5,12 @@ of the origin; the browser's ``sessionStorage`` is per tab and survives a reload
 small handler in the page (put in with ``add_html``, as the undo keys are: an image's
 ``onerror``, since viser's HTML element runs no ``<script>``) keeps a random key in
 ``sessionStorage`` and types it into the "Tab key" field, which sends it to the server
-as any field edit does. When a tab goes away its Session (tyre, edits and their
-history, operating point, settings, comparison) and its view are kept under its key
-(:class:`TabStore`, the newest MAX_KEPT for KEEP_SECONDS); a tab that then sends that
+as any field edit does; the handler hides that field's row (it is the key's carrier, not
+a control: viser has no hidden text input, and a field made invisible from Python would
+not be rendered at all, so the handler could not type into it). When a tab goes away
+its Session (tyre, edits and their history, operating point, settings, comparison)
+and its view are kept under its key (:class:`TabStore`, the newest MAX_KEPT for
+KEEP_SECONDS); a tab that then sends that
 key gets them back. A key still in use by a live tab (a duplicated tab copies its
 ``sessionStorage``) is not shared: the new tab gets a fresh key from the server, which
 the handler stores.
@@ -36,7 +39,14 @@ KEY_HOOK = """<img alt="" src="data:," style="display:none" onerror="
     if (!label) return null;
     var row = label.parentElement && label.parentElement.parentElement
               && label.parentElement.parentElement.parentElement;
+    field.row = row;
     return row ? row.querySelector('input') : null;
+  }
+  function hide(input) {  // the carrier is no control of the user's: out of sight
+    var row = field.row;
+    row.classList.add('dte-tab-key');
+    row.style.display = 'none';
+    return row;
   }
   function send(input, value) {
     var setter = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value').set;
@@ -48,6 +58,7 @@ KEY_HOOK = """<img alt="" src="data:," style="display:none" onerror="
     if (sent && ++after > 40) { clearInterval(timer); return; }  // 10 s for a fresh key
     var input = field();
     if (!input) return;
+    if (!input.closest('.dte-tab-key')) hide(input);
     var key = sessionStorage.getItem(NAME);
     if (!sent) {
       if (!key) {

@@ -265,7 +265,7 @@ def _run(tyre: Path | None) -> None:
             time.sleep(1.0)
             _report("Fz slider with a comparison tyre (B) on every plot",
                     *_measure(page, server, "Fz (N)", forces))
-            page.get_by_role("button", name="○ Sensitivity").first.click()
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
             time.sleep(1.5)
             print("(the Sensitivity view: the fan is five evaluations of edited tyres; "
                   "the issue lets it follow within the browser budget)")

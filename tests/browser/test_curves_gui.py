@@ -13,6 +13,7 @@ import time
 import numpy as np
 import pytest
 
+from explorer.plot_views import SHORT
 from models import load_tyre
 from tests.browser.conftest import (
     click,
@@ -45,14 +46,18 @@ def _open_tab(page, name: str) -> None:
 
 
 def _view_button(page, name: str):
-    return page.get_by_role("button", name=re.compile(rf"^[●○] {re.escape(name)}$")).first
+    """The button of view ``name`` (its label may be shorter: plot_views.SHORT; the
+    selected view's is marked "● ")."""
+    label = SHORT.get(name, name)
+    return page.get_by_role("button", name=re.compile(rf"^(● )?{re.escape(label)}$")).first
 
 
 def _open_view(page, name: str) -> None:
     """Choose a plot view in the Plots tab; wait until the server has shown it."""
     _open_tab(page, "Plots")
     click(page, _view_button(page, name))
-    expect(_view_button(page, name)).to_have_text(f"● {name}", timeout=10_000)
+    expect(_view_button(page, name)).to_have_text(f"● {SHORT.get(name, name)}",
+                                                  timeout=10_000)
 
 
 def _wait_until(condition, timeout: float = 30.0) -> None:
@@ -157,7 +162,7 @@ def test_plot_views_compute_and_send_only_the_charts_on_screen(open_page, artifa
     expected = view.session.curves(plots=("Fy_alpha",)).plots["Fy_alpha"].current.y
     np.testing.assert_allclose(np.asarray(fy_after[CURRENT], dtype=float), expected,
                                rtol=1e-12)
-    expect(_view_button(page, "Moments")).to_have_text("○ Moments")
+    expect(_view_button(page, "Moments")).to_have_text("Moments")
     # The teaching text comes with its view, for the point as it is now (Fz = 5000 N).
     _open_view(page, "Teaching")
     expect(page.get_by_text("Magic Formula at α").first).to_contain_text("Fz = 5000 N")
@@ -504,6 +509,9 @@ def test_a_reload_brings_back_the_tabs_edits_point_and_view(open_page, explorer_
     first = page.view
     _wait_until(lambda: first.tab_key.key is not None)
     key = first.tab_key.key
+    # The key's carrier is hidden by the page's handler (it is no control of the user's).
+    expect(page.locator("label").filter(has_text=re.compile(r"^\s*Tab key\s*$"))).to_be_hidden(
+        timeout=10_000)
     _open_tab(page, "Scaling λ")
     labelled(page, "LMUY =").fill("0.8123456789")
     _wait_until(lambda: first.session.edits() == [("LMUY", 1.0, 0.8123456789)])
