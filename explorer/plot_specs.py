@@ -15,6 +15,7 @@ from types import MappingProxyType
 
 PAIR_ASPECT = 2.65  # two charts of this aspect fill the plot panel at 900 px height
 TRIPLE_ASPECT = 4.2
+WEIGHTING_ASPECT = 3.7  # the two weighting plots and their table fill the panel at 900 px
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,9 +55,9 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
     "My_Vx": PlotSpec("Moments", 4.6, "speed", "My", "Rolling resistance moment My–Vx (84)",
                       "Vx (m/s)", "My (N·m)"),
     # Combined: the weighting functions, with their construction (explorer.weighting_view)
-    "Gxa_alpha": PlotSpec("Combined", PAIR_ASPECT, "alpha", "Gxa",
+    "Gxa_alpha": PlotSpec("Combined", WEIGHTING_ASPECT, "alpha", "Gxa",
                           "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
-    "Gyk_kappa": PlotSpec("Combined", PAIR_ASPECT, "kappa", "Gyk",
+    "Gyk_kappa": PlotSpec("Combined", WEIGHTING_ASPECT, "kappa", "Gyk",
                           "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
     # Friction: Fy–Fx with κ sweeping at constant α, and α sweeping at constant κ
     "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse"),

@@ -37,7 +37,7 @@ from explorer.compute import DEG, WEIGHTING_PLOTS, Plot, Series
 from explorer.teaching import fmt
 
 __all__ = ["WEIGHTING_PLOTS", "Weighting", "weighting_markdown", "weighting_of",
-           "with_construction"]
+           "weighting_parts", "with_construction"]
 
 # Each plot: (the point's coefficient suffix, the x quantity along the sweep, x scale to
 # the plot's unit (α in degrees, κ as it is))
@@ -156,6 +156,13 @@ def family_of(pt: Mapping[str, float]) -> str:
 def weighting_markdown(pt: Mapping[str, float], point_text: str, combined: bool) -> str:
     """The Combined view's text: the formula, and each coefficient with what it does and
     the number drawn for it (the same :class:`Weighting` as the plots)."""
+    return "\n\n".join(weighting_parts(pt, point_text, combined))
+
+
+def weighting_parts(pt: Mapping[str, float], point_text: str, combined: bool
+                    ) -> tuple[str, str]:
+    """(formula and table, what each coefficient does): shown above and below the two
+    plots, so that the table and the plots are seen together at 1400×900."""
     eq = _EQ[family_of(pt)]
     gx, gy = weighting_of(pt, "Gxa_alpha"), weighting_of(pt, "Gyk_kappa")
     lines = [f"#### The weighting functions G<sub>xα</sub>, G<sub>yκ</sub> at {point_text}",
@@ -181,8 +188,8 @@ def weighting_markdown(pt: Mapping[str, float], point_text: str, combined: bool)
             f"| **{name}** | {fmt(w.B)} | {fmt(w.C)} | {fmt(w.E)} | {fmt(w.SH)} | "
             f"{fmt(w.top)} at {x_name} = {fmt(w.top_x * to_unit)}{unit} | "
             f"{fmt(w.curvature)}{per} | {fmt(w.floor)} | {fmt(pt.get(g, math.nan))} |")
-    lines += [
-        "",
+    head = "\n".join(lines)
+    lines = [
         "**What each does, as drawn:** S<sub>H</sub> shifts the bell (its top at X = "
         "−S<sub>H</sub>, black dot); B narrows it — near the top G ≈ (1 − (B·C·x)²/2)/"
         "G<sub>0</sub> (orange), E does not enter there — and is what the other slip "
@@ -191,4 +198,4 @@ def weighting_markdown(pt: Mapping[str, float], point_text: str, combined: bool)
         "(purple: C = 1 falls to zero); E shapes the flanks between them (grey: the same "
         "function with E = 0).",
     ]
-    return "\n".join(lines)
+    return head, "\n".join(lines)

@@ -16,7 +16,7 @@ from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import fx_mz_markdown, teaching_parts
 from explorer.teaching_pressure import pressure_markdown
-from explorer.weighting_view import weighting_markdown
+from explorer.weighting_view import weighting_parts
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -49,7 +49,7 @@ class CurvesPanel:
         self._last_fx_mz = ""
         self.weighting = gui.add_markdown("", visible=False)
         members["Combined"].append(self.weighting)
-        self._last_weighting = ""
+        self._last_weighting: tuple[str, str] = ("", "")
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
@@ -63,6 +63,9 @@ class CurvesPanel:
                 if key == "teach_Fy":  # the rest of the teaching text below its plot
                     self.teaching_below = gui.add_markdown("", visible=False)
                     members[name].append(self.teaching_below)
+                if key == "Gyk_kappa":  # what the weighting coefficients do, below
+                    self.weighting_below = gui.add_markdown("", visible=False)
+                    members[name].append(self.weighting_below)
         members["Sensitivity"] += self.sensitivity.build_table(gui)
         members["Playground"] += self.playground.build_text(gui)
         self.views = PlotViews(members, DEFAULT_VIEW)
@@ -165,11 +168,11 @@ class CurvesPanel:
                 self._last_fx_mz = text
         if "Gxa_alpha" in curves.plots:  # the Combined view: G_xα, G_yκ taught
             s = self.view.session.snapshot()
-            text = weighting_markdown(curves.point, point_text,
-                                      combined_mode(s.tyre, s.settings))
-            if text != self._last_weighting:
-                self.weighting.content = text
-                self._last_weighting = text
+            parts = weighting_parts(curves.point, point_text,
+                                    combined_mode(s.tyre, s.settings))
+            if parts != self._last_weighting:
+                self.weighting.content, self.weighting_below.content = parts
+                self._last_weighting = parts
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
             parts = teaching_parts(curves.point, point_text)
             pressure = pressure_markdown(curves.point, params) if params is not None else ""
