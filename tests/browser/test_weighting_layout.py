@@ -1,0 +1,104 @@
+"""The Combined view's weighting construction in the page, and the layout at 1400×900:
+the blank band between the docked panels is no wider than viser's minimum 3-D canvas
+(and neutral: nothing drawn in it), and a view's table and plots are seen together."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from explorer.teaching import fmt
+from explorer.weighting_view import CURVATURE, FLOOR, NO_E, TOP, weighting_of
+from tests.browser.conftest import uplot_data, wait_for_uplot_change
+from tests.browser.test_curves_gui import _chart, _open_view, _wait_until
+
+expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
+
+MIN_CANVAS_PX = 120  # viser's client keeps at least this much 3-D canvas between docks
+SHADOW_PX = 16  # the two panels' drop shadows fade into the band (8 px each)
+BAND_LIMIT = MIN_CANVAS_PX + SHADOW_PX
+
+
+def _same(page_series, expected) -> None:
+    got = np.asarray([math.nan if v is None else v for v in page_series], dtype=float)
+    np.testing.assert_allclose(got, np.asarray(expected, dtype=float), rtol=1e-12,
+                               equal_nan=True)
+
+
+def test_the_weighting_construction_is_drawn_with_the_text_numbers(open_page):
+    page = open_page()
+    view = page.view
+    view.session.set_point(kappa=0.06, alpha=math.radians(2.0))
+    _open_view(page, "Combined")
+    curves = view.session.curves(plots=("Gxa_alpha", "Gyk_kappa"))
+    for key in ("Gxa_alpha", "Gyk_kappa"):
+        uuid = _chart(page, key)
+        page.wait_for_function("(id) => !!window.__viserTestpoints?.uplots?.[id]", arg=uuid,
+                               timeout=15_000)
+        plot = curves.plots[key]
+        labels = [s.label for s in plot.series]
+        assert {FLOOR, CURVATURE, NO_E, TOP} <= set(labels)
+        _wait_until(lambda uuid=uuid, plot=plot: len(uplot_data(page, uuid)[0]) == len(plot.x)
+                    and uplot_data(page, uuid)[0][0] == plot.x[0])
+        data = uplot_data(page, uuid)
+        if len(data) != len(plot.series) + 1:
+            data = wait_for_uplot_change(page, uuid, data)
+        assert len(data) == len(plot.series) + 1
+        _same(data[0], plot.x)
+        for s, drawn in zip(plot.series, data[1:], strict=True):
+            _same(drawn, s.y)
+        # The numbers of the table are those drawn: the floor and the top.
+        w = weighting_of(curves.point, key)
+        assert plot.series_named(FLOOR).y[0] == w.floor
+        row = page.locator("tr").filter(
+            has_text="G" + ("xα" if key == "Gxa_alpha" else "yκ")).first
+        expect(row).to_contain_text(fmt(w.floor), timeout=15_000)
+        expect(row).to_contain_text(fmt(w.top) + " at", timeout=15_000)
+        expect(row).to_contain_text(fmt(w.B))
+    # Table and both plots are on screen without scrolling.
+    viewport = page.viewport_size["height"]
+    table = page.get_by_text("floor cos(Cπ/2)/G", exact=False).first
+    assert table.bounding_box()["y"] + table.bounding_box()["height"] < viewport
+    overs = page.locator(".u-over").filter(visible=True)
+    assert overs.count() == 2
+    for i in range(2):
+        box = overs.nth(i).bounding_box()
+        assert box["y"] + box["height"] <= viewport, box
+    assert page.errors == []
+
+
+def _widest_blank_band(path, top: int, bottom: int) -> tuple[int, int]:
+    """(width, first column) of the widest run of columns that are plain background
+    (white, give or take the shadows' last shades) from ``top`` to ``bottom``."""
+    pixels = np.asarray(Image.open(path).convert("RGB"), dtype=int)[top:bottom]
+    blank = (pixels.min(axis=(0, 2)) >= 240) & (np.ptp(pixels, axis=(0, 2)) <= 15)
+    best, start, run_start = 0, 0, None
+    for x, b in enumerate([*blank, False]):
+        if b and run_start is None:
+            run_start = x
+        elif not b and run_start is not None:
+            if x - run_start > best:
+                best, start = x - run_start, run_start
+            run_start = None
+    return best, start
+
+
+@pytest.mark.parametrize("view_name", ["Forces", "Teaching"])
+def test_the_blank_band_between_the_panels_is_the_canvas_minimum(open_page, artifacts_dir,
+                                                                 view_name):
+    page = open_page()
+    _open_view(page, view_name)
+    page.wait_for_timeout(500)
+    path = artifacts_dir / f"layout_band_{view_name.lower()}.png"
+    page.screenshot(path=path)
+    viewport = page.viewport_size
+    assert (viewport["width"], viewport["height"]) == (1400, 900)
+    width, start = _widest_blank_band(path, 60, 880)
+    # viser keeps ≥ MIN_CANVAS_PX of canvas between docked panels: the band is that,
+    # neutral (white like the panels, no grid, no axes), and nothing wider.
+    assert MIN_CANVAS_PX - SHADOW_PX <= width <= BAND_LIMIT, (width, start)
+    assert 300 <= start <= 600, start  # between the control panel and the plots
+    assert page.errors == []
