@@ -178,6 +178,9 @@ class CurveSet:
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
     # The comparison tyre (B): its samples and outputs at the point (to cache), or None
     comparison_samples: tuple | None = field(default=None, repr=False)
+    # False: the baseline and comparison curves are those of an earlier operating point
+    # whose sweeps are the same (Session.curves(follow=True)); the complete set follows
+    complete: bool = True
 
     @property
     def comparison_point(self) -> Mapping[str, float]:

@@ -53,6 +53,7 @@ from explorer.compute import (
     OperatingPoint,
     Settings,
     baseline_key,
+    blocks_of,
     compute_curves,
     ranges_of,
 )
@@ -103,6 +104,28 @@ class SessionState:
     version: int
     comparison: object | None = None  # the comparison tyre (B), or None
     comparison_label: str = ""
+
+
+# A change of these inputs leaves every sweep but its own as it was (same x grids, same
+# block layout): the samples of the previous point then line up with the new curves.
+_SWEPT_BY = {"Fz": "load", "Vx": "speed", "gamma": "gamma", "p": ""}
+
+
+def _stale(cache: OrderedDict, key: tuple, plots: frozenset[str]):
+    """The newest samples in ``cache`` for the same tyre, settings and plots as ``key``
+    at an earlier point whose sweeps are those of ``key``'s point (see _SWEPT_BY), or
+    None. ``key`` is (tyre id, point, *settings, plots) as baseline_key makes it."""
+    point = key[1]
+    blocks = blocks_of(plots, point.kappa, point.alpha)[0]
+    for k in reversed(cache):
+        if k[0] != key[0] or k[2:] != key[2:]:
+            continue
+        old = k[1]
+        changed = [n for n in OperatingPoint.__dataclass_fields__
+                   if getattr(old, n) != getattr(point, n)]
+        if all(n in _SWEPT_BY and _SWEPT_BY[n] not in blocks for n in changed):
+            return cache[k]
+    return None
 
 
 class LatestOnly:
@@ -277,11 +300,18 @@ class Session:
 
     # -- curves ------------------------------------------------------------------------
     def curves(self, state: SessionState | None = None,
-               plots: Collection[str] | None = None) -> CurveSet:
+               plots: Collection[str] | None = None, *, follow: bool = False) -> CurveSet:
         """The plots ``plots`` (keys; default every plot) for ``state`` (default: now).
 
         The baseline part is cached (for the last BASELINE_CACHE points, settings and
-        plot sets of the same baseline tyre)."""
+        plot sets of the same baseline tyre).
+
+        ``follow``: the baseline and comparison curves may follow (the GUI's fast path:
+        the edited tyre's curves are the ones being tuned). When they are not cached for
+        this point but are for an earlier one whose sweeps are the same (only F_z, V_x, γ
+        or p differ, and none of the plots sweeps that input), those are used and the
+        result says ``complete=False``; nothing of it is cached, and the caller draws the
+        complete set next (:meth:`curves` without ``follow``)."""
         s = state or self.snapshot()
         wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
         key = baseline_key(s.point, s.settings, s.baseline, wanted)
@@ -294,10 +324,23 @@ class Session:
         comp_key = (id(s.comparison), *key[1:]) if s.comparison is not None else None
         with self._lock:
             comp_cached = self._comparison_cache.get(comp_key) if comp_key else None
+            complete = True
+            if follow and ((cached is None and s.tyre is not s.baseline)
+                           or (comp_key is not None and comp_cached is None)):
+                stale_base = cached if cached is not None or s.tyre is s.baseline \
+                    else _stale(cache, key, wanted)
+                stale_comp = comp_cached if comp_key is None or comp_cached is not None \
+                    else _stale(self._comparison_cache, comp_key, wanted)
+                usable = ((stale_base is not None or s.tyre is s.baseline)
+                          and (comp_key is None or stale_comp is not None))
+                if usable:
+                    cached, comp_cached, complete = stale_base, stale_comp, False
         result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
                                 baseline_samples=cached, comparison=s.comparison,
                                 comparison_label=s.comparison_label,
                                 comparison_samples=comp_cached)
+        if not complete:
+            return replace(result, complete=False)
         with self._lock:
             if self._baseline_cache_of is s.baseline:
                 cache[key] = result.baseline_samples

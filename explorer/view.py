@@ -305,16 +305,25 @@ class TabView:
         event_time = self._event_time or start
         state = self.session.snapshot()
         panel = self.curves_panel
-        curves = self.session.curves(state, plots=panel.plots)
+        # The edited tyre's curves first: the baseline and comparison (B) may follow (they
+        # are those of the previous point, as long as its sweeps are the same; see
+        # Session.curves), so a slider moved with B on costs one evaluation here.
+        curves = self.session.curves(state, plots=panel.plots, follow=True)
         computed = time.perf_counter()
         with self.gui_lock, self.client.atomic():
             switched = panel.update(curves)
-            if switched:  # a new view: shown together with its fresh data and text
+            if switched and curves.complete:  # a new view: with its data and text
                 self._draw_text(state, curves)
         self.client.flush()
         if self.timings is not None:
             self.timings.add(event_time, start, computed, time.perf_counter(),
                              time.thread_time() - cpu_start)
+        if not curves.complete:  # the complete set next, then the text
+            if self._loop is not None and _running_loop() is self._loop:
+                self._loop.call_soon(self._render_complete, state)
+            else:
+                self._render_complete(state)
+            return
         if switched:
             return
         # On the event loop, the text waits for the loop's next turn, so that the plot
@@ -323,6 +332,20 @@ class TabView:
             self._loop.call_soon(self._render_text, state, curves)
         else:
             self._render_text(state, curves)
+
+    def _render_complete(self, state) -> None:
+        """After a fast redraw (complete=False): the baseline and comparison for the
+        point too, then the text, unless a newer change is drawn anyway."""
+        try:
+            if self.session.snapshot().version != state.version:
+                return  # a newer redraw is coming (it completes itself)
+            curves = self.session.curves(state, plots=self.curves_panel.plots)
+            with self.gui_lock, self.client.atomic():
+                self.curves_panel.update(curves)
+                self._draw_text(state, curves)
+            self.client.flush()
+        except Exception as err:  # e.g. the tab closed meanwhile
+            log.error("redraw failed: %s: %s", type(err).__name__, err)
 
     def _render_text(self, state, curves) -> None:
         try:

@@ -20,6 +20,9 @@ for the operating-point slider (Fz) with the default curves. The λ slider (LMUY
 load + camber families, a comparison tyre (B) and the Sensitivity view's fan are measured
 too and reported against the same targets (the fan may take the browser's budget).
 
+``gui_latency.py --b-and-fan [TYRE.tir]``: only issue 14's cases (comparison tyre B and
+the sensitivity fan: :func:`_run_b_and_fan`).
+
 ``gui_latency.py [TYRE.tir ...]``: the tyres to load (default: the explorer's default
 tyre, then the MF-Tyre 6.1 example of ../shared/tyre-files/tir6 when it is there, issue
 12); for a model with inflation pressure the pressure slider and the pressure family are
@@ -277,9 +280,64 @@ def _run(tyre: Path | None) -> None:
     print()
 
 
+def _run_b_and_fan(tyre: Path | None) -> None:
+    """Issue 14's cases: a comparison tyre (B) on every plot and the Sensitivity view's
+    fan, for the main curves (Fz and λμy sliders on the Forces view: server ≤ 5 ms p95,
+    browser ≤ 150 ms p95) and for the fan itself (it may take the browser's budget). The
+    fan is a plot of its own view: computed only while that view is on screen, so on the
+    Forces view it costs the main curves nothing."""
+    from playwright.sync_api import sync_playwright
+
+    server = Server(tyre)
+    try:
+        with sync_playwright() as p:
+            context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
+            page = context.new_page()
+            page.goto(server.url)
+            page.wait_for_function(
+                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
+                timeout=30_000)
+            time.sleep(1.0)
+            dismiss_notifications(page)
+            forces = ["Fy_alpha", "Fx_kappa"]
+            name = tyre.name if tyre else "the default tyre"
+            print(f"GUI latency with a comparison tyre (B) and the sensitivity fan, {name}, "
+                  f"{CHANGES} slider changes each; load average {os.getloadavg()[0]:.1f} on "
+                  f"{os.cpu_count()} cores\n")
+            server.ask("compare")
+            time.sleep(1.0)
+            # The fan was on screen once (its view opened and left): it is not computed
+            # again for the main curves.
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
+            time.sleep(1.5)
+            page.get_by_role("button", name="Forces", exact=True).first.click()
+            time.sleep(1.0)
+            _report("B + fan: Fz slider, main curves (Forces view, B drawn)",
+                    *_measure(page, server, "Fz (N)", forces))
+            page.get_by_role("tab", name="Scaling λ", exact=True).first.click()
+            time.sleep(0.5)
+            _report("B + fan: LMUY slider, main curves (Forces view, B drawn)",
+                    *_measure(page, server, "λμy (LMUY)", ["Fy_alpha"], key="ArrowLeft"))
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
+            time.sleep(1.5)
+            _report("B + fan: LMUY slider on the Sensitivity view (the fan follows)",
+                    *_measure(page, server, "λμy (LMUY)", ["sens"], key="ArrowRight"))
+            page.get_by_role("tab", name="Inputs", exact=True).first.click()
+            time.sleep(0.5)
+            _report("B + fan: Fz slider on the Sensitivity view (the fan follows)",
+                    *_measure(page, server, "Fz (N)", ["sens"], key="ArrowLeft"))
+            context.close()
+    finally:
+        server.close()
+    print()
+
+
 def main() -> int:
     if not CHROMIUM.exists():
         print(f"skipped: {CHROMIUM} is absent (make chromium)")
+        return 0
+    if sys.argv[1:2] == ["--b-and-fan"]:  # issue 14's cases only
+        _run_b_and_fan(Path(sys.argv[2]) if len(sys.argv) > 2 else None)
         return 0
     tyres: list[Path | None] = [Path(a) for a in sys.argv[1:]]
     if not tyres:
@@ -290,6 +348,7 @@ def main() -> int:
             print(f"(MF 6.x run skipped: {MF61_EXAMPLE} is absent)")
     for tyre in tyres:
         _run(tyre)
+    _run_b_and_fan(tyres[0])
     return 0
 
 

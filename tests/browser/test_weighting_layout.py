@@ -102,3 +102,54 @@ def test_the_blank_band_between_the_panels_is_the_canvas_minimum(open_page, arti
     assert MIN_CANVAS_PX - SHADOW_PX <= width <= BAND_LIMIT, (width, start)
     assert 300 <= start <= 600, start  # between the control panel and the plots
     assert page.errors == []
+
+
+def _settle(page, view) -> None:
+    """Let the server's redraw and text reach the page (wait on its state, then paint)."""
+    view.request_redraw()
+    _wait_until(lambda: not view.session.redraw.pending)
+    page.wait_for_timeout(1200)
+
+
+def test_readme_screenshots_of_the_views(open_page, artifacts_dir):
+    """The README's screenshots (static/screenshot-*.png are copies of these): each view
+    at a point where its construction shows, taken from the running app."""
+    from pathlib import Path
+
+    from tests.conftest import PRESETS
+
+    page = open_page()
+    view = page.view
+    s = view.session
+
+    def shoot(name: str, view_name: str) -> None:
+        _open_view(page, view_name)
+        _settle(page, view)
+        page.screenshot(path=artifacts_dir / f"readme-{name}.png")
+
+    # Curves: two edits frozen as B, one more edit on A, at α = 4°, κ = 0.03.
+    with view.gui_lock:
+        s.set_point(alpha=math.radians(4.0), kappa=0.03)
+        view.inputs.sync_sliders()
+    s.edit_many({"LMUY": 0.85, "LKY": 1.1})
+    s.freeze_comparison()
+    s.edit("LMUY", 0.95)
+    view.comparison.refresh()
+    view.edits_changed()
+    shoot("curves", "Forces")
+    shoot("weighting", "Combined")
+    shoot("fxmz", "Fx0 & Mz")
+    shoot("friction", "Friction")
+    shoot("transient", "Transient")
+    shoot("sensitivity", "Sensitivity")
+    shoot("playground", "Playground")
+    # Teaching: MF-MCTyre at γ = 40°, where the camber phase moves the slope.
+    s.clear_comparison()
+    s.load_path(Path(PRESETS) / "tyres" / "mfmc_120_70R17_front.tir")
+    view.tyre_changed(rebuild=True)
+    view.comparison.refresh()
+    with view.gui_lock:
+        s.set_point(gamma=math.radians(40.0), alpha=0.0, kappa=0.0)
+        view.inputs.sync_sliders()
+    shoot("teaching", "Teaching")
+    assert page.errors == []
