@@ -56,9 +56,10 @@ PLOT_SPECS: Mapping[str, PlotSpec] = MappingProxyType({
                       "Vx (m/s)", "My (N·m)"),
     # Combined: the weighting functions, with their construction (explorer.weighting_view)
     "Gxa_alpha": PlotSpec("Combined", WEIGHTING_ASPECT, "alpha", "Gxa",
-                          "Weighting Gxα–α (64): Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
+                          "Weighting Gxα–α at the point's κ: Fx = Fx0·Gxα", "α (deg)", "Gxα (–)"),
     "Gyk_kappa": PlotSpec("Combined", WEIGHTING_ASPECT, "kappa", "Gyk",
-                          "Weighting Gyκ–κ (75): Fy = Fy0·Gyκ + SVyκ", "κ (–)", "Gyκ (–)"),
+                          "Weighting Gyκ–κ at the point's α: Fy = Fy0·Gyκ + SVyκ", "κ (–)",
+                          "Gyκ (–)"),
     # Friction: Fy–Fx with κ sweeping at constant α, and α sweeping at constant κ
     "Fy_Fx": PlotSpec("Friction", PAIR_ASPECT, "ellipse"),
     "Fy_Fx_alpha": PlotSpec("Friction", PAIR_ASPECT, "ellipse_a"),
