@@ -137,14 +137,24 @@ def test_readme_screenshots_of_the_views(open_page, artifacts_dir):
     view.comparison.refresh()
     view.edits_changed()
     shoot("curves", "Forces")
-    shoot("weighting", "Combined")
     shoot("fxmz", "Fx0 & Mz")
     shoot("friction", "Friction")
     shoot("transient", "Transient")
     shoot("sensitivity", "Sensitivity")
     shoot("playground", "Playground")
-    # Teaching: MF-MCTyre at γ = 40°, where the camber phase moves the slope.
+    # Weighting: the MF-Tyre 6.1 example (its E_xα, E_yκ are not 0, unlike the presets').
     s.clear_comparison()
+    mf61 = Path(__file__).resolve().parents[3] / "shared" / "tyre-files" / "tir6" / \
+        "mfeval_mf61_example_pressure_turnslip_crlf.tir"
+    if mf61.exists():
+        s.load_path(mf61)
+        view.tyre_changed(rebuild=True)
+        view.comparison.refresh()
+        with view.gui_lock:
+            s.set_point(alpha=math.radians(4.0), kappa=0.05)
+            view.inputs.sync_sliders()
+    shoot("weighting", "Combined")
+    # Teaching: MF-MCTyre at γ = 40°, where the camber phase moves the slope.
     s.load_path(Path(PRESETS) / "tyres" / "mfmc_120_70R17_front.tir")
     view.tyre_changed(rebuild=True)
     view.comparison.refresh()
