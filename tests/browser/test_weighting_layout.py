@@ -13,7 +13,8 @@ from PIL import Image
 from explorer.teaching import fmt
 from explorer.weighting_view import CURVATURE, FLOOR, NO_E, TOP, weighting_of
 from tests.browser.conftest import uplot_data, wait_for_uplot_change
-from tests.browser.test_curves_gui import _chart, _open_view, _wait_until
+from tests.browser.test_curves_gui import _chart, _open_view
+from tests.waiting import gui_settled, wait_until
 
 expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
 
@@ -41,8 +42,9 @@ def test_the_weighting_construction_is_drawn_with_the_text_numbers(open_page):
         plot = curves.plots[key]
         labels = [s.label for s in plot.series]
         assert {FLOOR, CURVATURE, NO_E, TOP} <= set(labels)
-        _wait_until(lambda uuid=uuid, plot=plot: len(uplot_data(page, uuid)[0]) == len(plot.x)
-                    and uplot_data(page, uuid)[0][0] == plot.x[0])
+        wait_until(lambda uuid=uuid, plot=plot: len(uplot_data(page, uuid)[0]) == len(plot.x)
+                   and uplot_data(page, uuid)[0][0] == plot.x[0],
+                   what=f"the page to draw {key} on the session's grid")
         data = uplot_data(page, uuid)
         if len(data) != len(plot.series) + 1:
             data = wait_for_uplot_change(page, uuid, data)
@@ -107,8 +109,8 @@ def test_the_blank_band_between_the_panels_is_the_canvas_minimum(open_page, arti
 def _settle(page, view) -> None:
     """Let the server's redraw and text reach the page (wait on its state, then paint)."""
     view.request_redraw()
-    _wait_until(lambda: not view.session.redraw.pending)
-    page.wait_for_timeout(1200)
+    gui_settled(view)
+    page.wait_for_timeout(1200)  # paint (a screenshot, not an assertion, waits on it)
 
 
 def test_readme_screenshots_of_the_views(open_page, artifacts_dir):
