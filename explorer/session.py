@@ -23,7 +23,11 @@ session's lock, and readers take a consistent :meth:`snapshot`.
 Undo / redo: every change of the edit set (edit, reset, undo, redo) is one step of
 :meth:`Session.undo` / :meth:`Session.redo`; the steps of one slider drag (the same keys
 changed again within UNDO_MERGE_SECONDS) are one step; so are all the changes inside
-``with session.one_step():`` (a fit's progress updates and its result). Loading another
+``with session.one_step():`` (a fit's progress updates and its result). A fit's step is
+*exclusive* (``one_step(exclusive="a fit")``): while it runs, edits from any other thread are
+refused (:class:`EditsLockedError`), since the fit works on the tyre as it was when it started
+and its step would otherwise swallow them (Undo would take them back with the fit; Redo
+would put the fit back without them). Loading another
 tyre starts a new history (the GUI asks before it discards edits); a model switch keeps
 the edits and their history.
 
@@ -50,6 +54,7 @@ from explorer.compute import (
     OperatingPoint,
     Settings,
     baseline_key,
+    blocks_of,
     compute_curves,
     ranges_of,
 )
@@ -64,6 +69,10 @@ if TYPE_CHECKING:
     Samples = Mapping[str, Mapping[str, np.ndarray]]  # CurveSet.baseline_samples
 
 log = logging.getLogger(__name__)
+
+class EditsLockedError(ValueError):
+    """An edit refused because an exclusive step (a running fit) owns the edit set."""
+
 
 MAX_UPLOAD_BYTES = 5 * 2**20  # 5 MiB: larger uploads are refused (issue 4: 5 MB)
 
@@ -101,6 +110,28 @@ class SessionState:
     version: int
     comparison: object | None = None  # the comparison tyre (B), or None
     comparison_label: str = ""
+
+
+# A change of these inputs leaves every sweep but its own as it was (same x grids, same
+# block layout): the samples of the previous point then line up with the new curves.
+_SWEPT_BY = {"Fz": "load", "Vx": "speed", "gamma": "gamma", "p": ""}
+
+
+def _stale(cache: OrderedDict, key: tuple, plots: frozenset[str]):
+    """The newest samples in ``cache`` for the same tyre, settings and plots as ``key``
+    at an earlier point whose sweeps are those of ``key``'s point (see _SWEPT_BY), or
+    None. ``key`` is (tyre id, point, *settings, plots) as baseline_key makes it."""
+    point = key[1]
+    blocks = blocks_of(plots, point.kappa, point.alpha)[0]
+    for k in reversed(cache):
+        if k[0] != key[0] or k[2:] != key[2:]:
+            continue
+        old = k[1]
+        changed = [n for n in OperatingPoint.__dataclass_fields__
+                   if getattr(old, n) != getattr(point, n)]
+        if all(n in _SWEPT_BY and _SWEPT_BY[n] not in blocks for n in changed):
+            return cache[k]
+    return None
 
 
 class LatestOnly:
@@ -185,6 +216,8 @@ class Session:
         # tyre replaced the history it belonged to).
         self._step_depth = 0
         self._step_before: dict[str, float] | None = None
+        # The thread of an exclusive step (a fit) and what it is, for the refusal's text
+        self._step_owner: tuple[int, str] | None = None
         self.clock: Callable[[], float] = time.monotonic
 
     # -- construction ------------------------------------------------------------------
@@ -273,11 +306,18 @@ class Session:
 
     # -- curves ------------------------------------------------------------------------
     def curves(self, state: SessionState | None = None,
-               plots: Collection[str] | None = None) -> CurveSet:
+               plots: Collection[str] | None = None, *, follow: bool = False) -> CurveSet:
         """The plots ``plots`` (keys; default every plot) for ``state`` (default: now).
 
         The baseline part is cached (for the last BASELINE_CACHE points, settings and
-        plot sets of the same baseline tyre)."""
+        plot sets of the same baseline tyre).
+
+        ``follow``: the baseline and comparison curves may follow (the GUI's fast path:
+        the edited tyre's curves are the ones being tuned). When they are not cached for
+        this point but are for an earlier one whose sweeps are the same (only F_z, V_x, γ
+        or p differ, and none of the plots sweeps that input), those are used and the
+        result says ``complete=False``; nothing of it is cached, and the caller draws the
+        complete set next (:meth:`curves` without ``follow``)."""
         s = state or self.snapshot()
         wanted = frozenset(DEFAULT_PLOTS if plots is None else plots)
         key = baseline_key(s.point, s.settings, s.baseline, wanted)
@@ -290,10 +330,23 @@ class Session:
         comp_key = (id(s.comparison), *key[1:]) if s.comparison is not None else None
         with self._lock:
             comp_cached = self._comparison_cache.get(comp_key) if comp_key else None
+            complete = True
+            if follow and ((cached is None and s.tyre is not s.baseline)
+                           or (comp_key is not None and comp_cached is None)):
+                stale_base = cached if cached is not None or s.tyre is s.baseline \
+                    else _stale(cache, key, wanted)
+                stale_comp = comp_cached if comp_key is None or comp_cached is not None \
+                    else _stale(self._comparison_cache, comp_key, wanted)
+                usable = ((stale_base is not None or s.tyre is s.baseline)
+                          and (comp_key is None or stale_comp is not None))
+                if usable:
+                    cached, comp_cached, complete = stale_base, stale_comp, False
         result = compute_curves(s.tyre, s.baseline, s.point, s.settings, plots=wanted,
                                 baseline_samples=cached, comparison=s.comparison,
                                 comparison_label=s.comparison_label,
                                 comparison_samples=comp_cached)
+        if not complete:
+            return replace(result, complete=False)
         with self._lock:
             if self._baseline_cache_of is s.baseline:
                 cache[key] = result.baseline_samples
@@ -390,6 +443,7 @@ class Session:
 
     def edit_many(self, edits: dict[str, float]) -> None:
         with self._lock:
+            self._check_unlocked()
             merged = dict(self._edits)
             for key, value in edits.items():
                 name = key.strip().upper()
@@ -403,6 +457,7 @@ class Session:
     def reset(self, keys: Iterable[str] | None = None) -> None:
         """Undo the edits of ``keys`` (all edits when None)."""
         with self._lock:
+            self._check_unlocked()
             if keys is None:
                 merged: dict[str, float] = {}
             else:
@@ -427,26 +482,48 @@ class Session:
             self._record(before, merged)
 
     @contextlib.contextmanager
-    def one_step(self):
+    def one_step(self, *, exclusive: str = ""):
         """The edit changes made inside are ONE undo step (from the edit set at entry to
         the one at exit): a fit's many progress updates undo at once. Undo and redo are
-        refused inside (the next update would overwrite them); nests."""
+        refused inside (the next update would overwrite them); nests.
+
+        ``exclusive`` (what runs, e.g. "a fit"): only this thread may change the edits
+        until the step ends; an edit or reset from another thread raises
+        :class:`EditsLockedError` (said in the tab), so it never becomes part of the step."""
         with self._lock:
+            self._check_unlocked()
             self._step_depth += 1
             if self._step_depth == 1:
                 self._step_before = dict(self._edits)
+                if exclusive:
+                    self._step_owner = (threading.get_ident(), exclusive)
         try:
             yield self
         finally:
             with self._lock:
                 self._step_depth -= 1
                 if self._step_depth == 0:
+                    self._step_owner = None
                     before, self._step_before = self._step_before, None
                     if before is not None and before != self._edits:
                         self._undo.append(before)
                         del self._undo[:-UNDO_DEPTH]
                         self._redo.clear()
                     self._last_change = None  # the next edit is a step of its own
+
+    def _check_unlocked(self) -> None:
+        """Raise EditsLockedError if an exclusive step of another thread owns the edits."""
+        owner = self._step_owner
+        if owner is not None and owner[0] != threading.get_ident():
+            raise EditsLockedError(f"{owner[1]} is running: edits are locked until it ends (it "
+                              "works on the tyre as it was when it started; Cancel it to "
+                              "edit)")
+
+    @property
+    def edits_locked(self) -> str:
+        """What holds the edits (e.g. "a fit"), or "" when they are free."""
+        owner = self._step_owner
+        return owner[1] if owner is not None else ""
 
     @property
     def in_step(self) -> bool:
