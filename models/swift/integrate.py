@@ -87,24 +87,27 @@ def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray,
     y = np.asarray(y, dtype=float)
     n = y.size
     steps = 1e-6 * (_SCALE[:n] + np.abs(y))
-    A = np.zeros((n, n))
-    f0 = None if central else np.asarray(rhs(t, y.tolist()))
+    h = steps.tolist()
+    base = y.tolist()
     skip = set(frozen)
-    for i in range(n):
-        if i in skip:
-            continue
-        up = y.copy()
-        up[i] += steps[i]
-        if central:
-            down = y.copy()
-            down[i] -= steps[i]
-            A[:, i] = (np.asarray(rhs(t, up.tolist())) - np.asarray(rhs(t, down.tolist()))) / (
-                2.0 * steps[i])
-        else:
-            A[:, i] = (np.asarray(rhs(t, up.tolist())) - f0) / steps[i]
-    for i in skip:
-        A[i, :] = 0.0
-    return A
+    moved = [i for i in range(n) if i not in skip]
+    up = np.zeros((n, n))  # row i: f at y + h_i·e_i (the right-hand side takes lists)
+    for i in moved:
+        probe = base.copy()
+        probe[i] += h[i]
+        up[i] = rhs(t, probe)
+    if central:
+        down = np.zeros((n, n))
+        for i in moved:
+            probe = base.copy()
+            probe[i] -= h[i]
+            down[i] = rhs(t, probe)
+        A = ((up - down) / (2.0 * steps)[:, None]).T
+    else:
+        A = ((up - np.asarray(rhs(t, base))) / steps[:, None]).T
+    A[:, sorted(skip)] = 0.0
+    A[sorted(skip), :] = 0.0
+    return np.ascontiguousarray(A)
 
 
 def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -202,7 +205,7 @@ class Integrator:
         s_lo, s_hi = A_RELAXATION_BAND
         inv_tol = 1.0 / (ERROR_SCALE * _SCALE)
         y = np.asarray(y0, dtype=float).copy()
-        ys = y.tolist()
+        ys = y.tolist()  # the state as floats, for the right-hand side
         times = np.empty(n_out)
         states = np.empty((n_out, len(STATES)))
         outputs = np.empty((n_out, len(OUTPUTS)))
@@ -267,32 +270,33 @@ class Integrator:
                 # the last corrections were negligible: exponential Euler alone
                 P1, _ = self._step_matrices(lvl)
                 units = long_units if lvl < 0 else fine >> lvl
-                y_new = y + P1 @ fn
+                y = y + P1.dot(fn)  # (ndarray.dot: the same product as @, less overhead)
                 quiet -= 1
                 self.single_stage += 1
             else:
                 while True:
                     P1, QP2 = self._step_matrices(lvl)
                     units = long_units if lvl < 0 else fine >> lvl
-                    a = y + P1 @ fn
+                    a = y + P1.dot(fn)
                     fa = rhs(t + units * unit, a.tolist())
-                    y_new = y + QP2 @ asarray(f + fa)
+                    y_new = y + QP2.dot(asarray(f + fa))
                     if lvl >= deepest:
                         break
-                    a -= y_new  # the ETD2RK correction, against exponential Euler
-                    a *= inv_tol
-                    err = max(a.max(), -a.min())
+                    # the ETD2RK correction (against exponential Euler) in tolerances
+                    # (max and min of a list: cheaper than two numpy reductions)
+                    d = ((a - y_new) * inv_tol).tolist()
+                    err = max(max(d), -min(d))
                     if err <= 1.0:
                         if err < QUIET_FRACTION and lvl < 0:
                             quiet = QUIET_STEPS
                         break
                     self.rejected += 1
                     lvl = lvl + 1 if lvl >= 0 else 0
+                y = y_new
             last = lvl
             depth = max(lvl, 0)
             self.steps += 1
             self.long_steps += lvl < 0
-            y = y_new
             n += units
             ys = y.tolist()
             if not isfinite(sum(ys)):
