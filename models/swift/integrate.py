@@ -82,15 +82,21 @@ def step_size(speed: float, output_interval: float) -> float:
 
 
 def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray, *,
-                       frozen: Sequence[int] = (), central: bool = False) -> np.ndarray:
-    """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero."""
+                       frozen: Sequence[int] = (), central: bool = False,
+                       f0: Sequence[float] | None = None) -> np.ndarray:
+    """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero.
+
+    ``f0``: ``rhs(t, y)`` when the caller has it already (forward differences).
+    """
     y = np.asarray(y, dtype=float)
     n = y.size
     steps = 1e-6 * (_SCALE[:n] + np.abs(y))
     h = steps.tolist()
     base = y.tolist()
-    skip = set(frozen)
+    skip = sorted(set(frozen))
     moved = [i for i in range(n) if i not in skip]
+    if not central and f0 is None:
+        f0 = rhs(t, base)
     up = np.zeros((n, n))  # row i: f at y + h_i·e_i (the right-hand side takes lists)
     for i in moved:
         probe = base.copy()
@@ -104,9 +110,9 @@ def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray,
             down[i] = rhs(t, probe)
         A = ((up - down) / (2.0 * steps)[:, None]).T
     else:
-        A = ((up - np.asarray(rhs(t, base))) / steps[:, None]).T
-    A[:, sorted(skip)] = 0.0
-    A[sorted(skip), :] = 0.0
+        A = ((up - np.asarray(f0)) / steps[:, None]).T
+    A[:, skip] = 0.0
+    A[skip, :] = 0.0
     return np.ascontiguousarray(A)
 
 
@@ -123,19 +129,21 @@ def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.nd
     Z = hs * A
     eye = np.eye(n)
     # φ1(Z) = Σ Z^k/(k+1)!, φ2(Z) = Σ Z^k/(k+2)!  (‖Z‖ ≤ 1/2: 14 terms reach 1e-17)
+    # (ndarray.dot and in-place sums: the same arithmetic as @ and +, fewer temporaries)
     term = eye.copy()
     phi1 = eye.copy()
     phi2 = eye / 2.0
+    scaled = np.empty_like(eye)
     for k in range(1, 15):
-        term = term @ Z
-        phi1 = phi1 + term / math.factorial(k + 1)
-        phi2 = phi2 + term / math.factorial(k + 2)
-    E = eye + Z @ phi1
+        term = term.dot(Z)
+        phi1 += np.divide(term, math.factorial(k + 1), out=scaled)
+        phi2 += np.divide(term, math.factorial(k + 2), out=scaled)
+    E = eye + Z.dot(phi1)
     P1, P2 = hs * phi1, hs * phi2  # h·φ(hA) at the small step
     for _ in range(s):
-        P2 = P2 + (P1 @ P1) / (2.0 * hs)
-        P1 = P1 @ (E + eye)
-        E = E @ E
+        P2 += P1.dot(P1) / (2.0 * hs)
+        P1 = P1.dot(E + eye)
+        E = E.dot(E)
         hs *= 2.0
     return E, P1, P2
 
@@ -174,10 +182,12 @@ class Integrator:
             found = self._matrices[level] = (P1, np.hstack([Q, P2]))
         return found
 
-    def update_matrix(self, t: float, y: Sequence[float]) -> None:
-        """Rebuild A at (t, y); the step matrices follow on demand."""
+    def update_matrix(self, t: float, y: Sequence[float],
+                      f: Sequence[float] | None = None) -> None:
+        """Rebuild A at (t, y) (``f``: the right-hand side there, if known); the step
+        matrices follow on demand."""
         model = self.model
-        self._A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
+        self._A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen(), f0=f)
         self._matrices = {}
         self._at = (model.probe[0], model.probe[3])
         self.jacobian_updates += 1
@@ -206,9 +216,10 @@ class Integrator:
         inv_tol = 1.0 / (ERROR_SCALE * _SCALE)
         y = np.asarray(y0, dtype=float).copy()
         ys = y.tolist()  # the state as floats, for the right-hand side
-        times = np.empty(n_out)
-        states = np.empty((n_out, len(STATES)))
-        outputs = np.empty((n_out, len(OUTPUTS)))
+        # the samples, collected as lists (cheaper than writing array rows one by one)
+        times: list[float] = []
+        states: list[list[float]] = []
+        outputs: list[list[float]] = []
         out = [0.0] * len(OUTPUTS)
         hits = model.guard_hits
         hits[:] = [False] * len(hits)  # marks left by the steady-state search
@@ -228,6 +239,8 @@ class Integrator:
         depth = 0  # present halving depth; relaxes back one level per accepted step
         quiet = 0  # steps that may leave out the second stage (see QUIET_FRACTION)
         last = 0  # level of the previous step
+        steps = long_steps = rejected = single_stage = 0
+        matrices = self._matrices  # the step matrices of the present A (by level)
         while True:
             t = t0 + n * unit
             record = out if n % out_units == 0 else None
@@ -243,12 +256,13 @@ class Integrator:
             Fa, sa = self._at  # is A stale? (inline for speed)
             if (Fa != Fa or (Fn > 0.0) != (Fa > 0.0) or abs(Fn - Fa) > rel * Fa + absolute
                     or not sa * s_lo < sigma < sa * s_hi):
-                self.update_matrix(t, ys)
+                self.update_matrix(t, ys, f)
+                matrices = self._matrices
                 quiet = 0
             if record is not None:
-                times[k] = t
-                states[k] = ys
-                outputs[k] = out
+                times.append(t)
+                states.append(ys)  # (a new list every step)
+                outputs.append(out.copy())
                 if True in hits:
                     masks[k] = sum(1 << i for i, hit in enumerate(hits) if hit)
                     hits[:] = [False] * len(hits)
@@ -268,14 +282,14 @@ class Integrator:
                     lvl = -1
             if quiet and lvl == last == -1:
                 # the last corrections were negligible: exponential Euler alone
-                P1, _ = self._step_matrices(lvl)
+                P1, _ = matrices.get(lvl) or self._step_matrices(lvl)
                 units = long_units if lvl < 0 else fine >> lvl
                 y = y + P1.dot(fn)  # (ndarray.dot: the same product as @, less overhead)
                 quiet -= 1
-                self.single_stage += 1
+                single_stage += 1
             else:
                 while True:
-                    P1, QP2 = self._step_matrices(lvl)
+                    P1, QP2 = matrices.get(lvl) or self._step_matrices(lvl)
                     units = long_units if lvl < 0 else fine >> lvl
                     a = y + P1.dot(fn)
                     fa = rhs(t + units * unit, a.tolist())
@@ -290,19 +304,24 @@ class Integrator:
                         if err < QUIET_FRACTION and lvl < 0:
                             quiet = QUIET_STEPS
                         break
-                    self.rejected += 1
+                    rejected += 1
                     lvl = lvl + 1 if lvl >= 0 else 0
                 y = y_new
             last = lvl
-            depth = max(lvl, 0)
-            self.steps += 1
-            self.long_steps += lvl < 0
+            depth = lvl if lvl > 0 else 0
+            steps += 1
+            if lvl < 0:
+                long_steps += 1
             n += units
             ys = y.tolist()
             if not isfinite(sum(ys)):
                 raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")
+        self.steps += steps
+        self.long_steps += long_steps
+        self.rejected += rejected
+        self.single_stage += single_stage
         self.guard_masks = masks
-        return times, states, outputs
+        return np.array(times), np.array(states), np.array(outputs)
 
 
 def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float = 0.0, *,
@@ -322,8 +341,9 @@ def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float =
     for _ in range(max_iter):
         rhs(t, y.tolist())
         slip.refresh(probe[0], probe[1], probe[2])
-        f = np.asarray(rhs(t, y.tolist()))[free]
-        A = numerical_jacobian(rhs, t, y, frozen=sorted(held))[np.ix_(free, free)]
+        f_all = rhs(t, y.tolist())
+        f = np.asarray(f_all)[free]
+        A = numerical_jacobian(rhs, t, y, frozen=sorted(held), f0=f_all)[np.ix_(free, free)]
         step = np.linalg.lstsq(A * scale, -f, rcond=1e-12)[0] * scale
         # damp steps that would move a deflection by more than 5 mm at once
         limit = np.max(np.abs(step) / (5.0 * scale))

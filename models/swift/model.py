@@ -62,16 +62,13 @@ from models.swift.contact import (
     ADHESION_MIN,
     CONTACT_ROOT_BLEND,
     contact_damping_time,
-    contact_length_rate,
-    half_contact_length_scalar,
 )
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
-from models.swift.road import BasicCurveGrid, follower_spacing
+from models.swift.road import MIN_FOLLOWER_SPACING, BasicCurveGrid
 from models.swift.slip import SlipForces
 from models.swift.vertical import (
     MAX_SERIES_STIFFNESS_RATIO,
-    free_radius_of_spin,
     with_bottoming,
 )
 
@@ -264,6 +261,8 @@ def _make_rhs(model: SwiftModel):
     settled_load = CONTACT_LENGTH_LOAD == "settled"
     hits = model.guard_hits  # marks of the guards that acted (models.swift.guards)
     blend_load = CONTACT_ROOT_BLEND * Fz0
+    sqrt_blend = math.sqrt(CONTACT_ROOT_BLEND)
+    min_spacing = MIN_FOLLOWER_SPACING
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -282,7 +281,9 @@ def _make_rhs(model: SwiftModel):
          rby, rbg, rbp, vby, vbg, vbp, rry, rrp, vry, vrp, zy) = y
         # -- effective road under the belt centre: two-point follower (notes 6–7, (227)) ---
         xb = x0 + V * t + rbx
-        spacing = follower_spacing(af, q_limp1, q_limp2)
+        spacing = 2.0 * (q_limp1 * af + q_limp2 * af * af)  # road.follower_spacing (227)
+        if spacing < min_spacing:
+            spacing = min_spacing
         zr, sr = basic(xb - 0.5 * spacing)
         zf, sf = basic(xb + 0.5 * spacing)
         w = 0.5 * (zr + zf)
@@ -298,7 +299,7 @@ def _make_rhs(model: SwiftModel):
         Rlb = (z_axle + rbz - w) * cb  # belt centre to the plane
         Rl = Rlb - rbn  # rim centre to the plane: (z_axle − w)·cos β + ρbx·sin β
         om = Om / Omega0  # Ω̄
-        R_om = free_radius_of_spin(om, q_re0, q_v1, R0)  # (217)–(218)
+        R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218), vertical.free_radius_of_spin
         rho_z = R_om - Rl  # (219)
         # -- belt springs (208)–(213), ring.belt_stiffness at the belt-load deflection ----
         rho_b = sqrt(rbx * rbx + rbz * rbz)
@@ -360,8 +361,14 @@ def _make_rhs(model: SwiftModel):
             F_a = Fn
         if 0.0 < F_a < blend_load:  # contact.CONTACT_ROOT_BLEND, a reported guard
             hits[guards.ROOT_BLEND] = True
-        a_target = half_contact_length_scalar(F_a, R0, Fz0, q_a1, q_a2)
-        da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
+        fz = F_a / Fz0 if F_a > 0.0 else 0.0  # contact.half_contact_length_scalar
+        if fz >= CONTACT_ROOT_BLEND:
+            root = sqrt(fz)
+        else:  # contact._blended_root
+            u = fz / CONTACT_ROOT_BLEND
+            root = sqrt_blend * u * (1.5 - 0.5 * u)
+        a_target = R0 * (q_a2 * fz + q_a1 * root)  # (231)
+        da = flt_a * (a_target - af)  # contact.contact_length_rate, the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)
