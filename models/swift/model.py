@@ -53,7 +53,7 @@ The right-hand side works on plain floats (it is the inner loop of the integrati
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -158,6 +158,14 @@ class Rig:
     drive_torque: float = 0.0
     in_plane: bool = True  # slip forces Fx, My (USE_MODE 21, 23, 24)
     out_of_plane: bool = True  # Fy, Mx, Mz and the lateral ring (22, 23, 24)
+
+    def __post_init__(self) -> None:
+        # Plain floats: one numpy scalar here (e.g. a height computed from a state array)
+        # would turn every operation of the right-hand side into numpy-scalar arithmetic,
+        # several times slower than float arithmetic (and the same numbers).
+        for f in fields(self):
+            if f.type == "float":
+                object.__setattr__(self, f.name, float(getattr(self, f.name)))
 
     @property
     def Vx(self) -> float:
