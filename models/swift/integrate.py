@@ -22,7 +22,8 @@ from the speed so that the road input is resolved (:func:`step_size`).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from itertools import chain
 
 import numpy as np
 
@@ -65,6 +66,12 @@ QUIET_STEPS = 4
 LONG_STEP_RATIO = 2  # at most this many fine steps in one long step
 
 
+def as_array(values: Iterable[float], count: int) -> np.ndarray:
+    """``count`` floats as an array (np.fromiter: for lists of Python floats about twice
+    as fast as np.asarray, which first discovers their type and shape)."""
+    return np.fromiter(values, dtype=float, count=count)
+
+
 def long_step_ticks(h: float, every: int) -> int:
     """The long step in fine steps: the largest divisor k ≤ LONG_STEP_RATIO of ``every``
     with k·h ≤ LONG_STEP_MAX."""
@@ -95,22 +102,26 @@ def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray,
     base = y.tolist()
     skip = sorted(set(frozen))
     moved = [i for i in range(n) if i not in skip]
-    if not central and f0 is None:
-        f0 = rhs(t, base)
-    up = np.zeros((n, n))  # row i: f at y + h_i·e_i (the right-hand side takes lists)
-    for i in moved:
-        probe = base.copy()
-        probe[i] += h[i]
-        up[i] = rhs(t, probe)
-    if central:
-        down = np.zeros((n, n))
+    # f(y) first (the right-hand side's probe then ends at the last column, as it did)
+    at_y = None if central else as_array(rhs(t, base) if f0 is None else f0, n)
+    zero = [0.0] * n
+
+    def rows(sign: float) -> np.ndarray:
+        """Row i: f at y + sign·h_i·e_i (zero for frozen i)."""
+        out = [zero] * n
         for i in moved:
             probe = base.copy()
-            probe[i] -= h[i]
-            down[i] = rhs(t, probe)
+            probe[i] += sign * h[i]
+            out[i] = rhs(t, probe)
+        return as_array(chain.from_iterable(out), n * n).reshape(n, n)
+
+    up = rows(1.0)
+    if central:
+        down = rows(-1.0)
         A = ((up - down) / (2.0 * steps)[:, None]).T
     else:
-        A = ((up - np.asarray(f0)) / steps[:, None]).T
+        assert at_y is not None
+        A = ((up - at_y) / steps[:, None]).T
     A[:, skip] = 0.0
     A[skip, :] = 0.0
     return np.ascontiguousarray(A)
@@ -210,16 +221,17 @@ class Integrator:
         model, h = self.model, self.h
         rhs, slip, probe = model.rhs, model.slip, model.probe
         refresh = slip.refresh
-        asarray, isfinite = np.asarray, math.isfinite
+        isfinite = math.isfinite
         rel, absolute = A_LOAD_BAND
         s_lo, s_hi = A_RELAXATION_BAND
         inv_tol = 1.0 / (ERROR_SCALE * _SCALE)
         y = np.asarray(y0, dtype=float).copy()
         ys = y.tolist()  # the state as floats, for the right-hand side
-        # the samples, collected as lists (cheaper than writing array rows one by one)
+        # the samples, collected in lists (cheaper than writing array rows one by one)
         times: list[float] = []
-        states: list[list[float]] = []
+        states: list[np.ndarray] = []
         outputs: list[list[float]] = []
+        size = y.size
         out = [0.0] * len(OUTPUTS)
         hits = model.guard_hits
         hits[:] = [False] * len(hits)  # marks left by the steady-state search
@@ -261,7 +273,7 @@ class Integrator:
                 quiet = 0
             if record is not None:
                 times.append(t)
-                states.append(ys)  # (a new list every step)
+                states.append(y)  # (never changed in place: a new array every step)
                 outputs.append(out.copy())
                 if True in hits:
                     masks[k] = sum(1 << i for i, hit in enumerate(hits) if hit)
@@ -269,7 +281,7 @@ class Integrator:
                 k += 1
             if n == total:
                 break
-            fn = asarray(f)
+            fn = as_array(f, size)
             # after halving, lengthen again by one level once aligned to the longer step
             lvl = depth
             if lvl > 0 and n % (fine >> (lvl - 1)) == 0:
@@ -293,7 +305,7 @@ class Integrator:
                     units = long_units if lvl < 0 else fine >> lvl
                     a = y + P1.dot(fn)
                     fa = rhs(t + units * unit, a.tolist())
-                    y_new = y + QP2.dot(asarray(f + fa))
+                    y_new = y + QP2.dot(as_array(chain(f, fa), 2 * size))
                     if lvl >= deepest:
                         break
                     # the ETD2RK correction (against exponential Euler) in tolerances
@@ -321,7 +333,9 @@ class Integrator:
         self.rejected += rejected
         self.single_stage += single_stage
         self.guard_masks = masks
-        return np.array(times), np.array(states), np.array(outputs)
+        n_outputs = len(OUTPUTS)
+        return (np.array(times), np.array(states),
+                as_array(chain.from_iterable(outputs), k * n_outputs).reshape(k, n_outputs))
 
 
 def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float = 0.0, *,
