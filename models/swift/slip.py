@@ -34,7 +34,7 @@ class SlipForces:
     """
 
     __slots__ = ("F0", "H", "J", "K", "Vx", "alpha_sl", "gamma", "kappa_sl", "m", "point", "q_amin",
-                 "refreshes", "tol", "tyre", "use_mode")
+                 "refreshes", "rows", "tol", "tyre", "use_mode")
 
     def __init__(self, tyre, use_mode: int, gamma: float, Vx: float, q_amin: float) -> None:
         self.tyre = tyre
@@ -47,6 +47,9 @@ class SlipForces:
         self.J = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂F/∂(Fz, κ, α)
         self.H = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ½·∂²F/∂(Fz², κ², α²)
         self.K = [[0.0, 0.0, 0.0] for _ in OUTPUTS]  # ∂²F/∂(Fz∂κ, Fz∂α, κ∂α)
+        # per output, F0, J, H and K in the order :meth:`output` reads them (one tuple:
+        # the integration evaluates the expansion thousands of times per second)
+        self.rows: list[tuple[float, ...]] = [(0.0,) * 10 for _ in OUTPUTS]
         self.tol: tuple[float, ...] = (0.0, 0.0, 0.0)
         self.kappa_sl = self.alpha_sl = 1.0
         self.m = 1.0
@@ -86,6 +89,8 @@ class SlipForces:
             K[0] = (v[7] - v[1] - v[3] + v[0]) / (dF * dk)
             K[1] = (v[8] - v[1] - v[5] + v[0]) / (dF * da)
             K[2] = (v[9] - v[3] - v[5] + v[0]) / (dk * da)
+        self.rows = [(self.F0[i], J[0], H[0], K[0], K[1], J[1], H[1], K[2], J[2], H[2])
+                     for i, (J, H, K) in enumerate(zip(self.J, self.H, self.K, strict=True))]
         self.point = (Fz, float(kappa), float(alpha))
         self.tol = tuple(a0 + b * abs(v) for (a0, b), v in
                          zip(REFRESH.values(), self.point, strict=True))
@@ -121,9 +126,9 @@ class SlipForces:
     def output(self, i: int, d0: float, d1: float, d2: float) -> float:
         """Output ``i`` (of OUTPUTS) at the offsets (ΔFz, Δκ, Δα) from the point: the
         second-order expansion, the one place it is written (the integration calls it)."""
-        j, h, c = self.J[i], self.H[i], self.K[i]
-        return (self.F0[i] + (j[0] + h[0] * d0 + c[0] * d1 + c[1] * d2) * d0
-                + (j[1] + h[1] * d1 + c[2] * d2) * d1 + (j[2] + h[2] * d2) * d2)
+        F0, Jz, Hz, Kzk, Kza, Jk, Hk, Kka, Ja, Ha = self.rows[i]
+        return (F0 + (Jz + Hz * d0 + Kzk * d1 + Kza * d2) * d0
+                + (Jk + Hk * d1 + Kka * d2) * d1 + (Ja + Ha * d2) * d2)
 
     def exact(self, Fz, kappa, alpha):
         """The Magic Formula itself at (Fz, κ, α) (vectorised), as a dict of OUTPUTS."""
