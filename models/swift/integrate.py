@@ -246,6 +246,7 @@ class Integrator:
         level_road = model.level_between
         rig, p = model.rig, model.p
         V, x0, i_a, i_bx = rig.speed, rig.x0, INDEX["a"], INDEX["rho_bx"]
+        q_limp1, q_limp2 = p.q_limp1, p.q_limp2
         k = 0
         n = 0
         depth = 0  # present halving depth; relaxes back one level per accepted step
@@ -288,7 +289,7 @@ class Integrator:
                 lvl -= 1
             if lvl == 0 and coarse > 1 and n % long_units == 0 and n + long_units <= total:
                 a_max = LONG_STEP_CONTACT * ys[i_a]
-                reach = p.q_limp1 * a_max + p.q_limp2 * a_max * a_max + LONG_STEP_MARGIN
+                reach = q_limp1 * a_max + q_limp2 * a_max * a_max + LONG_STEP_MARGIN
                 xb = x0 + V * t + ys[i_bx]
                 if level_road(xb - reach, xb + V * coarse * h + reach):
                     lvl = -1
