@@ -194,13 +194,15 @@ class SwiftModel:
         # prefix counts of the grid cells where the basic curve is not level
         z = np.asarray(grid.z)
         self._uneven = np.concatenate(([0], np.cumsum(np.diff(z) != 0.0))).tolist()
+        self._level_grid = (float(grid.x0), float(grid.dx), len(self._uneven) - 1)
 
     def level_between(self, x_lo: float, x_hi: float) -> bool:
         """True when the basic curve is level (no step's function) on [x_lo, x_hi]."""
-        g = self.grid
-        n = len(self._uneven) - 1
-        i = min(max(int((x_lo - g.x0) / g.dx) - 1, 0), n)
-        j = min(max(int((x_hi - g.x0) / g.dx) + 2, 0), n)
+        gx0, gdx, n = self._level_grid  # (the integrator asks at every long step)
+        i = int((x_lo - gx0) / gdx) - 1
+        j = int((x_hi - gx0) / gdx) + 2
+        i = 0 if i < 0 else n if i > n else i
+        j = 0 if j < 0 else n if j > n else j
         return self._uneven[j] == self._uneven[i]
 
     @property
