@@ -106,3 +106,33 @@ def test_distances_to_an_inclined_effective_plane_are_exact():
     assert o["beta"] == pytest.approx(math.atan(0.1), abs=1e-12)
     assert o["Rl"] == pytest.approx(0.2985112, abs=1e-7)
     assert float(free_radius(32.0, p)) - o["rho_rz"] == pytest.approx(0.3002028, abs=1e-7)
+
+
+
+def test_inline_contact_length_matches_the_contact_functions():
+    """The right-hand side writes (231) with its root blend and the FLT_A lag out inline:
+    the same numbers as contact.py, above and below the blend load CONTACT_ROOT_BLEND·FNOMIN."""
+    from models.swift.contact import (
+        CONTACT_ROOT_BLEND,
+        contact_length_rate,
+        half_contact_length_scalar,
+    )
+
+    tyre = load_tyre(MANUAL_TYRE)
+    p = SwiftParameters.from_params(tyre)
+    road = rdf.cleat(0.01, 0.05, start=5.0)  # level under the wheel
+    loads = []
+    for height in (0.29, 0.308):  # ≈ 4.9 kN and ≈ 0.8 kN (blend below 1 kN)
+        rig = Rig(speed=10.0, x0=1.0, height=height)
+        model = make_model(tyre, road, rig, increment=0.01, use_mode=24)
+        y = np.zeros(len(STATES))
+        for name, value in {"omega": 32.0, "rho_bz": 1e-3, "a": 0.04, "rho_bq": 1e-3}.items():
+            y[INDEX[name]] = value
+        model.slip.refresh(3000.0, 0.0, 0.0)
+        out = [0.0] * len(OUTPUTS)
+        f = model.rhs(0.0, y.tolist(), out)
+        Fn = dict(zip(OUTPUTS, out, strict=True))["Fn"]
+        loads.append(Fn)
+        a_target = half_contact_length_scalar(Fn, p.R0, p.Fz0, p.q_a1, p.q_a2)
+        assert f[INDEX["a"]] == contact_length_rate(0.04, a_target, p.flt_a)
+    assert min(loads) < CONTACT_ROOT_BLEND * p.Fz0 < max(loads), loads
