@@ -55,8 +55,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
-import numpy as np
-
 from models.swift import guards
 from models.swift.contact import (
     ADHESION_MIN,
@@ -191,9 +189,7 @@ class SwiftModel:
         # guards.REPORTED[i] changed a value since the integrator last looked (it resets)
         self.guard_hits = [False] * len(guards.REPORTED)
         self.rhs = _make_rhs(self)
-        # prefix counts of the grid cells where the basic curve is not level
-        z = np.asarray(grid.z)
-        self._uneven = np.concatenate(([0], np.cumsum(np.diff(z) != 0.0))).tolist()
+        self._uneven = grid.uneven  # prefix counts of the cells where it is not level
         self._level_grid = (float(grid.x0), float(grid.dx), len(self._uneven) - 1)
 
     def level_between(self, x_lo: float, x_hi: float) -> bool:

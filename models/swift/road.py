@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -234,6 +235,13 @@ class BasicCurveGrid:
     x0: float
     dx: float
     z: tuple[float, ...]
+
+    @cached_property
+    def uneven(self) -> list[int]:
+        """Prefix counts of the cells where the basic curve is not level: entry i counts
+        the cells before node i (computed once per grid, shared by the models on it)."""
+        z = np.fromiter(self.z, dtype=float, count=len(self.z))
+        return np.concatenate(([0], np.cumsum(np.diff(z) != 0.0))).tolist()
 
     def height(self, x: float) -> tuple[float, float]:
         """(B(x), dB/dx) by linear interpolation; held level beyond the grid."""
