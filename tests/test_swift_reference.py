@@ -2,7 +2,7 @@
 
 Every case of :mod:`tests.swift_reference` (the benchmark's runs, the presets' cleats, step,
 plank and polyline at 5–20 m/s, and the load rig, driven rim, mirrored mode and 40 m/s
-paths) is rerun and each stored trace compared to ≤ 1e-9 of its peak; the step counts,
+paths) is rerun and each stored trace compared to ≤ 1e-7 of its peak; the step counts,
 slip-force refreshes and Jacobian updates must be the same, and so must the guard marks.
 """
 
@@ -14,7 +14,10 @@ import pytest
 from models import load_tyre
 from tests.swift_reference import CASES, REFERENCE, STATS, TRACES, TYRE, arrays, run_case
 
-RELATIVE = 1e-9  # of each trace's peak |value|
+# Of each trace's peak |value|. The speed work kept results bit-identical here; a 1-ulp change
+# of the start state already moves Fy and Mz by ~1e-9 of their peaks, so 1e-7 leaves room for
+# another CPU's rounding while any change of a term of the physics shows by orders more.
+RELATIVE = 1e-7
 
 
 @pytest.fixture(scope="module")
