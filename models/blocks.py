@@ -2,8 +2,10 @@
 MF-Tyre 5.2 (models.mf52) and MF-MCTyre 1.1 (models.mfmc).
 
 Each model supplies its one vectorised pass, a :data:`Pass`:
-``one_pass(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full) -> (outputs,
-intermediates, clipped)``, where ``full=False`` skips what only the intermediates need.
+``one_pass(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full, outputs=None) ->
+(outputs, intermediates, clipped)``, where ``full=False`` skips what only the
+intermediates need and ``outputs`` (a frozenset of output names, with ``full=False``)
+computes only what those outputs need and returns only them.
 :func:`evaluate_points` broadcasts the inputs and
 
 - up to :data:`BLOCK` points (every GUI curve): one full pass, everything at once;
@@ -53,11 +55,13 @@ def evaluate_points(
     limits: bool,
     model: str,
     names: Callable[[UseMode], list[str]],
+    outputs: frozenset[str] | None = None,
 ) -> MFResult:
     """``one_pass`` at every broadcast point of the inputs, as one :class:`MFResult`.
 
     ``names(mode)`` lists the intermediates a full pass gives (for a large input whose
-    intermediates are computed on first access).
+    intermediates are computed on first access). ``outputs`` (checked by
+    :func:`models.result.asked_outputs`): only those, and no intermediates.
     """
     # Written out, not looped: this runs once per GUI curve, where microseconds count.
     inputs = [as_float(Fz), as_float(kappa), as_float(alpha), as_float(gamma), as_float(Vx)]
@@ -65,6 +69,16 @@ def evaluate_points(
                                 inputs[3].shape, inputs[4].shape)
     mode = parse_use_mode(use_mode)
     common: dict[str, Any] = {"shape": shape, "use_mode": mode.value, "model": model}
+    if outputs is not None:
+        if math.prod(shape) <= BLOCK:
+            values, _, clipped = one_pass(p, *inputs, mode, limits, full=False,
+                                          outputs=outputs)
+            clipped = broadcast_clipped(clipped, shape)
+        else:
+            flat = [np.broadcast_to(x, shape).reshape(-1) for x in inputs]
+            values, _, clipped = in_blocks(one_pass, p, flat, shape, mode, limits,
+                                           full=False, outputs=outputs)
+        return MFResult(values, {}, clipped=clipped, asked=outputs, **common)
     if math.prod(shape) <= BLOCK:
         outputs, intermediates, clipped = one_pass(p, *inputs, mode, limits, full=True)
         return MFResult(outputs, intermediates, clipped=broadcast_clipped(clipped, shape),
@@ -88,17 +102,21 @@ def in_blocks(
     limits: bool,
     *,
     full: bool,
+    outputs: frozenset[str] | None = None,
 ) -> tuple[Arrays, Arrays, Clipped]:
     """``one_pass`` block by block over the flattened inputs, assembled into full arrays.
 
-    A 0-d input (the same number at every point) goes to every block as it is."""
+    A 0-d input (the same number at every point) goes to every block as it is.
+    ``outputs`` is passed on to ``one_pass`` only when given (a pass without that path
+    is called as before)."""
     size = math.prod(shape)
+    asked: dict[str, Any] = {} if outputs is None else {"outputs": outputs}
     results: list[Arrays] = [{}, {}, {}]
     clipped: Clipped | None = None
     for start in range(0, size, BLOCK):
         block = slice(start, min(start + BLOCK, size))
         outputs, intermediates, clipped = one_pass(  # a 0-d input is one number for all
-            p, *(x[block] if x.ndim else x for x in flat), mode, limits, full=full
+            p, *(x[block] if x.ndim else x for x in flat), mode, limits, full=full, **asked
         )
         for target, part in zip(results, (outputs, intermediates, clipped.as_dict()),
                                 strict=True):  # fmt: skip
@@ -121,9 +139,11 @@ def in_blocks(
 
 
 def pass_outputs(
-    mode: UseMode, lim: LimitedInputs, Fz: np.ndarray, **forces: np.ndarray
+    mode: UseMode, lim: LimitedInputs, Fz: np.ndarray, *,
+    asked: frozenset[str] | None = None, **forces: np.ndarray
 ) -> Arrays:
-    """The outputs of one pass from F_x, F_y, M_x, M_y, M_z at the evaluation point.
+    """The outputs of one pass from F_x, F_y, M_x, M_y, M_z at the evaluation point
+    (with ``asked``: of those it was asked for, which are all it gets).
 
     They carry the low-load scale F_z/FZMIN and the lift-off zero (models.limits); F_z is
     the input load (0 when lifted off); then the mirroring and the Table 18 mask.
@@ -133,7 +153,8 @@ def pass_outputs(
     outputs = forces
     if not (np.ndim(lim.scale) == 0 and lim.scale == 1.0):  # below FZMIN, lift-off
         outputs = {name: value * lim.scale for name, value in outputs.items()}
-    outputs["Fz"] = np.maximum(Fz, 0.0)
+    if asked is None or "Fz" in asked:
+        outputs["Fz"] = np.maximum(Fz, 0.0)
     mirror_outputs(mode, outputs)
     mask_outputs(mode, outputs)
     return outputs

@@ -26,7 +26,7 @@ from __future__ import annotations
 import importlib
 import math
 import re
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Collection, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -58,9 +58,15 @@ class ModelBackend(Protocol):
 
     def evaluate(self, prepared: Any, Fz: Any, kappa: Any, alpha: Any, gamma: Any,
                  Vx: Any = None, *, use_mode: int = 4, limits: bool = True,
-                 **inputs: Any) -> MFResult:
+                 outputs: Collection[str] | None = None, **inputs: Any) -> MFResult:
         """Steady state at the (broadcast) inputs; ``inputs`` only those of
-        :attr:`ModelSpec.inputs` (p=, phit=, turn_slip=)."""
+        :attr:`ModelSpec.inputs` (p=, phit=, turn_slip=).
+
+        ``outputs`` (None: all six and the intermediates; ``Tyre.evaluate`` passes it
+        only when given, checked by ``models.result.asked_outputs``): compute only what
+        the named outputs need (a pure-Fy fit: no Mz, no Mx/My, no radii) and return
+        an ``MFResult(..., asked=outputs)`` holding just them, each equal bit for bit
+        to its value in the full evaluation."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -11,7 +11,7 @@ shape of the evaluation, so callers always see arrays of ``result.shape``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Collection, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any, cast
 
@@ -19,6 +19,23 @@ import numpy as np
 
 OUTPUTS: tuple[str, ...] = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 _OUTPUT_SET = frozenset(OUTPUTS)
+
+def asked_outputs(outputs: Collection[str] | None) -> frozenset[str] | None:
+    """The outputs ``Tyre.evaluate(outputs=...)`` asks for, checked (None: all six).
+
+    A name that is not one of :data:`OUTPUTS` is a ValueError naming them; a string is
+    refused too (``"Fy"`` would be read as its letters)."""
+    if outputs is None:
+        return None
+    if isinstance(outputs, str):
+        raise ValueError(f"outputs must be a collection of names, not the string {outputs!r}")
+    asked = frozenset(outputs)
+    unknown = sorted(asked - _OUTPUT_SET)
+    if unknown:
+        raise ValueError(f"unknown output(s) {', '.join(map(repr, unknown))}; "
+                         f"outputs are {', '.join(OUTPUTS)}")
+    return asked
+
 
 # What a model does for 0 < F_z < FZMIN (the ``Fz_low`` flag), in the user's words.
 LOW_LOAD_SCALED = "evaluated at FZMIN, outputs scaled by Fz/FZMIN"
@@ -90,10 +107,17 @@ class MFResult(Mapping[str, np.ndarray]):
     every intermediate) and their ``names``, the first access to one of them calls it
     once. Large evaluations use this so that 10⁶ points do not allocate sixty arrays
     nobody asked for; the values are the same as if they had been computed at once.
+
+    With ``asked`` (the ``outputs=`` of ``Tyre.evaluate``) the result holds just those
+    outputs and no intermediates: the model computed only what they need, and asking
+    for anything else is a KeyError saying so (never a silent zero).
     """
 
-    __slots__ = ("_names", "_rest", "_values", "clipped", "model", "shape", "use_mode")
+    __slots__ = ("_asked", "_names", "_outputs", "_rest", "_values", "clipped", "model",
+                 "shape", "use_mode")
+    _asked: frozenset[str] | None
     _names: list[str]
+    _outputs: tuple[str, ...]
     _rest: Callable[[], Mapping[str, np.ndarray]] | None
     _values: dict[str, np.ndarray]
     clipped: Clipped
@@ -112,14 +136,20 @@ class MFResult(Mapping[str, np.ndarray]):
         model: str,
         names: list[str] | None = None,
         compute_rest: Callable[[], Mapping[str, np.ndarray]] | None = None,
+        asked: frozenset[str] | None = None,
     ) -> None:
-        missing = [name for name in OUTPUTS if name not in outputs]
+        wanted = OUTPUTS if asked is None else tuple(n for n in OUTPUTS if n in asked)
+        missing = [name for name in wanted if name not in outputs]
         if missing:
             raise ValueError(f"result lacks outputs {missing}")
         if compute_rest is not None and names is None:
             raise ValueError("compute_rest needs the names of the intermediates")
-        values: dict[str, np.ndarray] = {name: outputs[name] for name in OUTPUTS}
+        if asked is not None and (intermediates or names or compute_rest is not None):
+            raise ValueError("a result of asked outputs holds no intermediates")
+        values: dict[str, np.ndarray] = {name: outputs[name] for name in wanted}
         self_set = object.__setattr__
+        self_set(self, "_asked", asked)
+        self_set(self, "_outputs", wanted)
         self_set(self, "_values", values)
         self._merge(intermediates)
         if names is None:  # the intermediates given (checked against the outputs above)
@@ -154,19 +184,22 @@ class MFResult(Mapping[str, np.ndarray]):
                 object.__setattr__(self, "_rest", None)
                 value = self._values.get(name)
             if value is None:
+                if self._asked is not None:
+                    raise KeyError(f"{name!r} was not computed: the evaluation was asked "
+                                   f"for {', '.join(self._outputs) or 'no output'} only")
                 raise KeyError(f"{name!r} is not a quantity of this result")
         if np.shape(value) == self.shape:
             return value
         return np.broadcast_to(value, self.shape)  # read-only view, no copy
 
     def __iter__(self) -> Iterator[str]:
-        return iter((*OUTPUTS, *self._names))
+        return iter((*self._outputs, *self._names))
 
     def __len__(self) -> int:
-        return len(OUTPUTS) + len(self._names)
+        return len(self._outputs) + len(self._names)
 
     def __contains__(self, name: object) -> bool:
-        return name in OUTPUTS or name in self._names
+        return name in self._outputs or name in self._names
 
     def __getattr__(self, name: str) -> np.ndarray:
         # Only reached when normal lookup fails, i.e. for the quantities.
@@ -178,7 +211,7 @@ class MFResult(Mapping[str, np.ndarray]):
             raise AttributeError(f"MFResult has no quantity {name!r}") from None
 
     def __dir__(self) -> list[str]:
-        return [*super().__dir__(), *OUTPUTS, *self._names]
+        return [*super().__dir__(), *self._outputs, *self._names]
 
     def __repr__(self) -> str:
         return f"<MFResult {self.model} use_mode={self.use_mode} shape={self.shape}>"

@@ -18,7 +18,7 @@ from __future__ import annotations
 import functools
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any
@@ -26,7 +26,7 @@ from typing import Any
 from models import registry
 from models.errors import TyreFileError
 from models.registry import ModelSpec
-from models.result import MFResult
+from models.result import MFResult, asked_outputs
 from models.schema import find
 
 
@@ -52,6 +52,18 @@ def _schema_defaults(tables) -> MappingProxyType:
 
     return MappingProxyType(
         {k: float(v) for k, v in defaults(tables).items() if not isinstance(v, str)})
+
+
+@functools.cache
+def _takes_outputs(backend: Any) -> bool:
+    """True when the backend's ``evaluate`` has the ``outputs=`` path (registry protocol);
+    a backend without it is asked for everything, which holds the same values."""
+    import inspect
+
+    try:
+        return "outputs" in inspect.signature(backend.evaluate).parameters
+    except (TypeError, ValueError):  # pragma: no cover - not introspectable
+        return False
 
 
 class Tyre:
@@ -214,6 +226,7 @@ class Tyre:
         p=None,
         phit=None,
         turn_slip: bool = False,
+        outputs: Collection[str] | None = None,
     ) -> MFResult:
         """Steady-state forces, moments and intermediates (SI, radians, broadcasting).
 
@@ -222,7 +235,10 @@ class Tyre:
         ranges off (a lifted-off tyre still carries no force). For models that take them
         (``spec.inputs``): ``p`` the inflation pressure (Pa, None: INFLPRES), ``phit`` the
         turn slip φ_t (1/m, None: 0) and ``turn_slip`` the switch of its equations; a
-        model without them refuses them.
+        model without them refuses them. ``outputs`` (None: all) names the outputs
+        wanted (of Fx, Fy, Fz, Mx, My, Mz): the model computes only what they need and
+        the result holds just those, each equal to the full evaluation's, and no
+        intermediates (a fit comparing Fy skips Mz, the moments and the radii).
         """
         spec = self.spec
         extra = registry.evaluation_inputs(spec, p, phit, turn_slip, source=self.document.name)
@@ -230,6 +246,10 @@ class Tyre:
         # 24 → 4, −12 → −2; MF 6.x: 124 → 4).
         mode = spec.steady_use_mode(self.use_mode if use_mode is None else use_mode)
         backend, prepared = self._prepare()
+        if outputs is not None:
+            asked = asked_outputs(outputs)  # checked names (ValueError)
+            if _takes_outputs(backend):  # else: everything (the same values)
+                extra["outputs"] = asked
         return backend.evaluate(
             prepared, Fz, kappa, alpha, gamma, Vx, use_mode=mode, limits=limits, **extra
         )

@@ -12,7 +12,7 @@ the MC coefficients; what MF-MCTyre adds is named at the call (equation numbers)
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Collection, Mapping
 from functools import cache
 
 import numpy as np
@@ -28,7 +28,8 @@ from models.mf52.radius import effective_rolling_radius  # (103)–(105) ≡ (4)
 from models.mfmc import aligning, lateral, longitudinal
 from models.mfmc.params import Prepared, load_increment, prepare
 from models.mfmc.relaxation import lateral_relaxation_length, longitudinal_relaxation_length
-from models.result import MFResult
+from models.result import OUTPUTS as ALL_OUTPUTS
+from models.result import MFResult, asked_outputs
 from models.use_mode import UseMode, mirror_inputs
 
 MODEL_NAME = "MF-MCTyre 1.1"
@@ -53,17 +54,20 @@ def evaluate(
     *,
     use_mode: int = 4,
     limits: bool = True,
+    outputs: Collection[str] | None = None,
 ) -> MFResult:
     """Forces, moments and intermediates at (F_z, κ, α, γ, V_x), SI and radians.
 
     ``params``: flat SI parameters or :func:`models.mfmc.prepare`'s result (faster when
     called often). ``use_mode``: a USE_MODE of Table 40 (its dynamic part is ignored here,
-    negative mirrors); ``limits`` switches the validity ranges on or off.
+    negative mirrors); ``limits`` switches the validity ranges on or off; ``outputs``
+    (None: all) computes only what the named outputs need (no intermediates).
     """
     p = prepare(params)
     return evaluate_points(
         _evaluate_block, p, Fz, kappa, alpha, gamma, p.LONGVL if Vx is None else Vx,
         use_mode=use_mode, limits=limits, model=MODEL_NAME, names=intermediate_names,
+        outputs=asked_outputs(outputs),
     )
 
 
@@ -75,30 +79,42 @@ def intermediate_names(mode: UseMode) -> list[str]:
     return list(_evaluate_block(p, one, one, one, one, one, mode, True, full=True)[1])
 
 
-def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
+def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full,
+                    outputs: frozenset[str] | None = None):
     """One vectorised pass: (outputs, intermediates, flags), numpy broadcasting.
 
-    ``full=False`` skips what only the intermediates need (and returns none of them).
+    ``full=False`` skips what only the intermediates need (and returns none of them);
+    ``outputs`` (with ``full=False``) computes only what those outputs need (as in
+    models.mf52.evaluate: F_x for F_x, M_y; F_y for F_y, M_x; M_z in combined slip both).
     """
     alpha_m, gamma_m = mirror_inputs(mode, alpha, gamma)
     lim = apply_limits(p.valid, Fz, kappa, alpha_m, gamma_m, enabled=limits)
     Fz_e, kappa_e, alpha_e, gamma_e = lim.Fz, lim.kappa, lim.alpha, lim.gamma
     is_combined = mode.combined
+    want = ALL_OUTPUTS if full or outputs is None else outputs
+    want_mz = "Mz" in want
+    want_fx = "Fx" in want or "My" in want or (want_mz and is_combined)
+    want_fy = "Fy" in want or "Mx" in want or want_mz
 
     dfz = load_increment(p, Fz_e)  # (113)
-    lon = longitudinal.pure(p, Fz_e, dfz, kappa_e, gamma_e)  # (115)–(126), S_Hx (125)
-    lat = lateral.pure(p, Fz_e, dfz, alpha_e, gamma_e)  # (127)–(141)
-    lat0 = lateral.pure_at_zero_camber(p, Fz_e, dfz, alpha_e)  # F_y0,γ=0 of (143), (180)
-    cos_alpha = cos_half_tan(alpha_e)
-    coef = aligning.coefficients(p, Fz_e, dfz, alpha_e, gamma_e)  # (145)–(156)
-    if full or not is_combined:
+    if want_fx:
+        lon = longitudinal.pure(p, Fz_e, dfz, kappa_e, gamma_e)  # (115)–(126), S_Hx (125)
+    if want_fy:
+        lat = lateral.pure(p, Fz_e, dfz, alpha_e, gamma_e)  # (127)–(141)
+    if want_mz:
+        lat0 = lateral.pure_at_zero_camber(p, Fz_e, dfz, alpha_e)  # F_y0,γ=0 of (143), (180)
+        cos_alpha = cos_half_tan(alpha_e)
+        coef = aligning.coefficients(p, Fz_e, dfz, alpha_e, gamma_e)  # (145)–(156)
+    if full or (want_mz and not is_combined):
         pure_mz = pure_aligning(coef, lat0["Fy0"], cos_alpha)  # (143) with t (144), M_zr (146)
     if full or is_combined:
-        cx = combined.longitudinal(p, dfz, kappa_e, alpha_e, lon["Fx0"], gamma_e,
-                                   COMBINED)  # (158)–(166)
-        cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e, lat["muy"],
-                              lat["Fy0"], COMBINED)  # (167)–(177)
-    if full or is_combined:
+        if want_fx:
+            cx = combined.longitudinal(p, dfz, kappa_e, alpha_e, lon["Fx0"], gamma_e,
+                                       COMBINED)  # (158)–(166)
+        if want_fy:
+            cy = combined.lateral(p, Fz_e, dfz, kappa_e, alpha_e, gamma_e, lat["muy"],
+                                  lat["Fy0"], COMBINED)  # (167)–(177)
+    if (full or is_combined) and want_mz:
         # (180): F'_y = F_y − S_Vyκ at γ = 0, i.e. F_y0,γ=0·G_yκ,γ=0 (r_By4 term gone).
         Gyk0 = cy["Gyk"]
         if p.RBY4 != 0.0:
@@ -110,18 +126,32 @@ def _evaluate_block(p, Fz, kappa, alpha, gamma, Vx, mode, limits, *, full):
             cx["Fx_combined"], cy["Fy_combined"], cy["SVyk"], Fy_prime=lat0["Fy0"] * Gyk0,
         )
         Mz_combined = cm.pop("Mz_combined")
-    if is_combined:
-        Fx, Fy, Mz = cx["Fx_combined"], cy["Fy_combined"], Mz_combined  # (158), (167), (178)
+    forces: dict[str, np.ndarray] = {}
+    if is_combined:  # (158), (167), (178)
+        if want_fx:
+            forces["Fx"] = cx["Fx_combined"]
+        if want_fy:
+            forces["Fy"] = cy["Fy_combined"]
+        if want_mz:
+            forces["Mz"] = Mz_combined
     else:  # modes 0–3: each output from its own pure-slip formula; the combined
         # intermediates (as MF-Tyre 5.2 gives them) stay, t and M_zr are the pure ones
-        Fx, Fy, Mz = lon["Fx0"], lat["Fy0"], pure_mz["Mz0"]
-        cm = {**(cm if full else {}), "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
-    Mx = overturning(p, Fz_e, gamma_e, Fy)  # (185)
-    # (186) is (84) without the (85) fallback: S_Hx (125) already carries the resistance.
-    My = rolling_resistance(p, Fz_e, Fx, Vx, lon["SVx"], lon["Kx"], lon["SHx"],
-                            fallback_85=False)
+        if want_fx:
+            forces["Fx"] = lon["Fx0"]
+        if want_fy:
+            forces["Fy"] = lat["Fy0"]
+        if want_mz:
+            forces["Mz"] = pure_mz["Mz0"]
+            cm = {**(cm if full else {}), "t": pure_mz["t0"], "Mzr": pure_mz["Mzr0"]}
+    if "Mx" in want:
+        forces["Mx"] = overturning(p, Fz_e, gamma_e, forces["Fy"])  # (185)
+    if "My" in want:
+        # (186) is (84) without the (85) fallback: S_Hx (125) already carries the
+        # resistance.
+        forces["My"] = rolling_resistance(p, Fz_e, forces["Fx"], Vx, lon["SVx"], lon["Kx"],
+                                          lon["SHx"], fallback_85=False)
 
-    outputs = pass_outputs(mode, lim, Fz, Fx=Fx, Fy=Fy, Mx=Mx, My=My, Mz=Mz)
+    outputs = pass_outputs(mode, lim, Fz, asked=None if full else outputs, **forces)
     if not full:
         return outputs, {}, lim.clipped
 
