@@ -15,6 +15,7 @@ import logging
 import math
 import threading
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -36,7 +37,6 @@ VIEWS = {
     "Mz – α": ("alpha", 180 / math.pi, "α [deg]", "Mz"),
     "Mx – α": ("alpha", 180 / math.pi, "α [deg]", "Mx"),
 }
-_ROWS = {"Fy": "lateral", "Mz": "lateral", "Mx": "lateral", "Fx": "longitudinal"}
 _UNITS = {"Fx": "N", "Fy": "N", "Mx": "Nm", "My": "Nm", "Mz": "Nm"}
 
 
@@ -59,6 +59,8 @@ class DataPanel:
         self._group = None
         self._sent: dict[int, tuple[dict, tuple]] = {}  # scales and axes sent, per chart
         self._timer: threading.Timer | None = None
+        self._overlays: dict[tuple[int, str], Any] = {}  # per (group, chart): prepared rows
+        self._all_inputs: tuple[np.ndarray, dict] | None = None  # every grouped row
         guard = view.guard
         self.upload = gui.add_upload_button(
             "Upload measured data", mime_type="*/*",
@@ -165,6 +167,7 @@ class DataPanel:
 
         sweeps = split_sweeps(data)
         self.data, self.sweeps = data, sweeps
+        self._overlays, self._all_inputs = {}, None
         self.supports = supported_fits(data, sweeps)
         self._raw = raw
         with self.view.gui_lock:
@@ -218,58 +221,42 @@ class DataPanel:
             return  # the redraw at the group's point draws this panel again
         group = self._nearest()
         view = VIEWS[self.chart_choice.value]
-        x_key, x_scale, x_label, channel = view
-        rows_kind = _ROWS[channel]
-        rows = group.rows
-        from models.measured.sweeps import pure_lateral, pure_longitudinal
-
-        mask = (pure_lateral if rows_kind == "lateral" else pure_longitudinal)(
-            self.data.subset(rows))
-        rows = rows[mask]
+        x_key, _x_scale, x_label, channel = view
+        overlay = self._overlay(group, self.chart_choice.value)
         text = [f"**Group on screen:** {group.describe()}"]
-        if channel not in self.data or rows.size == 0:
+        if not overlay.shows:
             text.append(f"\nNo {channel} rows of {'α' if x_key == 'alpha' else 'κ'} sweeps "
                         "in this group.")
             self.readout.content = "\n".join(text)
             return
-        # One evaluation at the group's rows (evenly thinned to SHOWN_POINTS) for every
-        # channel: the model at the measured inputs.
-        group_rows = group.rows[np.unique(np.linspace(
-            0, group.rows.size - 1, min(group.rows.size, 2 * SHOWN_POINTS)).astype(int))]
-        result = self._evaluate(state.tyre, group_rows)
-        where = {int(r): i for i, r in enumerate(group_rows)}
-        rows = np.array([r for r in rows if int(r) in where], dtype=np.int64)
-        shown = rows[np.unique(np.linspace(0, rows.size - 1,
-                                           min(rows.size, SHOWN_POINTS)).astype(int))]
-        order = np.argsort(self.data[x_key][shown], kind="stable")
-        shown = shown[order]
-        index = np.array([where[int(r)] for r in shown], dtype=np.int64)
-        measured = self.data[channel][shown]
-        model = np.asarray(result[channel], dtype=float)[index]
-        x = self.data[x_key][shown] * x_scale
-        residual = measured - model
-        self._set(self.chart, (x, measured, model), x_label,
-                  f"{channel} [{_UNITS[channel]}]", np.r_[measured, model])
-        self._set(self.residual_chart, (x, residual), x_label,
-                  f"Δ{channel} [{_UNITS[channel]}]", residual)
+        # One evaluation per kind of rows at the group's prepared rows, asked only for
+        # the channels compared there: the model at the measured inputs.
+        scores = overlay.score(state.tyre)
+        self._set(self.chart, (scores.x, scores.measured, scores.model), x_label,
+                  f"{channel} [{_UNITS[channel]}]", np.r_[scores.measured, scores.model])
+        self._set(self.residual_chart, (scores.x, scores.residual), x_label,
+                  f"Δ{channel} [{_UNITS[channel]}]", scores.residual)
         text.append("\n| channel | points | RMS | RMS / peak |\n|---|---|---|---|")
-        sub_data = self.data.subset(group_rows)
-        for name in ("Fx", "Fy", "Mz", "Mx"):
-            if name not in self.data:
-                continue
-            kind = _ROWS[name]
-            mask = (pure_lateral if kind == "lateral" else pure_longitudinal)(sub_data)
-            if not mask.any():
-                continue
-            measured_c = self.data[name][group_rows][mask]
-            res = measured_c - np.asarray(result[name], dtype=float)[mask]
-            rms = float(np.sqrt(np.mean(res ** 2)))
-            peak = float(np.max(np.abs(measured_c))) or math.nan
-            text.append(f"| {name} | {int(mask.sum())} | {rms:.4g} {_UNITS[name]} | "
-                        f"{rms / peak:.2%} |")
+        for name, (points, rms, nrms) in scores.rms.items():
+            text.append(f"| {name} | {points} | {rms:.4g} {_UNITS[name]} | {nrms:.2%} |")
         self.readout.content = "\n".join(text)
         if len(self.data) <= ALL_DATA_LIVE:
             self._score_when_still(state.tyre)
+
+    def _overlay(self, group, choice: str):
+        """The group's rows prepared for ``choice`` (built once per group and chart)."""
+        from explorer.panels.data_overlay import GroupOverlay
+
+        key = (group.index, choice)
+        cached = self._overlays.get(key)
+        if cached is None:
+            x_key, x_scale, _label, channel = VIEWS[choice]
+            cached = GroupOverlay(self.data, group, channel, x_key, x_scale,
+                                  evaluated_rows=2 * SHOWN_POINTS, shown_points=SHOWN_POINTS)
+            if len(self._overlays) >= 64:  # many groups visited: start again
+                self._overlays.clear()
+            self._overlays[key] = cached
+        return cached
 
     def _score_when_still(self, tyre) -> None:
         """All-data RMS once no redraw came for ALL_DATA_DELAY (the drag has stopped)."""
@@ -306,21 +293,18 @@ class DataPanel:
         self._sent[id(chart)] = (scales, axes)
         chart.data = data
 
-    def _evaluate(self, tyre, rows: np.ndarray):
+    def _all_data_text(self, tyre) -> str:
+        from explorer.panels.data_overlay import measured_inputs
         from models.fit.problem import evaluate
 
         d = self.data
-        inputs = {k: d[k][rows] for k in ("Fz", "kappa", "alpha", "gamma")}
-        inputs["Vx"] = d["Vx"][rows] if "Vx" in d else None
-        inputs["pressure"] = d["pressure"][rows] if "pressure" in d else None
-        return evaluate(tyre, inputs, 4)
-
-    def _all_data_text(self, tyre) -> str:
-        d = self.data
         lines = ["**All data** (every row in a group):", "",
                  "| channel | RMS | RMS / peak |", "|---|---|---|"]
-        rows = np.flatnonzero(self.sweeps.labels >= 0)
-        result = self._evaluate(tyre, rows)
+        if self._all_inputs is None:  # taken once per data set
+            rows = np.flatnonzero(self.sweeps.labels >= 0)
+            self._all_inputs = (rows, measured_inputs(d, rows))
+        rows, inputs = self._all_inputs
+        result = evaluate(tyre, inputs, 4, outputs=d.outputs)
         for name in d.outputs:
             res = d[name][rows] - np.asarray(result[name], dtype=float)
             rms = float(np.sqrt(np.mean(res ** 2)))

@@ -16,10 +16,10 @@ result breaks one, runs again from there with them (``models.fit.solver``).
 
 from __future__ import annotations
 
-import inspect
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -48,12 +48,10 @@ LOWER_POSITIVE = 1e-6
 
 
 def takes_pressure(tyre) -> bool:
-    """True when the tyre's model takes the inflation pressure as an input."""
-    try:
-        names = inspect.signature(tyre.evaluate).parameters
-    except (TypeError, ValueError):  # pragma: no cover - builtins only
-        return False
-    return "pressure" in names
+    """True when the tyre's model takes the inflation pressure as an input (MF 6.x:
+    ``Tyre.evaluate(p=...)``, Pa, as the data's ``pressure`` channel)."""
+    spec = getattr(tyre, "spec", None)
+    return bool(getattr(spec, "takes_pressure", False))
 
 
 def required(inputs: dict[str, np.ndarray | None], key: str) -> np.ndarray:
@@ -64,11 +62,15 @@ def required(inputs: dict[str, np.ndarray | None], key: str) -> np.ndarray:
     return value
 
 
-def evaluate(tyre, inputs: dict[str, np.ndarray | None], use_mode: int, *, limits=True):
-    """``tyre.evaluate`` at measured inputs (pressure only for a model that takes it)."""
-    extra = {}
+def evaluate(tyre, inputs: dict[str, np.ndarray | None], use_mode: int, *, limits=True,
+             outputs: Collection[str] | None = None):
+    """``tyre.evaluate`` at measured inputs (pressure only for a model that takes it);
+    ``outputs``: only those (``Tyre.evaluate(outputs=...)``), None: everything."""
+    extra: dict[str, Any] = {}
     if inputs.get("pressure") is not None and takes_pressure(tyre):
-        extra["pressure"] = inputs["pressure"]
+        extra["p"] = inputs["pressure"]
+    if outputs is not None:
+        extra["outputs"] = outputs
     return tyre.evaluate(inputs["Fz"], inputs["kappa"], inputs["alpha"], inputs["gamma"],
                          inputs.get("Vx"), use_mode=use_mode, limits=limits, **extra)
 
@@ -100,7 +102,7 @@ class Problem:
         return self.tyre.with_params(**dict(zip(self.keys, map(float, x), strict=True)))
 
     def model_outputs(self, tyre) -> dict[str, np.ndarray]:
-        result = evaluate(tyre, self.inputs, self.use_mode)
+        result = evaluate(tyre, self.inputs, self.use_mode, outputs=tuple(self.channel_rows))
         return {c: np.asarray(result[c])[rows] for c, rows in self.channel_rows.items()}
 
     def residuals(self, x: np.ndarray) -> np.ndarray:

@@ -2,11 +2,17 @@
 
 1. A λ-only pure-Fy fit (LCY, LMUY, LEY, LKY, LHY, LVY: 6 factors) to 20 000 points:
    target ≤ 0.5 s on one core.
-2. A pure-Fy coefficient fit (the mode's default set, 14–18 parameters) to 20 000 points:
-   target ≤ 3 s on one core.
+2. A pure-Fy coefficient fit of the issue's default set (PCY1, PDY1–3, PEY1–4, PKY1–3,
+   PHY1–3, PVY1–4: 18 parameters) to 20 000 points: target ≤ 3 s on one core. The
+   preset has LHY = LVY = 0 (shifts switched off, so PHY1–2, PVY1–2 act on nothing): the
+   fit starts from it with LHY = LVY = 1.
 3. Reading 10⁶ rows of TYDEX and of CSV (13 channels): "in seconds".
-4. The overlay's residuals: the model at 5 000 measured points (one evaluation, what a
-   redraw adds): target ≤ 2 ms.
+4. The overlay's residuals for 5 000 points on screen: what the Data tab adds to a
+   redraw (explorer.panels.data_overlay.GroupOverlay.score: the model at the group's
+   measured rows, residuals and RMS per channel), for an α sweep with κ = 0 and with a
+   little measured κ (both evaluated with combined slip, the model at the measured
+   inputs): target ≤ 2 ms.
+``--quick`` leaves out the 10⁶-row reading.
 One core: BLAS is held to one thread (the solver's SVD is the only BLAS work; on a shared
 two-core machine a threaded SVD of a 20 000 × 18 Jacobian is ten times slower). Times are
 the best of several repeats; the CPU time is printed alongside.
@@ -54,14 +60,23 @@ def main() -> int:
     r = lam.result.report
     print(f"λ-only fit, 6 factors, {n} points: {lam.wall:.3f} s wall, {lam.cpu:.3f} s CPU, "
           f"{r.evaluations} evaluations (target ≤ 0.5 s) "
-          f"{'OK' if lam.wall <= 0.5 else 'MISSED'}")
-    coef = best_of(lambda: fit(base, data, mode="pure-fy"), 2)
+          f"{'OK' if lam.wall <= 0.5 else 'MISSED'}  [load {os.getloadavg()[0]:.1f}]")
+    shifted = base.with_params(LHY=1.0, LVY=1.0)
+    coef_truth = shifted.with_params(PDY1=-1.05, PKY1=-13.8, PEY1=-0.9, PCY1=1.25,
+                                     PHY1=0.004, PVY1=0.03)
+    coef_data = lateral_data(coef_truth)
+    coef = best_of(lambda: fit(shifted, coef_data, mode="pure-fy"), 2)
     r = coef.result.report
     print(f"pure-Fy coefficient fit, {len(r.parameters)} parameters, {n} points: "
           f"{coef.wall:.3f} s wall, {coef.cpu:.3f} s CPU, {r.evaluations} evaluations "
-          f"(target ≤ 3 s) {'OK' if coef.wall <= 3.0 else 'MISSED'}")
+          f"(target ≤ 3 s) {'OK' if coef.wall <= 3.0 else 'MISSED'}  "
+          f"[load {os.getloadavg()[0]:.1f}]")
+    print(f"  fitted: {', '.join(p.key for p in r.parameters)}")
     print(f"  Fy RMS {r.rms_before['Fy']:.1f} → {r.rms_after['Fy']:.1f} N "
-          f"(noise 1 % of Fz ≈ {0.01 * np.sqrt(np.mean(data['Fz'] ** 2)):.1f} N)")
+          f"(noise 1 % of Fz ≈ {0.01 * np.sqrt(np.mean(coef_data['Fz'] ** 2)):.1f} N)")
+    overlay(base)
+    if "--quick" in sys.argv:
+        return 0
 
     # 10⁶ rows through both readers
     big = synthetic_measurement(base, flat_track_programme(4000.0, points=1_000_000 // 23),
@@ -83,14 +98,29 @@ def main() -> int:
             print(f"read {rows} rows of {path.suffix} ({size:.0f} MiB): {t.wall:.2f} s wall, "
                   f"{t.cpu:.2f} s CPU")
 
-    # the overlay's residuals for 5 000 points on screen
-    few = data.subset(np.arange(5000))
-    t = best_of(lambda: np.asarray(base.evaluate(few["Fz"], few["kappa"], few["alpha"],
-                                                 few["gamma"], use_mode=2).Fy) - few["Fy"],
-                20, warm_up=True)
-    print(f"overlay residuals, 5000 points: {t.wall * 1e3:.2f} ms wall, {t.cpu * 1e3:.2f} ms "
-          f"CPU (target ≤ 2 ms) {'OK' if t.wall <= 2e-3 else 'MISSED'}")
     return 0
+
+
+def overlay(tyre, points: int = 5000) -> None:
+    """The Data tab's per-redraw work for one group of ``points`` α-sweep rows."""
+    from explorer.panels.data_overlay import GroupOverlay
+    from models.measured.sweeps import split_sweeps
+
+    prog = flat_track_programme(4000.0, loads=(1.0,), cambers_deg=(0.0,),
+                                kappa_alphas_deg=(), combined_kappas=(), points=points)
+    for label, kappa_noise in (("κ = 0", 0.0), ("measured κ ~ 0.001", 1e-3)):
+        if kappa_noise:
+            prog = dict(prog, kappa=kappa_noise * np.random.default_rng(5).standard_normal(
+                prog["kappa"].size))
+        data = synthetic_measurement(tyre, prog, seed=6, drift=0.0)
+        group = split_sweeps(data).groups[0]
+        panel = GroupOverlay(data, group, "Fy", "alpha", 180 / np.pi,
+                             evaluated_rows=points, shown_points=points)
+        shown = panel.x.size
+        t = best_of(lambda p=panel: p.score(tyre), 50, warm_up=True)
+        print(f"overlay residuals, {shown} points on screen ({label}; Fy, Mz, Mx): "
+              f"{t.wall * 1e3:.2f} ms wall, {t.cpu * 1e3:.2f} ms CPU (target ≤ 2 ms) "
+              f"{'OK' if t.wall <= 2e-3 else 'MISSED'}  [load {os.getloadavg()[0]:.1f}]")
 
 
 if __name__ == "__main__":
