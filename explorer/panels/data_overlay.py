@@ -6,8 +6,9 @@ and chart (:class:`GroupOverlay`): the rows evaluated (the group's rows, evenly 
 split by kind of slip (pure lateral rows carry F_y, M_z, M_x; pure longitudinal rows
 F_x), the measured values and peaks, and the chart's points sorted by x. Per redraw
 :meth:`GroupOverlay.score` is one ``Tyre.evaluate`` per kind of rows, asked only for
-the outputs compared there (``outputs=``), with the model at the measured inputs
-(USE_MODE 4: combined slip, whatever the slips measured are), then numpy on arrays.
+the outputs compared there (``outputs=``), with the USE_MODE a fit of those rows uses
+(``models.fit.problem.compared_use_mode``: the pure-slip mode where the other slip is
+exactly zero on every row, else combined slip), then numpy on arrays.
 """
 
 from __future__ import annotations
@@ -17,12 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from models.fit.problem import evaluate
+from models.fit.problem import compared_use_mode, evaluate
 from models.measured.data import MeasuredData
 from models.measured.sweeps import Group, pure_lateral, pure_longitudinal
 
 # Which rows of a group each channel is compared on (its kind of slip sweep).
 KIND = {"Fy": "lateral", "Mz": "lateral", "Mx": "lateral", "Fx": "longitudinal"}
+PURE_MODE = {"lateral": 2, "longitudinal": 1}  # Table 18: α sweeps, κ sweeps
 TABLE = ("Fx", "Fy", "Mz", "Mx")  # the channels of the readout, in its order
 
 
@@ -48,6 +50,7 @@ class _Batch:
     """Rows of one kind of slip, evaluated together for the channels compared there."""
 
     inputs: dict[str, np.ndarray | None]
+    use_mode: int
     channels: tuple[str, ...]
     measured: dict[str, np.ndarray]
     peak: dict[str, float]
@@ -81,8 +84,9 @@ class GroupOverlay:
             if kind_rows.size == 0 or not channels:
                 continue
             measured = {c: np.ascontiguousarray(data[c][kind_rows]) for c in channels}
+            inputs = measured_inputs(data, kind_rows)
             self.batches[kind] = _Batch(
-                measured_inputs(data, kind_rows), channels, measured,
+                inputs, compared_use_mode(PURE_MODE[kind], inputs), channels, measured,
                 {c: float(np.max(np.abs(v))) or math.nan for c, v in measured.items()})
         batch = self.batches.get(KIND[channel])
         self.shows = batch is not None and channel in batch.channels
@@ -101,7 +105,7 @@ class GroupOverlay:
         rms: dict[str, tuple[int, float, float]] = {}
         model_chart = np.zeros(0)
         for kind, batch in self.batches.items():
-            result = evaluate(tyre, batch.inputs, 4, outputs=batch.channels)
+            result = evaluate(tyre, batch.inputs, batch.use_mode, outputs=batch.channels)
             for c in batch.channels:
                 model = np.asarray(result[c], dtype=float)
                 res = batch.measured[c] - model

@@ -17,7 +17,7 @@ result breaks one, runs again from there with them (``models.fit.solver``).
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Sequence
+from collections.abc import Collection, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -73,6 +73,21 @@ def evaluate(tyre, inputs: dict[str, np.ndarray | None], use_mode: int, *, limit
         extra["outputs"] = outputs
     return tyre.evaluate(inputs["Fz"], inputs["kappa"], inputs["alpha"], inputs["gamma"],
                          inputs.get("Vx"), use_mode=use_mode, limits=limits, **extra)
+
+
+def compared_use_mode(use_mode: int, inputs: Mapping[str, np.ndarray | None]) -> int:
+    """The USE_MODE rows of one kind are evaluated with (the fit and the Data tab alike).
+
+    A pure mode evaluates just its outputs (Table 18: 1 for κ sweeps, 2 for α sweeps)
+    when the other slip is exactly zero on every row; rows with a little of it
+    (|κ| ≤ kappa_zero in an α sweep) are evaluated with combined slip (4), i.e. the
+    model at the measured inputs."""
+    other = {1: "alpha", 2: "kappa"}.get(use_mode)
+    if other is not None:
+        values = inputs[other]
+        if values is not None and np.any(values != 0.0):
+            return 4
+    return use_mode
 
 
 @dataclass
@@ -291,12 +306,7 @@ def build_problem(
     inputs["Vx"] = data["Vx"][rows_used] if "Vx" in data else None
     inputs["pressure"] = data["pressure"][rows_used] if "pressure" in data else None
     channel_rows = {c: position[np.flatnonzero(m)] for c, m in masks.items()}
-    # A pure mode evaluates just its outputs (Table 18: 1 or 2) when the other slip is
-    # exactly zero on its rows; rows with a little of it (|κ| ≤ kappa_zero in an α sweep)
-    # are evaluated with combined slip, i.e. the model at the measured inputs.
-    other = {1: "alpha", 2: "kappa"}.get(use_mode)
-    if other is not None and np.any(inputs[other] != 0.0):
-        use_mode = 4
+    use_mode = compared_use_mode(use_mode, inputs)
     measured = {c: data[c][np.flatnonzero(m)] for c, m in masks.items()}
     scale = {c: max(float(np.max(np.abs(v))), 1e-9) for c, v in measured.items()}
 
