@@ -20,6 +20,7 @@ import time
 from pathlib import Path
 
 from explorer.panels.persistence import TabStore
+from explorer.server_data import ServerData
 from explorer.server_guard import Access, guarded_server, is_loopback, new_token
 from explorer.session import Session, check_model, read_tyre
 from explorer.view import TabView, Timings
@@ -75,12 +76,12 @@ class ExplorerApp:
         if road_path is None and DEFAULT_ROAD.is_file():
             road_path = DEFAULT_ROAD
         self.road = read_rdf(Path(road_path)) if road_path is not None else None
-        # Measured data given to `serve --data`: read once (a bad file fails here).
-        self.data = None
+        # Measured data given to `serve --data`: read in the background once the server
+        # runs, with progress in every Data tab and the terminal (explorer.server_data).
+        self.data: ServerData | None = None
         if data_path is not None:
-            from models.measured import read_data
-
-            self.data = (Path(data_path), read_data(Path(data_path)))
+            self.data = (ServerData(Path(data_path)) if verbose
+                         else ServerData(Path(data_path), echo=None))
         self.presets = _files(PRESET_TYRES, "*.tir")
         if tyre_path.name not in self.presets:
             self.presets = {tyre_path.name: tyre_path, **self.presets}
@@ -99,6 +100,8 @@ class ExplorerApp:
                                                  port=port, verbose=verbose)
         self.server.on_client_connect(self._on_connect)
         self.server.on_client_disconnect(self._on_disconnect)
+        if self.data is not None:
+            self.data.start()
 
     @property
     def port(self) -> int:

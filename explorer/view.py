@@ -93,7 +93,7 @@ class TabView:
                  loop: asyncio.AbstractEventLoop | None = None,
                  store: TabStore | None = None, data=None) -> None:
         self.client = client
-        self.initial_data = data  # (path, MeasuredData) from `serve --data`, or None
+        self.initial_data = data  # `serve --data`: its explorer.server_data.ServerData, or None
         self.session = session
         self.presets = presets
         self.roads = roads

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from explorer.markup import md_code, md_text
+from explorer.server_data import ServerData
 from explorer.server_guard import set_upload_cap
 from models.errors import TyreFileError
 
@@ -106,14 +107,62 @@ class DataPanel:
         with self.summary_folder:
             self.summary_md = gui.add_markdown("")
         self._raw: tuple[bytes | Path, str] | None = None
-        if initial is not None:  # `serve --data PATH`: read once by the app
+        self._server: ServerData | None = None
+        if isinstance(initial, ServerData):  # `serve --data PATH`, read in the background
+            self._follow(initial)
+        elif initial is not None:  # (path, MeasuredData) read already
             path, data = initial
             self._adopt(data, (Path(path), Path(path).name))
+
+    # -- `serve --data PATH` ------------------------------------------------------------
+    def _follow(self, source: ServerData) -> None:
+        """Show the server's read of its data file: the bar while it runs (a tab opened
+        part-way starts where it is), then the data or the error."""
+        self._server = source
+        if source.subscribe(self):
+            with self.view.gui_lock:
+                self.read_status.content = (f"Reading {md_text(source.name)} (the file "
+                                            "given to `serve --data`) …")
+                self.read_progress.value = round(100.0 * source.fraction, 1)
+                self.read_status.visible = self.read_progress.visible = True
+                self.readout.content = ("The measured data appears here once read; the "
+                                        "rest of the explorer is usable meanwhile.")
+        else:
+            self._show_read(source)
+
+    def data_progress(self, fraction: float) -> None:
+        """The server's read has parsed ``fraction`` of the rows (its thread)."""
+        with self.view.gui_lock:
+            self.read_progress.value = round(100.0 * fraction, 1)
+        self._flush()
+
+    def data_read(self, source: ServerData) -> None:
+        """The server's read has ended (its thread)."""
+        self._show_read(source)
+        self._flush()
+
+    def _show_read(self, source: ServerData) -> None:
+        with self.view.gui_lock:
+            self.read_status.visible = self.read_progress.visible = False
+        if source.error is not None:
+            with self.view.gui_lock:
+                self.readout.content = (f"**Could not read the data given to `serve "
+                                        f"--data`:** {md_code(source.error)}\n\nUpload "
+                                        "another file.")
+            self.view.notify("Data not read", source.error, error=True)
+            return
+        if self.data is not None:
+            return  # the user uploaded a file meanwhile: it stays
+        self._adopt(source.data, (source.path, source.name))
+        self.view.notify("Data loaded", f"{source.name}: {len(self.data)} rows, "
+                         f"{len(self.sweeps.groups)} group(s)")
 
     # -- loading --------------------------------------------------------------------------
     def close(self) -> None:
         if self._timer is not None:
             self._timer.cancel()
+        if self._server is not None:
+            self._server.unsubscribe(self)
 
     def _on_upload(self, event) -> None:
         uploaded = event.target.value
