@@ -9,10 +9,16 @@ ends with its conversion factor and two offsets (defaults 1, 0, 0); the data blo
 row per point, one value per channel, in the order of the channel lines.
 
 The conversion of a data value to the channel's unit (:func:`channel_value`) is
-``value = (raw − measurement offset) · factor + physical offset``: the measurement offset
-is in the units of the numbers as written, the physical offset in the channel's unit.
-(TYDEX 1.3, "MEASURCHANNELS"; the spec text could not be consulted while this was written:
-this is its reading, kept in this one function.)
+``value = (raw − measurement offset) · factor + physical offset``. This is the project's
+reading, not a quotation: the TYDEX 1.3 text could not be consulted while this was
+written. Why this order: a channel line describes a calibration chain, the way a
+measured number is turned into a physical one — first the zero of the measuring device
+is taken off (the measurement offset, in the units of the numbers as written: counts,
+volts), then the difference is scaled to the channel's unit (the factor), then a
+physical zero is added (the physical offset, in the channel's unit, e.g. a load cell's
+preload). With the defaults (1, 0, 0) the values are taken as written, which is what the
+files seen so far use. It is listed in docs/readings.md ("Measured data") and kept in
+this one function, so confirming or changing it is one place.
 
 ``COORDSYS`` in the header names the axis system; the W-axis system is the project's ISO
 axes. Another axis system is refused (its transformation needs the wheel's geometry).
