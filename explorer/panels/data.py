@@ -15,7 +15,7 @@ import logging
 import math
 import threading
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +23,11 @@ from explorer.markup import md_code, md_text
 from explorer.server_data import ServerData
 from explorer.server_guard import set_upload_cap
 from models.errors import TyreFileError
+
+if TYPE_CHECKING:
+    from explorer.panels.data_overlay import GroupOverlay
+    from models.measured import MeasuredData, Sweeps
+    from models.measured.sweeps import Group, Support
 
 log = logging.getLogger(__name__)
 
@@ -54,13 +59,13 @@ class DataPanel:
     def __init__(self, view, gui, *, initial=None) -> None:
         self.view = view
         self.session = view.session
-        self.data = None
-        self.sweeps = None
-        self.supports = []
+        self.data: MeasuredData | None = None
+        self.sweeps: Sweeps | None = None
+        self.supports: list[Support] = []
         self._group = None
         self._sent: dict[int, tuple[dict, tuple]] = {}  # scales and axes sent, per chart
         self._timer: threading.Timer | None = None
-        self._overlays: dict[tuple[int, str], Any] = {}  # per (group, chart): prepared rows
+        self._overlays: dict[tuple[int, str], GroupOverlay] = {}  # (group, chart) → rows
         self._all_inputs: tuple[np.ndarray, dict] | None = None  # every grouped row
         guard = view.guard
         self.upload = gui.add_upload_button(
@@ -154,8 +159,9 @@ class DataPanel:
         if self.data is not None:
             return  # the user uploaded a file meanwhile: it stays
         self._adopt(source.data, (source.path, source.name))
-        self.view.notify("Data loaded", f"{source.name}: {len(self.data)} rows, "
-                         f"{len(self.sweeps.groups)} group(s)")
+        if self.data is not None and self.sweeps is not None:
+            self.view.notify("Data loaded", f"{source.name}: {len(self.data)} rows, "
+                             f"{len(self.sweeps.groups)} group(s)")
 
     # -- loading --------------------------------------------------------------------------
     def close(self) -> None:
@@ -173,9 +179,10 @@ class DataPanel:
                 f"{len(content) / 2**20:.1f} MiB: a data upload is limited to "
                 f"{DATA_UPLOAD_BYTES // 2**20} MiB (larger files: serve --data PATH)",
                 file=name)
-        self._read(content, name)
-        self.view.notify("Data loaded", f"{name}: {len(self.data)} rows, "
-                         f"{len(self.sweeps.groups)} group(s)")
+        self._read(content, name)  # sets data and sweeps, or raises
+        if self.data is not None and self.sweeps is not None:
+            self.view.notify("Data loaded", f"{name}: {len(self.data)} rows, "
+                             f"{len(self.sweeps.groups)} group(s)")
 
     def _on_convention(self, _event) -> None:
         if self._raw is not None:
@@ -239,6 +246,8 @@ class DataPanel:
         if not self.snap.value or self.sweeps is None or not self.sweeps.groups:
             return False
         group = self._nearest()
+        if group is None:  # (there are groups: not reached)
+            return False
         p = self.session.point
         values = {"Fz": group.Fz, "gamma": group.gamma}
         if group.Vx is not None:
@@ -258,7 +267,9 @@ class DataPanel:
             self.all_md.content = self._all_data_text(self.session.tyre)
 
     # -- drawing --------------------------------------------------------------------------
-    def _nearest(self):
+    def _nearest(self) -> Group | None:
+        if self.data is None or self.sweeps is None:
+            return None
         p = self.session.point
         return self.sweeps.nearest(p.Fz, p.gamma, None, p.Vx if "Vx" in self.data else None)
 
@@ -269,6 +280,8 @@ class DataPanel:
         if self._snap_point():
             return  # the redraw at the group's point draws this panel again
         group = self._nearest()
+        if group is None:  # (there are groups: not reached)
+            return
         view = VIEWS[self.chart_choice.value]
         x_key, _x_scale, x_label, channel = view
         overlay = self._overlay(group, self.chart_choice.value)
@@ -292,10 +305,11 @@ class DataPanel:
         if len(self.data) <= ALL_DATA_LIVE:
             self._score_when_still(state.tyre)
 
-    def _overlay(self, group, choice: str):
+    def _overlay(self, group: Group, choice: str) -> GroupOverlay:
         """The group's rows prepared for ``choice`` (built once per group and chart)."""
         from explorer.panels.data_overlay import GroupOverlay
 
+        assert self.data is not None  # (a group comes from the data)
         key = (group.index, choice)
         cached = self._overlays.get(key)
         if cached is None:
@@ -346,11 +360,13 @@ class DataPanel:
         from explorer.panels.data_overlay import measured_inputs
         from models.fit.problem import evaluate
 
-        d = self.data
+        d, sweeps = self.data, self.sweeps
+        if d is None or sweeps is None:
+            raise ValueError("no measured data")
         lines = ["**All data** (every row in a group):", "",
                  "| channel | RMS | RMS / peak |", "|---|---|---|"]
         if self._all_inputs is None:  # taken once per data set
-            rows = np.flatnonzero(self.sweeps.labels >= 0)
+            rows = np.flatnonzero(sweeps.labels >= 0)
             self._all_inputs = (rows, measured_inputs(d, rows))
         rows, inputs = self._all_inputs
         result = evaluate(tyre, inputs, 4, outputs=d.outputs)
