@@ -161,8 +161,9 @@ class FitPanel:
             fraction = min(0.95, p.evaluations / (p.evaluations + 20.0))
             with self.view.gui_lock:
                 self.progress.value = 100.0 * fraction
-                self.status.content = (f"Fitting … {p.evaluations} evaluations, "
-                                       f"cost {p.cost:.4g}, {p.elapsed:.1f} s")
+                self.status.content = (f"Fitting {', '.join(keys)} ({mode}) … "
+                                       f"{p.evaluations} evaluations, cost {p.cost:.4g}, "
+                                       f"{p.elapsed:.1f} s")
             self.view.edits_changed()
 
         try:

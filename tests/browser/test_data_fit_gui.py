@@ -30,7 +30,25 @@ def _button(page, name: str):
     return page.get_by_role("button", name=name, exact=True).first
 
 
-def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
+def _held_until_cancelled(monkeypatch) -> None:
+    """Fits in this test wait at their first progress report until Cancel is pressed
+    (a fit of these data takes well under a second: without this, it could end before
+    the click that cancels it)."""
+    from explorer.panels import fit as fit_module
+
+    original = fit_module.fit_as_one_step
+
+    def held(*args, progress, cancel, **kwargs):
+        def wait_then_report(p):
+            cancel.wait(60)
+            progress(p)
+
+        return original(*args, progress=wait_then_report, cancel=cancel, **kwargs)
+
+    monkeypatch.setattr(fit_module, "fit_as_one_step", held)
+
+
+def test_upload_data_fit_and_cancel(open_page, artifacts_dir, monkeypatch):
     page = open_page()
     view = page.view
     _open_tab(page, "Data")
@@ -97,6 +115,7 @@ def test_upload_data_fit_and_cancel(open_page, artifacts_dir):
     keys = fit_panel.selected_keys()
     assert "PVY4" not in keys and keys[0] == "PCY1" and keys[-1] == "LMUY"
     page.screenshot(path=str(artifacts_dir / "fit-panel-checklist.png"), full_page=True)
+    _held_until_cancelled(monkeypatch)
     click(page, _button(page, "Fit"))
     page.get_by_text("Fitting").first.wait_for(timeout=30_000)
     assert "PVY4" not in fit_panel.status.content and "LMUY" in fit_panel.status.content
