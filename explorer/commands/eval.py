@@ -273,7 +273,8 @@ def run(args: argparse.Namespace) -> int:
                     result = tyre.evaluate(
                         values["Fz"], values["kappa"], values["alpha"], values["gamma"],
                         values.get("Vx"), use_mode=args.use_mode, limits=not args.no_limits,
-                        p=columns.get("p"), phit=columns.get("phit"), **extra,
+                        p=columns.get("p"), phit=columns.get("phit"),
+                        turn_slip=extra.get("turn_slip", False),
                     )
                 if names is None:
                     names, sources = output_names(table.header, result, args.all)
