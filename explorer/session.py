@@ -584,6 +584,7 @@ class Session:
         with self._lock:
             if kind == self._baseline.model:
                 return
+            self._check_unlocked()  # a running fit works on the tyre of the other model
             source = self._baseline.to_tir()
             asked = None if kind == self._detected else kind
             baseline = read_tyre(source, self._baseline.document.name, asked)
@@ -613,6 +614,7 @@ class Session:
 
     def _replace_tyre(self, tyre) -> None:
         with self._lock:
+            self._check_unlocked()  # a running fit would go on writing onto the new tyre
             self._detected = tyre.model
             self._baseline = self._tyre = tyre
             self._edits = {}

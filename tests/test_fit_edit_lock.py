@@ -96,3 +96,35 @@ def _try(session: Session, errors: list[BaseException]) -> None:
         session.edit("LMUX", 1.2)
     except BaseException as err:  # collected for the assertion
         errors.append(err)
+
+
+def test_loading_a_tyre_or_switching_model_is_refused_while_a_fit_runs():
+    """A load or a model switch would replace the tyre under the running fit, which would
+    then go on writing its values onto the new one: both are refused, nothing changes."""
+    car = PRESETS / "tyres" / "mf52_205_60R15_car.tir"
+    session = Session(load_tyre(car))
+    other = (PRESETS / "tyres" / "mfmc_120_70R17_front.tir").read_bytes()
+    choices = [m for m in session.model_choices() if m != session.model]
+    assert choices, "the car preset can be evaluated as another model"
+    attempts = [lambda: session.load(other, "mfmc_120_70R17_front.tir"),
+                lambda: session.set_model(choices[0])]
+    errors: list[BaseException] = []
+    with session.one_step(exclusive="a fit"):
+        session.edit("LMUY", 0.9)
+        for attempt in attempts:
+            t = threading.Thread(target=lambda a=attempt: _run(a, errors))
+            t.start()
+            t.join(30.0)
+    assert [type(e) for e in errors] == [EditsLockedError, EditsLockedError]
+    assert all("a fit is running" in str(e) for e in errors)
+    assert session.tyre.document.name == car.name and session.model == "MF-Tyre 5.2"
+    assert session.value("LMUY") == 0.9 and session.can_undo == 1
+    session.load(other, "mfmc_120_70R17_front.tir")  # free again once the fit has ended
+    assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
+
+
+def _run(attempt, errors: list[BaseException]) -> None:
+    try:
+        attempt()
+    except BaseException as err:  # collected for the assertion
+        errors.append(err)
