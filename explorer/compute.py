@@ -53,7 +53,8 @@ CAMBER_FAMILY_DEG = (-6.0, -3.0, 0.0, 3.0, 6.0)  # car tyres
 CAMBER_FAMILY_WIDE_DEG = (-40.0, -20.0, 0.0, 20.0, 40.0)
 
 ROLES = ("current", "baseline", "comparison", "family", "part", "marker", "guide", "level",
-         "origin")  # "part": a term of a sum drawn with it (the M_z parts)
+         "origin", "measured")  # "part": a term of a sum drawn with it (the M_z parts)
+# "measured": the dots of measured data (explorer.overlay).
 # "guide": a construction line that does not set the y range; "level": one that does
 # (the peaks and asymptotes of the teaching plot stay inside the axes).
 
@@ -73,6 +74,8 @@ PLOT_KEYS = tuple(PLOT_BLOCKS)
 # Transient view's step responses are time simulations, computed only when asked for).
 DEFAULT_PLOTS = tuple(k for k in PLOT_KEYS if PLOT_BLOCKS[k] not in OWN_BLOCKS)
 FAMILY_PLOTS = frozenset(key for key, c in CURVE_PLOTS.items() if c.families)
+# The comparison B is drawn on every plot of a tyre; the playground has no tyre.
+PLAYGROUND_NO_B = "B not drawn (the playground has no tyre)"
 
 
 @dataclass(frozen=True, slots=True)
@@ -178,6 +181,9 @@ class CurveSet:
     baseline_samples: Mapping[str, Mapping[str, np.ndarray]] = field(repr=False)
     # The comparison tyre (B): its samples and outputs at the point (to cache), or None
     comparison_samples: tuple | None = field(default=None, repr=False)
+    # False: the baseline and comparison curves are those of an earlier operating point
+    # whose sweeps are the same (Session.curves(follow=True)); the complete set follows
+    complete: bool = True
 
     @property
     def comparison_point(self) -> Mapping[str, float]:
@@ -202,6 +208,7 @@ POINT_QUANTITIES = (
 # What the readout of every view shows; the Teaching view shows them all.
 OUTPUT_QUANTITIES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")
 TEACHING_PLOTS = frozenset({"teach_Fy", "teach_t", "teach_Fx", "teach_Mz"})
+WEIGHTING_PLOTS = frozenset({"Gxa_alpha", "Gyk_kappa"})  # explorer.weighting_view
 # Read for the M_z parts: (76) −t·F'_y + M_zr + s·F_x; (41) / (143) −t·F_y0 + M_zr.
 MZ_PART_QUANTITIES = ("Mzr", "Fy_prime", "s", "Fy0", "Fy0_gamma0")
 CURVE_QUANTITIES = ("Fx", "Fy", "Mx", "My", "Mz", "Gxa", "Gyk", "Re", "t")
@@ -729,10 +736,13 @@ def compute_curves(
     _add_blocks(batch, sw, point, settings, fz0, ranges, blocks, family_blocks,
                 all_ellipse_rows=True, pressure=pressure)
     # The point's intermediates are read only for the teaching view (or all plots).
-    point_names = POINT_QUANTITIES if wanted & TEACHING_PLOTS or plots is None \
+    # (and for the weighting functions' construction: their B, C, E, S_H at the point).
+    point_names = POINT_QUANTITIES if wanted & (TEACHING_PLOTS | WEIGHTING_PLOTS) \
+        or plots is None \
         else OUTPUT_QUANTITIES + (("Dx", "Dy", "mux", "muy")  # the friction ellipse
                                   if wanted & {"Fy_Fx", "Fy_Fx_alpha"} else ())
-    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ())
+    quantities = CURVE_QUANTITIES + (MZ_PART_QUANTITIES if "teach_Mz" in wanted else ()) \
+        + (("alpha_s", "kappa_s") if wanted & WEIGHTING_PLOTS else ())
     cur, pt, clipped = batch.evaluate(tyre, settings.use_mode, settings.limits,
                                       quantities, point=("point", 0),
                                       point_names=point_names, inputs=inputs)
@@ -757,6 +767,12 @@ def compute_curves(
                                   camber="camber" in c.families,
                                   pressure=pressure) if c.families else []
         out[key] = _curve_plot(key, c, sw, cur, base, families)
+    if wanted & WEIGHTING_PLOTS:  # G_xα, G_yκ with their construction (one module)
+        from explorer.weighting_view import with_construction
+
+        for key, x_name in (("Gxa_alpha", "alpha_s"), ("Gyk_kappa", "kappa_s")):
+            if key in out and x_name in cur[PLOT_BLOCKS[key]]:
+                out[key] = with_construction(out[key], pt, cur[PLOT_BLOCKS[key]][x_name])
     for key in ("Fy_Fx", "Fy_Fx_alpha"):
         if key in wanted:
             out[key] = _ellipse_plot(sw, cur, base, pt, families=True, key=key)
@@ -771,16 +787,20 @@ def compute_curves(
     if transient:
         from explorer.transient_view import transient_plots
 
-        out.update(transient_plots(tyre, baseline, point, settings, transient))
+        out.update(transient_plots(tyre, baseline, point, settings, transient,
+                                   comparison, comparison_label))
     if "sens" in wanted:
         from explorer.sensitivity import fan_plot
 
         out["sens"] = fan_plot(tyre, baseline, point, settings, settings.sensitivity_key,
-                               settings.sensitivity_plot)
+                               settings.sensitivity_plot, comparison, comparison_label)
     if "play" in wanted:
         from explorer.playground import playground_plot
 
-        out["play"] = playground_plot(settings.playground, settings.playground_previous)
+        play = playground_plot(settings.playground, settings.playground_previous)
+        if comparison is not None:  # said where the user looks, not silently left out
+            play = replace(play, title=f"{play.title} · {PLAYGROUND_NO_B}")
+        out["play"] = play
     if comparison is not None:
         if comparison_samples is None:
             comp_batch = Batch()
@@ -792,6 +812,7 @@ def compute_curves(
                 inputs=model_inputs(comparison, point, settings))
             comparison_samples = (samples, comp_pt)
             evaluations += 1
+        # (the transient and sensitivity plots drew B themselves; the playground has none)
         out = {key: _with_comparison(plot, comparison_samples[0], comparison_label)
                if PLOT_BLOCKS[key] not in OWN_BLOCKS else plot for key, plot in out.items()}
     return CurveSet(
@@ -802,6 +823,14 @@ def compute_curves(
         baseline_samples=baseline_samples,
         comparison_samples=comparison_samples,
     )
+
+
+# What B draws on a teaching plot: ((its pure-slip block, the sweep that is it when the
+# point has no other slip), quantity); as the builders _teaching_plot, _teaching_fx_plot
+# and _mz_parts_plot read them.
+TEACHING_COMPARISON: Mapping[str, tuple[tuple[str, str], str]] = MappingProxyType({
+    "teach_Fy": (("teach", "alpha"), "Fy"), "teach_t": (("teach", "alpha"), "t"),
+    "teach_Fx": (("teachx", "kappa"), "Fx"), "teach_Mz": (("teach", "alpha"), "Mz")})
 
 
 def _with_comparison(plot: Plot, comp, label: str) -> Plot:
@@ -815,9 +844,9 @@ def _with_comparison(plot: Plot, comp, label: str) -> Plot:
         y = comp[spec.block][spec.quantity]
         if spec.scale != 1.0:
             y = y * spec.scale
-    else:  # the teaching plots: the pure-slip curve (κ = 0) and its trail
-        block = "teach" if "teach" in comp else "alpha"
-        y = comp[block]["Fy" if plot.key == "teach_Fy" else "t"]
+    else:  # the teaching plots: B's own pure-slip curve of the plot's quantity
+        blocks, quantity = TEACHING_COMPARISON[plot.key]
+        y = comp[blocks[0] if blocks[0] in comp else blocks[1]][quantity]
     series = list(plot.series)
     at = next((i + 1 for i, s in enumerate(series) if s.role == "baseline"), 0)
     series.insert(at, Series(label, "comparison", y))

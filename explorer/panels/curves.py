@@ -6,8 +6,9 @@ and sends its charts only; each chart's aspect comes from explorer.plot_specs.
 
 from __future__ import annotations
 
-from explorer.compute import combined_mode
+from explorer.compute import combined_mode, pressure_of
 from explorer.export import filename, plot_csv, plot_png
+from explorer.overlay import MeasuredOverlay
 from explorer.panels.layout import CONTROL_WIDTH, PLOT_WIDTH
 from explorer.panels.playground import PlaygroundPanel
 from explorer.panels.sensitivity import SensitivityPanel
@@ -16,6 +17,7 @@ from explorer.plot_views import DEFAULT_VIEW, VIEWS, PlotViews, button_labels
 from explorer.plots import Charts
 from explorer.teaching import fx_mz_markdown, teaching_parts
 from explorer.teaching_pressure import pressure_markdown
+from explorer.weighting_view import weighting_parts
 
 PNG, CSV, FULL, BACK = "PNG", "CSV", "Full window", "Back to the view"
 FULL_WIDTH = PLOT_WIDTH + CONTROL_WIDTH - 40  # px: the control panel minimised
@@ -28,6 +30,7 @@ class CurvesPanel:
     def __init__(self, view, gui, plots) -> None:
         self.view = view
         self.charts = Charts()
+        self.overlay = MeasuredOverlay()  # the Data tab's measured dots on the charts
         self._last_teaching: tuple[str, str] = ("", "")
         self.view_buttons = gui.add_button_group("View", button_labels(DEFAULT_VIEW))
         self.view_buttons.on_click(view.guard(self._on_view, on_loop=True))
@@ -46,6 +49,9 @@ class CurvesPanel:
         self.fx_mz = gui.add_markdown("", visible=False)
         members["Fx0 & Mz"].append(self.fx_mz)
         self._last_fx_mz = ""
+        self.weighting = gui.add_markdown("", visible=False)
+        members["Combined"].append(self.weighting)
+        self._last_weighting: tuple[str, str] = ("", "")
         # Controls of a view above its charts, tables below (hidden with their view).
         self.sensitivity = SensitivityPanel(view)
         members["Sensitivity"] += self.sensitivity.build_controls(gui)
@@ -59,6 +65,9 @@ class CurvesPanel:
                 if key == "teach_Fy":  # the rest of the teaching text below its plot
                     self.teaching_below = gui.add_markdown("", visible=False)
                     members[name].append(self.teaching_below)
+                if key == "Gyk_kappa":  # what the weighting coefficients do, below
+                    self.weighting_below = gui.add_markdown("", visible=False)
+                    members[name].append(self.weighting_below)
         members["Sensitivity"] += self.sensitivity.build_table(gui)
         members["Playground"] += self.playground.build_text(gui)
         self.views = PlotViews(members, DEFAULT_VIEW)
@@ -96,7 +105,7 @@ class CurvesPanel:
         action = str(event.target.value)
         key = self._chosen()
         if action in (PNG, CSV):
-            plot = self.view.session.curves(plots=(key,)).plots[key]
+            plot = self.with_measured(self.view.session.curves(plots=(key,)).plots)[key]
             chart = self.charts.charts[key]
             if action == PNG:
                 data, name = plot_png(plot, chart.y_range), filename(plot, "png")
@@ -137,7 +146,7 @@ class CurvesPanel:
     def update(self, curves) -> bool:
         """Send the curves; show a newly chosen view. True if the view switched (the
         caller then draws the text in the same batch). GUI lock held, batched."""
-        self.charts.update(curves.plots)
+        self.charts.update(self.with_measured(curves.plots))
         switched = self.views.pending
         if switched:
             self.views.apply()
@@ -146,6 +155,23 @@ class CurvesPanel:
             self.export_chart.options = titles
             self.export_chart.value = titles[0]
         return switched
+
+    def with_measured(self, plots):
+        """The plots with the measured dots of the Data tab's group nearest the point
+        (explorer.overlay; the dots are taken again only when that group changes)."""
+        panel = getattr(self.view, "data_panel", None)  # built after this panel
+        data = getattr(panel, "data", None)
+        if panel is None or data is None:
+            return plots
+        session = self.view.session
+        p = session.point
+        pressure = p.p
+        if pressure is None:  # INFLPRES of a model that takes pressure, else none
+            nominal = pressure_of(session.tyre, p)
+            pressure = None if nominal is None else nominal.now
+        dots = self.overlay.dots(data, panel.sweeps, Fz=p.Fz, gamma=p.gamma,
+                                 pressure=pressure, Vx=p.Vx)
+        return self.overlay.apply(plots, dots) if dots else plots
 
     def _titles_of(self, curves) -> dict[str, str]:
         return {curves.plots[key].title: key for key in self.views.plots
@@ -159,6 +185,13 @@ class CurvesPanel:
             if text != self._last_fx_mz:
                 self.fx_mz.content = text
                 self._last_fx_mz = text
+        if "Gxa_alpha" in curves.plots:  # the Combined view: G_xα, G_yκ taught
+            s = self.view.session.snapshot()
+            parts = weighting_parts(curves.point, point_text,
+                                    combined_mode(s.tyre, s.settings))
+            if parts != self._last_weighting:
+                self.weighting.content, self.weighting_below.content = parts
+                self._last_weighting = parts
         if "teach_Fy" in curves.plots:  # the Teaching view (its point has every value)
             parts = teaching_parts(curves.point, point_text)
             pressure = pressure_markdown(curves.point, params) if params is not None else ""

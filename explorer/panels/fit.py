@@ -3,7 +3,10 @@
 A fit runs in a thread of its own (``models.fit.fit`` on the present tyre, with its edits,
 and the Data tab's data set); a few times a second its best values so far become the
 session's edits, so the curves follow the fit; Cancel stops it at its next evaluation
-(the best values reached stay, said). A whole fit — its progress updates and its result,
+(the best values reached stay, said). While a fit runs, other edits (sliders, exact
+entries, resets) are refused with a notice, and the tab says so: the fit works on the
+tyre as it was when Fit was pressed, and an edit made meanwhile would otherwise become
+part of its undo step. A whole fit — its progress updates and its result,
 or the values reached when it was cancelled — is ONE undo step (:func:`fit_as_one_step`):
 Undo puts back the edits as they were when Fit was pressed, Redo the fitted values.
 "Restore pre-fit state" does the same in one click (itself one undo step). The dashed
@@ -16,11 +19,17 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from models.fit import MODES, ORDER
 from models.fit.solver import FitProgress, FitResult
 
+if TYPE_CHECKING:
+    import viser
+
 PROGRESS_INTERVAL = 0.3  # s between curve updates during a fit
+LOCKED_NOTE = ("*Edits are locked until the fit ends* (it works on the tyre as it was "
+               "when Fit was pressed): Cancel to edit.")
 
 
 def fit_as_one_step(session, data, *, mode: str | None, keys: list[str],
@@ -39,7 +48,7 @@ def fit_as_one_step(session, data, *, mode: str | None, keys: list[str],
         if progress is not None:
             progress(p)
 
-    with session.one_step():
+    with session.one_step(exclusive="a fit"):  # other edits refused meanwhile (said)
         result = fit(tyre, data, mode=mode, params=keys, progress=on_progress,
                      progress_interval=progress_interval, cancel=cancel)
         session.edit_many(result.edits)
@@ -68,7 +77,7 @@ class FitPanel:
             # checkbox each, rebuilt when the mode or "λ only" changes), plus free keys.
             self._gui = gui
             self.checklist_folder = gui.add_folder("Parameters to fit")
-            self.checks: dict[str, object] = {}
+            self.checks: dict[str, viser.GuiCheckboxHandle] = {}
             self.other_keys = gui.add_text(
                 "Other keys", initial_value="",
                 hint="extra keys to fit as well, comma-separated (e.g. PHY1,RHY1)")
@@ -145,7 +154,8 @@ class FitPanel:
             self.restore_button.disabled = False
             self.progress.value = 0.0
             self.progress.animated = True
-            self.status.content = f"Fitting {', '.join(keys)} ({self.mode.value}) …"
+            self.status.content = (f"Fitting {', '.join(keys)} ({self.mode.value}) … "
+                                   f"{LOCKED_NOTE}")
         mode = self.mode.value
         self._thread = threading.Thread(
             target=self._run, args=(data, mode, keys), daemon=True,
@@ -161,8 +171,9 @@ class FitPanel:
             fraction = min(0.95, p.evaluations / (p.evaluations + 20.0))
             with self.view.gui_lock:
                 self.progress.value = 100.0 * fraction
-                self.status.content = (f"Fitting … {p.evaluations} evaluations, "
-                                       f"cost {p.cost:.4g}, {p.elapsed:.1f} s")
+                self.status.content = (f"Fitting {', '.join(keys)} ({mode}) … "
+                                       f"{p.evaluations} evaluations, cost {p.cost:.4g}, "
+                                       f"{p.elapsed:.1f} s. {LOCKED_NOTE}")
             self.view.edits_changed()
 
         try:
@@ -209,7 +220,7 @@ class FitPanel:
         self._cancel.set()
 
     def _on_restore(self, _event) -> None:
-        if self.running:
+        if self.running and self._thread is not None:
             self._cancel.set()
             self._thread.join(timeout=10.0)
         before = self._before or {}

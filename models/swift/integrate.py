@@ -22,7 +22,8 @@ from the speed so that the road input is resolved (:func:`step_size`).
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from itertools import chain
 
 import numpy as np
 
@@ -65,6 +66,12 @@ QUIET_STEPS = 4
 LONG_STEP_RATIO = 2  # at most this many fine steps in one long step
 
 
+def as_array(values: Iterable[float], count: int) -> np.ndarray:
+    """``count`` floats as an array (np.fromiter: for lists of Python floats about twice
+    as fast as np.asarray, which first discovers their type and shape)."""
+    return np.fromiter(values, dtype=float, count=count)
+
+
 def long_step_ticks(h: float, every: int) -> int:
     """The long step in fine steps: the largest divisor k ≤ LONG_STEP_RATIO of ``every``
     with k·h ≤ LONG_STEP_MAX."""
@@ -82,29 +89,42 @@ def step_size(speed: float, output_interval: float) -> float:
 
 
 def numerical_jacobian(rhs: Callable, t: float, y: Sequence[float] | np.ndarray, *,
-                       frozen: Sequence[int] = (), central: bool = False) -> np.ndarray:
-    """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero."""
+                       frozen: Sequence[int] = (), central: bool = False,
+                       f0: Sequence[float] | None = None) -> np.ndarray:
+    """∂f/∂y by finite differences of ``rhs(t, y)``; ``frozen`` columns/rows are zero.
+
+    ``f0``: ``rhs(t, y)`` when the caller has it already (forward differences).
+    """
     y = np.asarray(y, dtype=float)
     n = y.size
     steps = 1e-6 * (_SCALE[:n] + np.abs(y))
-    A = np.zeros((n, n))
-    f0 = None if central else np.asarray(rhs(t, y.tolist()))
-    skip = set(frozen)
-    for i in range(n):
-        if i in skip:
-            continue
-        up = y.copy()
-        up[i] += steps[i]
-        if central:
-            down = y.copy()
-            down[i] -= steps[i]
-            A[:, i] = (np.asarray(rhs(t, up.tolist())) - np.asarray(rhs(t, down.tolist()))) / (
-                2.0 * steps[i])
-        else:
-            A[:, i] = (np.asarray(rhs(t, up.tolist())) - f0) / steps[i]
-    for i in skip:
-        A[i, :] = 0.0
-    return A
+    h = steps.tolist()
+    base = y.tolist()
+    skip = sorted(set(frozen))
+    moved = [i for i in range(n) if i not in skip]
+    # f(y) first (the right-hand side's probe then ends at the last column, as it did)
+    at_y = None if central else as_array(rhs(t, base) if f0 is None else f0, n)
+    zero = [0.0] * n
+
+    def rows(sign: float) -> np.ndarray:
+        """Row i: f at y + sign·h_i·e_i (zero for frozen i)."""
+        out = [zero] * n
+        for i in moved:
+            probe = base.copy()
+            probe[i] += sign * h[i]
+            out[i] = rhs(t, probe)
+        return as_array(chain.from_iterable(out), n * n).reshape(n, n)
+
+    up = rows(1.0)
+    if central:
+        down = rows(-1.0)
+        A = ((up - down) / (2.0 * steps)[:, None]).T
+    else:
+        assert at_y is not None
+        A = ((up - at_y) / steps[:, None]).T
+    A[:, skip] = 0.0
+    A[skip, :] = 0.0
+    return np.ascontiguousarray(A)
 
 
 def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -120,19 +140,21 @@ def phi_matrices(A: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.nd
     Z = hs * A
     eye = np.eye(n)
     # φ1(Z) = Σ Z^k/(k+1)!, φ2(Z) = Σ Z^k/(k+2)!  (‖Z‖ ≤ 1/2: 14 terms reach 1e-17)
+    # (ndarray.dot and in-place sums: the same arithmetic as @ and +, fewer temporaries)
     term = eye.copy()
     phi1 = eye.copy()
     phi2 = eye / 2.0
+    scaled = np.empty_like(eye)
     for k in range(1, 15):
-        term = term @ Z
-        phi1 = phi1 + term / math.factorial(k + 1)
-        phi2 = phi2 + term / math.factorial(k + 2)
-    E = eye + Z @ phi1
+        term = term.dot(Z)
+        phi1 += np.divide(term, math.factorial(k + 1), out=scaled)
+        phi2 += np.divide(term, math.factorial(k + 2), out=scaled)
+    E = eye + Z.dot(phi1)
     P1, P2 = hs * phi1, hs * phi2  # h·φ(hA) at the small step
     for _ in range(s):
-        P2 = P2 + (P1 @ P1) / (2.0 * hs)
-        P1 = P1 @ (E + eye)
-        E = E @ E
+        P2 += P1.dot(P1) / (2.0 * hs)
+        P1 = P1.dot(E + eye)
+        E = E.dot(E)
         hs *= 2.0
     return E, P1, P2
 
@@ -171,10 +193,12 @@ class Integrator:
             found = self._matrices[level] = (P1, np.hstack([Q, P2]))
         return found
 
-    def update_matrix(self, t: float, y: Sequence[float]) -> None:
-        """Rebuild A at (t, y); the step matrices follow on demand."""
+    def update_matrix(self, t: float, y: Sequence[float],
+                      f: Sequence[float] | None = None) -> None:
+        """Rebuild A at (t, y) (``f``: the right-hand side there, if known); the step
+        matrices follow on demand."""
         model = self.model
-        self._A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen())
+        self._A = numerical_jacobian(model.rhs, t, y, frozen=model.frozen(), f0=f)
         self._matrices = {}
         self._at = (model.probe[0], model.probe[3])
         self.jacobian_updates += 1
@@ -197,15 +221,17 @@ class Integrator:
         model, h = self.model, self.h
         rhs, slip, probe = model.rhs, model.slip, model.probe
         refresh = slip.refresh
-        asarray, isfinite = np.asarray, math.isfinite
+        isfinite = math.isfinite
         rel, absolute = A_LOAD_BAND
         s_lo, s_hi = A_RELAXATION_BAND
         inv_tol = 1.0 / (ERROR_SCALE * _SCALE)
         y = np.asarray(y0, dtype=float).copy()
-        ys = y.tolist()
-        times = np.empty(n_out)
-        states = np.empty((n_out, len(STATES)))
-        outputs = np.empty((n_out, len(OUTPUTS)))
+        ys = y.tolist()  # the state as floats, for the right-hand side
+        # the samples, collected in lists (cheaper than writing array rows one by one)
+        times: list[float] = []
+        states: list[np.ndarray] = []
+        outputs: list[list[float]] = []
+        size = y.size
         out = [0.0] * len(OUTPUTS)
         hits = model.guard_hits
         hits[:] = [False] * len(hits)  # marks left by the steady-state search
@@ -220,11 +246,14 @@ class Integrator:
         level_road = model.level_between
         rig, p = model.rig, model.p
         V, x0, i_a, i_bx = rig.speed, rig.x0, INDEX["a"], INDEX["rho_bx"]
+        q_limp1, q_limp2 = p.q_limp1, p.q_limp2
         k = 0
         n = 0
         depth = 0  # present halving depth; relaxes back one level per accepted step
         quiet = 0  # steps that may leave out the second stage (see QUIET_FRACTION)
         last = 0  # level of the previous step
+        steps = long_steps = rejected = single_stage = 0
+        matrices = self._matrices  # the step matrices of the present A (by level)
         while True:
             t = t0 + n * unit
             record = out if n % out_units == 0 else None
@@ -240,65 +269,74 @@ class Integrator:
             Fa, sa = self._at  # is A stale? (inline for speed)
             if (Fa != Fa or (Fn > 0.0) != (Fa > 0.0) or abs(Fn - Fa) > rel * Fa + absolute
                     or not sa * s_lo < sigma < sa * s_hi):
-                self.update_matrix(t, ys)
+                self.update_matrix(t, ys, f)
+                matrices = self._matrices
                 quiet = 0
             if record is not None:
-                times[k] = t
-                states[k] = ys
-                outputs[k] = out
+                times.append(t)
+                states.append(y)  # (never changed in place: a new array every step)
+                outputs.append(out.copy())
                 if True in hits:
                     masks[k] = sum(1 << i for i, hit in enumerate(hits) if hit)
                     hits[:] = [False] * len(hits)
                 k += 1
             if n == total:
                 break
-            fn = asarray(f)
+            fn = as_array(f, size)
             # after halving, lengthen again by one level once aligned to the longer step
             lvl = depth
             if lvl > 0 and n % (fine >> (lvl - 1)) == 0:
                 lvl -= 1
             if lvl == 0 and coarse > 1 and n % long_units == 0 and n + long_units <= total:
                 a_max = LONG_STEP_CONTACT * ys[i_a]
-                reach = p.q_limp1 * a_max + p.q_limp2 * a_max * a_max + LONG_STEP_MARGIN
+                reach = q_limp1 * a_max + q_limp2 * a_max * a_max + LONG_STEP_MARGIN
                 xb = x0 + V * t + ys[i_bx]
                 if level_road(xb - reach, xb + V * coarse * h + reach):
                     lvl = -1
             if quiet and lvl == last == -1:
                 # the last corrections were negligible: exponential Euler alone
-                P1, _ = self._step_matrices(lvl)
+                P1, _ = matrices.get(lvl) or self._step_matrices(lvl)
                 units = long_units if lvl < 0 else fine >> lvl
-                y_new = y + P1 @ fn
+                y = y + P1.dot(fn)  # (ndarray.dot: the same product as @, less overhead)
                 quiet -= 1
-                self.single_stage += 1
+                single_stage += 1
             else:
                 while True:
-                    P1, QP2 = self._step_matrices(lvl)
+                    P1, QP2 = matrices.get(lvl) or self._step_matrices(lvl)
                     units = long_units if lvl < 0 else fine >> lvl
-                    a = y + P1 @ fn
+                    a = y + P1.dot(fn)
                     fa = rhs(t + units * unit, a.tolist())
-                    y_new = y + QP2 @ asarray(f + fa)
+                    y_new = y + QP2.dot(as_array(chain(f, fa), 2 * size))
                     if lvl >= deepest:
                         break
-                    a -= y_new  # the ETD2RK correction, against exponential Euler
-                    a *= inv_tol
-                    err = max(a.max(), -a.min())
+                    # the ETD2RK correction (against exponential Euler) in tolerances
+                    # (max and min of a list: cheaper than two numpy reductions)
+                    d = ((a - y_new) * inv_tol).tolist()
+                    err = max(max(d), -min(d))
                     if err <= 1.0:
                         if err < QUIET_FRACTION and lvl < 0:
                             quiet = QUIET_STEPS
                         break
-                    self.rejected += 1
+                    rejected += 1
                     lvl = lvl + 1 if lvl >= 0 else 0
+                y = y_new
             last = lvl
-            depth = max(lvl, 0)
-            self.steps += 1
-            self.long_steps += lvl < 0
-            y = y_new
+            depth = lvl if lvl > 0 else 0
+            steps += 1
+            if lvl < 0:
+                long_steps += 1
             n += units
             ys = y.tolist()
             if not isfinite(sum(ys)):
                 raise FloatingPointError(f"SWIFT integration diverged at t = {t:.6f} s")
+        self.steps += steps
+        self.long_steps += long_steps
+        self.rejected += rejected
+        self.single_stage += single_stage
         self.guard_masks = masks
-        return times, states, outputs
+        n_outputs = len(OUTPUTS)
+        return (np.array(times), np.array(states),
+                as_array(chain.from_iterable(outputs), k * n_outputs).reshape(k, n_outputs))
 
 
 def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float = 0.0, *,
@@ -318,8 +356,9 @@ def steady_state(model: SwiftModel, y0: Sequence[float] | np.ndarray, t: float =
     for _ in range(max_iter):
         rhs(t, y.tolist())
         slip.refresh(probe[0], probe[1], probe[2])
-        f = np.asarray(rhs(t, y.tolist()))[free]
-        A = numerical_jacobian(rhs, t, y, frozen=sorted(held))[np.ix_(free, free)]
+        f_all = rhs(t, y.tolist())
+        f = np.asarray(f_all)[free]
+        A = numerical_jacobian(rhs, t, y, frozen=sorted(held), f0=f_all)[np.ix_(free, free)]
         step = np.linalg.lstsq(A * scale, -f, rcond=1e-12)[0] * scale
         # damp steps that would move a deflection by more than 5 mm at once
         limit = np.max(np.abs(step) / (5.0 * scale))

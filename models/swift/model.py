@@ -53,25 +53,20 @@ The right-hand side works on plain floats (it is the inner loop of the integrati
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
-import numpy as np
+from dataclasses import dataclass, fields
 
 from models.swift import guards
 from models.swift.contact import (
     ADHESION_MIN,
     CONTACT_ROOT_BLEND,
     contact_damping_time,
-    contact_length_rate,
-    half_contact_length_scalar,
 )
 from models.swift.parameters import SwiftParameters
 from models.swift.ring import BELT_STIFFNESS_FLOOR, gravity_force
-from models.swift.road import BasicCurveGrid, follower_spacing
+from models.swift.road import MIN_FOLLOWER_SPACING, BasicCurveGrid
 from models.swift.slip import SlipForces
 from models.swift.vertical import (
     MAX_SERIES_STIFFNESS_RATIO,
-    free_radius_of_spin,
     with_bottoming,
 )
 
@@ -162,6 +157,14 @@ class Rig:
     in_plane: bool = True  # slip forces Fx, My (USE_MODE 21, 23, 24)
     out_of_plane: bool = True  # Fy, Mx, Mz and the lateral ring (22, 23, 24)
 
+    def __post_init__(self) -> None:
+        # Plain floats: one numpy scalar here (e.g. a height computed from a state array)
+        # would turn every operation of the right-hand side into numpy-scalar arithmetic,
+        # several times slower than float arithmetic (and the same numbers).
+        for f in fields(self):
+            if f.type == "float":
+                object.__setattr__(self, f.name, float(getattr(self, f.name)))
+
     @property
     def Vx(self) -> float:
         return self.speed * math.cos(self.slip_angle)
@@ -186,16 +189,16 @@ class SwiftModel:
         # guards.REPORTED[i] changed a value since the integrator last looked (it resets)
         self.guard_hits = [False] * len(guards.REPORTED)
         self.rhs = _make_rhs(self)
-        # prefix counts of the grid cells where the basic curve is not level
-        z = np.asarray(grid.z)
-        self._uneven = np.concatenate(([0], np.cumsum(np.diff(z) != 0.0))).tolist()
+        self._uneven = grid.uneven  # prefix counts of the cells where it is not level
+        self._level_grid = (float(grid.x0), float(grid.dx), len(self._uneven) - 1)
 
     def level_between(self, x_lo: float, x_hi: float) -> bool:
         """True when the basic curve is level (no step's function) on [x_lo, x_hi]."""
-        g = self.grid
-        n = len(self._uneven) - 1
-        i = min(max(int((x_lo - g.x0) / g.dx) - 1, 0), n)
-        j = min(max(int((x_hi - g.x0) / g.dx) + 2, 0), n)
+        gx0, gdx, n = self._level_grid  # (the integrator asks at every long step)
+        i = int((x_lo - gx0) / gdx) - 1
+        j = int((x_hi - gx0) / gdx) + 2
+        i = 0 if i < 0 else n if i > n else i
+        j = 0 if j < 0 else n if j > n else j
         return self._uneven[j] == self._uneven[i]
 
     @property
@@ -264,6 +267,8 @@ def _make_rhs(model: SwiftModel):
     settled_load = CONTACT_LENGTH_LOAD == "settled"
     hits = model.guard_hits  # marks of the guards that acted (models.swift.guards)
     blend_load = CONTACT_ROOT_BLEND * Fz0
+    sqrt_blend = math.sqrt(CONTACT_ROOT_BLEND)
+    min_spacing = MIN_FOLLOWER_SPACING
 
     def basic(x: float) -> tuple[float, float]:
         # BasicCurveGrid.height: linear interpolation, level beyond the grid
@@ -282,7 +287,9 @@ def _make_rhs(model: SwiftModel):
          rby, rbg, rbp, vby, vbg, vbp, rry, rrp, vry, vrp, zy) = y
         # -- effective road under the belt centre: two-point follower (notes 6–7, (227)) ---
         xb = x0 + V * t + rbx
-        spacing = follower_spacing(af, q_limp1, q_limp2)
+        spacing = 2.0 * (q_limp1 * af + q_limp2 * af * af)  # road.follower_spacing (227)
+        if spacing < min_spacing:
+            spacing = min_spacing
         zr, sr = basic(xb - 0.5 * spacing)
         zf, sf = basic(xb + 0.5 * spacing)
         w = 0.5 * (zr + zf)
@@ -298,7 +305,7 @@ def _make_rhs(model: SwiftModel):
         Rlb = (z_axle + rbz - w) * cb  # belt centre to the plane
         Rl = Rlb - rbn  # rim centre to the plane: (z_axle − w)·cos β + ρbx·sin β
         om = Om / Omega0  # Ω̄
-        R_om = free_radius_of_spin(om, q_re0, q_v1, R0)  # (217)–(218)
+        R_om = (q_re0 + q_v1 * om * om) * R0  # (217)–(218), vertical.free_radius_of_spin
         rho_z = R_om - Rl  # (219)
         # -- belt springs (208)–(213), ring.belt_stiffness at the belt-load deflection ----
         rho_b = sqrt(rbx * rbx + rbz * rbz)
@@ -360,8 +367,14 @@ def _make_rhs(model: SwiftModel):
             F_a = Fn
         if 0.0 < F_a < blend_load:  # contact.CONTACT_ROOT_BLEND, a reported guard
             hits[guards.ROOT_BLEND] = True
-        a_target = half_contact_length_scalar(F_a, R0, Fz0, q_a1, q_a2)
-        da = contact_length_rate(af, a_target, flt_a)  # the FLT_A reading
+        fz = F_a / Fz0 if F_a > 0.0 else 0.0  # contact.half_contact_length_scalar
+        if fz >= CONTACT_ROOT_BLEND:
+            root = sqrt(fz)
+        else:  # contact._blended_root
+            u = fz / CONTACT_ROOT_BLEND
+            root = sqrt_blend * u * (1.5 - 0.5 * u)
+        a_target = R0 * (q_a2 * fz + q_a1 * root)  # (231)
+        da = flt_a * (a_target - af)  # contact.contact_length_rate, the FLT_A reading
         # -- contact slip (234)–(235); lateral like (87); σc = m·a (232) -------------------
         rd = rho_z / rho_fz0 if rho_z > 0.0 else 0.0
         Re = R_om - rho_fz0 * (dreff * atan(breff * rd) + freff * rd)  # (222)–(224)

@@ -24,6 +24,9 @@ too and reported against the same targets (the fan may take the browser's budget
 the MF 6.1 example) with the pressure family on, next to the 5.2 default tyre
 (:func:`_run_mf6x_next_to_mf52`).
 
+``gui_latency.py --b-and-fan [TYRE.tir]``: only issue 14's cases (comparison tyre B and
+the sensitivity fan: :func:`_run_b_and_fan`).
+
 ``gui_latency.py [TYRE.tir ...]``: the tyres to load (default: the explorer's default
 tyre, then the MF-Tyre 6.1 example of ../shared/tyre-files/tir6 when it is there, issue
 12); for a model with inflation pressure the pressure slider and the pressure family are
@@ -269,11 +272,63 @@ def _run(tyre: Path | None) -> None:
             time.sleep(1.0)
             _report("Fz slider with a comparison tyre (B) on every plot",
                     *_measure(page, server, "Fz (N)", forces))
-            page.get_by_role("button", name="○ Sensitivity").first.click()
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
             time.sleep(1.5)
             print("(the Sensitivity view: the fan is five evaluations of edited tyres; "
                   "the issue lets it follow within the browser budget)")
             _report("Fz slider on the Sensitivity view (fan of Fy–α for LMUY)",
+                    *_measure(page, server, "Fz (N)", ["sens"], key="ArrowLeft"))
+            context.close()
+    finally:
+        server.close()
+    print()
+
+
+def _run_b_and_fan(tyre: Path | None) -> None:
+    """Issue 14's cases: a comparison tyre (B) on every plot and the Sensitivity view's
+    fan, for the main curves (Fz and λμy sliders on the Forces view: server ≤ 5 ms p95,
+    browser ≤ 150 ms p95) and for the fan itself (it may take the browser's budget). The
+    fan is a plot of its own view: computed only while that view is on screen, so on the
+    Forces view it costs the main curves nothing."""
+    from playwright.sync_api import sync_playwright
+
+    server = Server(tyre)
+    try:
+        with sync_playwright() as p:
+            context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
+            page = context.new_page()
+            page.goto(server.url)
+            page.wait_for_function(
+                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
+                timeout=30_000)
+            time.sleep(1.0)
+            dismiss_notifications(page)
+            forces = ["Fy_alpha", "Fx_kappa"]
+            name = tyre.name if tyre else "the default tyre"
+            print(f"GUI latency with a comparison tyre (B) and the sensitivity fan, {name}, "
+                  f"{CHANGES} slider changes each; load average {os.getloadavg()[0]:.1f} on "
+                  f"{os.cpu_count()} cores\n")
+            server.ask("compare")
+            time.sleep(1.0)
+            # The fan was on screen once (its view opened and left): it is not computed
+            # again for the main curves.
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
+            time.sleep(1.5)
+            page.get_by_role("button", name="Forces", exact=True).first.click()
+            time.sleep(1.0)
+            _report("B + fan: Fz slider, main curves (Forces view, B drawn)",
+                    *_measure(page, server, "Fz (N)", forces))
+            page.get_by_role("tab", name="Scaling λ", exact=True).first.click()
+            time.sleep(0.5)
+            _report("B + fan: LMUY slider, main curves (Forces view, B drawn)",
+                    *_measure(page, server, "λμy (LMUY)", ["Fy_alpha"], key="ArrowLeft"))
+            page.get_by_role("button", name="Sensitivity", exact=True).first.click()
+            time.sleep(1.5)
+            _report("B + fan: LMUY slider on the Sensitivity view (the fan follows)",
+                    *_measure(page, server, "λμy (LMUY)", ["sens"], key="ArrowRight"))
+            page.get_by_role("tab", name="Inputs", exact=True).first.click()
+            time.sleep(0.5)
+            _report("B + fan: Fz slider on the Sensitivity view (the fan follows)",
                     *_measure(page, server, "Fz (N)", ["sens"], key="ArrowLeft"))
             context.close()
     finally:
@@ -344,6 +399,9 @@ def main() -> int:
     if sys.argv[1:2] == ["--mf6x"]:  # only issue 12's 6.x case (and 5.2 beside it)
         _run_mf6x_next_to_mf52(*(Path(a) for a in sys.argv[2:3]))
         return 0
+    if sys.argv[1:2] == ["--b-and-fan"]:  # issue 14's cases only
+        _run_b_and_fan(Path(sys.argv[2]) if len(sys.argv) > 2 else None)
+        return 0
     tyres: list[Path | None] = [Path(a) for a in sys.argv[1:]]
     if not tyres:
         tyres = [None]
@@ -353,6 +411,7 @@ def main() -> int:
             print(f"(MF 6.x run skipped: {MF61_EXAMPLE} is absent)")
     for tyre in tyres:
         _run(tyre)
+    _run_b_and_fan(tyres[0])
     return 0
 
 
