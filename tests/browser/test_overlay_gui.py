@@ -5,36 +5,17 @@ when the load moves."""
 
 from __future__ import annotations
 
-import re
-import time
-
 import numpy as np
 import pytest
 
 from tests.browser.conftest import click, uplot_data
+from tests.browser.test_curves_gui import _open_tab, _open_view
 from tests.conftest import PRESETS
+from tests.waiting import wait_until
 
 expect = pytest.importorskip("playwright.sync_api", reason="browser tests need playwright").expect
 
 DATA = PRESETS / "data" / "synthetic_205_60R15.csv"
-
-
-def _open_tab(page, name: str) -> None:
-    click(page, page.get_by_role("tab", name=name, exact=True).first)
-
-
-def _open_view(page, name: str) -> None:
-    _open_tab(page, "Plots")
-    button = page.get_by_role("button", name=re.compile(rf"^[●○] {re.escape(name)}$")).first
-    click(page, button)
-    expect(button).to_have_text(f"● {name}", timeout=10_000)
-
-
-def _wait_until(condition, timeout: float = 30.0) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert condition()
 
 
 def _labels(page, uuid: str) -> list[str]:
@@ -121,7 +102,7 @@ def test_b_is_drawn_on_the_transient_and_sensitivity_views(open_page, artifacts_
         session.edit("LMUY", 0.85)
     _open_tab(page, "File")
     click(page, page.get_by_role("button", name="Freeze current as B"))
-    _wait_until(lambda: session.comparison is not None)
+    wait_until(lambda: session.comparison is not None, what="the comparison tyre B")
     label = session.comparison_label
     with view.gui_lock:
         session.edit("LSGAL", 1.0)
