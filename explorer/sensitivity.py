@@ -112,7 +112,10 @@ def what_moves(tyre, point: OperatingPoint, settings: Settings, keys) -> list[Ro
         value = float(tyre.params.get(key, 0.0))
         step = value * RANK_STEP if value != 0.0 else ABS_STEP
         try:
-            moved = _metrics(tyre.with_params(**{key: value + step}), point, settings)
+            # A +10 % probe, never a tyre the user gets: unchecked (a non-finite metric
+            # shows as nan in its row).
+            moved = _metrics(tyre.with_params(check=False, **{key: value + step}), point,
+                             settings)
         except (ValueError, ArithmeticError):
             continue
         # Relative to the present value with its sign: + is larger in magnitude.

@@ -59,7 +59,7 @@ from explorer.compute import (
     ranges_of,
 )
 from explorer.ranges import InputRange, nominal_load, slider_ranges
-from models import param_checks, registry
+from models import registry
 from models.errors import TyreFileError
 from models.schema import find
 
@@ -471,9 +471,9 @@ class Session:
         loaded = self._baseline.params
         merged = {k: float(v) for k, v in merged.items()
                   if not (k in loaded and float(loaded[k]) == float(v))}
+        # with_params refuses a set that cannot be right: the one checker of loads
+        # (models.param_checks.check_edit), so nothing below runs for a refused edit.
         tyre = self._baseline.with_params(**merged) if merged else self._baseline
-        if tyre is not self._baseline:  # the one checker of loads (models.param_checks)
-            param_checks.check_edit(self._tyre, tyre)
         before = self._edits
         self._edits = merged
         self._tyre = tyre

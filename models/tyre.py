@@ -255,10 +255,15 @@ class Tyre:
         )
 
     # -- editing and writing ---------------------------------------------------------------
-    def with_params(self, **edits: float) -> Tyre:
+    def with_params(self, *, check: bool = True, **edits: float) -> Tyre:
         """A copy with parameters changed (SI values, keys as in the file, any case).
 
         The edit goes through the document, so :meth:`to_tir` exports what is evaluated.
+        It is checked as a load is (``models.param_checks.check_edit``, the one checker of
+        ``check``, ``eval`` and the GUI): an edit that makes the set one that cannot be right
+        (FZMIN > FZMAX, FNOMIN ≤ 0, outputs that overflow …) raises :class:`TyreFileError`.
+        ``check=False`` skips that (it costs one small evaluation) for trial sets that are
+        never handed to a user, such as a fit's steps.
         """
         if not edits:
             return self
@@ -284,8 +289,13 @@ class Tyre:
                     raise TyreFileError(str(err), file=self.document.name, key=name) from None
             clean[name] = number
         document = self.document.with_values(clean)
-        return Tyre(document, self.model, asked=self._asked, notes=self._notes,
-                    loaded=self._loaded, _edited_from=self, _changed=clean)
+        edited = Tyre(document, self.model, asked=self._asked, notes=self._notes,
+                      loaded=self._loaded, _edited_from=self, _changed=clean)
+        if check:
+            from models.param_checks import check_edit  # imports the registry, which needs Tyre
+
+            check_edit(self, edited)
+        return edited
 
     def to_tir(self) -> bytes:
         """The `.tir` bytes: the loaded file with only the edited values changed."""

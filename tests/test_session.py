@@ -683,9 +683,11 @@ def test_family_colours_do_not_depend_on_the_other_family(session):
 def test_an_absurd_edit_draws_gaps_without_numpy_warnings(manual_tyre):
     import warnings
 
-    # A GUI edit to it is refused (models.param_checks.check_edit); a tyre made so through
-    # the API is still drawn with gaps.
-    session = Session(manual_tyre.with_params(PKY1=1e308))
+    # An edit to it is refused, in the GUI and the API (models.param_checks.check_edit);
+    # a tyre made so on purpose (check=False) is still drawn, with gaps.
+    with pytest.raises(TyreFileError, match="overflow"):
+        manual_tyre.with_params(PKY1=1e308)
+    session = Session(manual_tyre.with_params(check=False, PKY1=1e308))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a RuntimeWarning would fail here
         curves = session.curves(plots=("Fy_alpha", "Fx_kappa"))

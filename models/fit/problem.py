@@ -113,8 +113,12 @@ class Problem:
     penalties: bool = False                     # hinge constraints in the residuals
     penalty_weight: float = PENALTY_WEIGHT
 
-    def tyre_at(self, x: np.ndarray):
-        return self.tyre.with_params(**dict(zip(self.keys, map(float, x), strict=True)))
+    def tyre_at(self, x: np.ndarray, *, check: bool = False):
+        """The tyre at the fit's point ``x``. A trial point is not checked (its refusal
+        or non-finite outputs become large residuals, never a result); the fitted tyre
+        is (``check=True``: an impossible set is refused as an edit would be)."""
+        return self.tyre.with_params(check=check,
+                                     **dict(zip(self.keys, map(float, x), strict=True)))
 
     def model_outputs(self, tyre) -> dict[str, np.ndarray]:
         result = evaluate(tyre, self.inputs, self.use_mode, outputs=tuple(self.channel_rows))
@@ -404,7 +408,8 @@ def _influential(problem: Problem, keys: list[str], notes: list[str],
     for key in keys:
         value = float(problem.tyre.params.get(key, _default(key)))
         try:
-            moved = problem.model_outputs(problem.tyre.with_params(**{key: value + _step(value)}))
+            moved = problem.model_outputs(problem.tyre.with_params(
+                check=False, **{key: value + _step(value)}))
         except TyreFileError:
             kept.append(key)
             continue
@@ -437,7 +442,8 @@ def _influenced_channels(problem: Problem, notes: list[str]):
     moved_any = {c: False for c in base}
     for key in problem.keys:
         value = float(problem.tyre.params.get(key, _default(key)))
-        moved = problem.model_outputs(problem.tyre.with_params(**{key: value + _step(value)}))
+        moved = problem.model_outputs(problem.tyre.with_params(
+                check=False, **{key: value + _step(value)}))
         for c in base:
             moved_any[c] |= bool(np.any(np.abs(moved[c] - base[c]) > 1e-12 * problem.scale[c]))
     chosen = [c for c, m in moved_any.items() if m]

@@ -238,7 +238,7 @@ def fit(
             status = "failed"
     except FitCancelledError:
         x, status, message = state.x, "cancelled", "cancelled by the user"
-    fitted = problem.tyre_at(x)
+    fitted = problem.tyre_at(x, check=True)
     after = problem.model_outputs(fitted)
     se, unidentifiable, correlated = _uncertainty(problem, jac, x)
     notes += problem.constraint_violations(fitted)
