@@ -78,24 +78,31 @@ def explorer_app():
         app.stop()
 
 
+def new_page(chromium, explorer_app, url: str | None = None, *, wait_for_view: bool = True):
+    """A new tab on the explorer that collects console errors in ``page.errors``; with
+    ``wait_for_view``, once its charts are drawn, with ``page.view`` its TabView."""
+    before = set(explorer_app.views)
+    page = chromium.new_page()
+    page.errors = []
+    page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: page.errors.append(str(e)))
+    page.goto(url or explorer_app.url)
+    if wait_for_view:
+        page.view = _wait_for_new_view(explorer_app, before)
+        page.wait_for_function(
+            "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
+            timeout=30_000)
+        dismiss_notifications(page)
+    return page
+
+
 @pytest.fixture
 def open_page(chromium, explorer_app):
     pages = []
 
     def _open(url: str | None = None, *, wait_for_view: bool = True):
-        before = set(explorer_app.views)
-        page = chromium.new_page()
-        page.errors = []
-        page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: page.errors.append(str(e)))
-        page.goto(url or explorer_app.url)
+        page = new_page(chromium, explorer_app, url, wait_for_view=wait_for_view)
         pages.append(page)
-        if wait_for_view:
-            page.view = _wait_for_new_view(explorer_app, before)
-            page.wait_for_function(
-                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
-                timeout=30_000)
-            dismiss_notifications(page)
         return page
 
     yield _open

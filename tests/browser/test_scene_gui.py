@@ -15,9 +15,9 @@ import pytest
 
 from explorer.scene import poses as p
 from tests.browser.conftest import (
-    _wait_for_new_view,
     click,
     dismiss_notifications,
+    new_page,
     number_box,
 )
 from tests.waiting import wait_until
@@ -60,17 +60,7 @@ def _canvas_pixels(page, path) -> np.ndarray:
 def swift_page(chromium, explorer_app):
     """One tab with the SWIFT view open, shared by this module's tests (in order: they
     play, then pause and scrub, then re-simulate), as opening it takes a while."""
-    before = set(explorer_app.views)
-    page = chromium.new_page()
-    page.errors = []
-    page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: page.errors.append(str(e)))
-    page.goto(explorer_app.url)
-    page.view = _wait_for_new_view(explorer_app, before)
-    page.wait_for_function(
-        "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
-        timeout=30_000)
-    dismiss_notifications(page)
+    page = new_page(chromium, explorer_app)
     panel = _open_swift(page)
     yield page, panel
     page.close()

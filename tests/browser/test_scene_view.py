@@ -13,8 +13,8 @@ import pytest
 from explorer.scene import layers as ly
 from tests.browser.conftest import (
     VIEWPORT,
-    _wait_for_new_view,
     dismiss_notifications,
+    new_page,
     number_box,
 )
 from tests.browser.test_scene_gui import _open_swift
@@ -26,17 +26,7 @@ ROADS = ROOT / "presets" / "roads"
 
 @pytest.fixture(scope="module")
 def view_page(chromium, explorer_app):
-    before = set(explorer_app.views)
-    page = chromium.new_page()
-    page.errors = []
-    page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: page.errors.append(str(e)))
-    page.goto(explorer_app.url)
-    page.view = _wait_for_new_view(explorer_app, before)
-    page.wait_for_function(
-        "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
-        timeout=30_000)
-    dismiss_notifications(page)
+    page = new_page(chromium, explorer_app)
     panel = _open_swift(page)
     yield page, panel
     page.close()

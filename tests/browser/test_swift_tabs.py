@@ -10,7 +10,7 @@ import pytest
 from explorer.panels.swift import CLOSE_LABEL, OPEN_LABEL, TAB_LABEL
 from explorer.scene import poses as p
 from explorer.scene.runs import run_notes
-from tests.browser.conftest import VIEWPORT, _wait_for_new_view, dismiss_notifications
+from tests.browser.conftest import VIEWPORT, dismiss_notifications, new_page
 from tests.browser.test_scene_gui import _open_swift
 from tests.waiting import wait_until
 
@@ -66,17 +66,7 @@ def switch_to(page, name: str) -> None:
 
 @pytest.fixture(scope="module")
 def tab_page(chromium, explorer_app):
-    before = set(explorer_app.views)
-    page = chromium.new_page()
-    page.errors = []
-    page.on("console", lambda m: page.errors.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: page.errors.append(str(e)))
-    page.goto(explorer_app.url)
-    page.view = _wait_for_new_view(explorer_app, before)
-    page.wait_for_function(
-        "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length > 0",
-        timeout=30_000)
-    dismiss_notifications(page)
+    page = new_page(chromium, explorer_app)
     page.closed_width = page.evaluate(CANVAS_WIDTH)  # the canvas before SWIFT is opened
     _open_swift(page)
     yield page
