@@ -26,6 +26,7 @@ import numpy as np
 
 from models import schema
 from models.errors import TyreFileError
+from models.result import OUTPUTS
 from models.schema import ModelKind
 from models.tir.reader import not_a_number_hint
 from models.use_mode import parse_use_mode
@@ -165,10 +166,9 @@ def finite_outputs(tyre: Any) -> list[Finding]:
     grid = np.meshgrid(fz, kappa, alpha, gamma, indexing="ij")
     try:
         with np.errstate(all="ignore"):
-            result = tyre.evaluate(*[g.ravel() for g in grid])
+            result = tyre.evaluate(*[g.ravel() for g in grid], outputs=OUTPUTS)
     except TyreFileError:
         return []  # a model that is not evaluated (said elsewhere)
-    from models.result import OUTPUTS
 
     try:
         outputs = {name: np.asarray(result[name], dtype=float) for name in OUTPUTS}
