@@ -228,14 +228,7 @@ def _run(tyre: Path | None) -> None:
     server = Server(tyre)
     try:
         with sync_playwright() as p:
-            context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
-            page = context.new_page()
-            page.goto(server.url)
-            page.wait_for_function(
-                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
-                timeout=30_000)
-            time.sleep(1.0)
-            dismiss_notifications(page)
+            context, page = _open(p, server)
             forces = ["Fy_alpha", "Fx_kappa"]
             name = tyre.name if tyre else "the default tyre"
             print(f"GUI latency with {name}, {CHANGES} slider changes each, headless "
@@ -295,14 +288,7 @@ def _run_b_and_fan(tyre: Path | None) -> None:
     server = Server(tyre)
     try:
         with sync_playwright() as p:
-            context = launch_chromium(p, tempfile.mkdtemp(prefix="dte-bench-"))
-            page = context.new_page()
-            page.goto(server.url)
-            page.wait_for_function(
-                "() => Object.keys(window.__viserTestpoints?.uplots ?? {}).length >= 2",
-                timeout=30_000)
-            time.sleep(1.0)
-            dismiss_notifications(page)
+            context, page = _open(p, server)
             forces = ["Fy_alpha", "Fx_kappa"]
             name = tyre.name if tyre else "the default tyre"
             print(f"GUI latency with a comparison tyre (B) and the sensitivity fan, {name}, "
