@@ -72,7 +72,9 @@ def test_scene_is_drawn_and_plays(swift_page, artifacts_dir):
     # Not blank: a flat canvas has no variance; the tyre, road and overlay give plenty.
     assert first.std() > 20.0
     x0 = _wheel_x(page)
-    page.wait_for_timeout(1500)
+    # Playing moves the wheel in the page: wait until it has rolled a few centimetres.
+    wait_until(lambda: abs(_wheel_x(page) - x0) > 0.05 and panel.frames_sent > 10, 60,
+               what="the wheel rolling 5 cm in the page while playing")
     second = _canvas_pixels(page, artifacts_dir / "swift_playing_2.png")
     assert first.shape == second.shape
     assert np.mean(np.abs(first - second)) > 0.5  # the wheel rolled, the camera followed
