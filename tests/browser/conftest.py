@@ -21,11 +21,12 @@ import re
 import shutil
 import tempfile
 import time
+import uuid
 from pathlib import Path
 
 import pytest
 
-from tests.waiting import wait_until
+from tests.waiting import gui_settled, wait_until
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -184,6 +185,20 @@ def click(page, locator, *, within: float = 30.0) -> None:
         except Exception:
             if time.monotonic() > deadline:
                 raise
+
+
+def page_barrier(page, timeout: float = 30_000) -> None:
+    """Return once the page has handled every message the server sent it so far: the tab's
+    server side is settled (``gui_settled``), then the server sends a notification with a
+    fresh token; viser delivers one client's messages in order, so once the page shows the
+    token, everything sent before it (plot data, scene nodes) has been applied. For checks
+    that something did NOT change, instead of a fixed wait."""
+    gui_settled(page.view)
+    token = f"barrier {uuid.uuid4().hex[:12]}"
+    handle = page.view.client.add_notification(token, "", auto_close_seconds=None)
+    page.locator(".mantine-Notification-root").filter(has_text=token).first.wait_for(
+        timeout=timeout)
+    handle.remove()
 
 
 def dismiss_notifications(page) -> None:

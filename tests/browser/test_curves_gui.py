@@ -19,6 +19,7 @@ from tests.browser.conftest import (
     dismiss_notifications,
     labelled,
     number_box,
+    page_barrier,
     slider_thumb,
     uplot_data,
     wait_for_uplot_change,
@@ -211,7 +212,7 @@ def test_upload_a_preset_then_a_broken_file(open_page, tmp_path):
     # The tyre, and therefore the plot, stay as they were.
     assert session.tyre.document.name == "mfmc_120_70R17_front.tir"
     _open_tab(page, "Plots")
-    page.wait_for_timeout(500)
+    page_barrier(page)  # whatever the server sent has arrived: nothing may have changed
     np.testing.assert_array_equal(uplot_data(page, uuid), after)
     assert page.errors == []
 

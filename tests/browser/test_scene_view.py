@@ -16,10 +16,11 @@ from tests.browser.conftest import (
     dismiss_notifications,
     new_page,
     number_box,
+    page_barrier,
 )
 from tests.browser.test_scene_gui import _open_swift
 from tests.conftest import ROOT
-from tests.waiting import wait_until
+from tests.waiting import gui_settled, wait_until
 
 ROADS = ROOT / "presets" / "roads"
 
@@ -98,7 +99,7 @@ def test_each_layer_switches_off_and_on(view_page, layer):
     assert not panel._scene.layer_on(layer)
     # A new frame (here: a jump along the run) does not switch it back on.
     panel.show_time(float(panel._prepared.anim.t[len(panel._prepared.anim.t) // 2]))
-    page.wait_for_timeout(1000)
+    page_barrier(page)  # the new frame has reached the page
     assert _node_visible(page, node) is False
     press(page, box)
     page.wait_for_function(
@@ -152,7 +153,7 @@ def test_a_bad_road_is_refused_and_the_run_kept(view_page, tmp_path):
     assert "Road not loaded" in text
     import re
     assert re.search(r"broken_road\.rdf:\d+: ", text), text
-    page.wait_for_timeout(500)
+    gui_settled(page.view)  # the refusal's callback has ended
     assert panel._prepared is prepared and panel.session.road is road
     dismiss_notifications(page)
     # Above the cap: refused before it is read, the same way.
